@@ -15,6 +15,12 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
 add_compile_options(-Wall -Wextra -UNDEBUG)
 
+# ccache, when the machine has it, makes rebuilds after a checkout cheap (optional)
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
 find_package(Simbody REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem system)
@@ -40,8 +46,6 @@ target_link_libraries(cpgwalk_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
                       Boost::iostreams Boost::filesystem Boost::system
                       tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt)
 target_include_directories(cpgwalk_core SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
-target_compile_definitions(cpgwalk_core PUBLIC
-                           CPGWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(cpgwalk src/cli/main.cpp)
 target_link_libraries(cpgwalk PRIVATE cpgwalk_core)

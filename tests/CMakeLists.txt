@@ -9,6 +9,7 @@ foreach(src ${TEST_SOURCES})
   target_link_libraries(${name} PRIVATE cpgwalk_core cpgwalk_catch_main)
   target_compile_definitions(${name} PRIVATE
     CPGWALK_BINARY="$<TARGET_FILE:cpgwalk>"
+    CPGWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CPGWALK_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
   add_dependencies(${name} cpgwalk)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
