@@ -36,9 +36,16 @@ add_custom_target(cpgwalk_version
           -DOUTPUT=${CPGWALK_VERSION_HEADER} -P ${CMAKE_SOURCE_DIR}/src/version.cmake
   BYPRODUCTS ${CPGWALK_VERSION_HEADER})
 
+# the parameter file, embedded: defaultParams() parses it (src/params/embed.cmake)
+set(CPGWALK_PAPER_TOML_HEADER ${CMAKE_BINARY_DIR}/generated/cpgwalk/paper_toml.hpp)
+add_custom_command(OUTPUT ${CPGWALK_PAPER_TOML_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_SOURCE_DIR}/data/params/paper.toml
+          -DOUTPUT=${CPGWALK_PAPER_TOML_HEADER} -P ${CMAKE_SOURCE_DIR}/src/params/embed.cmake
+  DEPENDS ${CMAKE_SOURCE_DIR}/data/params/paper.toml ${CMAKE_SOURCE_DIR}/src/params/embed.cmake)
+
 file(GLOB CPGWALK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
 list(FILTER CPGWALK_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(cpgwalk_core STATIC ${CPGWALK_CORE_SOURCES})
+add_library(cpgwalk_core STATIC ${CPGWALK_CORE_SOURCES} ${CPGWALK_PAPER_TOML_HEADER})
 add_dependencies(cpgwalk_core cpgwalk_version)
 target_include_directories(cpgwalk_core PUBLIC ${CMAKE_SOURCE_DIR}/src
                                               ${CMAKE_BINARY_DIR}/generated)

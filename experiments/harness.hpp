@@ -20,7 +20,7 @@ namespace cpgwalk {
 
 struct Experiment {
   std::string name;
-  Params params;
+  Params params = defaultParams();
   std::filesystem::path data_dir;
   std::filesystem::path fig_dir;
   bool quick = false;

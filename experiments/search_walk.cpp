@@ -87,7 +87,7 @@ void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double dura
     for (size_t i; (i = next++) < batch.size();) {
       Evaluation& e = batch[i];
       Walker w(applyCandidate(base, e.x));
-      WalkOptions o;
+      WalkOptions o(base);
       o.duration = duration;
       o.log_every = duration;  // the log is not needed
       e.result = w.run(o);

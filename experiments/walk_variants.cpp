@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
         auto worker = [&] {
           for (size_t i; (i = next++) < kVariants.size();) {
             Walker w(params[i]);
-            WalkOptions o;
+            WalkOptions o(params[i]);
             o.duration = duration;
             o.log_every = 0.01;
             results[i] = w.run(o);

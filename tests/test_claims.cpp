@@ -11,9 +11,9 @@ namespace {
 // a 12 s walk of the parameter file, read back as `make figures` reads its log
 const DataTable& shortWalk() {
   static const DataTable table = [] {
-    const Params p;
+    const Params p = defaultParams();
     Walker w(p);
-    WalkOptions o;
+    WalkOptions o(p);
     o.duration = 12.0;
     const WalkResult r = w.run(o);
     return DataTable::parse(r.log.str(), "12 s walk");

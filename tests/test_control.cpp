@@ -51,7 +51,7 @@ TEST_CASE("lateral PD and the optional trunk-roll term") {
 }
 
 TEST_CASE("the controller feeds the joint angles back and outputs the torque of eq. 6") {
-  Params p;
+  Params p = defaultParams();
   Controller with(p), without(p);
   without.setFeedbackEnabled(false);
   RobotSample s;

@@ -11,7 +11,7 @@ using namespace cpgwalk;
 namespace {
 
 CpgParams oscillatorAt(double ratio, double w_ef) {
-  CpgParams p = isolateOscillators(CpgParams{});
+  CpgParams p = isolateOscillators(defaultParams().cpg);
   p.tau_adapt = ratio * p.tau;
   p.w_ef = w_ef;
   return p;
@@ -51,7 +51,7 @@ TEST_CASE("Table II under reading A satisfies Matsuoka's condition, the literal 
 }
 
 TEST_CASE("Matsuoka's 2011 frequency approximation is close to the simulated period") {
-  const CpgParams p = isolateOscillators(CpgParams{});
+  const CpgParams p = isolateOscillators(defaultParams().cpg);
   const auto s = measureOscillation(p, kLeftHip, 20.0, 10.0, 5e-4);
   const double approx = 2 * M_PI / calcMatsuokaFrequency(p.w_ef, p.beta, p.tau, p.tau_adapt);
   REQUIRE(s.oscillating);
@@ -60,7 +60,7 @@ TEST_CASE("Matsuoka's 2011 frequency approximation is close to the simulated per
 }
 
 TEST_CASE("the amplitude is proportional to u0 and the period does not depend on it") {
-  CpgParams p = isolateOscillators(CpgParams{});
+  CpgParams p = isolateOscillators(defaultParams().cpg);
   const auto s5 = measureOscillation(p, kLeftHip, 20.0, 10.0, 5e-4);
   p.u0 = 2.5;
   const auto s25 = measureOscillation(p, kLeftHip, 20.0, 10.0, 5e-4);
@@ -70,7 +70,7 @@ TEST_CASE("the amplitude is proportional to u0 and the period does not depend on
 }
 
 TEST_CASE("the network's left and right hips are half a cycle apart") {
-  const auto trace = simulateCpg(CpgParams{}, 12.0, 5e-4, 1e-3);
+  const auto trace = simulateCpg(defaultParams().cpg, 12.0, 5e-4, 1e-3);
   const double lag =
       calcPhaseLag(trace.t, trace.thetaHat(kLeftHip), trace.thetaHat(kRightHip), 6.0);
   // the network is left-right symmetric: antiphase exactly; 0.01 cycle covers interpolation
@@ -83,7 +83,7 @@ TEST_CASE("the network's left and right hips are half a cycle apart") {
 TEST_CASE("the period converges as the RK4 step is halved") {
   std::vector<double> periods;
   for (double dt : {4e-3, 2e-3, 1e-3, 5e-4}) {
-    const auto trace = simulateCpg(CpgParams{}, 12.0, dt, 4e-3);
+    const auto trace = simulateCpg(defaultParams().cpg, 12.0, dt, 4e-3);
     periods.push_back(calcOscillationStats(trace.t, trace.thetaHat(kLeftHip), 6.0).period);
   }
   const double d1 = std::fabs(periods[0] - periods[1]), d2 = std::fabs(periods[1] - periods[2]),
@@ -96,7 +96,7 @@ TEST_CASE("the period converges as the RK4 step is halved") {
 }
 
 TEST_CASE("two odeint steppers agree") {
-  const CpgParams p;
+  const CpgParams p = defaultParams().cpg;
   const auto rk = simulateCpg(p, 6.0, 5e-4, 1e-2, Stepper::kRk4);
   const auto dp = simulateCpg(p, 6.0, 5e-4, 1e-2, Stepper::kDopri5, 1e-10);
   REQUIRE(rk.t.size() == dp.t.size());
@@ -111,7 +111,7 @@ TEST_CASE("two odeint steppers agree") {
 
 TEST_CASE("the same run twice gives identical bytes") {
   auto run = [] {
-    const auto trace = simulateCpg(CpgParams{}, 3.0, 5e-4, 5e-3);
+    const auto trace = simulateCpg(defaultParams().cpg, 3.0, 5e-4, 5e-3);
     CsvTable t({"t", "th_lh", "th_rk"});
     for (size_t k = 0; k < trace.t.size(); ++k) {
       const auto th = CpgNetwork::calcThetaHat(trace.x[k]);
@@ -135,18 +135,18 @@ TEST_CASE("the stretch reflex of eqs. 4-5 against hand-computed values") {
 }
 
 TEST_CASE("a positive extensor feedback inhibits the extensor (eq. 1's -feed)") {
-  const CpgNetwork net(CpgParams{});
+  const CpgNetwork net(defaultParams().cpg);
   auto x = net.initialState();
   CpgNetwork::State d0, d1;
   Feed none, fb;
   fb.e[kLeftHip] = 1.0;
   net.calcDerivative(x, none, d0);
   net.calcDerivative(x, fb, d1);
-  CHECK(d1[kUe] - d0[kUe] == Approx(-1.0 / CpgParams{}.tau));
+  CHECK(d1[kUe] - d0[kUe] == Approx(-1.0 / defaultParams().cpg.tau));
 }
 
 TEST_CASE("the weight matrix is Table II's") {
-  const auto w = calcWeightMatrix(CpgParams{});
+  const auto w = calcWeightMatrix(defaultParams().cpg);
   CHECK(w(kLeftHip, kRightHip) == 2.0);
   CHECK(w(kRightHip, kLeftHip) == 2.0);
   CHECK(w(kLeftHip, kLeftKnee) == 1.0);

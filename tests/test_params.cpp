@@ -35,7 +35,7 @@ std::string loadError(const std::string& text) {
 }
 
 std::string overrideError(const std::string& o) {
-  Params p;
+  Params p = defaultParams();
   try {
     applyOverrides(p, {o});
   } catch (const ParamError& e) {
@@ -56,9 +56,9 @@ std::vector<std::string> valuesOf(const Params& p) {
 
 TEST_CASE("paper.toml equals the built-in defaults and names every key") {
   const Params loaded = loadParams(kPaperToml);
-  CHECK(valuesOf(loaded) == valuesOf(Params{}));
+  CHECK(valuesOf(loaded) == valuesOf(defaultParams()));
   const auto doc = toml::parse_file(kPaperToml);
-  Params p;
+  Params p = defaultParams();
   for (const auto& s : describeParams(p)) {
     INFO("key " << s.key);
     CHECK(doc.at_path(s.key).node() != nullptr);
@@ -66,7 +66,7 @@ TEST_CASE("paper.toml equals the built-in defaults and names every key") {
 }
 
 TEST_CASE("the defaults carry the printed numbers of Tables I and II and Sec. III-IV") {
-  const Params p;
+  const Params p = defaultParams();
   CHECK(p.cpg.u0 == 5.0);
   CHECK(p.cpg.beta == 3.0);
   CHECK(p.cpg.w_ef == 2.0);
@@ -87,7 +87,7 @@ TEST_CASE("the defaults carry the printed numbers of Tables I and II and Sec. II
 }
 
 TEST_CASE("resolved parameters read back as the same parameters") {
-  Params p;
+  Params p = defaultParams();
   applyOverrides(p, {"cpg.u0=4.25", "limits.mode=stop", "limits.hip_deg=25"});
   const fs::path f = writeTemp("roundtrip.toml", formatParams(p, "roundtrip"));
   CHECK(valuesOf(loadParams(f.string())) == valuesOf(p));

@@ -21,7 +21,7 @@ double energyOf(const RobotModel& m, const SimTK::State& s) {
 }  // namespace
 
 TEST_CASE("the mass properties are Table I's") {
-  const Params p;
+  const Params p = defaultParams();
   const RobotModel m(p);
   SimTK::State s = m.makeInitialState();
   CHECK(m.matter().calcSystemMass(s) == Approx(2.8).epsilon(1e-12));
@@ -45,7 +45,7 @@ TEST_CASE("the mass properties are Table I's") {
 }
 
 TEST_CASE("joint angle signs: hip and knee flexion, ankle dorsiflexion are positive") {
-  const RobotModel m(Params{});
+  const RobotModel m(defaultParams());
   SimTK::State s = m.makeInitialState();
   const auto& sys = m.system();
   const SimTK::Vec3 toe(0.05, 0, -0.01);
@@ -71,7 +71,7 @@ TEST_CASE("joint angle signs: hip and knee flexion, ankle dorsiflexion are posit
 }
 
 TEST_CASE("without contact and actuation the passive robot conserves energy") {
-  Params p;
+  Params p = defaultParams();
   p.sim.integrator = Integrator::kRkMerson;
   p.sim.accuracy = 1e-6;
   p.limits.mode = LimitMode::kReference;  // no stops
@@ -97,10 +97,10 @@ TEST_CASE("without contact and actuation the passive robot conserves energy") {
 }
 
 TEST_CASE("standing still settles at the penetration that k and the weight predict") {
-  Params p;
+  Params p = defaultParams();
   p.torque.output_scale = 1e-9;  // references stay at zero: the robot stands
   Walker w(p);
-  WalkOptions o;
+  WalkOptions o(p);
   o.duration = 1.5;
   o.log_every = 0.5;
   const WalkResult r = w.run(o);
@@ -135,10 +135,10 @@ TEST_CASE("the ground law of Sec. IV against hand-computed values") {
 }
 
 TEST_CASE("the joint limits hold when the CPG asks for more") {
-  Params p;
+  Params p = defaultParams();
   p.torque.output_scale = 1.0;  // the literal reference: about +-2.3 rad
   Walker w(p);
-  WalkOptions o;
+  WalkOptions o(p);
   o.duration = 0.6;
   o.log_every = p.sim.ts;
   const WalkResult r = w.run(o);

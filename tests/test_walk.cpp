@@ -12,7 +12,7 @@ namespace {
 
 WalkResult walk(const Params& p, double duration, double log_every = 0.005) {
   Walker w(p);
-  WalkOptions o;
+  WalkOptions o(p);
   o.duration = duration;
   o.log_every = log_every;
   return w.run(o);
@@ -21,7 +21,7 @@ WalkResult walk(const Params& p, double duration, double log_every = 0.005) {
 }  // namespace
 
 TEST_CASE("with the parameter file the robot walks for 60 s") {
-  const WalkResult r = walk(Params{}, 60.0, 1.0);
+  const WalkResult r = walk(defaultParams(), 60.0, 1.0);
   const auto& g = r.gait;
   INFO(r.summaryJson());
   const WalkVerdict v = calcWalkVerdict(g, r.outcome == Outcome::kCompleted);
@@ -34,13 +34,13 @@ TEST_CASE("with the parameter file the robot walks for 60 s") {
 }
 
 TEST_CASE("two walks give identical bytes") {
-  const Params p;
+  const Params p = defaultParams();
   CHECK(walk(p, 2.0).log.str() == walk(p, 2.0).log.str());
 }
 
 TEST_CASE("halving Ts or a 10x finer integrator step changes speed and stride by < 1 %") {
   const double duration = 24.0;
-  const WalkResult base = walk(Params{}, duration, 1.0);
+  const WalkResult base = walk(defaultParams(), duration, 1.0);
   REQUIRE(base.outcome == Outcome::kCompleted);
   Params half;
   half.sim.ts = half.sim.cpg_dt = 0.00025;
@@ -58,7 +58,7 @@ TEST_CASE("halving Ts or a 10x finer integrator step changes speed and stride by
 }
 
 TEST_CASE("the literal output scale falls, and the fall is a result with a complete log") {
-  Params p;
+  Params p = defaultParams();
   p.torque.output_scale = 1.0;  // eqs. 8-9 as printed
   const WalkResult r = walk(p, 10.0, p.sim.ts);
   CHECK(r.outcome == Outcome::kFell);

@@ -17,9 +17,19 @@ void addParamOptions(CLI::App& app, ParamOptions& opts) {
 }
 
 Params resolveParams(const ParamOptions& opts) {
-  Params p = opts.params_file.empty() ? Params{} : loadParams(opts.params_file);
+  Params p = opts.params_file.empty() ? defaultParams() : loadParams(opts.params_file);
   applyOverrides(p, opts.sets);
   return p;
+}
+
+void setRunLength(Params& p, double duration, double log_every) {
+  if (duration > 0) p.sim.duration = duration;
+  if (log_every > 0) p.sim.log_every = log_every;
+  try {
+    p.validate();
+  } catch (const ParamError& e) {
+    throw ParamError(fmt::format("--duration/--log-every: {}", e.what()));
+  }
 }
 
 const CLI::Validator kFinite(

@@ -26,6 +26,10 @@ void addParamOptions(CLI::App& app, ParamOptions& opts);
 // loads the file (if any), applies the overrides and validates; throws ParamError
 Params resolveParams(const ParamOptions& opts);
 
+// sets sim.duration and sim.log_every from --duration / --log-every (a value <= 0: not given)
+// and validates; throws ParamError naming the option
+void setRunLength(Params& p, double duration, double log_every);
+
 // CLI11 validator: a finite number (CLI11's ranges let NaN through)
 extern const CLI::Validator kFinite;
 

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
 
   ParamOptions popts;
   auto* cpg = app.add_subcommand("cpg", "run the four-oscillator CPG alone (zero feedback)");
-  double duration = 10.0, log_every = 0.005;
+  double duration = 10.0, log_every = -1.0;
   std::string out, stepper_name = "rk4";
   addParamOptions(*cpg, popts);
   cpg->add_option("--duration", duration, "simulated time [s]")
@@ -66,9 +66,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   cpg->add_option("--out", out, "CSV file to write (a .params.toml is written beside it)")
       ->required();
-  cpg->add_option("--log-every", log_every, "time between rows [s] (a multiple of sim.cpg_dt)")
-      ->check(kFinite & CLI::Range(1e-5, 10.0))
-      ->capture_default_str();
+  cpg->add_option("--log-every", log_every,
+                  "time between rows [s] (a multiple of sim.cpg_dt; default: sim.log_every)")
+      ->check(kFinite & CLI::Range(1e-5, 10.0));
   cpg->add_option("--stepper", stepper_name, "odeint stepper: rk4 (fixed sim.cpg_dt) or dopri5")
       ->check(CLI::IsMember({"rk4", "dopri5"}))
       ->capture_default_str();
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
   params->add_option("--out", params_out, "TOML file to write instead of standard output");
 
   auto* walk = app.add_subcommand("walk", "walk the robot from standing (Sec. IV)");
-  double walk_duration = -1.0, walk_log_every = 0.005;
+  double walk_duration = -1.0, walk_log_every = -1.0;
   std::string walk_out, walk_summary;
   bool walk_quiet = false;
   addParamOptions(*walk, popts);
@@ -87,9 +87,9 @@ int main(int argc, char** argv) {
       ->check(kFinite & CLI::Range(1e-3, 3600.0));
   walk->add_option("--out", walk_out, "log CSV (a .params.toml is written beside it)");
   walk->add_option("--summary", walk_summary, "summary JSON");
-  walk->add_option("--log-every", walk_log_every, "time between log rows [s]")
-      ->check(kFinite & CLI::Range(1e-4, 10.0))
-      ->capture_default_str();
+  walk->add_option("--log-every", walk_log_every,
+                   "time between log rows [s] (a multiple of sim.ts; default: sim.log_every)")
+      ->check(kFinite & CLI::Range(1e-4, 10.0));
   walk->add_flag("--quiet", walk_quiet, "no progress lines");
 
   auto* info = app.add_subcommand("info", "print the robot model as JSON");
@@ -97,23 +97,23 @@ int main(int argc, char** argv) {
 
   const std::string command = joinCommand(argc, argv);
   return parseAndRun(app, argc, argv, [&]() -> int {
-    const Params p = resolveParams(popts);
+    Params p = resolveParams(popts);
+    // --duration and --log-every are sim.duration and sim.log_every: the sidecar records them
+    setRunLength(p, *walk ? walk_duration : -1.0, *walk ? walk_log_every : log_every);
     const Provenance prov{command};
     if (*cpg) {
       const fs::path path(out);
       ensureWritableDir(path.parent_path());
       const Stepper st = stepper_name == "rk4" ? Stepper::kRk4 : Stepper::kDopri5;
-      const auto trace = simulateCpg(p.cpg, duration, p.sim.cpg_dt, log_every, st);
+      const auto trace = simulateCpg(p.cpg, duration, p.sim.cpg_dt, p.sim.log_every, st);
       makeCpgTable(trace).write(path, p, prov);
       fmt::print("cpg: {} rows, {} s simulated -> {}\n", trace.t.size(), duration, path.string());
     } else if (*walk) {
       for (const auto& f : {walk_out, walk_summary})
         if (!f.empty()) ensureWritableDir(fs::path(f).parent_path());
-      const double duration = walk_duration > 0 ? walk_duration : p.sim.duration;
+      const double duration = p.sim.duration;
       Walker walker(p);
-      WalkOptions opts;
-      opts.duration = duration;
-      opts.log_every = walk_log_every;
+      WalkOptions opts(p);
       if (!walk_quiet)
         opts.progress = [&](double t) {
           if (std::fmod(t + 1e-9, 10.0) < 1e-6 || t < 1.0 + 1e-9)

@@ -1,5 +1,7 @@
 #include "cpg/network.hpp"
 
+#include <fmt/format.h>
+
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 
@@ -89,7 +91,12 @@ CpgTrace simulateCpg(const CpgParams& p, double duration, double dt, double samp
   trace.t.reserve(n_samples + 1);
   trace.x.reserve(n_samples + 1);
   if (stepper == Stepper::kRk4) {
-    const long per_sample = std::max(1L, std::lround(sample_every / dt));
+    // the fixed step is dt: a sample interval that is no whole multiple of it is bad input
+    const long per_sample = std::lround(sample_every / dt);
+    if (per_sample < 1 || std::fabs(sample_every / dt - per_sample) > 1e-9 * per_sample)
+      throw ParamError(fmt::format(
+          "log interval {} s: must be a whole multiple of the RK4 step sim.cpg_dt = {} s",
+          sample_every, dt));
     const double h = sample_every / per_sample;
     for (long k = 0; k <= n_samples; ++k) {
       trace.t.push_back(k * sample_every);

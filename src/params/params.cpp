@@ -7,72 +7,21 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
+#include <type_traits>
+
+#include "cpgwalk/paper_toml.hpp"
 
 namespace cpgwalk {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
-// builder for the spec table, so that each key is one readable line
-struct SpecList {
-  std::vector<ParamSpec> specs;
-
-  // a new entry with the fields every kind has
-  ParamSpec& add(std::string key, ParamSpec::Kind kind, std::string note) {
-    ParamSpec s;
-    s.key = std::move(key);
-    s.kind = kind;
-    s.note = std::move(note);
-    specs.push_back(std::move(s));
-    return specs.back();
-  }
-  ParamSpec& real(std::string key, double& field, double lo, double hi, std::string unit,
-                  std::string note, bool lo_open = false, double scale = 1.0) {
-    ParamSpec& s = add(std::move(key), ParamSpec::Kind::kReal, std::move(note));
-    s.real = &field;
-    s.lo = lo;
-    s.hi = hi;
-    s.lo_open = lo_open;
-    s.unit = std::move(unit);
-    s.scale = scale;
-    return s;
-  }
-  // strictly positive quantity (masses, lengths, time constants, inertias)
-  ParamSpec& positive(std::string key, double& field, double hi, std::string unit,
-                      std::string note) {
-    return real(std::move(key), field, 0.0, hi, std::move(unit), std::move(note), true);
-  }
-  ParamSpec& integer(std::string key, int& field, int lo, int hi, std::string note) {
-    ParamSpec& s = add(std::move(key), ParamSpec::Kind::kInteger, std::move(note));
-    s.integer = &field;
-    s.lo = lo;
-    s.hi = hi;
-    return s;
-  }
-  ParamSpec& boolean(std::string key, bool& field, std::string note) {
-    ParamSpec& s = add(std::move(key), ParamSpec::Kind::kBoolean, std::move(note));
-    s.boolean = &field;
-    return s;
-  }
-  template <class Enum>
-  ParamSpec& choice(std::string key, Enum& field, std::vector<std::string> names,
-                    std::string note) {
-    ParamSpec& s = add(std::move(key), ParamSpec::Kind::kChoice, std::move(note));
-    s.choices = std::move(names);
-    s.get_choice = [&field] { return static_cast<int>(field); };
-    s.set_choice = [&field](int i) { field = static_cast<Enum>(i); };
-    return s;
-  }
-  void link(const std::string& name, LinkParams& l) {
-    const std::string s = "body." + name;
-    positive(s + "_mass", l.mass, 100.0, "kg", "Table I");
-    positive(s + "_length", l.length, 10.0, "m", "Table I");
-    positive(s + "_ixx", l.inertia[0], 100.0, "kg m^2", "Table I, about the centre of mass");
-    positive(s + "_iyy", l.inertia[1], 100.0, "kg m^2", "Table I, about the centre of mass");
-    positive(s + "_izz", l.inertia[2], 100.0, "kg m^2", "Table I, about the centre of mass");
-  }
-};
+template <class T>
+constexpr bool kIsReal = std::is_same_v<std::remove_const_t<T>, double>;
+template <class T>
+constexpr bool kIsInteger = std::is_same_v<std::remove_const_t<T>, int>;
+template <class T>
+constexpr bool kIsBoolean = std::is_same_v<std::remove_const_t<T>, bool>;
 
 std::string formatReal(double v, double scale) {
   const double x = v / scale;
@@ -84,286 +33,221 @@ std::string formatReal(double v, double scale) {
   return s;
 }
 
-std::string rangeText(const ParamSpec& s) {
-  switch (s.kind) {
-    case ParamSpec::Kind::kReal:
-    case ParamSpec::Kind::kInteger:
-      return fmt::format("a number in {}{}, {}]{}", s.lo_open ? "(" : "[", formatReal(s.lo, 1.0),
-                         formatReal(s.hi, 1.0), s.unit.empty() ? "" : " " + s.unit);
-    case ParamSpec::Kind::kBoolean:
-      return "true or false";
-    case ParamSpec::Kind::kChoice: {
-      std::string out = "one of";
-      for (const auto& c : s.choices) out += " \"" + c + "\"";
-      return out;
-    }
-  }
-  return "";
-}
-
-std::string valueText(const ParamSpec& s) {
-  switch (s.kind) {
-    case ParamSpec::Kind::kReal:
-      return formatReal(*s.real, s.scale);
-    case ParamSpec::Kind::kInteger:
-      return std::to_string(*s.integer);
-    case ParamSpec::Kind::kBoolean:
-      return *s.boolean ? "true" : "false";
-    case ParamSpec::Kind::kChoice:
-      return "\"" + s.choices.at(s.get_choice()) + "\"";
-  }
-  return "";
-}
-
-// checks a value in file units against the spec; empty string when fine
-std::string checkReal(const ParamSpec& s, double x) {
-  if (!std::isfinite(x)) return "must be a finite number, " + rangeText(s);
-  const bool below = s.lo_open ? !(x > s.lo) : x < s.lo;
-  if (below || x > s.hi) return "must be " + rangeText(s);
-  return "";
-}
-
-ParamSpec* findSpec(std::vector<ParamSpec>& specs, const std::string& key) {
-  for (auto& s : specs)
-    if (s.key == key) return &s;
-  return nullptr;
-}
-
-std::string knownKeysOf(const std::vector<ParamSpec>& specs, const std::string& section) {
-  std::string out;
-  for (const auto& s : specs) {
-    if (s.key.compare(0, section.size() + 1, section + ".") != 0) continue;
-    out += (out.empty() ? "" : ", ") + s.key.substr(section.size() + 1);
-  }
+std::string choiceList(const Bounds& b) {
+  std::string out = "one of";
+  for (auto c : b.choices)
+    if (!c.empty()) out += fmt::format(" \"{}\"", c);
   return out;
 }
 
-std::string sectionsOf(const std::vector<ParamSpec>& specs) {
-  std::string out, last;
-  for (const auto& s : specs) {
-    const std::string sec = s.key.substr(0, s.key.find('.'));
-    if (sec == last) continue;
-    out += (out.empty() ? "" : ", ") + sec;
-    last = sec;
+// what a key allows, for the error messages
+template <class T>
+std::string rangeText(const std::string& key, const Bounds& b) {
+  if constexpr (kIsBoolean<T>) {
+    return "true or false";
+  } else if constexpr (std::is_enum_v<T>) {
+    return choiceList(b);
+  } else {
+    const std::string& unit = getKeyDoc(key).unit;
+    return fmt::format("{}a number in {}{}, {}]{}", kIsInteger<T> ? "an integer, " : "",
+                       b.lo_open ? "(" : "[", formatReal(b.lo, 1.0), formatReal(b.hi, 1.0),
+                       unit.empty() ? "" : " " + unit);
   }
-  return out;
 }
 
-std::string unknownKeyMessage(const std::vector<ParamSpec>& specs, const std::string& key) {
-  const auto dot = key.find('.');
-  const std::string sec = key.substr(0, dot);
-  const std::string known = knownKeysOf(specs, sec);
-  if (dot == std::string::npos || known.empty())
-    return fmt::format("unknown key '{}' (sections: {})", key, sectionsOf(specs));
-  return fmt::format("unknown key '{}' (keys of [{}]: {})", key, sec, known);
+// the value of a field in file units, as TOML text
+template <class T>
+std::string valueText(const Bounds& b, const T& v) {
+  if constexpr (kIsReal<T>) {
+    return formatReal(v, b.scale);
+  } else if constexpr (kIsInteger<T>) {
+    return std::to_string(v);
+  } else if constexpr (kIsBoolean<T>) {
+    return v ? "true" : "false";
+  } else {
+    return fmt::format("\"{}\"", b.choices.at(static_cast<size_t>(v)));
+  }
 }
 
-// sets one spec from a TOML node; returns an error text or ""
-std::string setFromNode(ParamSpec& s, const toml::node& node) {
-  const std::string shown = [&] {
-    std::ostringstream os;
-    node.visit([&os](auto&& n) { os << n; });
-    return os.str();
-  }();
-  switch (s.kind) {
-    case ParamSpec::Kind::kReal: {
-      double x;
-      if (auto i = node.as_integer()) {
-        x = static_cast<double>(i->get());
-      } else if (auto f = node.as_floating_point()) {
-        x = f->get();
-      } else {
-        return fmt::format("{} = {}: wrong type, must be {}", s.key, shown, rangeText(s));
-      }
-      if (auto e = checkReal(s, x); !e.empty()) return fmt::format("{} = {}: {}", s.key, shown, e);
-      *s.real = x * s.scale;
-      return "";
-    }
-    case ParamSpec::Kind::kInteger: {
-      auto i = node.as_integer();
-      if (!i) return fmt::format("{} = {}: wrong type, must be an integer", s.key, shown);
-      if (auto e = checkReal(s, double(i->get())); !e.empty())
-        return fmt::format("{} = {}: {}", s.key, shown, e);
-      *s.integer = static_cast<int>(i->get());
-      return "";
-    }
-    case ParamSpec::Kind::kBoolean: {
-      auto b = node.as_boolean();
-      if (!b) return fmt::format("{} = {}: wrong type, must be true or false", s.key, shown);
-      *s.boolean = b->get();
-      return "";
-    }
-    case ParamSpec::Kind::kChoice: {
-      auto str = node.as_string();
-      if (str)
-        for (size_t i = 0; i < s.choices.size(); ++i)
-          if (s.choices[i] == str->get()) {
-            s.set_choice(static_cast<int>(i));
-            return "";
-          }
-      return fmt::format("{} = {}: must be {}", s.key, shown, rangeText(s));
-    }
-  }
+// "" when x (in file units) is inside the bounds, else what is allowed
+template <class T>
+std::string checkNumber(const std::string& key, const Bounds& b, double x) {
+  if (!std::isfinite(x)) return "must be a finite number, " + rangeText<T>(key, b);
+  const bool below = b.lo_open ? !(x > b.lo) : x < b.lo;
+  if (below || x > b.hi) return "must be " + rangeText<T>(key, b);
   return "";
 }
 
-// sets one spec from the text of a --set override; returns an error text or ""
-std::string setFromText(ParamSpec& s, const std::string& text) {
-  switch (s.kind) {
-    case ParamSpec::Kind::kReal:
-    case ParamSpec::Kind::kInteger: {
-      char* end = nullptr;
-      const double x = std::strtod(text.c_str(), &end);
-      if (text.empty() || end != text.c_str() + text.size())
-        return fmt::format("'{}' is not a number, must be {}", text, rangeText(s));
-      if (auto e = checkReal(s, x); !e.empty()) return e;
-      if (s.kind == ParamSpec::Kind::kInteger) {
-        if (x != std::floor(x)) return "must be an integer";
-        *s.integer = static_cast<int>(x);
-      } else {
-        *s.real = x * s.scale;
-      }
-      return "";
-    }
-    case ParamSpec::Kind::kBoolean:
-      if (text == "true" || text == "false") {
-        *s.boolean = text == "true";
+// The one value parser: sets a field from a TOML node; returns "" or an error text
+// "key = value: why" with the value as written.
+template <class T>
+std::string setFromNode(const std::string& key, const Bounds& b, T& field,
+                        const toml::node& node) {
+  std::ostringstream os;
+  node.visit([&os](auto&& n) { os << n; });
+  const std::string head = fmt::format("{} = {}: ", key, os.str());
+  if constexpr (kIsReal<T> || kIsInteger<T>) {
+    double x;
+    if (auto i = node.as_integer())
+      x = static_cast<double>(i->get());
+    else if (auto f = node.as_floating_point(); f && kIsReal<T>)
+      x = f->get();
+    else
+      return head + "wrong type, must be " + rangeText<T>(key, b);
+    if (auto e = checkNumber<T>(key, b, x); !e.empty()) return head + e;
+    if constexpr (kIsReal<T>)
+      field = x * b.scale;
+    else
+      field = static_cast<int>(x);
+  } else if constexpr (kIsBoolean<T>) {
+    auto v = node.as_boolean();
+    if (!v) return head + "wrong type, must be true or false";
+    field = v->get();
+  } else {
+    auto str = node.as_string();
+    for (size_t i = 0; str && i < b.choices.size(); ++i)
+      if (!b.choices[i].empty() && b.choices[i] == str->get()) {
+        field = static_cast<T>(i);
         return "";
       }
-      return "must be true or false";
-    case ParamSpec::Kind::kChoice: {
-      std::string t = text;
-      if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = t.substr(1, t.size() - 2);
-      for (size_t i = 0; i < s.choices.size(); ++i)
-        if (s.choices[i] == t) {
-          s.set_choice(static_cast<int>(i));
-          return "";
-        }
-      return "must be " + rangeText(s);
-    }
+    return head + "must be " + choiceList(b);
   }
   return "";
 }
 
-}  // namespace
-
-std::vector<ParamSpec> describeParams(Params& p) {
-  SpecList l;
-  auto& c = p.cpg;
-  l.positive("cpg.u0", c.u0, 100.0, "", "Table II: excitive tonic input");
-  l.real("cpg.beta", c.beta, 0.0, 100.0, "", "Table II: self-adaptation rate");
-  l.positive("cpg.tau", c.tau, 10.0, "s", "Table II: membrane time constant (reading: 0.10)");
-  l.positive("cpg.tau_adapt", c.tau_adapt, 10.0, "s",
-             "Table II: self-adaptation time constant (reading: 0.15)");
-  l.real("cpg.w_ef", c.w_ef, 0.0, 20.0, "", "Table II: inhibition within an NO");
-  l.real("cpg.w_hk", c.w_hk, 0.0, 20.0, "", "Table II: into hip NO from knee NO");
-  l.real("cpg.w_kh", c.w_kh, 0.0, 20.0, "", "Table II: into knee NO from hip NO");
-  l.real("cpg.w_lr", c.w_lr, 0.0, 20.0, "", "Table II: into left hip NO from right hip NO");
-  l.real("cpg.w_rl", c.w_rl, 0.0, 20.0, "", "Table II: into right hip NO from left hip NO");
-  l.choice("cpg.adaptation_input", c.adaptation_input, {"y", "u"},
-           "eq. 2: y (Matsuoka 1985, chosen) or u (as printed)");
-  for (int i = 0; i < 4; ++i) {
-    const std::string n = kOscNames[i];
-    l.real("cpg.init_ue_" + n, c.init_ue[i], -100.0, 100.0, "", "chosen: initial u_e");
-    l.real("cpg.init_uf_" + n, c.init_uf[i], -100.0, 100.0, "", "chosen: initial u_f");
+// the sections of the file, in order, and the keys of each
+struct KeyIndex {
+  std::vector<std::string> keys;
+  explicit KeyIndex(const Params& p) {
+    visitParams(p, [&](const std::string& key, const Bounds&, const auto&) {
+      keys.push_back(key);
+    });
   }
+  std::string sections() const {
+    std::string out, last;
+    for (const auto& k : keys) {
+      const std::string sec = k.substr(0, k.find('.'));
+      if (sec == last) continue;
+      out += (out.empty() ? "" : ", ") + sec;
+      last = sec;
+    }
+    return out;
+  }
+  std::string keysOf(const std::string& section) const {
+    std::string out;
+    for (const auto& k : keys)
+      if (k.compare(0, section.size() + 1, section + ".") == 0)
+        out += (out.empty() ? "" : ", ") + k.substr(section.size() + 1);
+    return out;
+  }
+  std::string unknownKeyMessage(const std::string& key) const {
+    const auto dot = key.find('.');
+    const std::string sec = key.substr(0, dot);
+    const std::string known = keysOf(sec);
+    if (dot == std::string::npos || known.empty())
+      return fmt::format("unknown key '{}' (sections: {})", key, sections());
+    return fmt::format("unknown key '{}' (keys of [{}]: {})", key, sec, known);
+  }
+};
 
-  l.real("feedback.k_h", p.feedback.k_h, 0.0, 100.0, "1/rad", "eq. 4: chosen, not in the paper");
-  l.real("feedback.k_k", p.feedback.k_k, 0.0, 100.0, "1/rad", "eq. 5: chosen, not in the paper");
-
-  auto& t = p.torque;
-  l.real("torque.kp_h", t.kp_h, 0.0, 1e4, "N m/rad", "eq. 6, Sec. III-B");
-  l.real("torque.kd_h", t.kd_h, 0.0, 1e3, "N m s/rad", "eq. 6, Sec. III-B");
-  l.real("torque.kp_k", t.kp_k, 0.0, 1e4, "N m/rad", "eq. 7, Sec. III-B");
-  l.real("torque.kd_k", t.kd_k, 0.0, 1e3, "N m s/rad", "eq. 7, Sec. III-B");
-  l.positive("torque.output_scale", t.output_scale, 10.0, "rad",
-             "eqs. 8-9: reference per unit NO output; 1 = as printed");
-  l.boolean("torque.knee_from_hip", t.knee_from_hip,
-            "eq. 7 as printed (hip terms drive the knee): false = the knee reading, A2");
-
-  auto& a = p.ankle;
-  l.real("ankle.kp1", a.kp1, 0.0, 1e4, "N m/rad", "eq. 10: chosen, not in the paper");
-  l.real("ankle.kd", a.kd, 0.0, 1e3, "N m s/rad", "eq. 10: chosen, not in the paper");
-  l.real("ankle.kp2", a.kp2, 0.0, 1e4, "N m/rad", "eq. 10: chosen, not in the paper");
-  l.real("ankle.kd2", a.kd2, 0.0, 1e3, "N m s/rad", "eq. 10: chosen, not in the paper");
-  l.real("ankle.contact_force", a.contact_force, 0.0, 1e3, "N",
-         "chosen: normal force above which a foot supports");
-  l.choice("ankle.posture_axis", a.axis, {"pitch", "roll"},
-           "A4: eq. 10 on the ankle pitch (chosen) or roll (Sec. III-C's text)");
-
-  auto& la = p.lateral;
-  l.real("lateral.kp_hip", la.kp_hip, 0.0, 1e4, "N m/rad", "Sec. III-A: chosen");
-  l.real("lateral.kd_hip", la.kd_hip, 0.0, 1e3, "N m s/rad", "Sec. III-A: chosen");
-  l.real("lateral.kp_ankle", la.kp_ankle, 0.0, 1e4, "N m/rad", "Sec. III-A: chosen");
-  l.real("lateral.kd_ankle", la.kd_ankle, 0.0, 1e3, "N m s/rad", "Sec. III-A: chosen");
-  l.real("lateral.kp_trunk_roll", la.kp_trunk_roll, 0.0, 1e4, "N m/rad",
-         "chosen: not in the paper");
-  l.real("lateral.kd_trunk_roll", la.kd_trunk_roll, 0.0, 1e3, "N m s/rad",
-         "chosen: not in the paper");
-
-  auto& lim = p.limits;
-  l.real("limits.hip_deg", lim.hip, 0.0, 180.0, "deg", "Sec. III-E", true, kDeg);
-  l.real("limits.knee_deg", lim.knee, 0.0, 180.0, "deg", "Sec. III-E", true, kDeg);
-  l.choice("limits.mode", lim.mode, {"reference", "stop", "both", "off"}, "chosen");
-  l.real("limits.stop_stiffness", lim.stop_stiffness, 0.0, 1e5, "N m/rad", "chosen");
-  l.real("limits.stop_damping", lim.stop_damping, 0.0, 1e3, "N m s/rad", "chosen");
-
-  auto& b = p.body;
-  l.link("trunk", b.trunk);
-  l.link("thigh", b.thigh);
-  l.link("shank", b.shank);
-  l.link("foot", b.foot);
-  l.positive("body.hip_width", b.hip_width, 1.0, "m", "chosen: not in the paper");
-  l.positive("body.foot_width", b.foot_width, 1.0, "m", "chosen: not in the paper");
-  l.real("body.heel_length", b.heel_length, 0.0, 1.0, "m", "chosen: not in the paper");
-  l.real("body.ankle_height", b.ankle_height, 0.0, 1.0, "m", "chosen: not in the paper");
-
-  auto& g = p.ground;
-  l.positive("ground.stiffness", g.stiffness, 1e8, "N/m", "Sec. IV");
-  l.real("ground.damping", g.damping, 0.0, 1e6, "N s/m", "Sec. IV");
-  l.real("ground.mu", g.mu, 0.0, 10.0, "", "chosen: not in the paper");
-  l.positive("ground.slip_velocity", g.slip_velocity, 1.0, "m/s", "chosen: not in the paper");
-
-  auto& s = p.sim;
-  l.positive("sim.ts", s.ts, 0.1, "s", "Sec. IV: sample time Ts");
-  l.positive("sim.cpg_dt", s.cpg_dt, 0.1, "s", "chosen: CPG step inside a sample");
-  l.choice("sim.integrator", s.integrator, {"symplectic-euler", "rk4", "rkmerson"},
-           "chosen: how the robot is integrated between samples");
-  l.integer("sim.substeps", s.substeps, 1, 1000, "chosen: fixed steps per sample");
-  l.positive("sim.accuracy", s.accuracy, 0.1, "", "chosen: accuracy of rkmerson");
-  l.positive("sim.duration", s.duration, 3600.0, "s", "chosen: default walk length");
-  l.positive("sim.gravity", s.gravity, 100.0, "m/s^2", "chosen: standard gravity");
-  l.real("sim.fall_height", s.fall_height, 0.0, 1.0, "",
-         "chosen: fall when the trunk is below this fraction of its start height");
-  l.real("sim.fall_tilt_deg", s.fall_tilt, 0.0, 180.0, "deg",
-         "chosen: fall when |trunk pitch| or |trunk roll| exceeds it", true, kDeg);
-  l.positive("sim.max_rate", s.max_rate, 1e6, "rad/s or m/s",
-             "chosen: the integration diverged when a generalized speed exceeds it");
-
-  auto& in = p.init;
-  l.real("init.hip_pitch_deg", in.hip_pitch, -90.0, 90.0, "deg", "chosen: upright", false, kDeg);
-  l.real("init.knee_deg", in.knee, -90.0, 90.0, "deg", "chosen: upright", false, kDeg);
-  l.real("init.ankle_pitch_deg", in.ankle_pitch, -90.0, 90.0, "deg", "chosen: upright", false,
-         kDeg);
-  l.positive("analysis.min_swing", p.analysis.min_swing, 10.0, "s",
-             "chosen: shorter lifts of a foot are bounces, not swings");
-  l.positive("analysis.min_stance", p.analysis.min_stance, 10.0, "s",
-             "chosen: shorter contacts are scuffs, not steps");
-  l.positive("analysis.stride_tolerance", p.analysis.stride_tolerance, 1.0, "",
-             "entrainment: stride periods within this fraction of the final one");
-  return l.specs;
+// (any Params will do: only its keys are read)
+const KeyIndex& keyIndex(const Params& p) {
+  static const KeyIndex index(p);
+  return index;
 }
 
-void Params::validate() const {
-  Params copy = *this;
-  for (const auto& s : describeParams(copy)) {
-    if (s.kind == ParamSpec::Kind::kInteger && (*s.integer < s.lo || *s.integer > s.hi))
-      throw ParamError(fmt::format("{} = {}: must be {}", s.key, *s.integer, rangeText(s)));
-    if (s.kind != ParamSpec::Kind::kReal) continue;
-    const double x = *s.real / s.scale;
-    if (auto e = checkReal(s, x); !e.empty())
-      throw ParamError(fmt::format("{} = {}: {}", s.key, formatReal(*s.real, s.scale), e));
+// sets `key` of p from a TOML node; returns false when p has no such key
+bool setKey(Params& p, const std::string& key, const toml::node& node, std::string& error) {
+  bool found = false;
+  visitParams(p, [&](const std::string& k, const Bounds& b, auto& field) {
+    if (found || k != key) return;
+    found = true;
+    error = setFromNode(k, b, field, node);
+  });
+  return found;
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+// one `key = value  # comment` line of a TOML file, split; false for other lines
+struct KeyLine {
+  std::string name, value, comment;
+};
+bool splitKeyLine(const std::string& line, KeyLine& out) {
+  const std::string t = trim(line);
+  if (t.empty() || t[0] == '#' || t[0] == '[') return false;
+  const auto eq = t.find('=');
+  if (eq == std::string::npos) return false;
+  out.name = trim(t.substr(0, eq));
+  bool quoted = false;
+  size_t hash = std::string::npos;
+  for (size_t i = eq + 1; i < t.size(); ++i) {
+    if (t[i] == '"') quoted = !quoted;
+    if (t[i] == '#' && !quoted) {
+      hash = i;
+      break;
+    }
   }
+  out.value = trim(t.substr(eq + 1, hash == std::string::npos ? std::string::npos : hash - eq - 1));
+  out.comment = hash == std::string::npos ? "" : trim(t.substr(hash + 1));
+  return true;
+}
+
+// "[unit] note" -> unit, note ("[-]" is no unit)
+KeyDoc parseComment(const std::string& comment) {
+  KeyDoc d;
+  d.note = comment;
+  if (!comment.empty() && comment[0] == '[') {
+    const auto close = comment.find(']');
+    if (close != std::string::npos) {
+      d.unit = comment.substr(1, close - 1);
+      if (d.unit == "-") d.unit.clear();
+      d.note = trim(comment.substr(close + 1));
+    }
+  }
+  return d;
+}
+
+// key -> unit and note, from the comments of the embedded paper.toml
+const std::map<std::string, KeyDoc>& keyDocs() {
+  static const std::map<std::string, KeyDoc> docs = [] {
+    std::map<std::string, KeyDoc> m;
+    std::istringstream in{std::string(getPaperToml())};
+    std::string section;
+    for (std::string line; std::getline(in, line);) {
+      const std::string t = trim(line);
+      if (!t.empty() && t[0] == '[') section = t.substr(1, t.find(']') - 1);
+      KeyLine kl;
+      if (splitKeyLine(line, kl)) m[section + "." + kl.name] = parseComment(kl.comment);
+    }
+    return m;
+  }();
+  return docs;
+}
+
+std::string atLeast(double x) { return fmt::format("{:.15g}", x); }
+
+// the relations between keys that the bounds of single keys cannot express
+void validateRelations(const Params& p) {
+  const auto& body = p.body;
+  const std::pair<const char*, const LinkParams*> links[] = {
+      {"trunk", &body.trunk}, {"thigh", &body.thigh}, {"shank", &body.shank}, {"foot", &body.foot}};
+  static constexpr const char* kAxes[] = {"ixx", "iyy", "izz"};
+  for (const auto& [name, link] : links)
+    for (int i = 0; i < 3; ++i) {
+      // principal moments of a rigid body: each at most the sum of the other two
+      const double others = link->inertia[(i + 1) % 3] + link->inertia[(i + 2) % 3];
+      if (link->inertia[i] > others * (1 + 1e-12))
+        throw ParamError(fmt::format(
+            "body.{}_{} = {}: must not exceed body.{}_{} + body.{}_{} = {} kg m^2 (no rigid "
+            "body has such inertia)",
+            name, kAxes[i], atLeast(link->inertia[i]), name, kAxes[(i + 1) % 3], name,
+            kAxes[(i + 2) % 3], atLeast(others)));
+    }
   if (body.foot_width > body.hip_width)
     throw ParamError(fmt::format(
         "body.foot_width = {}: must not exceed body.hip_width = {} m (the feet would overlap)",
@@ -371,60 +255,134 @@ void Params::validate() const {
   if (body.heel_length >= body.foot.length)
     throw ParamError(fmt::format("body.heel_length = {}: must be below body.foot_length = {} m",
                                  body.heel_length, body.foot.length));
-  const double ratio = sim.ts / sim.cpg_dt;
-  if (sim.cpg_dt > sim.ts || std::fabs(ratio - std::round(ratio)) > 1e-9)
+  if (body.ankle_height >= body.shank.length)
+    throw ParamError(fmt::format("body.ankle_height = {}: must be below body.shank_length = {} m",
+                                 body.ankle_height, body.shank.length));
+  const auto& s = p.sim;
+  const auto multiple = [](double a, double b) {
+    const double r = a / b;
+    return a >= b * (1 - 1e-12) && std::fabs(r - std::round(r)) <= 1e-9 * std::max(1.0, r);
+  };
+  if (!multiple(s.ts, s.cpg_dt))
     throw ParamError(
         fmt::format("sim.cpg_dt = {}: must divide sim.ts = {} s into a whole number of steps",
-                    sim.cpg_dt, sim.ts));
+                    s.cpg_dt, s.ts));
+  if (!multiple(s.log_every, s.ts))
+    throw ParamError(fmt::format("sim.log_every = {}: must be a whole multiple of sim.ts = {} s",
+                                 s.log_every, s.ts));
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  if (std::fabs(p.init.hip_pitch) > p.limits.hip)
+    throw ParamError(fmt::format("init.hip_pitch_deg = {:.15g}: must be within +-limits.hip_deg = "
+                                 "{:.15g} deg",
+                                 p.init.hip_pitch / kDeg, p.limits.hip / kDeg));
+  if (std::fabs(p.init.knee) > p.limits.knee)
+    throw ParamError(fmt::format(
+        "init.knee_deg = {:.15g}: must be within +-limits.knee_deg = {:.15g} deg",
+        p.init.knee / kDeg, p.limits.knee / kDeg));
 }
 
-Params loadParams(const std::string& path) {
-  {
-    std::ifstream probe(path);
-    if (!probe) throw ParamError(fmt::format("{}: cannot open parameter file", path));
-  }
-  toml::table doc;
+toml::table parseToml(const std::string& text, const std::string& source) {
   try {
-    doc = toml::parse_file(path);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
-    throw ParamError(fmt::format("{}:{}:{}: TOML syntax error: {}", path, e.source().begin.line,
+    throw ParamError(fmt::format("{}:{}:{}: TOML syntax error: {}", source, e.source().begin.line,
                                  e.source().begin.column, std::string(e.description())));
   }
-  Params p;
-  auto specs = describeParams(p);
+}
+
+}  // namespace
+
+Params::Params()
+    : cpg{}, feedback{}, torque{}, ankle{}, lateral{}, limits{}, body{}, ground{}, sim{},
+      init{}, analysis{} {}
+
+std::string_view getPaperToml() { return kPaperTomlText; }
+
+const KeyDoc& getKeyDoc(const std::string& key) {
+  static const KeyDoc kNone;
+  const auto& docs = keyDocs();
+  const auto it = docs.find(key);
+  return it == docs.end() ? kNone : it->second;
+}
+
+void Params::validate() const {
+  visitParams(*this, [](const std::string& key, const Bounds& b, const auto& field) {
+    using T = std::remove_cv_t<std::remove_reference_t<decltype(field)>>;
+    if constexpr (kIsReal<T> || kIsInteger<T>) {
+      const double x = static_cast<double>(field) / b.scale;
+      if (auto e = checkNumber<T>(key, b, x); !e.empty())
+        throw ParamError(fmt::format("{} = {}: {}", key, valueText(b, field), e));
+    }
+  });
+  validateRelations(*this);
+}
+
+Params parseParamText(const std::string& text, const std::string& source, const Params* base) {
+  const toml::table doc = parseToml(text, source);
+  Params p = base ? *base : Params();
+  std::set<std::string> given;
   for (auto&& [section, node] : doc) {
     const std::string sec(section.str());
     const auto* tbl = node.as_table();
     if (!tbl)
-      throw ParamError(
-          fmt::format("{}: '{}' must be a [section] (sections: {})", path, sec, sectionsOf(specs)));
+      throw ParamError(fmt::format("{}: '{}' must be a [section] (sections: {})", source, sec,
+                                   keyIndex(p).sections()));
     for (auto&& [name, value] : *tbl) {
       const std::string key = sec + "." + std::string(name.str());
-      ParamSpec* s = findSpec(specs, key);
-      if (!s) throw ParamError(fmt::format("{}: {}", path, unknownKeyMessage(specs, key)));
-      if (auto e = setFromNode(*s, value); !e.empty())
-        throw ParamError(fmt::format("{}: {}", path, e));
+      std::string error;
+      if (!setKey(p, key, value, error))
+        throw ParamError(fmt::format("{}: {}", source, keyIndex(p).unknownKeyMessage(key)));
+      if (!error.empty()) throw ParamError(fmt::format("{}: {}", source, error));
+      given.insert(key);
     }
   }
+  if (!base)
+    visitParams(p, [&](const std::string& key, const Bounds&, const auto&) {
+      if (!given.count(key)) throw ParamError(fmt::format("{}: {}: missing", source, key));
+    });
   try {
     p.validate();
   } catch (const ParamError& e) {
-    throw ParamError(fmt::format("{}: {}", path, e.what()));
+    throw ParamError(fmt::format("{}: {}", source, e.what()));
   }
   return p;
 }
 
+Params defaultParams() {
+  static const Params defaults =
+      parseParamText(std::string(getPaperToml()), "data/params/paper.toml (built in)", nullptr);
+  return defaults;
+}
+
+Params loadParams(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParamError(fmt::format("{}: cannot open parameter file", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  const Params base = defaultParams();
+  return parseParamText(text.str(), path, &base);
+}
+
 void applyOverrides(Params& p, const std::vector<std::string>& overrides) {
-  auto specs = describeParams(p);
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos)
       throw ParamError(fmt::format("--set {}: expected section.key=value", o));
-    const std::string key = o.substr(0, eq), text = o.substr(eq + 1);
-    ParamSpec* s = findSpec(specs, key);
-    if (!s) throw ParamError(fmt::format("--set {}: {}", o, unknownKeyMessage(specs, key)));
-    if (auto e = setFromText(*s, text); !e.empty())
-      throw ParamError(fmt::format("--set {}: {} = {}: {}", o, key, text, e));
+    const std::string key = trim(o.substr(0, eq)), text = trim(o.substr(eq + 1));
+    // the value as it would be written in the file
+    // the value as it would be written in the file; text that is no TOML value is a string
+    // (so that a choice can be given as a bare word: --set limits.mode=stop)
+    toml::table doc;
+    try {
+      doc = toml::parse("v = " + text);
+    } catch (const toml::parse_error&) {
+      doc.insert_or_assign("v", text);
+    }
+    const toml::node* node = doc.get("v");
+    std::string error;
+    if (!setKey(p, key, *node, error))
+      throw ParamError(fmt::format("--set {}: {}", o, keyIndex(p).unknownKeyMessage(key)));
+    if (!error.empty()) throw ParamError(fmt::format("--set {}: {}", o, error));
   }
   try {
     p.validate();
@@ -434,21 +392,45 @@ void applyOverrides(Params& p, const std::vector<std::string>& overrides) {
 }
 
 std::string formatParams(const Params& p, const std::string& header) {
-  Params copy = p;
   std::string out;
   std::istringstream hs(header);
   for (std::string line; std::getline(hs, line);) out += "# " + line + "\n";
   std::string last;
-  for (const auto& s : describeParams(copy)) {
-    const auto dot = s.key.find('.');
-    const std::string sec = s.key.substr(0, dot);
+  visitParams(p, [&](const std::string& key, const Bounds& b, const auto& field) {
+    const auto dot = key.find('.');
+    const std::string sec = key.substr(0, dot);
     if (sec != last) {
       out += "\n[" + sec + "]\n";
       last = sec;
     }
-    std::string comment = s.unit.empty() ? s.note : "[" + s.unit + "] " + s.note;
-    out += fmt::format("{} = {}  # {}\n", s.key.substr(dot + 1), valueText(s), comment);
+    const KeyDoc& d = getKeyDoc(key);
+    const std::string comment = d.unit.empty() ? d.note : "[" + d.unit + "] " + d.note;
+    out += fmt::format("{} = {}  # {}\n", key.substr(dot + 1), valueText(b, field), comment);
+  });
+  return out;
+}
+
+std::string updateParamText(const std::string& text, const std::vector<ParamUpdate>& updates) {
+  std::set<std::string> done;
+  std::string out, section;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const std::string t = trim(line);
+    if (!t.empty() && t[0] == '[') section = t.substr(1, t.find(']') - 1);
+    KeyLine kl;
+    if (splitKeyLine(line, kl))
+      for (const auto& u : updates)
+        if (u.key == section + "." + kl.name) {
+          const KeyDoc d = parseComment(kl.comment);
+          const std::string unit = d.unit.empty() ? "-" : d.unit;
+          line = fmt::format("{} = {}  # [{}] {}", kl.name, u.value, unit, u.note);
+          done.insert(u.key);
+        }
+    out += line + "\n";
   }
+  for (const auto& u : updates)
+    if (!done.count(u.key))
+      throw ParamError(fmt::format("{}: no such key in the parameter file", u.key));
   return out;
 }
 

@@ -1,21 +1,18 @@
 #pragma once
-// Every number the simulation uses, as plain structs in SI units.
+// Every number the simulation uses, as plain structs in SI units (the unit in each comment).
 //
-// The defaults are the paper's values where it gives one (the comment cites the table or
-// equation) and a documented choice where it does not (the comment says `chosen`).
-// data/params/paper.toml holds the same values with longer notes; a test checks that the two
-// agree. Angles are in rad inside the program; a few keys of the parameter file are in degrees
-// and say so in their name (`*_deg`).
+// The structs hold no numbers: every value, its unit, its source (the table or equation of
+// the paper, or `chosen: why`) and its provenance live in data/params/paper.toml, which the
+// build embeds and defaultParams() parses. Angles are in rad inside the program; a few keys
+// of the parameter file are in degrees and say so in their name (`*_deg`).
 //
-// describeParams() binds every field to its key in the parameter file, its unit, its allowed
-// range and its source; loading, `--set` overrides, validation and the resolved-parameter
-// sidecar files are all driven by that one table, so a key cannot exist in one and not the
-// other.
+// visitParams() below is the one table of keys and bounds; loading, `--set` overrides,
+// validation and the resolved-parameter sidecar files all walk it.
 
 #include <array>
-#include <functional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cpgwalk {
@@ -40,37 +37,34 @@ enum class LimitMode {
 
 // Matsuoka neuron and network constants, Table II and eqs. 1-3.
 struct CpgParams {
-  double u0 = 5.0;          // tonic (excitive) input [-], Table II
-  double beta = 3.0;        // self-adaptation rate [-], Table II
-  double tau = 0.10;        // membrane time constant tau [s], Table II (prime lost; see paper/)
-  double tau_adapt = 0.15;  // self-adaptation time constant tau' [s], Table II (ditto)
-  double w_ef = 2.0;        // extensor-flexor inhibition within an NO [-], Table II
-  double w_hk = 1.0;        // into hip NO from knee NO of the same leg [-], Table II
-  double w_kh = 1.0;        // into knee NO from hip NO of the same leg [-], Table II
-  double w_lr = 2.0;        // into left hip NO from right hip NO [-], Table II
-  double w_rl = 2.0;        // into right hip NO from left hip NO [-], Table II
-  AdaptationInput adaptation_input = AdaptationInput::kOutput;  // eq. 2, chosen
-  std::array<double, 4> init_ue = {0.1, 0.0, 0.0,
-                                   0.0};  // u_e at t=0 [-], order lh lk rh rk, chosen
-  std::array<double, 4> init_uf = {0.0, 0.0, 0.0, 0.0};  // u_f at t=0 [-], chosen
+  double u0;          // tonic (excitive) input [-], Table II
+  double beta;        // self-adaptation rate [-], Table II
+  double tau;        // membrane time constant tau [s], Table II (prime lost; see paper/)
+  double tau_adapt;  // self-adaptation time constant tau' [s], Table II (ditto)
+  double w_ef;        // extensor-flexor inhibition within an NO [-], Table II
+  double w_hk;        // into hip NO from knee NO of the same leg [-], Table II
+  double w_kh;        // into knee NO from hip NO of the same leg [-], Table II
+  double w_lr;        // into left hip NO from right hip NO [-], Table II
+  double w_rl;        // into right hip NO from left hip NO [-], Table II
+  AdaptationInput adaptation_input;  // eq. 2, chosen
+  std::array<double, 4> init_ue;  // u_e at t=0 [-], order lh lk rh rk, chosen
+  std::array<double, 4> init_uf;  // u_f at t=0 [-], chosen
 };
 
-// Stretch-reflex feedback into the CPG, eqs. 4-5. Values marked `search_walk` come from
-// experiments/search_walk (seed 1); data/params/paper.toml says which run.
+// Stretch-reflex feedback into the CPG, eqs. 4-5.
 struct FeedbackParams {
-  double k_h = 5.78766;  // hip feedback gain [1/rad], chosen (not in the paper)
-  double k_k = 5.36075;  // knee feedback gain [1/rad], chosen (not in the paper)
+  double k_h;  // hip feedback gain [1/rad], chosen (not in the paper)
+  double k_k;  // knee feedback gain [1/rad], chosen (not in the paper)
 };
 
 // PD torque generators of the hip and knee pitch joints, eqs. 6-9.
 struct TorqueParams {
-  double kp_h = 300.0;  // hip proportional gain [N m/rad], Sec. III-B
-  double kd_h = 10.0;   // hip derivative gain [N m s/rad], Sec. III-B
-  double kp_k = 20.0;   // knee proportional gain [N m/rad], Sec. III-B
-  double kd_k = 0.5;    // knee derivative gain [N m s/rad], Sec. III-B
-  double output_scale =
-      0.120373;  // rad of reference per unit of y_e - y_f [rad], 1 = eqs. 8-9; search_walk
-  bool knee_from_hip = false;  // eq. 7 as printed: the hip's terms drive the knee (A2)
+  double kp_h;  // hip proportional gain [N m/rad], Sec. III-B
+  double kd_h;   // hip derivative gain [N m s/rad], Sec. III-B
+  double kp_k;   // knee proportional gain [N m/rad], Sec. III-B
+  double kd_k;    // knee derivative gain [N m s/rad], Sec. III-B
+  double output_scale;  // reference per unit of y_e - y_f [rad], 1 = eqs. 8-9
+  bool knee_from_hip;  // eq. 7 as printed: the hip's terms drive the knee (A2)
 };
 
 // which ankle joint the posture controller of eq. 10 acts on (A4)
@@ -81,32 +75,31 @@ enum class PostureAxis {
 
 // Posture-stabilizing controller of the ankle pitch joints, eqs. 10-11.
 struct AnkleParams {
-  double kp1 = 24.0261;                    // ankle angle gain [N m/rad], chosen
-  double kd = 1.50876;                     // ankle rate gain [N m s/rad], chosen
-  double kp2 = 14.2001;                    // trunk pitch gain [N m/rad], chosen
-  double kd2 = 0.0;                        // trunk pitch-rate gain [N m s/rad], chosen
-  double contact_force = 1.0;              // a foot with more normal force supports [N], chosen
-  PostureAxis axis = PostureAxis::kPitch;  // A4, chosen
+  double kp1;                    // ankle angle gain [N m/rad], chosen
+  double kd;                     // ankle rate gain [N m s/rad], chosen
+  double kp2;                    // trunk pitch gain [N m/rad], chosen
+  double kd2;                        // trunk pitch-rate gain [N m s/rad], chosen
+  double contact_force;              // a foot with more normal force supports [N], chosen
+  PostureAxis axis;  // A4, chosen
 };
 
 // PD control of the four lateral (roll) joints, Sec. III-A.
 struct LateralParams {
-  double kp_hip = 59.4998;         // hip roll [N m/rad], chosen
-  double kd_hip = 1.81895;         // hip roll [N m s/rad], chosen
-  double kp_ankle = 5.56034;       // ankle roll [N m/rad], chosen
-  double kd_ankle = 0.666133;      // ankle roll [N m s/rad], chosen
-  double kp_trunk_roll = 13.2972;  // trunk roll into the stance ankle roll [N m/rad], chosen
-  double kd_trunk_roll =
-      0.393656;  // trunk roll rate into the stance ankle roll [N m s/rad], chosen
+  double kp_hip;         // hip roll [N m/rad], chosen
+  double kd_hip;         // hip roll [N m s/rad], chosen
+  double kp_ankle;       // ankle roll [N m/rad], chosen
+  double kd_ankle;      // ankle roll [N m s/rad], chosen
+  double kp_trunk_roll;  // trunk roll into the stance ankle roll [N m/rad], chosen
+  double kd_trunk_roll;  // trunk roll rate into the stance ankle roll [N m s/rad], chosen
 };
 
 // Joint limits, Sec. III-E.
 struct LimitParams {
-  double hip = 30.0 * 3.14159265358979323846 / 180.0;   // |hip pitch| limit [rad], Sec. III-E
-  double knee = 50.0 * 3.14159265358979323846 / 180.0;  // knee flexion limit [rad], Sec. III-E
-  LimitMode mode = LimitMode::kBoth;                    // chosen
-  double stop_stiffness = 3000.0;  // mechanical stop [N m/rad], chosen: 10 kp_h
-  double stop_damping = 2.0;       // mechanical stop [N m s/rad], chosen
+  double hip;   // |hip pitch| limit [rad], Sec. III-E
+  double knee;  // knee flexion limit [rad], Sec. III-E
+  LimitMode mode;                    // chosen
+  double stop_stiffness;  // mechanical stop [N m/rad], chosen: 10 kp_h
+  double stop_damping;       // mechanical stop [N m s/rad], chosen
 };
 
 // One link of Table I: mass, length and principal inertia about its centre of mass.
@@ -118,14 +111,14 @@ struct LinkParams {
 
 // The seven-link body, Table I, and the geometry the paper does not give.
 struct BodyParams {
-  LinkParams trunk{1.000, 0.120, {0.500, 0.050, 0.500}};    // Table I
-  LinkParams thigh{0.400, 0.080, {0.005, 0.005, 0.0001}};   // Table I
-  LinkParams shank{0.400, 0.080, {0.005, 0.005, 0.0001}};   // Table I
-  LinkParams foot{0.100, 0.075, {0.001, 0.001, 0.000075}};  // Table I
-  double hip_width = 0.06;     // lateral distance between the hip joints [m], chosen
-  double foot_width = 0.04;    // sole width [m], chosen (< hip_width: feet do not overlap)
-  double heel_length = 0.035;  // sole length behind the ankle axis [m], chosen
-  double ankle_height = 0.01;  // ankle axis above the sole [m], chosen
+  LinkParams trunk;    // Table I
+  LinkParams thigh;   // Table I
+  LinkParams shank;   // Table I
+  LinkParams foot;  // Table I
+  double hip_width;     // lateral distance between the hip joints [m], chosen
+  double foot_width;    // sole width [m], chosen (< hip_width: feet do not overlap)
+  double heel_length;  // sole length behind the ankle axis [m], chosen
+  double ankle_height;  // ankle axis above the sole [m], chosen
 };
 
 // total mass of the robot: trunk and two legs [kg] (2.8 with Table I)
@@ -135,10 +128,10 @@ inline double calcTotalMass(const BodyParams& b) {
 
 // Spring-damper ground of Sec. IV and a regularised Coulomb friction (chosen).
 struct GroundParams {
-  double stiffness = 40000.0;   // normal spring [N/m], Sec. IV
-  double damping = 100.0;       // normal damper [N s/m], Sec. IV
-  double mu = 0.8;              // friction coefficient [-], chosen
-  double slip_velocity = 0.01;  // velocity at which friction saturates [m/s], chosen
+  double stiffness;   // normal spring [N/m], Sec. IV
+  double damping;       // normal damper [N s/m], Sec. IV
+  double mu;              // friction coefficient [-], chosen
+  double slip_velocity;  // velocity at which friction saturates [m/s], chosen
 };
 
 // how the robot's equations of motion are integrated between samples
@@ -150,30 +143,31 @@ enum class Integrator {
 
 // The sample-update-apply loop of Sec. IV.
 struct SimParams {
-  double ts = 0.0005;      // controller sample time Ts [s], Sec. IV
-  double cpg_dt = 0.0005;  // CPG integration step inside a sample [s], chosen (= Ts)
-  Integrator integrator = Integrator::kSymplecticEuler;  // chosen
-  int substeps = 1;          // fixed integrator steps per sample [-], chosen
-  double accuracy = 1e-4;    // accuracy of the rkmerson integrator [-], chosen
-  double duration = 60.0;    // default walk length [s], chosen
-  double gravity = 9.81;     // [m/s^2], chosen: standard gravity (the paper gives none)
-  double fall_height = 0.6;  // fall: trunk centre below this fraction of its start height [-]
-  double fall_tilt = 60.0 * 3.14159265358979323846 / 180.0;  // fall: |trunk pitch or roll| [rad]
-  double max_rate = 1000.0;  // diverged: a generalized speed beyond this [rad/s or m/s], chosen
+  double ts;      // controller sample time Ts [s], Sec. IV
+  double cpg_dt;  // CPG integration step inside a sample [s], chosen (= Ts)
+  Integrator integrator;  // chosen
+  int substeps;          // fixed integrator steps per sample [-], chosen
+  double accuracy;    // accuracy of the rkmerson integrator [-], chosen
+  double duration;    // default walk length [s], chosen
+  double log_every;   // time between rows of a walk or CPG log [s] (a multiple of ts)
+  double gravity;     // [m/s^2], chosen: standard gravity (the paper gives none)
+  double fall_height;  // fall: trunk centre below this fraction of its start height [-]
+  double fall_tilt;  // fall: |trunk pitch or roll| [rad]
+  double max_rate;  // diverged: a generalized speed beyond this [rad/s or m/s], chosen
 };
 
 // Initial standing posture (theta_h0, theta_k0 of eqs. 4-5).
 struct InitParams {
-  double hip_pitch = 0.0;    // [rad], chosen: upright (Sec. IV, "upright posture")
-  double knee = 0.0;         // [rad], chosen
-  double ankle_pitch = 0.0;  // [rad], chosen
+  double hip_pitch;    // [rad], chosen: upright (Sec. IV, "upright posture")
+  double knee;         // [rad], chosen
+  double ankle_pitch;  // [rad], chosen
 };
 
 // Gait measures (gait/gait.hpp): what counts as a step, when a gait is entrained.
 struct AnalysisParams {
-  double min_swing = 0.08;         // shorter lifts of a foot are bounces, not swings [s], chosen
-  double min_stance = 0.05;        // shorter contacts are scuffs, not steps [s], chosen
-  double stride_tolerance = 0.02;  // entrained: stride periods within this fraction [-]
+  double min_swing;         // shorter lifts of a foot are bounces, not swings [s], chosen
+  double min_stance;        // shorter contacts are scuffs, not steps [s], chosen
+  double stride_tolerance;  // entrained: stride periods within this fraction [-]
 };
 
 struct Params {
@@ -189,8 +183,14 @@ struct Params {
   InitParams init;
   AnalysisParams analysis;
 
-  // throws ParamError naming the first bad field, its value and what is allowed
+  // throws ParamError naming the first bad key (its range, then the relations between keys)
   void validate() const;
+
+ private:
+  // only defaultParams() and the loader make a Params from nothing (the structs hold no numbers)
+  Params();
+  friend Params parseParamText(const std::string& text, const std::string& source,
+                               const Params* base);
 };
 
 // One-line description of bad input; what() is ready to print.
@@ -199,34 +199,160 @@ class ParamError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// One key of the parameter file, bound to one field of a Params.
-struct ParamSpec {
-  enum class Kind { kReal, kInteger, kBoolean, kChoice };
-  std::string key;  // "section.name"
-  Kind kind = Kind::kReal;
-  double* real = nullptr;               // kReal: the field (in SI units)
-  double scale = 1.0;                   // file value * scale = field value (e.g. deg -> rad)
-  int* integer = nullptr;               // kInteger
-  bool* boolean = nullptr;              // kBoolean
-  std::function<int()> get_choice;      // kChoice: index into choices
-  std::function<void(int)> set_choice;  // kChoice
-  std::vector<std::string> choices;
-  double lo = 0.0, hi = 0.0;  // allowed range in file units
-  bool lo_open = false;       // range excludes lo
-  std::string unit;           // in file units
-  std::string note;           // source: "Table II", "eq. 6", "chosen: ..."
+// The allowed values of one key, in file units. The kind (real, integer, boolean, choice)
+// comes from the field's type; choices lists an enum's names in the order of its values.
+struct Bounds {
+  double lo = 0.0, hi = 0.0;
+  bool lo_open = false;  // the range excludes lo
+  double scale = 1.0;    // file value * scale = field value (deg -> rad)
+  std::array<std::string_view, 4> choices{};
 };
 
-// the table of every key, bound to the fields of p (p must outlive the result)
-std::vector<ParamSpec> describeParams(Params& p);
+constexpr Bounds range(double lo, double hi) { return {lo, hi}; }
+constexpr Bounds positive(double hi) { return {0.0, hi, true}; }
+constexpr Bounds degrees(double lo, double hi, bool lo_open) {
+  return {lo, hi, lo_open, 3.14159265358979323846 / 180.0};
+}
+constexpr Bounds anyBool() { return {}; }
+constexpr Bounds oneOf(std::string_view a, std::string_view b, std::string_view c = {},
+                       std::string_view d = {}) {
+  return {0.0, 0.0, false, 1.0, {a, b, c, d}};
+}
+
+namespace detail {
+template <class P, class F>
+void visitLink(F& f, const std::string& name, P& l) {
+  const std::string k = "body." + name;
+  f(k + "_mass", positive(100.0), l.mass);
+  f(k + "_length", positive(10.0), l.length);
+  f(k + "_ixx", positive(100.0), l.inertia[0]);
+  f(k + "_iyy", positive(100.0), l.inertia[1]);
+  f(k + "_izz", positive(100.0), l.inertia[2]);
+}
+}  // namespace detail
+
+// Calls f(key, bounds, field) for every key of the parameter file, in the file's order; P is
+// Params or const Params (the field is then const). This is the one table of keys and
+// bounds: loading, --set, validation and the sidecar files all walk it. Values, units and
+// notes live in data/params/paper.toml; adding a key is one entry there and one line here.
+template <class P, class F>
+void visitParams(P& p, F&& f) {
+  auto& c = p.cpg;
+  f("cpg.u0", positive(100.0), c.u0);
+  f("cpg.beta", range(0.0, 100.0), c.beta);
+  f("cpg.tau", positive(10.0), c.tau);
+  f("cpg.tau_adapt", positive(10.0), c.tau_adapt);
+  f("cpg.w_ef", range(0.0, 20.0), c.w_ef);
+  f("cpg.w_hk", range(0.0, 20.0), c.w_hk);
+  f("cpg.w_kh", range(0.0, 20.0), c.w_kh);
+  f("cpg.w_lr", range(0.0, 20.0), c.w_lr);
+  f("cpg.w_rl", range(0.0, 20.0), c.w_rl);
+  f("cpg.adaptation_input", oneOf("y", "u"), c.adaptation_input);
+  for (int i = 0; i < 4; ++i) {
+    const std::string n = kOscNames[i];
+    f("cpg.init_ue_" + n, range(-100.0, 100.0), c.init_ue[i]);
+    f("cpg.init_uf_" + n, range(-100.0, 100.0), c.init_uf[i]);
+  }
+  f("feedback.k_h", range(0.0, 100.0), p.feedback.k_h);
+  f("feedback.k_k", range(0.0, 100.0), p.feedback.k_k);
+  auto& t = p.torque;
+  f("torque.kp_h", range(0.0, 1e4), t.kp_h);
+  f("torque.kd_h", range(0.0, 1e3), t.kd_h);
+  f("torque.kp_k", range(0.0, 1e4), t.kp_k);
+  f("torque.kd_k", range(0.0, 1e3), t.kd_k);
+  f("torque.output_scale", positive(10.0), t.output_scale);
+  f("torque.knee_from_hip", anyBool(), t.knee_from_hip);
+  auto& a = p.ankle;
+  f("ankle.kp1", range(0.0, 1e4), a.kp1);
+  f("ankle.kd", range(0.0, 1e3), a.kd);
+  f("ankle.kp2", range(0.0, 1e4), a.kp2);
+  f("ankle.kd2", range(0.0, 1e3), a.kd2);
+  f("ankle.contact_force", range(0.0, 1e3), a.contact_force);
+  f("ankle.posture_axis", oneOf("pitch", "roll"), a.axis);
+  auto& la = p.lateral;
+  f("lateral.kp_hip", range(0.0, 1e4), la.kp_hip);
+  f("lateral.kd_hip", range(0.0, 1e3), la.kd_hip);
+  f("lateral.kp_ankle", range(0.0, 1e4), la.kp_ankle);
+  f("lateral.kd_ankle", range(0.0, 1e3), la.kd_ankle);
+  f("lateral.kp_trunk_roll", range(0.0, 1e4), la.kp_trunk_roll);
+  f("lateral.kd_trunk_roll", range(0.0, 1e3), la.kd_trunk_roll);
+  auto& lim = p.limits;
+  f("limits.hip_deg", degrees(0.0, 180.0, true), lim.hip);
+  f("limits.knee_deg", degrees(0.0, 180.0, true), lim.knee);
+  f("limits.mode", oneOf("reference", "stop", "both", "off"), lim.mode);
+  f("limits.stop_stiffness", range(0.0, 1e5), lim.stop_stiffness);
+  f("limits.stop_damping", range(0.0, 1e3), lim.stop_damping);
+  auto& b = p.body;
+  detail::visitLink(f, "trunk", b.trunk);
+  detail::visitLink(f, "thigh", b.thigh);
+  detail::visitLink(f, "shank", b.shank);
+  detail::visitLink(f, "foot", b.foot);
+  f("body.hip_width", positive(1.0), b.hip_width);
+  f("body.foot_width", positive(1.0), b.foot_width);
+  f("body.heel_length", range(0.0, 1.0), b.heel_length);
+  f("body.ankle_height", range(0.0, 1.0), b.ankle_height);
+  auto& g = p.ground;
+  f("ground.stiffness", positive(1e8), g.stiffness);
+  f("ground.damping", range(0.0, 1e6), g.damping);
+  f("ground.mu", range(0.0, 10.0), g.mu);
+  f("ground.slip_velocity", positive(1.0), g.slip_velocity);
+  auto& s = p.sim;
+  f("sim.ts", positive(0.1), s.ts);
+  f("sim.cpg_dt", positive(0.1), s.cpg_dt);
+  f("sim.integrator", oneOf("symplectic-euler", "rk4", "rkmerson"), s.integrator);
+  f("sim.substeps", range(1, 1000), s.substeps);
+  f("sim.accuracy", positive(0.1), s.accuracy);
+  f("sim.duration", positive(3600.0), s.duration);
+  f("sim.log_every", positive(10.0), s.log_every);
+  f("sim.gravity", positive(100.0), s.gravity);
+  f("sim.fall_height", range(0.0, 1.0), s.fall_height);
+  f("sim.fall_tilt_deg", degrees(0.0, 180.0, true), s.fall_tilt);
+  f("sim.max_rate", positive(1e6), s.max_rate);
+  auto& in = p.init;
+  f("init.hip_pitch_deg", degrees(-90.0, 90.0, false), in.hip_pitch);
+  f("init.knee_deg", degrees(-90.0, 90.0, false), in.knee);
+  f("init.ankle_pitch_deg", degrees(-90.0, 90.0, false), in.ankle_pitch);
+  f("analysis.min_swing", positive(10.0), p.analysis.min_swing);
+  f("analysis.min_stance", positive(10.0), p.analysis.min_stance);
+  f("analysis.stride_tolerance", positive(1.0), p.analysis.stride_tolerance);
+}
+
+// the unit and note of a key, from the trailing comment of its line in
+// data/params/paper.toml ("[unit] note"); empty for an unknown key
+struct KeyDoc {
+  std::string unit;  // in file units; "" for a dimensionless key ("[-]" in the file)
+  std::string note;  // source: "Table II", "eq. 6", "chosen: search_walk (seed 1)"
+};
+const KeyDoc& getKeyDoc(const std::string& key);
+
+// the text of data/params/paper.toml, embedded at build time
+std::string_view getPaperToml();
+
+// the paper's values: data/params/paper.toml as embedded at build time
+Params defaultParams();
+
+// parses a parameter file's text on top of *base (nullptr: every key must be given);
+// errors name `source`; throws ParamError
+Params parseParamText(const std::string& text, const std::string& source, const Params* base);
 
 // load a parameter file on top of the defaults; throws ParamError
 Params loadParams(const std::string& path);
 
-// apply `section.key=value` overrides in order; throws ParamError naming the override
+// apply `section.key=value` overrides in order, each value parsed as the TOML value it would
+// be in the file (a bare word is taken as a string for a choice key); throws ParamError
+// naming the override
 void applyOverrides(Params& p, const std::vector<std::string>& overrides);
 
 // the resolved parameters as a TOML document with units and sources as comments
 std::string formatParams(const Params& p, const std::string& header);
+
+// A parameter file's text with new values: each `key = value  # [unit] note` line of `text`
+// named in `values` gets the value (TOML text) and the note (keeping the unit); throws
+// ParamError for a key the text does not have. For a search writing its result into
+// data/params/paper.toml with its provenance.
+struct ParamUpdate {
+  std::string key, value, note;
+};
+std::string updateParamText(const std::string& text, const std::vector<ParamUpdate>& updates);
 
 }  // namespace cpgwalk

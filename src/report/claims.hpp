@@ -46,7 +46,7 @@ struct Claim {
 using VariantRow = std::map<std::string, double>;
 
 struct ClaimInputs {
-  Params params;
+  Params params = defaultParams();
   const DataTable* walk = nullptr;             // data/walk.csv
   bool walk_completed = false;                 // data/walk-summary.json: outcome completed
   std::map<std::string, VariantRow> variants;  // data/walk-variants.csv by variant name

@@ -25,8 +25,11 @@ enum class Outcome { kCompleted, kFell, kDiverged };
 const char* outcomeName(Outcome o);
 
 struct WalkOptions {
-  double duration = 10.0;                  // [s]
-  double log_every = 0.005;                // [s] between log rows (rounded to a multiple of Ts)
+  // the walk of the parameters: sim.duration and sim.log_every
+  explicit WalkOptions(const Params& p)
+      : duration(p.sim.duration), log_every(p.sim.log_every) {}
+  double duration;                         // [s]
+  double log_every;                        // [s] between log rows (rounded to a multiple of Ts)
   ForceSwitches switches;                  // for ablations and tests
   bool feedback = true;                    // the stretch reflex of eqs. 4-5
   std::function<void(double t)> progress;  // called about every simulated second

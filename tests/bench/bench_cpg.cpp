@@ -7,7 +7,7 @@
 
 int main() {
   using clock = std::chrono::steady_clock;
-  const cpgwalk::Params p;
+  const cpgwalk::Params p = cpgwalk::defaultParams();
   const double duration = 200.0;  // simulated [s]
   double best = 0.0;
   for (int rep = 0; rep < 3; ++rep) {

@@ -9,9 +9,9 @@ using namespace cpgwalk;
 using clock_type = std::chrono::steady_clock;
 
 int main() {
-  const Params p;
+  const Params p = defaultParams();
   Walker w(p);
-  WalkOptions o;
+  WalkOptions o(p);
   o.duration = 60.0;
   o.log_every = 0.005;
   const WalkResult r = w.run(o);
