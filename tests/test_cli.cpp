@@ -64,6 +64,34 @@ TEST_CASE("bad input exits with status 2 and writes nothing") {
   CHECK_FALSE(fs::exists(out));
 }
 
+TEST_CASE("a walk's sidecar reproduces the walk byte for byte, --duration and --log-every in it") {
+  fs::create_directories(kTmp);
+  const fs::path a = kTmp / "walk-a.csv", b = kTmp / "walk-b.csv";
+  REQUIRE(run("walk --quiet --duration 0.3 --log-every 0.002 --set cpg.u0=4.5 --out " +
+              a.string()) == 0);
+  const std::string side = slurp(kTmp / "walk-a.params.toml");
+  CHECK(side.find("duration = 0.3") != std::string::npos);
+  CHECK(side.find("log_every = 0.002") != std::string::npos);
+  CHECK(side.find("k_h = 5.78766  # [1/rad] chosen: search_walk (seed 1)") != std::string::npos);
+  REQUIRE(run("walk --quiet --params " + (kTmp / "walk-a.params.toml").string() + " --out " +
+              b.string()) == 0);
+  const std::string first = slurp(a);
+  CHECK(std::count(first.begin(), first.end(), '\n') == 152);  // 0.3 s at 2 ms and the header
+  CHECK(slurp(b) == first);
+}
+
+TEST_CASE("a log interval that is no multiple of the step is rejected, not rounded") {
+  fs::create_directories(kTmp);
+  const fs::path out = kTmp / "bad-interval.csv";
+  fs::remove(out);
+  CHECK(run("cpg --duration 1 --log-every 0.0012 --out " + out.string()) == 2);
+  CHECK(run("walk --quiet --duration 0.1 --log-every 0.0012 --out " + out.string()) == 2);
+  CHECK(run("cpg --duration 1 --log-every 0.0015 --out " + out.string()) == 0);
+  fs::remove(out);
+  CHECK(run("walk --quiet --duration 0.1 --set body.foot_iyy=0.01 --out " + out.string()) == 2);
+  CHECK_FALSE(fs::exists(out));
+}
+
 TEST_CASE("cpgwalk params prints the resolved set with an override applied") {
   fs::create_directories(kTmp);
   const fs::path out = kTmp / "resolved.toml";

@@ -54,15 +54,55 @@ std::vector<std::string> valuesOf(const Params& p) {
 
 }  // namespace
 
-TEST_CASE("paper.toml equals the built-in defaults and names every key") {
-  const Params loaded = loadParams(kPaperToml);
-  CHECK(valuesOf(loaded) == valuesOf(defaultParams()));
+TEST_CASE("the built-in defaults are paper.toml; every key has a value, a unit and a source") {
+  // the embedded copy is the file as built (a stale build would differ)
+  CHECK(std::string(getPaperToml()) == readTextFile(kPaperToml));
+  CHECK(valuesOf(loadParams(kPaperToml)) == valuesOf(defaultParams()));
+  // every key of the table is in the file with a note; the file has no key the table lacks
   const auto doc = toml::parse_file(kPaperToml);
-  Params p = defaultParams();
-  for (const auto& s : describeParams(p)) {
-    INFO("key " << s.key);
-    CHECK(doc.at_path(s.key).node() != nullptr);
-  }
+  size_t keys = 0;
+  const Params defaults = defaultParams();
+  visitParams(defaults, [&](const std::string& key, const Bounds&, const auto&) {
+    INFO("key " << key);
+    CHECK(doc.at_path(key).node() != nullptr);
+    CHECK_FALSE(getKeyDoc(key).note.empty());
+    ++keys;
+  });
+  size_t in_file = 0;
+  for (auto&& [section, node] : doc) in_file += node.as_table()->size();
+  CHECK(in_file == keys);
+  // units come from the file, "[-]" is none
+  CHECK(getKeyDoc("cpg.tau").unit == "s");
+  CHECK(getKeyDoc("cpg.u0").unit.empty());
+  CHECK(getKeyDoc("limits.hip_deg").unit == "deg");
+}
+
+TEST_CASE("a file missing a key cannot be the defaults") {
+  const std::string text = std::string(getPaperToml());
+  const auto at = text.find("\nbeta = ");
+  const std::string without = text.substr(0, at) + text.substr(text.find('\n', at + 1));
+  CHECK_THROWS_WITH(parseParamText(without, "x.toml", nullptr),
+                    Catch::Matchers::Contains("x.toml: cpg.beta: missing"));
+}
+
+TEST_CASE("the provenance notes of the file reach every sidecar") {
+  const std::string text = formatParams(defaultParams(), "header");
+  CHECK(text.find("k_h = 5.78766  # [1/rad] chosen: search_walk (seed 1)") != std::string::npos);
+  CHECK(text.find("kp_h = 300.0  # [N m/rad] eq. 6") != std::string::npos);
+  CHECK(text.find("u0 = 5.0  # Table II: excitive tonic input") != std::string::npos);
+}
+
+TEST_CASE("a search writes its values into the parameter file with their provenance") {
+  const std::string text = updateParamText(
+      std::string(getPaperToml()),
+      {{"feedback.k_h", "6.5", "chosen: search_walk (seed 7)"}, {"ankle.kd2", "0.25", "test"}});
+  CHECK(text.find("k_h = 6.5  # [1/rad] chosen: search_walk (seed 7)\n") != std::string::npos);
+  CHECK(text.find("kd2 = 0.25  # [N m s/rad] test\n") != std::string::npos);
+  const Params p = parseParamText(text, "updated", nullptr);
+  CHECK(p.feedback.k_h == 6.5);
+  CHECK(p.ankle.kd2 == 0.25);
+  CHECK(p.feedback.k_k == defaultParams().feedback.k_k);
+  CHECK_THROWS_AS(updateParamText(text, {{"feedback.k_x", "1", "n"}}), ParamError);
 }
 
 TEST_CASE("the defaults carry the printed numbers of Tables I and II and Sec. III-IV") {
@@ -130,12 +170,44 @@ TEST_CASE("a missing parameter file is an error naming it") {
 
 TEST_CASE("bad overrides are rejected naming the override") {
   using Catch::Matchers::Contains;
-  CHECK_THAT(overrideError("cpg.u0=abc"), Contains("--set cpg.u0=abc") && Contains("not a number"));
+  CHECK_THAT(overrideError("cpg.u0=abc"), Contains("--set cpg.u0=abc") && Contains("wrong type"));
   CHECK_THAT(overrideError("cpg.u0=nan"), Contains("finite"));
   CHECK_THAT(overrideError("cpg.u0"), Contains("expected section.key=value"));
   CHECK_THAT(overrideError("cpg.nope=1"), Contains("unknown key 'cpg.nope'"));
   CHECK_THAT(overrideError("sim.cpg_dt=0.0003"), Contains("whole number"));
   CHECK(overrideError("cpg.u0=4") == "(no error)");
+}
+
+TEST_CASE("a --set value is the TOML value it would be in the file") {
+  using Catch::Matchers::Contains;
+  CHECK(overrideError("cpg.u0=4.5e0") == "(no error)");
+  CHECK(overrideError("limits.mode=\"stop\"") == "(no error)");
+  CHECK(overrideError("limits.mode=stop") == "(no error)");  // a bare word is a string
+  CHECK(overrideError("torque.knee_from_hip=true") == "(no error)");
+  CHECK_THAT(overrideError("torque.knee_from_hip=1"), Contains("must be true or false"));
+  CHECK_THAT(overrideError("sim.substeps=2.5"), Contains("sim.substeps = 2.5: wrong type"));
+  CHECK_THAT(overrideError("cpg.u0=\"4\""), Contains("wrong type"));
+  Params p = defaultParams();
+  applyOverrides(p, {"sim.substeps=3", "limits.hip_deg=20"});
+  CHECK(p.sim.substeps == 3);
+  CHECK(p.limits.hip == Approx(20 * M_PI / 180));
+}
+
+TEST_CASE("relations between keys are validated with a one-line error") {
+  using Catch::Matchers::Contains;
+  // the triangle inequality of principal moments: Ixx + Izz >= Iyy for the foot
+  CHECK_THAT(overrideError("body.foot_iyy=0.01"),
+             Contains("body.foot_iyy = 0.01") && Contains("body.foot_izz + body.foot_ixx"));
+  CHECK_THAT(overrideError("body.trunk_ixx=0.6"), Contains("body.trunk_ixx = 0.6"));
+  CHECK(overrideError("body.trunk_ixx=0.55") == "(no error)");  // = Iyy + Izz: a flat plate
+  CHECK_THAT(overrideError("body.heel_length=0.08"), Contains("body.foot_length"));
+  CHECK_THAT(overrideError("body.ankle_height=0.09"), Contains("body.shank_length"));
+  CHECK_THAT(overrideError("sim.log_every=0.0012"),
+             Contains("sim.log_every = 0.0012") && Contains("multiple of sim.ts"));
+  CHECK_THAT(overrideError("sim.cpg_dt=0.001"), Contains("whole number"));
+  CHECK_THAT(overrideError("init.hip_pitch_deg=40"), Contains("limits.hip_deg"));
+  for (const auto& e : {overrideError("body.foot_iyy=0.01"), overrideError("sim.log_every=1e-3x")})
+    CHECK(e.find('\n') == std::string::npos);
 }
 
 TEST_CASE("an unwritable output folder is reported before any work") {

@@ -81,8 +81,7 @@ std::string checkNumber(const std::string& key, const Bounds& b, double x) {
 // The one value parser: sets a field from a TOML node; returns "" or an error text
 // "key = value: why" with the value as written.
 template <class T>
-std::string setFromNode(const std::string& key, const Bounds& b, T& field,
-                        const toml::node& node) {
+std::string setFromNode(const std::string& key, const Bounds& b, T& field, const toml::node& node) {
   std::ostringstream os;
   node.visit([&os](auto&& n) { os << n; });
   const std::string head = fmt::format("{} = {}: ", key, os.str());
@@ -119,9 +118,8 @@ std::string setFromNode(const std::string& key, const Bounds& b, T& field,
 struct KeyIndex {
   std::vector<std::string> keys;
   explicit KeyIndex(const Params& p) {
-    visitParams(p, [&](const std::string& key, const Bounds&, const auto&) {
-      keys.push_back(key);
-    });
+    visitParams(p,
+                [&](const std::string& key, const Bounds&, const auto&) { keys.push_back(key); });
   }
   std::string sections() const {
     std::string out, last;
@@ -229,7 +227,9 @@ const std::map<std::string, KeyDoc>& keyDocs() {
   return docs;
 }
 
-std::string atLeast(double x) { return fmt::format("{:.15g}", x); }
+std::string atLeast(double x) {
+  return fmt::format("{:.15g}", x);
+}
 
 // the relations between keys that the bounds of single keys cannot express
 void validateRelations(const Params& p) {
@@ -264,21 +264,21 @@ void validateRelations(const Params& p) {
     return a >= b * (1 - 1e-12) && std::fabs(r - std::round(r)) <= 1e-9 * std::max(1.0, r);
   };
   if (!multiple(s.ts, s.cpg_dt))
-    throw ParamError(
-        fmt::format("sim.cpg_dt = {}: must divide sim.ts = {} s into a whole number of steps",
-                    s.cpg_dt, s.ts));
+    throw ParamError(fmt::format(
+        "sim.cpg_dt = {}: must divide sim.ts = {} s into a whole number of steps", s.cpg_dt, s.ts));
   if (!multiple(s.log_every, s.ts))
     throw ParamError(fmt::format("sim.log_every = {}: must be a whole multiple of sim.ts = {} s",
                                  s.log_every, s.ts));
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
   if (std::fabs(p.init.hip_pitch) > p.limits.hip)
-    throw ParamError(fmt::format("init.hip_pitch_deg = {:.15g}: must be within +-limits.hip_deg = "
-                                 "{:.15g} deg",
-                                 p.init.hip_pitch / kDeg, p.limits.hip / kDeg));
+    throw ParamError(
+        fmt::format("init.hip_pitch_deg = {:.15g}: must be within +-limits.hip_deg = "
+                    "{:.15g} deg",
+                    p.init.hip_pitch / kDeg, p.limits.hip / kDeg));
   if (std::fabs(p.init.knee) > p.limits.knee)
-    throw ParamError(fmt::format(
-        "init.knee_deg = {:.15g}: must be within +-limits.knee_deg = {:.15g} deg",
-        p.init.knee / kDeg, p.limits.knee / kDeg));
+    throw ParamError(
+        fmt::format("init.knee_deg = {:.15g}: must be within +-limits.knee_deg = {:.15g} deg",
+                    p.init.knee / kDeg, p.limits.knee / kDeg));
 }
 
 toml::table parseToml(const std::string& text, const std::string& source) {
@@ -293,10 +293,21 @@ toml::table parseToml(const std::string& text, const std::string& source) {
 }  // namespace
 
 Params::Params()
-    : cpg{}, feedback{}, torque{}, ankle{}, lateral{}, limits{}, body{}, ground{}, sim{},
-      init{}, analysis{} {}
+    : cpg{},
+      feedback{},
+      torque{},
+      ankle{},
+      lateral{},
+      limits{},
+      body{},
+      ground{},
+      sim{},
+      init{},
+      analysis{} {}
 
-std::string_view getPaperToml() { return kPaperTomlText; }
+std::string_view getPaperToml() {
+  return kPaperTomlText;
+}
 
 const KeyDoc& getKeyDoc(const std::string& key) {
   static const KeyDoc kNone;

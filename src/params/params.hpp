@@ -37,18 +37,18 @@ enum class LimitMode {
 
 // Matsuoka neuron and network constants, Table II and eqs. 1-3.
 struct CpgParams {
-  double u0;          // tonic (excitive) input [-], Table II
-  double beta;        // self-adaptation rate [-], Table II
+  double u0;         // tonic (excitive) input [-], Table II
+  double beta;       // self-adaptation rate [-], Table II
   double tau;        // membrane time constant tau [s], Table II (prime lost; see paper/)
   double tau_adapt;  // self-adaptation time constant tau' [s], Table II (ditto)
-  double w_ef;        // extensor-flexor inhibition within an NO [-], Table II
-  double w_hk;        // into hip NO from knee NO of the same leg [-], Table II
-  double w_kh;        // into knee NO from hip NO of the same leg [-], Table II
-  double w_lr;        // into left hip NO from right hip NO [-], Table II
-  double w_rl;        // into right hip NO from left hip NO [-], Table II
+  double w_ef;       // extensor-flexor inhibition within an NO [-], Table II
+  double w_hk;       // into hip NO from knee NO of the same leg [-], Table II
+  double w_kh;       // into knee NO from hip NO of the same leg [-], Table II
+  double w_lr;       // into left hip NO from right hip NO [-], Table II
+  double w_rl;       // into right hip NO from left hip NO [-], Table II
   AdaptationInput adaptation_input;  // eq. 2, chosen
-  std::array<double, 4> init_ue;  // u_e at t=0 [-], order lh lk rh rk, chosen
-  std::array<double, 4> init_uf;  // u_f at t=0 [-], chosen
+  std::array<double, 4> init_ue;     // u_e at t=0 [-], order lh lk rh rk, chosen
+  std::array<double, 4> init_uf;     // u_f at t=0 [-], chosen
 };
 
 // Stretch-reflex feedback into the CPG, eqs. 4-5.
@@ -59,12 +59,12 @@ struct FeedbackParams {
 
 // PD torque generators of the hip and knee pitch joints, eqs. 6-9.
 struct TorqueParams {
-  double kp_h;  // hip proportional gain [N m/rad], Sec. III-B
-  double kd_h;   // hip derivative gain [N m s/rad], Sec. III-B
-  double kp_k;   // knee proportional gain [N m/rad], Sec. III-B
-  double kd_k;    // knee derivative gain [N m s/rad], Sec. III-B
+  double kp_h;          // hip proportional gain [N m/rad], Sec. III-B
+  double kd_h;          // hip derivative gain [N m s/rad], Sec. III-B
+  double kp_k;          // knee proportional gain [N m/rad], Sec. III-B
+  double kd_k;          // knee derivative gain [N m s/rad], Sec. III-B
   double output_scale;  // reference per unit of y_e - y_f [rad], 1 = eqs. 8-9
-  bool knee_from_hip;  // eq. 7 as printed: the hip's terms drive the knee (A2)
+  bool knee_from_hip;   // eq. 7 as printed: the hip's terms drive the knee (A2)
 };
 
 // which ankle joint the posture controller of eq. 10 acts on (A4)
@@ -75,12 +75,12 @@ enum class PostureAxis {
 
 // Posture-stabilizing controller of the ankle pitch joints, eqs. 10-11.
 struct AnkleParams {
-  double kp1;                    // ankle angle gain [N m/rad], chosen
-  double kd;                     // ankle rate gain [N m s/rad], chosen
-  double kp2;                    // trunk pitch gain [N m/rad], chosen
-  double kd2;                        // trunk pitch-rate gain [N m s/rad], chosen
-  double contact_force;              // a foot with more normal force supports [N], chosen
-  PostureAxis axis;  // A4, chosen
+  double kp1;            // ankle angle gain [N m/rad], chosen
+  double kd;             // ankle rate gain [N m s/rad], chosen
+  double kp2;            // trunk pitch gain [N m/rad], chosen
+  double kd2;            // trunk pitch-rate gain [N m s/rad], chosen
+  double contact_force;  // a foot with more normal force supports [N], chosen
+  PostureAxis axis;      // A4, chosen
 };
 
 // PD control of the four lateral (roll) joints, Sec. III-A.
@@ -88,18 +88,18 @@ struct LateralParams {
   double kp_hip;         // hip roll [N m/rad], chosen
   double kd_hip;         // hip roll [N m s/rad], chosen
   double kp_ankle;       // ankle roll [N m/rad], chosen
-  double kd_ankle;      // ankle roll [N m s/rad], chosen
+  double kd_ankle;       // ankle roll [N m s/rad], chosen
   double kp_trunk_roll;  // trunk roll into the stance ankle roll [N m/rad], chosen
   double kd_trunk_roll;  // trunk roll rate into the stance ankle roll [N m s/rad], chosen
 };
 
 // Joint limits, Sec. III-E.
 struct LimitParams {
-  double hip;   // |hip pitch| limit [rad], Sec. III-E
-  double knee;  // knee flexion limit [rad], Sec. III-E
-  LimitMode mode;                    // chosen
+  double hip;             // |hip pitch| limit [rad], Sec. III-E
+  double knee;            // knee flexion limit [rad], Sec. III-E
+  LimitMode mode;         // chosen
   double stop_stiffness;  // mechanical stop [N m/rad], chosen: 10 kp_h
-  double stop_damping;       // mechanical stop [N m s/rad], chosen
+  double stop_damping;    // mechanical stop [N m s/rad], chosen
 };
 
 // One link of Table I: mass, length and principal inertia about its centre of mass.
@@ -111,13 +111,13 @@ struct LinkParams {
 
 // The seven-link body, Table I, and the geometry the paper does not give.
 struct BodyParams {
-  LinkParams trunk;    // Table I
-  LinkParams thigh;   // Table I
-  LinkParams shank;   // Table I
-  LinkParams foot;  // Table I
+  LinkParams trunk;     // Table I
+  LinkParams thigh;     // Table I
+  LinkParams shank;     // Table I
+  LinkParams foot;      // Table I
   double hip_width;     // lateral distance between the hip joints [m], chosen
   double foot_width;    // sole width [m], chosen (< hip_width: feet do not overlap)
-  double heel_length;  // sole length behind the ankle axis [m], chosen
+  double heel_length;   // sole length behind the ankle axis [m], chosen
   double ankle_height;  // ankle axis above the sole [m], chosen
 };
 
@@ -128,9 +128,9 @@ inline double calcTotalMass(const BodyParams& b) {
 
 // Spring-damper ground of Sec. IV and a regularised Coulomb friction (chosen).
 struct GroundParams {
-  double stiffness;   // normal spring [N/m], Sec. IV
-  double damping;       // normal damper [N s/m], Sec. IV
-  double mu;              // friction coefficient [-], chosen
+  double stiffness;      // normal spring [N/m], Sec. IV
+  double damping;        // normal damper [N s/m], Sec. IV
+  double mu;             // friction coefficient [-], chosen
   double slip_velocity;  // velocity at which friction saturates [m/s], chosen
 };
 
@@ -143,17 +143,17 @@ enum class Integrator {
 
 // The sample-update-apply loop of Sec. IV.
 struct SimParams {
-  double ts;      // controller sample time Ts [s], Sec. IV
-  double cpg_dt;  // CPG integration step inside a sample [s], chosen (= Ts)
+  double ts;              // controller sample time Ts [s], Sec. IV
+  double cpg_dt;          // CPG integration step inside a sample [s], chosen (= Ts)
   Integrator integrator;  // chosen
-  int substeps;          // fixed integrator steps per sample [-], chosen
-  double accuracy;    // accuracy of the rkmerson integrator [-], chosen
-  double duration;    // default walk length [s], chosen
-  double log_every;   // time between rows of a walk or CPG log [s] (a multiple of ts)
-  double gravity;     // [m/s^2], chosen: standard gravity (the paper gives none)
-  double fall_height;  // fall: trunk centre below this fraction of its start height [-]
-  double fall_tilt;  // fall: |trunk pitch or roll| [rad]
-  double max_rate;  // diverged: a generalized speed beyond this [rad/s or m/s], chosen
+  int substeps;           // fixed integrator steps per sample [-], chosen
+  double accuracy;        // accuracy of the rkmerson integrator [-], chosen
+  double duration;        // default walk length [s], chosen
+  double log_every;       // time between rows of a walk or CPG log [s] (a multiple of ts)
+  double gravity;         // [m/s^2], chosen: standard gravity (the paper gives none)
+  double fall_height;     // fall: trunk centre below this fraction of its start height [-]
+  double fall_tilt;       // fall: |trunk pitch or roll| [rad]
+  double max_rate;        // diverged: a generalized speed beyond this [rad/s or m/s], chosen
 };
 
 // Initial standing posture (theta_h0, theta_k0 of eqs. 4-5).
@@ -208,12 +208,18 @@ struct Bounds {
   std::array<std::string_view, 4> choices{};
 };
 
-constexpr Bounds range(double lo, double hi) { return {lo, hi}; }
-constexpr Bounds positive(double hi) { return {0.0, hi, true}; }
+constexpr Bounds range(double lo, double hi) {
+  return {lo, hi};
+}
+constexpr Bounds positive(double hi) {
+  return {0.0, hi, true};
+}
 constexpr Bounds degrees(double lo, double hi, bool lo_open) {
   return {lo, hi, lo_open, 3.14159265358979323846 / 180.0};
 }
-constexpr Bounds anyBool() { return {}; }
+constexpr Bounds anyBool() {
+  return {};
+}
 constexpr Bounds oneOf(std::string_view a, std::string_view b, std::string_view c = {},
                        std::string_view d = {}) {
   return {0.0, 0.0, false, 1.0, {a, b, c, d}};

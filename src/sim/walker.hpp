@@ -26,8 +26,7 @@ const char* outcomeName(Outcome o);
 
 struct WalkOptions {
   // the walk of the parameters: sim.duration and sim.log_every
-  explicit WalkOptions(const Params& p)
-      : duration(p.sim.duration), log_every(p.sim.log_every) {}
+  explicit WalkOptions(const Params& p) : duration(p.sim.duration), log_every(p.sim.log_every) {}
   double duration;                         // [s]
   double log_every;                        // [s] between log rows (rounded to a multiple of Ts)
   ForceSwitches switches;                  // for ablations and tests
