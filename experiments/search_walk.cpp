@@ -13,6 +13,9 @@
 // data/search-walk.csv          every candidate: its values, score and gait measures
 // data/search-walk-best.toml    the best candidate's resolved parameters
 // figures/search-walk.pdf|png   score against evaluation
+// --write-params FILE      writes the chosen values into FILE (data/params/paper.toml), each
+//                          with the note "chosen: search_walk (seed N)" that every sidecar
+//                          then carries (updateParamText); review with `git diff`.
 // The values in data/params/paper.toml came from `make search` (see the note there).
 
 #include <fmt/format.h>
@@ -107,6 +110,7 @@ void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double dura
 int main(int argc, char** argv) {
   int evaluations = 480, seed = 1, threads = 2;
   double eval_duration = 30.0, verify_duration = 60.0;
+  std::string write_params;
   return runExperiment(
       argc, argv, "search_walk", "seeded search for the values the paper does not give",
       [&](CLI::App& app) {
@@ -123,6 +127,8 @@ int main(int argc, char** argv) {
         app.add_option("--verify-duration", verify_duration, "walk of the best [s]")
             ->check(kFinite & CLI::Range(0.5, 3600.0))
             ->capture_default_str();
+        app.add_option("--write-params", write_params,
+                       "parameter file to write the chosen values into (with provenance)");
       },
       [&](Experiment& e) {
         if (e.quick) {
@@ -225,8 +231,16 @@ int main(int argc, char** argv) {
         writeTextFile(e.dataPath("search-walk-best.toml"),
                       formatParams(best_p, e.provenance.header("search-walk-best.toml") + note));
         e.say(note);
-        for (size_t i = 0; i < kBox.size(); ++i)
+        std::vector<ParamUpdate> updates;
+        for (size_t i = 0; i < kBox.size(); ++i) {
           e.say(fmt::format("  {} = {:.6g}", kBox[i].key, all[best].x[i]));
+          updates.push_back({kBox[i].key, fmt::format("{:.6g}", all[best].x[i]),
+                             fmt::format("chosen: search_walk (seed {})", seed)});
+        }
+        if (!write_params.empty()) {
+          writeTextFile(write_params, updateParamText(readTextFile(write_params), updates));
+          e.say(fmt::format("wrote the chosen values into {}", write_params));
+        }
 
         const std::string file = gpQuote(e.dataPath("search-walk.csv"));
         e.render({"search-walk",

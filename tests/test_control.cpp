@@ -14,9 +14,9 @@ TEST_CASE("eqs. 6-7: PD torque generators") {
 }
 
 TEST_CASE("eqs. 8-9 with the output scale and the Sec. III-E limits") {
-  TorqueParams t;
+  TorqueParams t = defaultParams().torque;
   t.output_scale = 0.5;
-  LimitParams lim;  // hip 30 deg, knee 50 deg, mode both
+  LimitParams lim = defaultParams().limits;  // hip 30 deg, knee 50 deg, mode both
   const auto ref = calcJointReferences(t, lim, {0.4, 2.0, -2.0, -0.3});
   CHECK(ref[kLeftHip] == Approx(0.2));
   CHECK(ref[kLeftKnee] == Approx(50 * M_PI / 180));   // 1.0 clipped to 50 deg
@@ -27,7 +27,7 @@ TEST_CASE("eqs. 8-9 with the output scale and the Sec. III-E limits") {
 }
 
 TEST_CASE("eqs. 10-11: the ankle posture controller") {
-  AnkleParams a;
+  AnkleParams a = defaultParams().ankle;
   a.kp1 = 10;
   a.kd = 1;
   a.kp2 = 5;
@@ -41,7 +41,7 @@ TEST_CASE("eqs. 10-11: the ankle posture controller") {
 }
 
 TEST_CASE("lateral PD and the optional trunk-roll term") {
-  LateralParams l;
+  LateralParams l = defaultParams().lateral;
   l.kp_ankle = 10;
   l.kd_ankle = 0.5;
   l.kp_trunk_roll = 4;

@@ -45,7 +45,7 @@ TEST_CASE("an isolated NO oscillates inside Matsuoka's region and comes to rest 
 }
 
 TEST_CASE("Table II under reading A satisfies Matsuoka's condition, the literal order does not") {
-  const CpgParams a;  // tau = 0.10, tau' = 0.15
+  const CpgParams a = defaultParams().cpg;  // tau = 0.10, tau' = 0.15
   CHECK(calcMatsuokaRegion(a.w_ef, a.beta, a.tau, a.tau_adapt).inside);
   CHECK_FALSE(calcMatsuokaRegion(a.w_ef, a.beta, a.tau_adapt, a.tau).inside);
 }
@@ -123,7 +123,7 @@ TEST_CASE("the same run twice gives identical bytes") {
 }
 
 TEST_CASE("the stretch reflex of eqs. 4-5 against hand-computed values") {
-  FeedbackParams fb;
+  FeedbackParams fb = defaultParams().feedback;
   fb.k_h = 2.0;
   fb.k_k = 3.0;
   const Feed f = calcStretchReflex(fb, {0.3, -0.2, -0.1, 0.5}, {0.1, 0.0, 0.0, 0.0});
@@ -155,4 +155,11 @@ TEST_CASE("the weight matrix is Table II's") {
   CHECK(w(kLeftKnee, kRightKnee) == 0.0);  // knees couple only to their own hip
   CHECK(w(kLeftHip, kRightKnee) == 0.0);
   CHECK(w.diagonal().isZero());
+}
+
+TEST_CASE("a sample interval that is no whole multiple of the RK4 step is rejected") {
+  const CpgParams p = defaultParams().cpg;
+  CHECK_THROWS_AS(simulateCpg(p, 1.0, 5e-4, 1.2e-3), ParamError);
+  CHECK_THROWS_AS(simulateCpg(p, 1.0, 5e-4, 2e-4), ParamError);
+  CHECK(simulateCpg(p, 1.0, 5e-4, 1.5e-3).t.size() == 668);
 }

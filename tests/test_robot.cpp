@@ -121,7 +121,8 @@ TEST_CASE("standing still settles at the penetration that k and the weight predi
 }
 
 TEST_CASE("the ground law of Sec. IV against hand-computed values") {
-  GroundParams g;  // k = 40000 N/m, c = 100 N s/m, mu = 0.8, v_slip = 0.01 m/s
+  const GroundParams g =
+      defaultParams().ground;  // k = 40000 N/m, c = 100 N s/m, mu = 0.8, v_slip = 0.01 m/s
   auto c = calcGroundContact(g, SimTK::Vec3(0, 0, -0.001), SimTK::Vec3(0, 0, -0.1));
   CHECK(c.force[2] == Approx(40000 * 0.001 + 100 * 0.1));  // 50 N
   c = calcGroundContact(g, SimTK::Vec3(0, 0, -0.001), SimTK::Vec3(0, 0, 1.0));

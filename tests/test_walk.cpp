@@ -42,9 +42,9 @@ TEST_CASE("halving Ts or a 10x finer integrator step changes speed and stride by
   const double duration = 24.0;
   const WalkResult base = walk(defaultParams(), duration, 1.0);
   REQUIRE(base.outcome == Outcome::kCompleted);
-  Params half;
+  Params half = defaultParams();
   half.sim.ts = half.sim.cpg_dt = 0.00025;
-  Params fine;
+  Params fine = defaultParams();
   fine.sim.substeps = 10;
   for (const Params* p : {&half, &fine}) {
     const WalkResult r = walk(*p, duration, 1.0);
