@@ -17,6 +17,7 @@
 #include "gait/gait.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
+#include "io/walk_log.hpp"
 #include "robot/model.hpp"
 
 using namespace cpgwalk;
@@ -50,7 +51,7 @@ std::string num(double x) {
 CsvTable extract(const DataTable& log, const std::vector<std::string>& cols, double t_max,
                  size_t stride = 1) {
   CsvTable out(cols);
-  const auto& t = log.col("t");
+  const auto& t = log.col(walklog::time());
   std::vector<const std::vector<double>*> src;
   for (const auto& c : cols) src.push_back(&log.col(c));
   std::vector<double> row(cols.size());
@@ -67,18 +68,19 @@ std::string leftRightScript(const std::string& file, const std::string& left,
                             const std::string& title, double scale = 1.0) {
   return fmt::format(
       "set multiplot layout 2,1 title \"{0}\"\nset ylabel \"{1}\"\nset key top right\n"
-      "set xrange [0:{2}]\nplot {3} using \"t\":(column(\"{4}\")*{6}) with lines ls 1 title "
-      "'left'\nset xlabel 'time t [s]'\nplot {3} using \"t\":(column(\"{5}\")*{6}) with lines "
+      "set xrange [0:{2}]\nplot {3} using \"{7}\":(column(\"{4}\")*{6}) with lines ls 1 title "
+      "'left'\nset xlabel 'time t [s]'\nplot {3} using \"{7}\":(column(\"{5}\")*{6}) with lines "
       "ls 2 title 'right'\nunset multiplot\n",
-      title, ylabel, kShowSeconds, file, left, right, scale);
+      title, ylabel, kShowSeconds, file, left, right, scale, walklog::time());
 }
 
 // stick-figure segments of one log row in the x-z (side) or y-z (front) plane, as gnuplot
 // data blocks "a b" separated by blank lines; offset shifts the horizontal coordinate
 std::string stickFigure(const DataTable& log, size_t k, bool side, double offset) {
-  const char* h = side ? "_x" : "_y";
+  const int h = side ? 0 : 1;
   auto pt = [&](const std::string& n) {
-    return fmt::format("{},{}\n", log.col("p_" + n + h)[k] + offset, log.col("p_" + n + "_z")[k]);
+    return fmt::format("{},{}\n", log.col(walklog::point(n, h))[k] + offset,
+                       log.col(walklog::point(n, 2))[k]);
   };
   std::string out = pt("trunk_top") + pt("trunk_bottom") + "\n";
   for (const char* s : {"l_", "r_"}) {
@@ -315,18 +317,16 @@ plot NaN notitle
           e.render({stem, script, 6.5, 4.0});
         } else if (figure == "5") {
           // snapshots within the first two steps, evenly spaced in time
-          const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), p.ankle.contact_force,
-                                         calcTotalMass(p.body), p.sim.gravity, p.analysis.min_swing,
-                                         p.analysis.min_stance, p.analysis.stride_tolerance);
+          const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), calcGaitOptions(p));
           const double t_end = g.touchdowns.size() >= 2 ? g.touchdowns[1].t : 2.0;
           const int n = 9;
-          const auto& t = log.col("t");
+          const auto& t = log.col(walklog::time());
           std::string blocks;
           CsvTable tab({"t", "offset_m"});
           for (int i = 0; i < n; ++i) {
             const double ti = t_end * i / (n - 1);
             const size_t k = std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin();
-            const double offset = 0.12 * i - log.col("trunk_x")[k];
+            const double offset = 0.12 * i - log.col(walklog::trunk(walklog::kX))[k];
             blocks += stickFigure(log, std::min(k, log.rows() - 1), true, offset) + "\n";
             tab.addRow({t[k], offset});
           }
@@ -345,54 +345,50 @@ plot NaN notitle
               0.12 * (n - 1) + 0.1, labels, gpQuote(e.dataPath(stem + ".dat")));
           e.render({stem, script, 10.0, 3.2});
         } else if (figure == "6") {
-          std::vector<std::string> cols = {"t"};
-          for (const char* n : kOscNames) cols.push_back(std::string("theta_hat_") + n);
+          std::vector<std::string> cols = {walklog::time()};
+          for (int o = 0; o < 4; ++o) cols.push_back(walklog::thetaHat(o));
           e.writeTable(stem + ".csv", extract(log, cols, kShowSeconds));
           std::string script = fmt::format(
               "set multiplot layout 2,1 title 'neural activities of the CPG, θ̂ = y_e - y_f "
               "(reference = {} rad x θ̂)'\nset xrange [0:{}]\nset ylabel 'hip NO θ̂ [-]'\n"
-              "plot {} using \"t\":\"theta_hat_lh\" with lines ls 1 title 'left hip', '' using "
-              "\"t\":\"theta_hat_rh\" with lines ls 2 title 'right hip'\n"
+              "plot {2} using \"{4}\":\"{5}\" with lines ls 1 title 'left hip', '' using "
+              "\"{4}\":\"{6}\" with lines ls 2 title 'right hip'\n"
               "set xlabel 'time t [s]'\nset ylabel 'knee NO θ̂ [-]'\n"
-              "plot {} using \"t\":\"theta_hat_lk\" with lines ls 3 title 'left knee', '' using "
-              "\"t\":\"theta_hat_rk\" with lines ls 4 title 'right knee'\nunset multiplot\n",
-              num(p.torque.output_scale), kShowSeconds, file, file);
+              "plot {3} using \"{4}\":\"{7}\" with lines ls 3 title 'left knee', '' using "
+              "\"{4}\":\"{8}\" with lines ls 4 title 'right knee'\nunset multiplot\n",
+              num(p.torque.output_scale), kShowSeconds, file, file, walklog::time(),
+              walklog::thetaHat(kLeftHip), walklog::thetaHat(kRightHip),
+              walklog::thetaHat(kLeftKnee), walklog::thetaHat(kRightKnee));
           e.render({stem, script, 8.0, 5.0});
         } else if (figure == "7" || figure == "8" || figure == "9") {
-          const std::string j = figure == "7"   ? "hip_pitch"
-                                : figure == "8" ? "knee"
-                                                : "ankle_pitch";
+          const int j = figure == "7" ? kHipPitch : figure == "8" ? kKnee : kAnklePitch;
+          const std::string l = walklog::tau(legJoint(kLeft, j)),
+                            r = walklog::tau(legJoint(kRight, j));
           const std::string what = figure == "7" ? "hip joint torques (eq. 6)"
                                    : figure == "8"
                                        ? "knee joint torques (eq. 7)"
                                        : "ankle torques of the posture controller (eq. 10)";
-          e.writeTable(stem + ".csv",
-                       extract(log, {"t", "tau_l_" + j, "tau_r_" + j}, kShowSeconds));
-          e.render({stem, leftRightScript(file, "tau_l_" + j, "tau_r_" + j, "torque [N m]", what),
-                    8.0, 5.0});
+          e.writeTable(stem + ".csv", extract(log, {walklog::time(), l, r}, kShowSeconds));
+          e.render({stem, leftRightScript(file, l, r, "torque [N m]", what), 8.0, 5.0});
         } else if (figure == "10" || figure == "11" || figure == "12") {
-          const std::string j = figure == "10"   ? "hip_pitch"
-                                : figure == "11" ? "knee"
-                                                 : "ankle_pitch";
+          const int j = figure == "10" ? kHipPitch : figure == "11" ? kKnee : kAnklePitch;
+          const std::string l = walklog::q(legJoint(kLeft, j)), r = walklog::q(legJoint(kRight, j));
           const std::string what = figure == "10"   ? "hip joint angles (flexion > 0)"
                                    : figure == "11" ? "knee joint angles (flexion > 0)"
                                                     : "ankle joint angles (dorsiflexion > 0)";
-          e.writeTable(stem + ".csv", extract(log, {"t", "q_l_" + j, "q_r_" + j}, kShowSeconds));
-          e.render({stem,
-                    leftRightScript(file, "q_l_" + j, "q_r_" + j, "angle [deg]", what, 180 / M_PI),
-                    8.0, 5.0});
+          e.writeTable(stem + ".csv", extract(log, {walklog::time(), l, r}, kShowSeconds));
+          e.render({stem, leftRightScript(file, l, r, "angle [deg]", what, 180 / M_PI), 8.0, 5.0});
         } else if (figure == "13") {
           // hip phase portraits: the first seconds coloured by time, the last two cycles bold
-          const auto& t = log.col("t");
+          const auto& t = log.col(walklog::time());
           const double t_last = t.back();
-          const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), p.ankle.contact_force,
-                                         calcTotalMass(p.body), p.sim.gravity, p.analysis.min_swing,
-                                         p.analysis.min_stance, p.analysis.stride_tolerance);
+          const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), calcGaitOptions(p));
           const double cycle = g.stride_period_s > 0 ? g.stride_period_s : 1.0;
-          e.writeTable(stem + ".csv", extract(log,
-                                              {"t", "q_l_hip_pitch", "qd_l_hip_pitch",
-                                               "q_r_hip_pitch", "qd_r_hip_pitch"},
-                                              t_last));
+          e.writeTable(stem + ".csv",
+                       extract(log,
+                               {walklog::time(), walklog::q(kLHipPitch), walklog::qd(kLHipPitch),
+                                walklog::q(kRHipPitch), walklog::qd(kRHipPitch)},
+                               t_last));
           std::string script = fmt::format(
               "set multiplot layout 1,2 title 'hip phase portraits: the start (coloured by time) "
               "and the limit cycle of the last two strides (black)'\nset xlabel 'hip angle [deg]'\n"
@@ -400,30 +396,31 @@ plot NaN notitle
               "set palette defined (0 '#fde725', 0.5 '#21918c', 1 '#440154')\nset cbrange [0:{0}]\n"
               "set key top left\n",
               num(4 * cycle));
-          for (const char* sd : {"l", "r"}) {
+          for (int side : {kLeft, kRight}) {
+            const int j = legJoint(side, kHipPitch);
             script += fmt::format(
-                "set title '{0} hip'\nplot {1} using (column(\"q_{2}_hip_pitch\")*57.29578):"
-                "(column(\"t\") <= {3} ? column(\"qd_{2}_hip_pitch\")*57.29578 : 1/0):\"t\" with "
+                "set title '{0} hip'\nplot {1} using (column(\"{2}\")*57.29578):"
+                "(column(\"{6}\") <= {3} ? column(\"{5}\")*57.29578 : 1/0):\"{6}\" with "
                 "lines lc palette lw 1.2 title 'start', {1} using "
-                "(column(\"q_{2}_hip_pitch\")*57.29578):(column(\"t\") >= {4} ? "
-                "column(\"qd_{2}_hip_pitch\")*57.29578 : 1/0) with lines ls 7 lw 2.5 title "
+                "(column(\"{2}\")*57.29578):(column(\"{6}\") >= {4} ? "
+                "column(\"{5}\")*57.29578 : 1/0) with lines ls 7 lw 2.5 title "
                 "'last two strides', '+' using (0):(0) every ::0::0 with points pt 7 ps 1.2 lc "
                 "rgb '#D55E00' title 'origin (standing)'\n",
-                sd == std::string("l") ? "left" : "right", file, sd, num(4 * cycle),
-                num(t_last - 2 * cycle));
+                side == kLeft ? "left" : "right", file, walklog::q(j), num(4 * cycle),
+                num(t_last - 2 * cycle), walklog::qd(j), walklog::time());
           }
           script += "unset multiplot\n";
           e.render({stem, script, 10.0, 4.6});
         } else {  // animation: side and front view, following the trunk
           const double t_max = e.quick ? 0.5 : 8.0, frame_dt = 0.05;
-          const auto& t = log.col("t");
+          const auto& t = log.col(walklog::time());
           std::string frames;
           CsvTable tab({"frame", "t"});
           int n_frames = 0;
           for (double tf = 0; tf <= t_max + 1e-9; tf += frame_dt, ++n_frames) {
             const size_t k = std::min<size_t>(
                 std::lower_bound(t.begin(), t.end(), tf - 1e-9) - t.begin(), log.rows() - 1);
-            const double x0 = log.col("trunk_x")[k];
+            const double x0 = log.col(walklog::trunk(walklog::kX))[k];
             writeTextFile(
                 e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames)),
                 stickFigure(log, k, true, -x0) + "\n\n" + stickFigure(log, k, false, 0.0));

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gait/gait.hpp"
+#include "io/table.hpp"
 #include "sim/walker.hpp"
 
 using namespace cpgwalk;
@@ -66,4 +67,27 @@ TEST_CASE("the literal output scale falls, and the fall is a result with a compl
   CHECK_FALSE(r.reason.empty());
   // the log runs up to the fall, one row per sample
   CHECK(r.log.rows() == size_t(std::lround(r.t_end / p.sim.ts)) + 1);
+}
+
+TEST_CASE("the walk log reads back as the samples it was written from (one schema)") {
+  const Params p = defaultParams();
+  const WalkResult r = walk(p, 1.0, p.sim.ts);
+  const DataTable log = DataTable::parse(r.log.str(), "1 s walk");
+  REQUIRE(log.columns() == walkLogColumns(Walker(p).model()));
+  const auto back = calcGaitSamplesFromLog(log);
+  REQUIRE(back.size() == r.samples.size());
+  for (size_t k = 0; k < back.size(); k += 97) {
+    INFO("sample " << k);
+    CHECK(back[k].t == r.samples[k].t);
+    CHECK(back[k].x == r.samples[k].x);
+    CHECK(back[k].z == r.samples[k].z);
+    CHECK(back[k].roll == r.samples[k].roll);
+    CHECK(back[k].fn == r.samples[k].fn);
+    CHECK(back[k].slip == r.samples[k].slip);
+    CHECK(back[k].power == Approx(r.samples[k].power).margin(1e-12));
+  }
+  // the summary from the log equals the summary from the samples
+  const GaitSummary g = calcGaitSummary(back, calcGaitOptions(p));
+  CHECK(g.steps == r.gait.steps);
+  CHECK(g.distance_m == r.gait.distance_m);
 }

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "robot/model.hpp"
+#include "robot/joints.hpp"
 
 namespace cpgwalk {
 

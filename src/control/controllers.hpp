@@ -26,13 +26,14 @@
 
 #include "cpg/network.hpp"
 #include "params/params.hpp"
+#include "robot/joints.hpp"
 
 namespace cpgwalk {
 
 // what the controllers read at one sample
 struct RobotSample {
-  std::array<double, 10> q{};                        // joint angles, order of Joint [rad]
-  std::array<double, 10> qd{};                       // joint rates [rad/s]
+  std::array<double, kNumJoints> q{};                // joint angles, order of Joint [rad]
+  std::array<double, kNumJoints> qd{};               // joint rates [rad/s]
   double trunk_pitch = 0.0, trunk_pitch_rate = 0.0;  // [rad], [rad/s]
   double trunk_roll = 0.0, trunk_roll_rate = 0.0;    // [rad], [rad/s]
   std::array<double, 2> fn{};    // normal ground force under the left, right foot [N]
@@ -65,11 +66,11 @@ double calcAnkleRollTorque(const LateralParams& l, double q, double qd, double r
 class Controller {
  public:
   struct Output {
-    std::array<double, 10> tau{};       // joint torques to hold until the next sample [N m]
-    std::array<double, 4> theta_hat{};  // y_e - y_f after the update, lh lk rh rk [-]
-    std::array<double, 4> theta_ref{};  // reference angles of eqs. 6-7 [rad]
-    std::array<double, 2> ankle_ref{};  // eq. 11 [rad]
-    std::array<bool, 2> support{};      // which feet the posture controller treats as support
+    std::array<double, kNumJoints> tau{};  // joint torques to hold until the next sample [N m]
+    std::array<double, 4> theta_hat{};     // y_e - y_f after the update, lh lk rh rk [-]
+    std::array<double, 4> theta_ref{};     // reference angles of eqs. 6-7 [rad]
+    std::array<double, 2> ankle_ref{};     // eq. 11 [rad]
+    std::array<bool, 2> support{};         // which feet the posture controller treats as support
   };
 
   explicit Controller(const Params& p);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "io/table.hpp"
+#include "io/walk_log.hpp"
 
 namespace cpgwalk {
 
@@ -19,31 +20,38 @@ double median(std::vector<double> v) {
 }  // namespace
 
 std::vector<GaitSample> calcGaitSamplesFromLog(const DataTable& log) {
-  static const char* joints[] = {"l_hip_pitch",   "l_hip_roll",  "l_knee",     "l_ankle_pitch",
-                                 "l_ankle_roll",  "r_hip_pitch", "r_hip_roll", "r_knee",
-                                 "r_ankle_pitch", "r_ankle_roll"};
+  namespace wl = walklog;
+  const auto& t = log.col(wl::time());
+  std::array<const std::vector<double>*, wl::kNumTrunkCoords> trunk{};
+  for (int c = 0; c < wl::kNumTrunkCoords; ++c) trunk[c] = &log.col(wl::trunk(wl::TrunkCoord(c)));
   std::vector<GaitSample> out;
   out.reserve(log.rows());
   for (size_t k = 0; k < log.rows(); ++k) {
     double power = 0.0;
-    for (const char* j : joints)
-      power += std::fabs(log.col(std::string("tau_") + j)[k] * log.col(std::string("qd_") + j)[k]);
-    out.push_back({log.col("t")[k],
-                   log.col("trunk_x")[k],
-                   log.col("trunk_y")[k],
-                   log.col("trunk_z")[k],
-                   log.col("trunk_pitch")[k],
-                   log.col("trunk_roll")[k],
-                   {log.col("fn_l")[k], log.col("fn_r")[k]},
+    for (int j = 0; j < kNumJoints; ++j)
+      power += std::fabs(log.col(wl::tau(j))[k] * log.col(wl::qd(j))[k]);
+    out.push_back({t[k],
+                   (*trunk[wl::kX])[k],
+                   (*trunk[wl::kY])[k],
+                   (*trunk[wl::kZ])[k],
+                   (*trunk[wl::kPitch])[k],
+                   (*trunk[wl::kRoll])[k],
+                   {log.col(wl::fn(kLeft))[k], log.col(wl::fn(kRight))[k]},
                    power,
-                   {log.col("slip_l")[k], log.col("slip_r")[k]}});
+                   {log.col(wl::slip(kLeft))[k], log.col(wl::slip(kRight))[k]}});
   }
   return out;
 }
 
-GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, double contact_force,
-                            double total_mass, double gravity, double min_swing, double min_stance,
-                            double stride_tolerance) {
+GaitOptions calcGaitOptions(const Params& p) {
+  return {p.ankle.contact_force, calcTotalMass(p.body), p.sim.gravity,
+          p.analysis.min_swing,  p.analysis.min_stance, p.analysis.stride_tolerance};
+}
+
+GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, const GaitOptions& o) {
+  const double contact_force = o.contact_force, total_mass = o.total_mass, gravity = o.gravity;
+  const double min_swing = o.min_swing, min_stance = o.min_stance;
+  const double stride_tolerance = o.stride_tolerance;
   GaitSummary g;
   if (samples.size() < 2) return g;
   const GaitSample &first = samples.front(), &last = samples.back();

@@ -25,6 +25,8 @@
 #include <array>
 #include <vector>
 
+#include "params/params.hpp"
+
 namespace cpgwalk {
 
 struct GaitSample {
@@ -58,9 +60,21 @@ class DataTable;
 // the gait samples of a walk log written by `cpgwalk walk` (its rows, not every sample)
 std::vector<GaitSample> calcGaitSamplesFromLog(const DataTable& log);
 
-GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, double contact_force,
-                            double total_mass, double gravity, double min_swing, double min_stance,
-                            double stride_tolerance);
+// what the gait measures depend on, in SI units
+struct GaitOptions {
+  double contact_force;     // a foot is on the ground above this normal force [N]
+  double total_mass;        // robot mass, for the cost of transport [kg]
+  double gravity;           // [m/s^2]
+  double min_swing;         // shorter lifts of a foot are bounces [s]
+  double min_stance;        // shorter contacts are scuffs [s]
+  double stride_tolerance;  // entrained: stride periods within this fraction [-]
+};
+
+// the options of a walk with parameters p (ankle.contact_force, the body's mass, sim.gravity,
+// analysis.*): the one way to make them
+GaitOptions calcGaitOptions(const Params& p);
+
+GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, const GaitOptions& o);
 
 }  // namespace cpgwalk
 

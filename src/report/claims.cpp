@@ -8,6 +8,7 @@
 #include "cpg/analysis.hpp"
 #include "cpg/network.hpp"
 #include "io/output.hpp"
+#include "io/walk_log.hpp"
 
 namespace cpgwalk {
 
@@ -131,16 +132,14 @@ std::vector<Claim> evaluateClaims(const ClaimInputs& in) {
   try {
     const DataTable& w = *in.walk;
     const Params& p = in.params;
-    const auto& t = w.col("t");
+    const auto& t = w.col(walklog::time());
     const double t_end = need(t.back(), "walk end time");
     const bool completed = in.walk_completed;
-    const GaitSummary g = calcGaitSummary(
-        calcGaitSamplesFromLog(w), p.ankle.contact_force, calcTotalMass(p.body), p.sim.gravity,
-        p.analysis.min_swing, p.analysis.min_stance, p.analysis.stride_tolerance);
+    const GaitSummary g = calcGaitSummary(calcGaitSamplesFromLog(w), calcGaitOptions(p));
     const WalkVerdict wv = calcWalkVerdict(g, completed);
     const double drift_ratio = g.distance_m > 0 ? g.lateral_drift_m / g.distance_m : NAN;
     // cycles of the left hip NO output (C3, C7)
-    const auto periods = cyclePeriods(t, w.col("theta_hat_lh"));
+    const auto periods = cyclePeriods(t, w.col(walklog::thetaHat(kLeftHip)));
 
     {  // C1
       Claim c{"C1", "Sec. IV", "With the Table II parameters the robot walks continuously.",
@@ -233,13 +232,13 @@ std::vector<Claim> evaluateClaims(const ClaimInputs& in) {
               "is at round-off and the reference is the NO output itself (scale 1)"};
       double res = 0.0, ref_res = 0.0;
       const auto& tq = p.torque;
-      for (const char* sd : {"l", "r"}) {
-        const std::string s = sd;
-        const auto& th = w.col("theta_hat_" + s + "h");
-        const auto& ref = w.col("theta_ref_" + s + "h");
-        const auto& q = w.col("q_" + s + "_hip_pitch");
-        const auto& qd = w.col("qd_" + s + "_hip_pitch");
-        const auto& tau = w.col("tau_" + s + "_hip_pitch");
+      for (int side : {kLeft, kRight}) {
+        const int osc = side == kLeft ? kLeftHip : kRightHip, j = legJoint(side, kHipPitch);
+        const auto& th = w.col(walklog::thetaHat(osc));
+        const auto& ref = w.col(walklog::thetaRef(osc));
+        const auto& q = w.col(walklog::q(j));
+        const auto& qd = w.col(walklog::qd(j));
+        const auto& tau = w.col(walklog::tau(j));
         for (size_t k = 1; k < w.rows(); ++k) {
           res = std::max(res, std::fabs(tau[k] - (tq.kp_h * (ref[k] - q[k]) - tq.kd_h * qd[k])));
           const double r = std::clamp(tq.output_scale * th[k], -p.limits.hip, p.limits.hip);
@@ -271,7 +270,7 @@ std::vector<Claim> evaluateClaims(const ClaimInputs& in) {
       const double t1 = g.touchdowns.front().t;
       std::array<double, 2> ratio{};
       for (int side = 0; side < 2; ++side) {
-        const auto& tau = w.col(side == 0 ? "tau_l_ankle_pitch" : "tau_r_ankle_pitch");
+        const auto& tau = w.col(walklog::tau(legJoint(side, kAnklePitch)));
         double first = 0;
         for (size_t k = 0; k < w.rows() && t[k] <= t1; ++k)
           first = std::max(first, std::fabs(tau[k]));
@@ -322,15 +321,14 @@ std::vector<Claim> evaluateClaims(const ClaimInputs& in) {
       double T = 0;
       for (size_t i = per.size() - 10; i < per.size(); ++i) T += per[i] / 10;
       double start = 0, worst_hip = 0, worst_other = 0;
-      for (const char* j :
-           {"l_hip_pitch", "r_hip_pitch", "l_knee", "r_knee", "l_ankle_pitch", "r_ankle_pitch"}) {
-        const std::string s = j;
-        const double m = need(cycleMismatch(t, w.col("q_" + s), T), "cycle mismatch " + s);
-        const bool hip = s.find("hip") != std::string::npos;
+      for (int j : {kLHipPitch, kRHipPitch, kLKnee, kRKnee, kLAnklePitch, kRAnklePitch}) {
+        const auto& q = w.col(walklog::q(j));
+        const double m =
+            need(cycleMismatch(t, q, T), std::string("cycle mismatch ") + kJointNames[j]);
+        const bool hip = j == kLHipPitch || j == kRHipPitch;
         double& worst = hip ? worst_hip : worst_other;
         worst = std::max(worst, m);
-        if (hip)
-          start = std::max({start, std::fabs(w.col("q_" + s)[0]), std::fabs(w.col("qd_" + s)[0])});
+        if (hip) start = std::max({start, std::fabs(q[0]), std::fabs(w.col(walklog::qd(j))[0])});
       }
       c.measured = fmt::format(
           "start {:.1g}; last-cycle mismatch: hips {}, knees and ankles {} "

@@ -13,6 +13,7 @@
 #include <array>
 
 #include "params/params.hpp"
+#include "robot/joints.hpp"
 
 namespace cpgwalk {
 
@@ -41,7 +42,7 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   void setSwitches(const ForceSwitches& s) { switches_ = s; }
   const ForceSwitches& switches() const { return switches_; }
   // joint torques applied until the next call [N m], order of Joint
-  void setHeldTorques(const std::array<double, 10>& tau) { held_ = tau; }
+  void setHeldTorques(const std::array<double, kNumJoints>& tau) { held_ = tau; }
 
   // ground force under a foot; needs Stage::Velocity
   FootContact calcFootContact(const SimTK::State& s, int side) const;
@@ -58,7 +59,7 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
  private:
   const RobotModel& model_;
   ForceSwitches switches_;
-  std::array<double, 10> held_{};
+  std::array<double, kNumJoints> held_{};
 };
 
 }  // namespace cpgwalk

@@ -27,31 +27,9 @@
 #include <vector>
 
 #include "params/params.hpp"
+#include "robot/joints.hpp"
 
 namespace cpgwalk {
-
-// the ten actuated joints, in log-column order
-enum Joint : int {
-  kLHipPitch,
-  kLHipRoll,
-  kLKnee,
-  kLAnklePitch,
-  kLAnkleRoll,
-  kRHipPitch,
-  kRHipRoll,
-  kRKnee,
-  kRAnklePitch,
-  kRAnkleRoll,
-  kNumJoints
-};
-inline constexpr std::array<const char*, kNumJoints> kJointNames = {
-    "l_hip_pitch", "l_hip_roll", "l_knee", "l_ankle_pitch", "l_ankle_roll",
-    "r_hip_pitch", "r_hip_roll", "r_knee", "r_ankle_pitch", "r_ankle_roll"};
-enum Side : int { kLeft = 0, kRight = 1 };
-// first joint of a side's five (hip pitch); add 1..4 for hip roll, knee, ankle pitch, roll
-inline constexpr int legJoint(int side, int offset) {
-  return 5 * side + offset;
-}
 
 struct JointInfo {
   std::string name;

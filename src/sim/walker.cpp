@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cpgwalk/version.hpp"
+#include "io/walk_log.hpp"
 
 namespace cpgwalk {
 
@@ -20,6 +21,21 @@ double seconds(clock_type::duration d) {
 struct TrunkPose {
   SimTK::Vec3 p;
   double yaw, pitch, roll;
+  // in the order of walklog::TrunkCoord
+  double coord(int c) const {
+    switch (c) {
+      case walklog::kX:
+      case walklog::kY:
+      case walklog::kZ:
+        return p[c];
+      case walklog::kPitch:
+        return pitch;
+      case walklog::kRoll:
+        return roll;
+      default:
+        return yaw;
+    }
+  }
 };
 
 TrunkPose calcTrunkPose(const RobotModel& m, const SimTK::State& s) {
@@ -49,19 +65,68 @@ const char* outcomeName(Outcome o) {
   return "?";
 }
 
-std::vector<std::string> walkLogColumns(const RobotModel& m) {
-  std::vector<std::string> c = {"t",           "trunk_x",    "trunk_y",  "trunk_z",
-                                "trunk_pitch", "trunk_roll", "trunk_yaw"};
-  for (const char* j : kJointNames)
-    for (const char* v : {"q_", "qd_", "tau_"}) c.push_back(std::string(v) + j);
-  for (const char* n : kOscNames) c.push_back(std::string("theta_hat_") + n);
-  for (const char* n : kOscNames) c.push_back(std::string("theta_ref_") + n);
-  for (const char* x :
-       {"ankle_ref_l", "ankle_ref_r", "fn_l", "fn_r", "slip_l", "slip_r", "support_l", "support_r"})
-    c.push_back(x);
-  for (const auto& n : m.skeletonNames())
-    for (const char* a : {"_x", "_y", "_z"}) c.push_back("p_" + n + a);
+namespace {
+
+// what one row of the log is made from
+struct LogInputs {
+  double t;
+  const TrunkPose& pose;
+  const RobotSample& smp;
+  const Controller::Output& out;
+  const std::vector<SimTK::Vec3>& skeleton;
+};
+
+// one column: its name and how its value is read from the inputs (index: joint, side, ...)
+struct LogColumn {
+  std::string name;
+  double (*get)(const LogInputs&, int index);
+  int index;
+};
+
+// the walk log's columns in order: the header and every row come from this one list
+std::vector<LogColumn> walkLogSchema(const RobotModel& m) {
+  namespace wl = walklog;
+  std::vector<LogColumn> c;
+  c.push_back({wl::time(), [](const LogInputs& in, int) { return in.t; }, 0});
+  for (int a = 0; a < wl::kNumTrunkCoords; ++a)
+    c.push_back({wl::trunk(wl::TrunkCoord(a)),
+                 [](const LogInputs& in, int i) { return in.pose.coord(i); }, a});
+  for (int j = 0; j < kNumJoints; ++j) {
+    c.push_back({wl::q(j), [](const LogInputs& in, int i) { return in.smp.q[i]; }, j});
+    c.push_back({wl::qd(j), [](const LogInputs& in, int i) { return in.smp.qd[i]; }, j});
+    c.push_back({wl::tau(j), [](const LogInputs& in, int i) { return in.out.tau[i]; }, j});
+  }
+  for (int o = 0; o < 4; ++o)
+    c.push_back(
+        {wl::thetaHat(o), [](const LogInputs& in, int i) { return in.out.theta_hat[i]; }, o});
+  for (int o = 0; o < 4; ++o)
+    c.push_back(
+        {wl::thetaRef(o), [](const LogInputs& in, int i) { return in.out.theta_ref[i]; }, o});
+  for (int sd : {kLeft, kRight})
+    c.push_back(
+        {wl::ankleRef(sd), [](const LogInputs& in, int i) { return in.out.ankle_ref[i]; }, sd});
+  for (int sd : {kLeft, kRight})
+    c.push_back({wl::fn(sd), [](const LogInputs& in, int i) { return in.smp.fn[i]; }, sd});
+  for (int sd : {kLeft, kRight})
+    c.push_back({wl::slip(sd), [](const LogInputs& in, int i) { return in.smp.slip[i]; }, sd});
+  for (int sd : {kLeft, kRight})
+    c.push_back({wl::support(sd),
+                 [](const LogInputs& in, int i) { return double(in.out.support[i]); }, sd});
+  const auto& names = m.skeletonNames();
+  for (size_t n = 0; n < names.size(); ++n)
+    for (int a = 0; a < 3; ++a)
+      c.push_back({wl::point(names[n], a),
+                   [](const LogInputs& in, int i) { return in.skeleton[i / 3][i % 3]; },
+                   int(3 * n + a)});
   return c;
+}
+
+}  // namespace
+
+std::vector<std::string> walkLogColumns(const RobotModel& m) {
+  std::vector<std::string> names;
+  for (const auto& c : walkLogSchema(m)) names.push_back(c.name);
+  return names;
 }
 
 Walker::Walker(const Params& p) : p_(p), model_(std::make_unique<RobotModel>(p)) {}
@@ -100,6 +165,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
   integ.initialize(s);
 
   WalkResult res;
+  const std::vector<LogColumn> schema = walkLogSchema(*model_);
   res.log = CsvTable(walkLogColumns(*model_));
   const double ts = p_.sim.ts;
   const long n_samples = std::lround(opts.duration / ts);
@@ -133,21 +199,9 @@ WalkResult Walker::run(const WalkOptions& opts) {
     res.samples.push_back({t, pose.p[0], pose.p[1], pose.p[2], pose.pitch, pose.roll, smp.fn,
                            opts.switches.actuation ? power : 0.0, smp.slip});
     if (k % log_stride == 0) {
-      size_t c = 0;
-      for (double v : {t, pose.p[0], pose.p[1], pose.p[2], pose.pitch, pose.roll, pose.yaw})
-        row[c++] = v;
-      for (int j = 0; j < kNumJoints; ++j) {
-        row[c++] = smp.q[j];
-        row[c++] = smp.qd[j];
-        row[c++] = out.tau[j];
-      }
-      for (double v : out.theta_hat) row[c++] = v;
-      for (double v : out.theta_ref) row[c++] = v;
-      for (double v : {out.ankle_ref[0], out.ankle_ref[1], smp.fn[0], smp.fn[1], smp.slip[0],
-                       smp.slip[1], double(out.support[0]), double(out.support[1])})
-        row[c++] = v;
-      for (const auto& p : model_->calcSkeleton(s))
-        for (int a = 0; a < 3; ++a) row[c++] = p[a];
+      const std::vector<SimTK::Vec3> skeleton = model_->calcSkeleton(s);
+      const LogInputs in{t, pose, smp, out, skeleton};
+      for (size_t c = 0; c < schema.size(); ++c) row[c] = schema[c].get(in, schema[c].index);
       res.log.addRow(row);
     }
     // falls end the walk after their sample is logged
@@ -180,9 +234,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
     res.wall_dynamics_s += seconds(clock_type::now() - t1);
     ++res.samples_run;
   }
-  res.gait =
-      calcGaitSummary(res.samples, p_.ankle.contact_force, model_->calcTotalMass(), p_.sim.gravity,
-                      p_.analysis.min_swing, p_.analysis.min_stance, p_.analysis.stride_tolerance);
+  res.gait = calcGaitSummary(res.samples, calcGaitOptions(p_));
   res.wall_s = seconds(clock_type::now() - t_start);
   return res;
 }

@@ -1,0 +1,63 @@
+#pragma once
+// The walk log (data/walk.csv): the name of every column, spelled once. The writer
+// (walkLogSchema in sim/walker.cpp) builds the header and fills each row from these names;
+// every reader (gait, report, experiments) asks for a column by the same function, so a
+// renamed or added column is one change.
+
+#include <string>
+
+#include "params/params.hpp"
+#include "robot/joints.hpp"
+
+namespace cpgwalk::walklog {
+
+// trunk centre position and orientation (Z-Y-X body angles)
+enum TrunkCoord : int { kX, kY, kZ, kPitch, kRoll, kYaw, kNumTrunkCoords };
+
+inline std::string time() {
+  return "t";
+}
+inline std::string trunk(TrunkCoord c) {
+  static const char* const names[] = {"x", "y", "z", "pitch", "roll", "yaw"};
+  return std::string("trunk_") + names[c];
+}
+// joint angle [rad], rate [rad/s] and held torque [N m]
+inline std::string q(int joint) {
+  return std::string("q_") + kJointNames[joint];
+}
+inline std::string qd(int joint) {
+  return std::string("qd_") + kJointNames[joint];
+}
+inline std::string tau(int joint) {
+  return std::string("tau_") + kJointNames[joint];
+}
+// NO output y_e - y_f and the reference angle of eqs. 6-7 of an oscillator [rad]
+inline std::string thetaHat(int osc) {
+  return std::string("theta_hat_") + kOscNames[osc];
+}
+inline std::string thetaRef(int osc) {
+  return std::string("theta_ref_") + kOscNames[osc];
+}
+// per foot: eq. 11's reference [rad], normal force [N], slip speed [m/s], support flag [0/1]
+inline std::string sideSuffix(int side) {
+  return side == kLeft ? "_l" : "_r";
+}
+inline std::string ankleRef(int side) {
+  return "ankle_ref" + sideSuffix(side);
+}
+inline std::string fn(int side) {
+  return "fn" + sideSuffix(side);
+}
+inline std::string slip(int side) {
+  return "slip" + sideSuffix(side);
+}
+inline std::string support(int side) {
+  return "support" + sideSuffix(side);
+}
+// a skeleton point (RobotModel::skeletonNames) [m]; axis 0, 1, 2 = x, y, z
+inline std::string point(const std::string& name, int axis) {
+  static const char* const axes[] = {"_x", "_y", "_z"};
+  return "p_" + name + axes[axis];
+}
+
+}  // namespace cpgwalk::walklog
