@@ -8,6 +8,9 @@
 #   make bench     speed benchmarks
 #   make clean     remove build/
 
+# no "Entering directory" lines from the nested makes of the CMake build
+MAKEFLAGS += --no-print-directory
+
 BUILD   ?= build
 JOBS    ?= 2
 EXP     := $(BUILD)/experiments
@@ -66,7 +69,7 @@ test: build
 
 figures: build
 	@$(MAKE) --no-print-directory figure-files paper/claims.md
-	@echo "figures: $$(ls figures/*.png | wc -l) figures (PDF + PNG) and $$(ls figures/*.gif | wc -l) animation in figures/, their data in data/"
+	@echo "figures: $(words $(filter %.png,$(FIGURES))) figures (PDF + PNG) and $(words $(filter %.gif,$(FIGURES))) animation in figures/, their data in data/"
 
 figure-files: $(FIGURES)
 

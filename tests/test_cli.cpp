@@ -92,6 +92,21 @@ TEST_CASE("a log interval that is no multiple of the step is rejected, not round
   CHECK_FALSE(fs::exists(out));
 }
 
+TEST_CASE("a mistyped subcommand names the closest one") {
+  const std::string cmd = std::string(CPGWALK_BINARY) + " wlak 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  REQUIRE(pipe);
+  char buf[512] = {};
+  const std::string text(buf, fread(buf, 1, sizeof buf - 1, pipe));
+  const int status = pclose(pipe);
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK(text ==
+        "cpgwalk: unknown subcommand 'wlak'; did you mean 'walk'? (subcommands: cpg, "
+        "params, walk, info)\n");
+  CHECK(run("walk --help") == 0);
+  CHECK(run("--version") == 0);
+}
+
 TEST_CASE("cpgwalk params prints the resolved set with an override applied") {
   fs::create_directories(kTmp);
   const fs::path out = kTmp / "resolved.toml";

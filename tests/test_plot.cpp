@@ -17,6 +17,9 @@ TEST_CASE("a figure renders to PDF and PNG, a broken script throws and writes no
                   PlotError);
   CHECK_FALSE(fs::exists(dir / "broken.pdf"));
   CHECK_FALSE(fs::exists(dir / "broken.png"));
+  // gnuplot's exit status decides, not the words it prints
+  renderFigure(dir, {"says", "print 'an error bar of 1 %'\nplot sin(x)\n", 3.0, 2.0});
+  CHECK(fs::file_size(dir / "says.png") > 1000);
   for (const auto& e : fs::directory_iterator(dir))
     CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
 }

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "plot/figure.hpp"
 
@@ -60,7 +62,46 @@ int runGuarded(const std::string& program, const std::function<int()>& fn) {
   }
 }
 
+namespace {
+
+// edit distance between two words (insertions, deletions, substitutions, transpositions)
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+std::string unknownSubcommandMessage(const CLI::App& app, const std::string& word) {
+  const auto subs = app.get_subcommands([](const CLI::App*) { return true; });
+  if (subs.empty() || word.empty() || word[0] == '-') return "";
+  std::string names, best;
+  size_t best_d = word.size();
+  for (const CLI::App* s : subs) {
+    if (s->get_name() == word) return "";
+    names += (names.empty() ? "" : ", ") + s->get_name();
+    const size_t d = editDistance(word, s->get_name());
+    if (d < best_d) best_d = d, best = s->get_name();
+  }
+  const std::string hint = best.empty() || best_d > 2 ? "" : "; did you mean '" + best + "'?";
+  return fmt::format("unknown subcommand '{}'{} (subcommands: {})", word, hint, names);
+}
+
 int parseAndRun(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  if (argc > 1)
+    if (const std::string m = unknownSubcommandMessage(app, argv[1]); !m.empty()) {
+      fmt::print(stderr, "{}: {}\n", app.get_name(), m);
+      return 2;
+    }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -36,6 +36,10 @@ extern const CLI::Validator kFinite;
 // Runs fn, printing "<program>: <message>" for errors; returns the exit status.
 int runGuarded(const std::string& program, const std::function<int()>& fn);
 
+// for a program with subcommands: "" when `word` is one of them or an option, else
+// "unknown subcommand 'wlak'; did you mean 'walk'? (subcommands: ...)"
+std::string unknownSubcommandMessage(const CLI::App& app, const std::string& word);
+
 // Parses argv with CLI11 and then runs body() guarded; the usual main() of a program.
 int parseAndRun(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 

@@ -41,16 +41,7 @@ OscillationStats calcOscillationStats(const std::vector<double>& t, const std::v
       s.crossings.push_back(t[k - 1] + a * (t[k] - t[k - 1]));
     }
   s.cycles = s.crossings.size() >= 2 ? int(s.crossings.size()) - 1 : 0;
-  if (s.cycles >= 1) {
-    double dmin = 1e300, dmax = 0.0;
-    for (size_t i = 1; i < s.crossings.size(); ++i) {
-      const double d = s.crossings[i] - s.crossings[i - 1];
-      dmin = std::min(dmin, d);
-      dmax = std::max(dmax, d);
-    }
-    s.period = (s.crossings.back() - s.crossings.front()) / s.cycles;
-    s.period_spread = dmax - dmin;
-  }
+  if (s.cycles >= 1) s.period = (s.crossings.back() - s.crossings.front()) / s.cycles;
   s.oscillating = s.cycles >= 2 && s.amplitude > amplitude_min;
   return s;
 }

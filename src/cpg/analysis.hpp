@@ -24,7 +24,6 @@ double calcMatsuokaFrequency(double w_ef, double beta, double tau, double tau_ad
 struct OscillationStats {
   bool oscillating = false;       // at least 3 upward crossings and amplitude above the threshold
   double period = 0.0;            // mean time between upward crossings of the mean [s]
-  double period_spread = 0.0;     // (max - min) of those intervals [s]
   double amplitude = 0.0;         // (max - min) / 2 over the window [same unit as x]
   double mean = 0.0;              // mean over the window
   int cycles = 0;                 // number of complete cycles in the window

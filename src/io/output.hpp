@@ -29,7 +29,6 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ostream& stream() { return out_; }
-  const std::filesystem::path& tempPath() const { return tmp_; }
   // flushes, checks the stream and renames the temporary onto the target; throws OutputError
   void commit();
 

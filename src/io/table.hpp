@@ -17,7 +17,6 @@ class DataTable {
 
   size_t rows() const { return rows_; }
   const std::vector<std::string>& columns() const { return names_; }
-  bool has(const std::string& column) const { return index_.count(column) > 0; }
   // a column by name; throws OutputError naming the file and the column
   const std::vector<double>& col(const std::string& column) const;
 

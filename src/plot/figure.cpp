@@ -60,8 +60,8 @@ void renderOne(const fs::path& target, const std::string& terminal, const Figure
   fs::remove(log, ec);
   fs::remove(status, ec);
   const std::string text = messages.str();
-  const bool failed = exit_status != 0 || text.find("rror") != std::string::npos ||
-                      !fs::exists(tmp) || fs::file_size(tmp, ec) == 0;
+  // gnuplot's exit status says whether it failed (its text may mention "error" harmlessly)
+  const bool failed = exit_status != 0 || !fs::exists(tmp) || fs::file_size(tmp, ec) == 0;
   if (failed) {
     fs::remove(tmp, ec);
     throw PlotError(fmt::format("{}: gnuplot failed: {}", target.string(),

@@ -51,7 +51,6 @@ class RobotModel {
 
   const Params& params() const { return p_; }
   const SimTK::MultibodySystem& system() const { return system_; }
-  SimTK::MultibodySystem& updSystem() { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   RobotForces& forces() const { return *forces_; }
 
