@@ -20,12 +20,11 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <random>
-#include <thread>
 
+#include "app/parallel.hpp"
 #include "gait/gait.hpp"
 #include "harness.hpp"
 #include "sim/walker.hpp"
@@ -85,24 +84,18 @@ Params applyCandidate(const Params& base, const std::vector<double>& x) {
 }
 
 void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double duration, int threads) {
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t i; (i = next++) < batch.size();) {
-      Evaluation& e = batch[i];
-      Walker w(applyCandidate(base, e.x));
-      WalkOptions o(base);
-      o.duration = duration;
-      o.log_every = duration;  // the log is not needed
-      e.result = w.run(o);
-      e.result.log = CsvTable({});
-      e.result.samples.clear();
-      e.score = calcWalkScore(e.result.gait, e.result.outcome == Outcome::kCompleted,
-                              e.result.t_end, duration);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  runParallel(batch.size(), threads, [&](size_t i) {
+    Evaluation& e = batch[i];
+    Walker w(applyCandidate(base, e.x));
+    WalkOptions o(base);
+    o.duration = duration;
+    o.log_every = duration;  // the log is not needed
+    e.result = w.run(o);
+    e.result.log = CsvTable({});
+    e.result.samples.clear();
+    e.score = calcWalkScore(e.result.gait, e.result.outcome == Outcome::kCompleted, e.result.t_end,
+                            duration);
+  });
 }
 
 }  // namespace

@@ -15,9 +15,7 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
-#include <thread>
-
+#include "app/parallel.hpp"
 #include "gait/gait.hpp"
 #include "harness.hpp"
 #include "sim/walker.hpp"
@@ -47,19 +45,13 @@ int main(int argc, char** argv) {
           params.push_back(p);
         }
         std::vector<WalkResult> results(kVariants.size());
-        std::atomic<size_t> next{0};
-        auto worker = [&] {
-          for (size_t i; (i = next++) < kVariants.size();) {
-            Walker w(params[i]);
-            WalkOptions o(params[i]);
-            o.duration = duration;
-            o.log_every = 0.01;
-            results[i] = w.run(o);
-          }
-        };
-        std::vector<std::thread> pool;
-        for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-        for (auto& t : pool) t.join();
+        runParallel(kVariants.size(), threads, [&](size_t i) {
+          Walker w(params[i]);
+          WalkOptions o(params[i]);
+          o.duration = duration;
+          o.log_every = 0.01;
+          results[i] = w.run(o);
+        });
 
         CsvTable table({"variant", "completed", "fell", "t_end", "distance_m", "speed_mps",
                         "flight_fraction", "steps", "stride_period_s", "entrainment_step",

@@ -7,6 +7,7 @@
 #include <random>
 #include <type_traits>
 
+#include "app/parallel.hpp"
 #include "params/params.hpp"
 #include "sim/walker.hpp"
 
@@ -75,4 +76,17 @@ TEST_CASE("random parameter sets end in a clean rejection or an outcome, never a
   CHECK(rejected > 20);
   CHECK(completed > 20);
   WARN(fmt::format("{} rejected, {} completed, {} fell or diverged", rejected, completed, ended));
+}
+
+TEST_CASE("an exception in a worker thread reaches the caller, after every thread joined") {
+  std::atomic<int> done{0};
+  auto job = [&](size_t i) {
+    if (i == 3) throw ParamError("job 3 failed");
+    ++done;
+  };
+  CHECK_THROWS_WITH(runParallel(8, 2, job), "job 3 failed");
+  CHECK(done < 8);
+  std::vector<int> out(50);
+  runParallel(out.size(), 3, [&](size_t i) { out[i] = int(i) * 2; });
+  for (size_t i = 0; i < out.size(); ++i) CHECK(out[i] == int(i) * 2);
 }
