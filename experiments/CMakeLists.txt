@@ -20,7 +20,18 @@ add_test(NAME experiment.paper_figures.walk
          COMMAND cpgwalk walk --duration 4 --quiet --out ${tmp}/data/walk.csv
                  --summary ${tmp}/data/walk-summary.json)
 set_tests_properties(experiment.paper_figures.walk PROPERTIES FIXTURES_SETUP short_walk)
-foreach(fig 1 2 3 4 5 6 7 8 9 10 11 12 13 animation)
+# the figure ids, read from the registry in paper_figures.cpp (paperFigures): one place
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/paper_figures.cpp PAPER_FIGURE_ENTRIES
+     REGEX "^ *{\"[^\"]+\", \"[^\"]+\", (true|false), [A-Za-z]+},$")
+set(PAPER_FIGURE_IDS "")
+foreach(entry ${PAPER_FIGURE_ENTRIES})
+  string(REGEX REPLACE "^ *{\"([^\"]+)\".*" "\\1" id "${entry}")
+  list(APPEND PAPER_FIGURE_IDS ${id})
+endforeach()
+add_test(NAME experiment.paper_figures.registry
+         COMMAND paper_figures --check-makefile ${CMAKE_SOURCE_DIR}/Makefile
+                 --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
+foreach(fig ${PAPER_FIGURE_IDS})
   add_test(NAME experiment.paper_figures.${fig}
            COMMAND paper_figures --quick --figure ${fig} --walk ${tmp}/data/walk.csv
                    --data-dir ${tmp}/data --fig-dir ${tmp}/figures)

@@ -12,6 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <regex>
+#include <set>
+#include <sstream>
 
 #include "cpg/network.hpp"
 #include "gait/gait.hpp"
@@ -25,20 +28,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::map<std::string, std::string> kStems = {{"1", "fig01-neural-oscillator"},
-                                                   {"2", "fig02-single-joint"},
-                                                   {"3", "fig03-robot-structure"},
-                                                   {"4", "fig04-cpg-network"},
-                                                   {"5", "fig05-snapshots"},
-                                                   {"6", "fig06-neural-activity"},
-                                                   {"7", "fig07-hip-torques"},
-                                                   {"8", "fig08-knee-torques"},
-                                                   {"9", "fig09-ankle-torques"},
-                                                   {"10", "fig10-hip-angles"},
-                                                   {"11", "fig11-knee-angles"},
-                                                   {"12", "fig12-ankle-angles"},
-                                                   {"13", "fig13-hip-phase-portraits"},
-                                                   {"animation", "walk-animation"}};
+// what a figure function gets: the experiment, its parameters, the main walk's log (empty for
+// the figures that do not read it), the output stem, the quoted data file and the figure id
+struct FigureContext {
+  Experiment& e;
+  const Params& p;
+  const DataTable& log;
+  const std::string stem, file, figure;
+};
 
 // the part of the walk shown in the time-series figures (the start-up and the settled gait)
 constexpr double kShowSeconds = 10.0;
@@ -94,40 +91,15 @@ std::string stickFigure(const DataTable& log, size_t k, bool side, double offset
 // the frame of the drawn diagrams (figures 1, 2, 4): no axes, equal scales
 constexpr const char* kDiagram = "unset border\nunset tics\nunset key\nset size ratio -1\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::string figure, walk_file = "data/walk.csv";
-  return runExperiment(
-      argc, argv, "paper_figures", "the figures of the paper, regenerated",
-      [&](CLI::App& app) {
-        app.add_option("--figure", figure, "1 .. 13 or animation")
-            ->required()
-            ->check(CLI::IsMember([] {
-              std::vector<std::string> k;
-              for (const auto& [n, s] : kStems) k.push_back(n);
-              return k;
-            }()));
-        app.add_option("--walk", walk_file, "log of the main walk (cpgwalk walk --out)")
-            ->capture_default_str();
-      },
-      [&](Experiment& e) {
-        const std::string stem = kStems.at(figure);
-        const fs::path data = e.dataPath(stem + ".csv");
-        const std::string file = gpQuote(data);
-        const Params& p = e.params;
-        const bool needs_walk = figure != "1" && figure != "2" && figure != "3" && figure != "4";
-        DataTable log;
-        if (needs_walk) log = DataTable::read(walk_file);
-
-        if (figure == "1") {
-          // a neural oscillator: extensor and flexor, mutual inhibition, adaptation, inputs
-          const auto& c = p.cpg;
-          CsvTable t({"u0", "beta", "tau_s", "tau_adapt_s", "w_ef"});
-          t.addRow({c.u0, c.beta, c.tau, c.tau_adapt, c.w_ef});
-          e.writeTable(stem + ".csv", t);
-          const std::string script = fmt::format(
-              R"gp({diagram}set xrange [0:12]
+void drawOscillator(const FigureContext& ctx) {
+  auto& [e, p, log, stem, file, figure] = ctx;
+  // a neural oscillator: extensor and flexor, mutual inhibition, adaptation, inputs
+  const auto& c = p.cpg;
+  CsvTable t({"u0", "beta", "tau_s", "tau_adapt_s", "w_ef"});
+  t.addRow({c.u0, c.beta, c.tau, c.tau_adapt, c.w_ef});
+  e.writeTable(stem + ".csv", t);
+  const std::string script = fmt::format(
+      R"gp({diagram}set xrange [0:12]
 set yrange [0:7]
 set object 1 circle at 3.5,3.5 size 1.1 fc rgb '#0072B2' fs transparent solid 0.25 border lc rgb '#0072B2'
 set object 2 circle at 8.5,3.5 size 1.1 fc rgb '#D55E00' fs transparent solid 0.25 border lc rgb '#D55E00'
@@ -157,18 +129,21 @@ set label 7 "sensory feedback feed_e, feed_f (eqs. 4-5) and inhibition from othe
 set label 8 "{{/Symbol t}} = {tau} s (membrane), {{/Symbol t}}' = {tau_adapt} s (adaptation); output θ̂ = y_e - y_f, y = max(0, u)" at 6,5.6 center
 plot NaN notitle
 )gp",
-              fmt::arg("diagram", kDiagram), fmt::arg("w_ef", num(c.w_ef)),
-              fmt::arg("u0", num(c.u0)), fmt::arg("beta", num(c.beta)), fmt::arg("tau", num(c.tau)),
-              fmt::arg("tau_adapt", num(c.tau_adapt)));
-          e.render({stem, script, 7.5, 4.4});
-        } else if (figure == "2") {
-          // one joint: NO -> torque generator -> joint, joint angle fed back
-          const auto& t = p.torque;
-          CsvTable tab({"kp_h", "kd_h", "output_scale", "k_h"});
-          tab.addRow({t.kp_h, t.kd_h, t.output_scale, p.feedback.k_h});
-          e.writeTable(stem + ".csv", tab);
-          const std::string script = fmt::format(
-              R"gp({diagram}set xrange [0:14]
+      fmt::arg("diagram", kDiagram), fmt::arg("w_ef", num(c.w_ef)), fmt::arg("u0", num(c.u0)),
+      fmt::arg("beta", num(c.beta)), fmt::arg("tau", num(c.tau)),
+      fmt::arg("tau_adapt", num(c.tau_adapt)));
+  e.render({stem, script, 7.5, 4.4});
+}
+
+void drawSingleJoint(const FigureContext& ctx) {
+  auto& [e, p, log, stem, file, figure] = ctx;
+  // one joint: NO -> torque generator -> joint, joint angle fed back
+  const auto& t = p.torque;
+  CsvTable tab({"kp_h", "kd_h", "output_scale", "k_h"});
+  tab.addRow({t.kp_h, t.kd_h, t.output_scale, p.feedback.k_h});
+  e.writeTable(stem + ".csv", tab);
+  const std::string script = fmt::format(
+      R"gp({diagram}set xrange [0:14]
 set yrange [0:6]
 set object 1 rect from 0.5,2.5 to 3.5,4.5 fc rgb '#0072B2' fs transparent solid 0.2 border lc rgb '#0072B2'
 set label 1 "neural\noscillator\n(eqs. 1-3)" at 2,3.5 center
@@ -188,263 +163,395 @@ set label 5 "stretch reflex feed = ±k_h (θ - θ_0), k_h = {kh} (eq. 4)" at 7,0
 set arrow 8 from 12.2,1.6 to 12.2,0.8 nohead lw 1 dt 2
 plot NaN notitle
 )gp",
-              fmt::arg("diagram", kDiagram), fmt::arg("kp", num(t.kp_h)),
-              fmt::arg("kd", num(t.kd_h)), fmt::arg("scale", num(t.output_scale)),
-              fmt::arg("kh", num(p.feedback.k_h)));
-          e.render({stem, script, 7.5, 3.4});
-        } else if (figure == "3") {
-          // the robot as Simbody builds it: links between the skeleton points, joint axes
-          const RobotModel model(p);
-          SimTK::State s = model.makeInitialState();
-          const auto pts = model.calcSkeleton(s);
-          const auto& names = model.skeletonNames();
-          CsvTable tab({"point", "x", "y", "z"});
-          for (size_t i = 0; i < pts.size(); ++i)
-            tab.addRow({double(i), pts[i][0], pts[i][1], pts[i][2]});
-          e.writeTable(stem + ".csv", tab);
-          auto at = [&](const std::string& n) {
-            return pts[std::find(names.begin(), names.end(), n) - names.begin()];
-          };
-          std::string segs_side, segs_front;
-          auto seg = [&](const std::string& a, const std::string& b) {
-            const auto pa = at(a), pb = at(b);
-            segs_side += fmt::format("{},{}\n{},{}\n\n", pa[0], pa[2], pb[0], pb[2]);
-            segs_front += fmt::format("{},{}\n{},{}\n\n", pa[1], pa[2], pb[1], pb[2]);
-          };
-          seg("trunk_top", "trunk_bottom");
-          for (const char* sd : {"l_", "r_"}) {
-            const std::string d = sd;
-            seg("trunk_bottom", d + "hip");
-            seg(d + "hip", d + "knee");
-            seg(d + "knee", d + "ankle");
-            seg(d + "ankle", d + "heel");
-            seg(d + "heel", d + "toe");
-            seg(d + "toe", d + "ankle");
-          }
-          // each joint's axis (at q = 0 every body is aligned with the ground frame): an arrow
-          // where the axis lies in the view's plane, a ring where it points out of it
-          std::string side_marks, front_marks;
-          int id = 1;
-          for (int j = 0; j < kNumJoints; ++j) {
-            const JointInfo& ji = model.joint(j);
-            const std::string sd = j < 5 ? "l_" : "r_";
-            const std::string where = ji.name.find("hip") != std::string::npos    ? "hip"
-                                      : ji.name.find("knee") != std::string::npos ? "knee"
-                                                                                  : "ankle";
-            const auto o = at(sd + where);
-            const auto a = 0.03 * ji.axis_in_parent;
-            const bool pitch = std::fabs(a[1]) > 0;
-            const std::string arrow = "front head filled size 0.008,25";
-            std::string& in_plane = pitch ? front_marks : side_marks;
-            std::string& out_of_plane = pitch ? side_marks : front_marks;
-            const double h0 = pitch ? o[1] : o[0], h1 = pitch ? o[1] + a[1] : o[0] + a[0];
-            in_plane += fmt::format("set arrow {} from {},{} to {},{} {} lc rgb '{}' lw 1.8\n",
-                                    id++, h0, o[2], h1, o[2], arrow, pitch ? "#009E73" : "#D55E00");
-            out_of_plane += fmt::format(
-                "set object {} circle at {},{} size 0.006 fs empty border lc rgb '{}' lw 1.5 "
-                "front\n",
-                id++, pitch ? o[0] : o[1], o[2], pitch ? "#009E73" : "#D55E00");
-            if (j < 5) {
-              const std::string lim = std::isfinite(ji.upper) ? fmt::format("{:.0f} .. {:.0f} deg",
-                                                                            ji.lower * 180 / M_PI,
-                                                                            ji.upper * 180 / M_PI)
-                                                              : "no limit";
-              const double dz = ji.name.find("roll") != std::string::npos ? -0.012 : 0.006;
-              front_marks +=
-                  fmt::format("set label {} '{} ({})' at {},{} font ',7' noenhanced front\n", id++,
-                              ji.name, lim, o[1] + 0.045, o[2] + dz);
-            }
-          }
-          writeTextFile(e.dataPath(stem + "-side.dat"), segs_side);
-          writeTextFile(e.dataPath(stem + "-front.dat"), segs_front);
-          const std::string script = fmt::format(
-              "set multiplot layout 1,2 title 'the seven-link robot as built in Simbody (x "
-              "forward, "
-              "y left, z up): joint axes as arrows in the plane, rings out of it (pitch green, "
-              "roll orange)'\nunset key\nset size ratio -1\n"
-              "set title 'side view (x-z)'\nset xlabel 'x [m]'\nset ylabel 'z [m]'\n"
-              "set xrange [-0.1:0.1]\nset yrange [-0.01:0.3]\n{side_marks}"
-              "plot {side} using 1:2 with linespoints ls 1 lw 3 pt 7 ps 0.5\n"
-              "unset arrow\nunset object\nunset label\n"
-              "set title 'front view (y-z)'\nset xlabel 'y [m]'\nset xrange [-0.1:0.22]\n"
-              "{front_marks}plot {front} using 1:2 with linespoints ls 1 lw 3 pt 7 ps 0.5\n"
-              "unset multiplot\n",
-              fmt::arg("side_marks", side_marks), fmt::arg("front_marks", front_marks),
-              fmt::arg("side", gpQuote(e.dataPath(stem + "-side.dat"))),
-              fmt::arg("front", gpQuote(e.dataPath(stem + "-front.dat"))));
-          e.render({stem, script, 10.0, 5.0});
-        } else if (figure == "4") {
-          // the network, from the weight matrix the code uses
-          const auto w = calcWeightMatrix(p.cpg);
-          const double xs[4] = {2, 2, 8, 8}, ys[4] = {4, 1, 4, 1};  // lh lk rh rk
-          CsvTable tab({"to", "from", "weight"});
-          std::string objects;
-          int id = 1;
-          for (int i = 0; i < 4; ++i)
-            objects += fmt::format(
-                "set object {} circle at {},{} size 0.7 fc rgb '{}' fs transparent solid 0.25 "
-                "border\nset label {} '{} NO' at {},{} center\n",
-                id, xs[i], ys[i], i % 2 ? "#009E73" : "#0072B2", id,
-                std::array<const char*, 4>{"left hip", "left knee", "right hip", "right knee"}[i],
-                xs[i], ys[i]),
-                ++id;
-          for (int i = 0; i < 4; ++i)
-            for (int j = 0; j < 4; ++j) {
-              if (w(i, j) == 0.0) continue;
-              tab.addRow({double(i), double(j), w(i, j)});
-              // arrow j -> i, shifted sideways so the two directions do not overlap
-              double dx = xs[i] - xs[j], dy = ys[i] - ys[j];
-              const double len = std::hypot(dx, dy);
-              dx /= len;
-              dy /= len;
-              const double nx = -dy * 0.2, ny = dx * 0.2;
-              const double x0 = xs[j] + 0.75 * dx + nx, y0 = ys[j] + 0.75 * dy + ny;
-              const double x1 = xs[i] - 0.75 * dx + nx, y1 = ys[i] - 0.75 * dy + ny;
-              objects += fmt::format(
-                  "set arrow {} from {},{} to {},{} nohead lw 1.5\nset object {} circle at {},{} "
-                  "size 0.1 fc rgb '#000000' fs solid\nset label {} '{}' at {},{} center font "
-                  "',8'\n",
-                  id, x0, y0, x1, y1, id + 100, x1, y1, id + 200, fmt::format("{:.1f}", w(i, j)),
-                  0.5 * (x0 + x1) + 2.2 * nx, 0.5 * (y0 + y1) + 2.2 * ny);
-              ++id;
-            }
-          e.writeTable(stem + ".csv", tab);
-          const std::string script =
-              std::string(kDiagram) + "set xrange [0:10]\nset yrange [-0.3:5.2]\n" + objects +
-              "set label 900 'inhibitory weights W(i, j) of eq. 1 (dot: the inhibited NO); "
-              "extensors inhibit extensors, flexors flexors' at 5,-0.1 center font ',8'\n"
-              "plot NaN notitle\n";
-          e.render({stem, script, 6.5, 4.0});
-        } else if (figure == "5") {
-          // snapshots within the first two steps, evenly spaced in time
-          const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), calcGaitOptions(p));
-          const double t_end = g.touchdowns.size() >= 2 ? g.touchdowns[1].t : 2.0;
-          const int n = 9;
-          const auto& t = log.col(walklog::time());
-          std::string blocks;
-          CsvTable tab({"t", "offset_m"});
-          for (int i = 0; i < n; ++i) {
-            const double ti = t_end * i / (n - 1);
-            const size_t k = std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin();
-            const double offset = 0.12 * i - log.col(walklog::trunk(walklog::kX))[k];
-            blocks += stickFigure(log, std::min(k, log.rows() - 1), true, offset) + "\n";
-            tab.addRow({t[k], offset});
-          }
-          e.writeTable(stem + ".csv", tab);
-          writeTextFile(e.dataPath(stem + ".dat"), blocks);
-          std::string labels;
-          for (int i = 0; i < n; ++i)
-            labels += fmt::format("set label {} 't = {:.2f} s' at {},0.29 center font ',7'\n",
-                                  i + 1, t_end * i / (n - 1), 0.12 * i);
-          const std::string script = fmt::format(
-              "set title 'snapshots within the first two steps (side view; each figure shifted "
-              "to its own slot)'\nset size ratio -1\nunset key\n"
-              "set xlabel 'x relative to the trunk, slots 0.12 m apart [m]'\nset ylabel 'z [m]'\n"
-              "set xrange [-0.1:{}]\nset yrange [-0.01:0.31]\n{}"
-              "plot {} using 1:2 with lines ls 1 lw 2\n",
-              0.12 * (n - 1) + 0.1, labels, gpQuote(e.dataPath(stem + ".dat")));
-          e.render({stem, script, 10.0, 3.2});
-        } else if (figure == "6") {
-          std::vector<std::string> cols = {walklog::time()};
-          for (int o = 0; o < 4; ++o) cols.push_back(walklog::thetaHat(o));
-          e.writeTable(stem + ".csv", extract(log, cols, kShowSeconds));
-          std::string script = fmt::format(
-              "set multiplot layout 2,1 title 'neural activities of the CPG, θ̂ = y_e - y_f "
-              "(reference = {} rad x θ̂)'\nset xrange [0:{}]\nset ylabel 'hip NO θ̂ [-]'\n"
-              "plot {2} using \"{4}\":\"{5}\" with lines ls 1 title 'left hip', '' using "
-              "\"{4}\":\"{6}\" with lines ls 2 title 'right hip'\n"
-              "set xlabel 'time t [s]'\nset ylabel 'knee NO θ̂ [-]'\n"
-              "plot {3} using \"{4}\":\"{7}\" with lines ls 3 title 'left knee', '' using "
-              "\"{4}\":\"{8}\" with lines ls 4 title 'right knee'\nunset multiplot\n",
-              num(p.torque.output_scale), kShowSeconds, file, file, walklog::time(),
-              walklog::thetaHat(kLeftHip), walklog::thetaHat(kRightHip),
-              walklog::thetaHat(kLeftKnee), walklog::thetaHat(kRightKnee));
-          e.render({stem, script, 8.0, 5.0});
-        } else if (figure == "7" || figure == "8" || figure == "9") {
-          const int j = figure == "7" ? kHipPitch : figure == "8" ? kKnee : kAnklePitch;
-          const std::string l = walklog::tau(legJoint(kLeft, j)),
-                            r = walklog::tau(legJoint(kRight, j));
-          const std::string what = figure == "7" ? "hip joint torques (eq. 6)"
-                                   : figure == "8"
-                                       ? "knee joint torques (eq. 7)"
-                                       : "ankle torques of the posture controller (eq. 10)";
-          e.writeTable(stem + ".csv", extract(log, {walklog::time(), l, r}, kShowSeconds));
-          e.render({stem, leftRightScript(file, l, r, "torque [N m]", what), 8.0, 5.0});
-        } else if (figure == "10" || figure == "11" || figure == "12") {
-          const int j = figure == "10" ? kHipPitch : figure == "11" ? kKnee : kAnklePitch;
-          const std::string l = walklog::q(legJoint(kLeft, j)), r = walklog::q(legJoint(kRight, j));
-          const std::string what = figure == "10"   ? "hip joint angles (flexion > 0)"
-                                   : figure == "11" ? "knee joint angles (flexion > 0)"
-                                                    : "ankle joint angles (dorsiflexion > 0)";
-          e.writeTable(stem + ".csv", extract(log, {walklog::time(), l, r}, kShowSeconds));
-          e.render({stem, leftRightScript(file, l, r, "angle [deg]", what, 180 / M_PI), 8.0, 5.0});
-        } else if (figure == "13") {
-          // hip phase portraits: the first seconds coloured by time, the last two cycles bold
-          const auto& t = log.col(walklog::time());
-          const double t_last = t.back();
-          const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), calcGaitOptions(p));
-          const double cycle = g.stride_period_s > 0 ? g.stride_period_s : 1.0;
-          e.writeTable(stem + ".csv",
-                       extract(log,
-                               {walklog::time(), walklog::q(kLHipPitch), walklog::qd(kLHipPitch),
-                                walklog::q(kRHipPitch), walklog::qd(kRHipPitch)},
-                               t_last));
-          std::string script = fmt::format(
-              "set multiplot layout 1,2 title 'hip phase portraits: the start (coloured by time) "
-              "and the limit cycle of the last two strides (black)'\nset xlabel 'hip angle [deg]'\n"
-              "set ylabel 'hip angular velocity [deg/s]'\nset cblabel 'time t [s]'\n"
-              "set palette defined (0 '#fde725', 0.5 '#21918c', 1 '#440154')\nset cbrange [0:{0}]\n"
-              "set key top left\n",
-              num(4 * cycle));
-          for (int side : {kLeft, kRight}) {
-            const int j = legJoint(side, kHipPitch);
-            script += fmt::format(
-                "set title '{0} hip'\nplot {1} using (column(\"{2}\")*57.29578):"
-                "(column(\"{6}\") <= {3} ? column(\"{5}\")*57.29578 : 1/0):\"{6}\" with "
-                "lines lc palette lw 1.2 title 'start', {1} using "
-                "(column(\"{2}\")*57.29578):(column(\"{6}\") >= {4} ? "
-                "column(\"{5}\")*57.29578 : 1/0) with lines ls 7 lw 2.5 title "
-                "'last two strides', '+' using (0):(0) every ::0::0 with points pt 7 ps 1.2 lc "
-                "rgb '#D55E00' title 'origin (standing)'\n",
-                side == kLeft ? "left" : "right", file, walklog::q(j), num(4 * cycle),
-                num(t_last - 2 * cycle), walklog::qd(j), walklog::time());
-          }
-          script += "unset multiplot\n";
-          e.render({stem, script, 10.0, 4.6});
-        } else {  // animation: side and front view, following the trunk
-          const double t_max = e.quick ? 0.5 : 8.0, frame_dt = 0.05;
-          const auto& t = log.col(walklog::time());
-          std::string frames;
-          CsvTable tab({"frame", "t"});
-          int n_frames = 0;
-          for (double tf = 0; tf <= t_max + 1e-9; tf += frame_dt, ++n_frames) {
-            const size_t k = std::min<size_t>(
-                std::lower_bound(t.begin(), t.end(), tf - 1e-9) - t.begin(), log.rows() - 1);
-            const double x0 = log.col(walklog::trunk(walklog::kX))[k];
-            writeTextFile(
-                e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames)),
-                stickFigure(log, k, true, -x0) + "\n\n" + stickFigure(log, k, false, 0.0));
-            tab.addRow({double(n_frames), t[k]});
-            frames += fmt::format(
-                "set multiplot layout 1,2 title 't = {:.2f} s, x = {:.2f} m'\nset title 'side'\n"
-                "set xrange [-0.2:0.2]\nplot {} index 0 using 1:2 with lines ls 1 lw 3, 0 with "
-                "lines ls 8\nset title 'front'\nset xrange [-0.2:0.2]\nplot {} index 1 using 1:2 "
-                "with lines ls 2 lw 3, 0 with lines ls 8\nunset multiplot\n",
-                t[k], x0, gpQuote(e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames))),
-                gpQuote(e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames))));
-          }
-          e.writeTable(stem + ".csv", tab);
-          renderAnimation(e.fig_dir,
-                          {stem,
-                           "set size ratio -1\nunset key\nset yrange [-0.02:0.3]\n"
-                           "set xtics 0.1\n" +
-                               frames,
-                           6.4, 3.2},
-                          5);
-          for (int i = 0; i < n_frames; ++i)
-            fs::remove(e.dataPath(fmt::format("{}-{:03d}.dat", stem, i)));
-          e.say(fmt::format("animation {} ({} frames)", (e.fig_dir / (stem + ".gif")).string(),
-                            n_frames));
+      fmt::arg("diagram", kDiagram), fmt::arg("kp", num(t.kp_h)), fmt::arg("kd", num(t.kd_h)),
+      fmt::arg("scale", num(t.output_scale)), fmt::arg("kh", num(p.feedback.k_h)));
+  e.render({stem, script, 7.5, 3.4});
+}
+
+void drawRobotStructure(const FigureContext& ctx) {
+  auto& [e, p, log, stem, file, figure] = ctx;
+  // the robot as Simbody builds it: links between the skeleton points, joint axes
+  const RobotModel model(p);
+  SimTK::State s = model.makeInitialState();
+  const auto pts = model.calcSkeleton(s);
+  const auto& names = model.skeletonNames();
+  CsvTable tab({"point", "x", "y", "z"});
+  for (size_t i = 0; i < pts.size(); ++i) tab.addRow({double(i), pts[i][0], pts[i][1], pts[i][2]});
+  e.writeTable(stem + ".csv", tab);
+  auto at = [&](const std::string& n) {
+    return pts[std::find(names.begin(), names.end(), n) - names.begin()];
+  };
+  std::string segs_side, segs_front;
+  auto seg = [&](const std::string& a, const std::string& b) {
+    const auto pa = at(a), pb = at(b);
+    segs_side += fmt::format("{},{}\n{},{}\n\n", pa[0], pa[2], pb[0], pb[2]);
+    segs_front += fmt::format("{},{}\n{},{}\n\n", pa[1], pa[2], pb[1], pb[2]);
+  };
+  seg("trunk_top", "trunk_bottom");
+  for (const char* sd : {"l_", "r_"}) {
+    const std::string d = sd;
+    seg("trunk_bottom", d + "hip");
+    seg(d + "hip", d + "knee");
+    seg(d + "knee", d + "ankle");
+    seg(d + "ankle", d + "heel");
+    seg(d + "heel", d + "toe");
+    seg(d + "toe", d + "ankle");
+  }
+  // each joint's axis (at q = 0 every body is aligned with the ground frame): an arrow
+  // where the axis lies in the view's plane, a ring where it points out of it
+  std::string side_marks, front_marks;
+  int id = 1;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const JointInfo& ji = model.joint(j);
+    const std::string sd = j < 5 ? "l_" : "r_";
+    const std::string where = ji.name.find("hip") != std::string::npos    ? "hip"
+                              : ji.name.find("knee") != std::string::npos ? "knee"
+                                                                          : "ankle";
+    const auto o = at(sd + where);
+    const auto a = 0.03 * ji.axis_in_parent;
+    const bool pitch = std::fabs(a[1]) > 0;
+    const std::string arrow = "front head filled size 0.008,25";
+    std::string& in_plane = pitch ? front_marks : side_marks;
+    std::string& out_of_plane = pitch ? side_marks : front_marks;
+    const double h0 = pitch ? o[1] : o[0], h1 = pitch ? o[1] + a[1] : o[0] + a[0];
+    in_plane += fmt::format("set arrow {} from {},{} to {},{} {} lc rgb '{}' lw 1.8\n", id++, h0,
+                            o[2], h1, o[2], arrow, pitch ? "#009E73" : "#D55E00");
+    out_of_plane += fmt::format(
+        "set object {} circle at {},{} size 0.006 fs empty border lc rgb '{}' lw 1.5 "
+        "front\n",
+        id++, pitch ? o[0] : o[1], o[2], pitch ? "#009E73" : "#D55E00");
+    if (j < 5) {
+      const std::string lim =
+          std::isfinite(ji.upper)
+              ? fmt::format("{:.0f} .. {:.0f} deg", ji.lower * 180 / M_PI, ji.upper * 180 / M_PI)
+              : "no limit";
+      const double dz = ji.name.find("roll") != std::string::npos ? -0.012 : 0.006;
+      front_marks += fmt::format("set label {} '{} ({})' at {},{} font ',7' noenhanced front\n",
+                                 id++, ji.name, lim, o[1] + 0.045, o[2] + dz);
+    }
+  }
+  writeTextFile(e.dataPath(stem + "-side.dat"), segs_side);
+  writeTextFile(e.dataPath(stem + "-front.dat"), segs_front);
+  const std::string script = fmt::format(
+      "set multiplot layout 1,2 title 'the seven-link robot as built in Simbody (x "
+      "forward, "
+      "y left, z up): joint axes as arrows in the plane, rings out of it (pitch green, "
+      "roll orange)'\nunset key\nset size ratio -1\n"
+      "set title 'side view (x-z)'\nset xlabel 'x [m]'\nset ylabel 'z [m]'\n"
+      "set xrange [-0.1:0.1]\nset yrange [-0.01:0.3]\n{side_marks}"
+      "plot {side} using 1:2 with linespoints ls 1 lw 3 pt 7 ps 0.5\n"
+      "unset arrow\nunset object\nunset label\n"
+      "set title 'front view (y-z)'\nset xlabel 'y [m]'\nset xrange [-0.1:0.22]\n"
+      "{front_marks}plot {front} using 1:2 with linespoints ls 1 lw 3 pt 7 ps 0.5\n"
+      "unset multiplot\n",
+      fmt::arg("side_marks", side_marks), fmt::arg("front_marks", front_marks),
+      fmt::arg("side", gpQuote(e.dataPath(stem + "-side.dat"))),
+      fmt::arg("front", gpQuote(e.dataPath(stem + "-front.dat"))));
+  e.render({stem, script, 10.0, 5.0});
+}
+
+void drawCpgNetwork(const FigureContext& ctx) {
+  auto& [e, p, log, stem, file, figure] = ctx;
+  // the network, from the weight matrix the code uses
+  const auto w = calcWeightMatrix(p.cpg);
+  const double xs[4] = {2, 2, 8, 8}, ys[4] = {4, 1, 4, 1};  // lh lk rh rk
+  CsvTable tab({"to", "from", "weight"});
+  std::string objects;
+  int id = 1;
+  for (int i = 0; i < 4; ++i)
+    objects += fmt::format(
+        "set object {} circle at {},{} size 0.7 fc rgb '{}' fs transparent solid 0.25 "
+        "border\nset label {} '{} NO' at {},{} center\n",
+        id, xs[i], ys[i], i % 2 ? "#009E73" : "#0072B2", id,
+        std::array<const char*, 4>{"left hip", "left knee", "right hip", "right knee"}[i], xs[i],
+        ys[i]),
+        ++id;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      if (w(i, j) == 0.0) continue;
+      tab.addRow({double(i), double(j), w(i, j)});
+      // arrow j -> i, shifted sideways so the two directions do not overlap
+      double dx = xs[i] - xs[j], dy = ys[i] - ys[j];
+      const double len = std::hypot(dx, dy);
+      dx /= len;
+      dy /= len;
+      const double nx = -dy * 0.2, ny = dx * 0.2;
+      const double x0 = xs[j] + 0.75 * dx + nx, y0 = ys[j] + 0.75 * dy + ny;
+      const double x1 = xs[i] - 0.75 * dx + nx, y1 = ys[i] - 0.75 * dy + ny;
+      objects += fmt::format(
+          "set arrow {} from {},{} to {},{} nohead lw 1.5\nset object {} circle at {},{} "
+          "size 0.1 fc rgb '#000000' fs solid\nset label {} '{}' at {},{} center font "
+          "',8'\n",
+          id, x0, y0, x1, y1, id + 100, x1, y1, id + 200, fmt::format("{:.1f}", w(i, j)),
+          0.5 * (x0 + x1) + 2.2 * nx, 0.5 * (y0 + y1) + 2.2 * ny);
+      ++id;
+    }
+  e.writeTable(stem + ".csv", tab);
+  const std::string script =
+      std::string(kDiagram) + "set xrange [0:10]\nset yrange [-0.3:5.2]\n" + objects +
+      "set label 900 'inhibitory weights W(i, j) of eq. 1 (dot: the inhibited NO); "
+      "extensors inhibit extensors, flexors flexors' at 5,-0.1 center font ',8'\n"
+      "plot NaN notitle\n";
+  e.render({stem, script, 6.5, 4.0});
+}
+
+void plotSnapshots(const FigureContext& ctx) {
+  auto& [e, p, log, stem, file, figure] = ctx;
+  // snapshots within the first two steps, evenly spaced in time
+  const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), calcGaitOptions(p));
+  const double t_end = g.touchdowns.size() >= 2 ? g.touchdowns[1].t : 2.0;
+  const int n = 9;
+  const auto& t = log.col(walklog::time());
+  std::string blocks;
+  CsvTable tab({"t", "offset_m"});
+  for (int i = 0; i < n; ++i) {
+    const double ti = t_end * i / (n - 1);
+    const size_t k = std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin();
+    const double offset = 0.12 * i - log.col(walklog::trunk(walklog::kX))[k];
+    blocks += stickFigure(log, std::min(k, log.rows() - 1), true, offset) + "\n";
+    tab.addRow({t[k], offset});
+  }
+  e.writeTable(stem + ".csv", tab);
+  writeTextFile(e.dataPath(stem + ".dat"), blocks);
+  std::string labels;
+  for (int i = 0; i < n; ++i)
+    labels += fmt::format("set label {} 't = {:.2f} s' at {},0.29 center font ',7'\n", i + 1,
+                          t_end * i / (n - 1), 0.12 * i);
+  const std::string script = fmt::format(
+      "set title 'snapshots within the first two steps (side view; each figure shifted "
+      "to its own slot)'\nset size ratio -1\nunset key\n"
+      "set xlabel 'x relative to the trunk, slots 0.12 m apart [m]'\nset ylabel 'z [m]'\n"
+      "set xrange [-0.1:{}]\nset yrange [-0.01:0.31]\n{}"
+      "plot {} using 1:2 with lines ls 1 lw 2\n",
+      0.12 * (n - 1) + 0.1, labels, gpQuote(e.dataPath(stem + ".dat")));
+  e.render({stem, script, 10.0, 3.2});
+}
+
+void plotNeuralActivity(const FigureContext& ctx) {
+  auto& [e, p, log, stem, file, figure] = ctx;
+  std::vector<std::string> cols = {walklog::time()};
+  for (int o = 0; o < 4; ++o) cols.push_back(walklog::thetaHat(o));
+  e.writeTable(stem + ".csv", extract(log, cols, kShowSeconds));
+  std::string script = fmt::format(
+      "set multiplot layout 2,1 title 'neural activities of the CPG, θ̂ = y_e - y_f "
+      "(reference = {0} rad x θ̂)'\nset xrange [0:{1}]\nset ylabel 'hip NO θ̂ [-]'\n"
+      "plot {2} using \"{4}\":\"{5}\" with lines ls 1 title 'left hip', '' using "
+      "\"{4}\":\"{6}\" with lines ls 2 title 'right hip'\n"
+      "set xlabel 'time t [s]'\nset ylabel 'knee NO θ̂ [-]'\n"
+      "plot {3} using \"{4}\":\"{7}\" with lines ls 3 title 'left knee', '' using "
+      "\"{4}\":\"{8}\" with lines ls 4 title 'right knee'\nunset multiplot\n",
+      num(p.torque.output_scale), kShowSeconds, file, file, walklog::time(),
+      walklog::thetaHat(kLeftHip), walklog::thetaHat(kRightHip), walklog::thetaHat(kLeftKnee),
+      walklog::thetaHat(kRightKnee));
+  e.render({stem, script, 8.0, 5.0});
+}
+
+void plotTorques(const FigureContext& ctx) {
+  auto& [e, p, log, stem, file, figure] = ctx;
+  const int j = figure == "7" ? kHipPitch : figure == "8" ? kKnee : kAnklePitch;
+  const std::string l = walklog::tau(legJoint(kLeft, j)), r = walklog::tau(legJoint(kRight, j));
+  const std::string what = figure == "7"   ? "hip joint torques (eq. 6)"
+                           : figure == "8" ? "knee joint torques (eq. 7)"
+                                           : "ankle torques of the posture controller (eq. 10)";
+  e.writeTable(stem + ".csv", extract(log, {walklog::time(), l, r}, kShowSeconds));
+  e.render({stem, leftRightScript(file, l, r, "torque [N m]", what), 8.0, 5.0});
+}
+
+void plotAngles(const FigureContext& ctx) {
+  auto& [e, p, log, stem, file, figure] = ctx;
+  const int j = figure == "10" ? kHipPitch : figure == "11" ? kKnee : kAnklePitch;
+  const std::string l = walklog::q(legJoint(kLeft, j)), r = walklog::q(legJoint(kRight, j));
+  const std::string what = figure == "10"   ? "hip joint angles (flexion > 0)"
+                           : figure == "11" ? "knee joint angles (flexion > 0)"
+                                            : "ankle joint angles (dorsiflexion > 0)";
+  e.writeTable(stem + ".csv", extract(log, {walklog::time(), l, r}, kShowSeconds));
+  e.render({stem, leftRightScript(file, l, r, "angle [deg]", what, 180 / M_PI), 8.0, 5.0});
+}
+
+void plotHipPhasePortraits(const FigureContext& ctx) {
+  auto& [e, p, log, stem, file, figure] = ctx;
+  // hip phase portraits: the first seconds coloured by time, the last two cycles bold
+  const auto& t = log.col(walklog::time());
+  const double t_last = t.back();
+  const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), calcGaitOptions(p));
+  const double cycle = g.stride_period_s > 0 ? g.stride_period_s : 1.0;
+  e.writeTable(stem + ".csv",
+               extract(log,
+                       {walklog::time(), walklog::q(kLHipPitch), walklog::qd(kLHipPitch),
+                        walklog::q(kRHipPitch), walklog::qd(kRHipPitch)},
+                       t_last));
+  std::string script = fmt::format(
+      "set multiplot layout 1,2 title 'hip phase portraits: the start (coloured by time) "
+      "and the limit cycle of the last two strides (black)'\nset xlabel 'hip angle [deg]'\n"
+      "set ylabel 'hip angular velocity [deg/s]'\nset cblabel 'time t [s]'\n"
+      "set palette defined (0 '#fde725', 0.5 '#21918c', 1 '#440154')\nset cbrange [0:{0}]\n"
+      "set key top left\n",
+      num(4 * cycle));
+  for (int side : {kLeft, kRight}) {
+    const int j = legJoint(side, kHipPitch);
+    script += fmt::format(
+        "set title '{0} hip'\nplot {1} using (column(\"{2}\")*57.29578):"
+        "(column(\"{6}\") <= {3} ? column(\"{5}\")*57.29578 : 1/0):\"{6}\" with "
+        "lines lc palette lw 1.2 title 'start', {1} using "
+        "(column(\"{2}\")*57.29578):(column(\"{6}\") >= {4} ? "
+        "column(\"{5}\")*57.29578 : 1/0) with lines ls 7 lw 2.5 title "
+        "'last two strides', '+' using (0):(0) every ::0::0 with points pt 7 ps 1.2 lc "
+        "rgb '#D55E00' title 'origin (standing)'\n",
+        side == kLeft ? "left" : "right", file, walklog::q(j), num(4 * cycle),
+        num(t_last - 2 * cycle), walklog::qd(j), walklog::time());
+  }
+  script += "unset multiplot\n";
+  e.render({stem, script, 10.0, 4.6});
+}
+
+void renderWalkAnimation(const FigureContext& ctx) {
+  // animation: side and front view, following the trunk
+  auto& [e, p, log, stem, file, figure] = ctx;
+  const double t_max = e.quick ? 0.5 : 8.0, frame_dt = 0.05;
+  const auto& t = log.col(walklog::time());
+  std::string frames;
+  CsvTable tab({"frame", "t"});
+  int n_frames = 0;
+  for (double tf = 0; tf <= t_max + 1e-9; tf += frame_dt, ++n_frames) {
+    const size_t k = std::min<size_t>(std::lower_bound(t.begin(), t.end(), tf - 1e-9) - t.begin(),
+                                      log.rows() - 1);
+    const double x0 = log.col(walklog::trunk(walklog::kX))[k];
+    writeTextFile(e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames)),
+                  stickFigure(log, k, true, -x0) + "\n\n" + stickFigure(log, k, false, 0.0));
+    tab.addRow({double(n_frames), t[k]});
+    frames += fmt::format(
+        "set multiplot layout 1,2 title 't = {:.2f} s, x = {:.2f} m'\nset title 'side'\n"
+        "set xrange [-0.2:0.2]\nplot {} index 0 using 1:2 with lines ls 1 lw 3, 0 with "
+        "lines ls 8\nset title 'front'\nset xrange [-0.2:0.2]\nplot {} index 1 using 1:2 "
+        "with lines ls 2 lw 3, 0 with lines ls 8\nunset multiplot\n",
+        t[k], x0, gpQuote(e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames))),
+        gpQuote(e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames))));
+  }
+  e.writeTable(stem + ".csv", tab);
+  renderAnimation(e.fig_dir,
+                  {stem,
+                   "set size ratio -1\nunset key\nset yrange [-0.02:0.3]\n"
+                   "set xtics 0.1\n" +
+                       frames,
+                   6.4, 3.2},
+                  5);
+  for (int i = 0; i < n_frames; ++i) fs::remove(e.dataPath(fmt::format("{}-{:03d}.dat", stem, i)));
+  e.say(fmt::format("animation {} ({} frames)", (e.fig_dir / (stem + ".gif")).string(), n_frames));
+}
+
+// One entry per figure, in the paper's order: its id (--figure), output stem, whether it reads
+// the main walk, and its function. The Makefile's rules and the ctest list are checked
+// against this table (--check-makefile, and the ctest experiment.paper_figures.registry).
+struct PaperFigure {
+  std::string id, stem;
+  bool needs_walk;
+  void (*make)(const FigureContext&);
+};
+
+const std::vector<PaperFigure>& paperFigures() {
+  static const std::vector<PaperFigure> figures = {
+      {"1", "fig01-neural-oscillator", false, drawOscillator},
+      {"2", "fig02-single-joint", false, drawSingleJoint},
+      {"3", "fig03-robot-structure", false, drawRobotStructure},
+      {"4", "fig04-cpg-network", false, drawCpgNetwork},
+      {"5", "fig05-snapshots", true, plotSnapshots},
+      {"6", "fig06-neural-activity", true, plotNeuralActivity},
+      {"7", "fig07-hip-torques", true, plotTorques},
+      {"8", "fig08-knee-torques", true, plotTorques},
+      {"9", "fig09-ankle-torques", true, plotTorques},
+      {"10", "fig10-hip-angles", true, plotAngles},
+      {"11", "fig11-knee-angles", true, plotAngles},
+      {"12", "fig12-ankle-angles", true, plotAngles},
+      {"13", "fig13-hip-phase-portraits", true, plotHipPhasePortraits},
+      {"animation", "walk-animation", true, renderWalkAnimation},
+  };
+  return figures;
+}
+
+const PaperFigure& findFigure(const std::string& id) {
+  for (const auto& f : paperFigures())
+    if (f.id == id) return f;
+  throw ParamError(fmt::format("--figure {}: no such figure", id));
+}
+
+// the file a figure ends in: figures/<stem>.png, or .gif for the animation
+std::string outputName(const PaperFigure& f) {
+  return "figures/" + f.stem + (f.id == "animation" ? ".gif" : ".png");
+}
+
+// the Makefile must have one rule per registered figure, with its id and stem, and no other:
+// `$(eval $(call paper_figure,ID,STEM,...))` and the animation's `figures/walk-animation.gif:`
+// rule running `--figure animation`; throws naming the difference
+void checkMakefile(const std::string& path) {
+  const std::string text = readTextFile(path);
+  std::set<std::string> in_file, registered;
+  const std::regex rule(R"(\$\(call paper_figure,([^,]+),([^,]+),)");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), rule); it != std::sregex_iterator();
+       ++it)
+    in_file.insert((*it)[1].str() + " " + (*it)[2].str());
+  for (const auto& f : paperFigures()) {
+    if (f.id != "animation") {
+      registered.insert(f.id + " " + f.stem);
+    } else if (text.find(outputName(f) + ":") == std::string::npos ||
+               text.find("--figure " + f.id) == std::string::npos) {
+      throw ParamError(fmt::format("{}: no rule for {}", path, outputName(f)));
+    }
+  }
+  // the list `make figures` makes: PAPER_FIGURES := stem stem ... (continued lines)
+  std::set<std::string> listed, stems;
+  for (const auto& f : paperFigures())
+    if (f.id != "animation") stems.insert(f.stem);
+  const auto at = text.find("PAPER_FIGURES :=");
+  if (at != std::string::npos) {
+    size_t end = at;
+    while ((end = text.find('\n', end + 1)) != std::string::npos && text[end - 1] == '\\') {
+    }
+    std::istringstream words(text.substr(at + 16, end - at - 16));
+    for (std::string w; words >> w;)
+      if (w != "\\") listed.insert(w);
+  }
+  std::string diff;
+  if (listed != stems) diff += "; PAPER_FIGURES does not list exactly the registered stems";
+  for (const auto& r : registered)
+    if (!in_file.count(r)) diff += fmt::format("; registered but not in the Makefile: {}", r);
+  for (const auto& r : in_file)
+    if (!registered.count(r)) diff += fmt::format("; in the Makefile but not registered: {}", r);
+  if (!diff.empty()) throw ParamError(path + ": figure rules disagree with paper_figures" + diff);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string figure, walk_file = "data/walk.csv", check_makefile;
+  bool list = false;
+  return runExperiment(
+      argc, argv, "paper_figures", "the figures of the paper, regenerated",
+      [&](CLI::App& app) {
+        app.add_option("--figure", figure, "1 .. 13 or animation")->check(CLI::IsMember([] {
+          std::vector<std::string> k;
+          for (const auto& f : paperFigures()) k.push_back(f.id);
+          return k;
+        }()));
+        app.add_option("--walk", walk_file, "log of the main walk (cpgwalk walk --out)")
+            ->capture_default_str();
+        app.add_flag("--list", list, "print every figure's id and output file, then exit");
+        app.add_option("--check-makefile", check_makefile,
+                       "check that this Makefile makes exactly the registered figures");
+      },
+      [&](Experiment& e) {
+        if (list) {
+          for (const auto& f : paperFigures()) fmt::print("{} {}\n", f.id, outputName(f));
+          return;
         }
+        if (!check_makefile.empty()) {
+          checkMakefile(check_makefile);
+          return;
+        }
+        if (figure.empty()) throw ParamError("--figure is required (or --list)");
+        const PaperFigure& f = findFigure(figure);
+        const fs::path data = e.dataPath(f.stem + ".csv");
+        DataTable log;
+        if (f.needs_walk) log = DataTable::read(walk_file);
+        f.make({e, e.params, log, f.stem, gpQuote(data), figure});
       });
 }
