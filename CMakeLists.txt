@@ -41,7 +41,8 @@ set(CPGWALK_PAPER_TOML_HEADER ${CMAKE_BINARY_DIR}/generated/cpgwalk/paper_toml.h
 add_custom_command(OUTPUT ${CPGWALK_PAPER_TOML_HEADER}
   COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_SOURCE_DIR}/data/params/paper.toml
           -DOUTPUT=${CPGWALK_PAPER_TOML_HEADER} -P ${CMAKE_SOURCE_DIR}/src/params/embed.cmake
-  DEPENDS ${CMAKE_SOURCE_DIR}/data/params/paper.toml ${CMAKE_SOURCE_DIR}/src/params/embed.cmake)
+  DEPENDS ${CMAKE_SOURCE_DIR}/data/params/paper.toml ${CMAKE_SOURCE_DIR}/src/params/embed.cmake
+          ${CMAKE_SOURCE_DIR}/src/write_if_changed.cmake)
 
 file(GLOB CPGWALK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
 list(FILTER CPGWALK_CORE_SOURCES EXCLUDE REGEX "/src/cli/")

@@ -346,26 +346,29 @@ void plotNeuralActivity(const FigureContext& ctx) {
   e.render({stem, script, 8.0, 5.0});
 }
 
-void plotTorques(const FigureContext& ctx) {
+// figures 7-12: one joint of both legs against time; torques (7-9) or angles (10-12)
+void plotLeftRight(const FigureContext& ctx) {
   auto& [e, p, log, stem, file, figure] = ctx;
-  const int j = figure == "7" ? kHipPitch : figure == "8" ? kKnee : kAnklePitch;
-  const std::string l = walklog::tau(legJoint(kLeft, j)), r = walklog::tau(legJoint(kRight, j));
-  const std::string what = figure == "7"   ? "hip joint torques (eq. 6)"
-                           : figure == "8" ? "knee joint torques (eq. 7)"
-                                           : "ankle torques of the posture controller (eq. 10)";
+  struct Panel {
+    int joint;
+    bool torque;
+    const char* what;
+  };
+  static const std::map<std::string, Panel> kPanels = {
+      {"7", {kHipPitch, true, "hip joint torques (eq. 6)"}},
+      {"8", {kKnee, true, "knee joint torques (eq. 7)"}},
+      {"9", {kAnklePitch, true, "ankle torques of the posture controller (eq. 10)"}},
+      {"10", {kHipPitch, false, "hip joint angles (flexion > 0)"}},
+      {"11", {kKnee, false, "knee joint angles (flexion > 0)"}},
+      {"12", {kAnklePitch, false, "ankle joint angles (dorsiflexion > 0)"}}};
+  const Panel& pn = kPanels.at(figure);
+  const auto column = pn.torque ? walklog::tau : walklog::q;
+  const std::string l = column(legJoint(kLeft, pn.joint)), r = column(legJoint(kRight, pn.joint));
   e.writeTable(stem + ".csv", extract(log, {walklog::time(), l, r}, kShowSeconds));
-  e.render({stem, leftRightScript(file, l, r, "torque [N m]", what), 8.0, 5.0});
-}
-
-void plotAngles(const FigureContext& ctx) {
-  auto& [e, p, log, stem, file, figure] = ctx;
-  const int j = figure == "10" ? kHipPitch : figure == "11" ? kKnee : kAnklePitch;
-  const std::string l = walklog::q(legJoint(kLeft, j)), r = walklog::q(legJoint(kRight, j));
-  const std::string what = figure == "10"   ? "hip joint angles (flexion > 0)"
-                           : figure == "11" ? "knee joint angles (flexion > 0)"
-                                            : "ankle joint angles (dorsiflexion > 0)";
-  e.writeTable(stem + ".csv", extract(log, {walklog::time(), l, r}, kShowSeconds));
-  e.render({stem, leftRightScript(file, l, r, "angle [deg]", what, 180 / M_PI), 8.0, 5.0});
+  e.render({stem,
+            pn.torque ? leftRightScript(file, l, r, "torque [N m]", pn.what)
+                      : leftRightScript(file, l, r, "angle [deg]", pn.what, 180 / M_PI),
+            8.0, 5.0});
 }
 
 void plotHipPhasePortraits(const FigureContext& ctx) {
@@ -456,12 +459,12 @@ const std::vector<PaperFigure>& paperFigures() {
       {"4", "fig04-cpg-network", false, drawCpgNetwork},
       {"5", "fig05-snapshots", true, plotSnapshots},
       {"6", "fig06-neural-activity", true, plotNeuralActivity},
-      {"7", "fig07-hip-torques", true, plotTorques},
-      {"8", "fig08-knee-torques", true, plotTorques},
-      {"9", "fig09-ankle-torques", true, plotTorques},
-      {"10", "fig10-hip-angles", true, plotAngles},
-      {"11", "fig11-knee-angles", true, plotAngles},
-      {"12", "fig12-ankle-angles", true, plotAngles},
+      {"7", "fig07-hip-torques", true, plotLeftRight},
+      {"8", "fig08-knee-torques", true, plotLeftRight},
+      {"9", "fig09-ankle-torques", true, plotLeftRight},
+      {"10", "fig10-hip-angles", true, plotLeftRight},
+      {"11", "fig11-knee-angles", true, plotLeftRight},
+      {"12", "fig12-ankle-angles", true, plotLeftRight},
       {"13", "fig13-hip-phase-portraits", true, plotHipPhasePortraits},
       {"animation", "walk-animation", true, renderWalkAnimation},
   };

@@ -235,6 +235,12 @@ void visitLink(F& f, const std::string& name, P& l) {
   f(k + "_iyy", positive(100.0), l.inertia[1]);
   f(k + "_izz", positive(100.0), l.inertia[2]);
 }
+// a PD gain pair: P in [0, 1e4] N m/rad, D in [0, 1e3] N m s/rad
+template <class F, class T>
+void visitPd(F& f, const char* kp_key, T& kp, const char* kd_key, T& kd) {
+  f(kp_key, range(0.0, 1e4), kp);
+  f(kd_key, range(0.0, 1e3), kd);
+}
 }  // namespace detail
 
 // Calls f(key, bounds, field) for every key of the parameter file, in the file's order; P is
@@ -262,26 +268,20 @@ void visitParams(P& p, F&& f) {
   f("feedback.k_h", range(0.0, 100.0), p.feedback.k_h);
   f("feedback.k_k", range(0.0, 100.0), p.feedback.k_k);
   auto& t = p.torque;
-  f("torque.kp_h", range(0.0, 1e4), t.kp_h);
-  f("torque.kd_h", range(0.0, 1e3), t.kd_h);
-  f("torque.kp_k", range(0.0, 1e4), t.kp_k);
-  f("torque.kd_k", range(0.0, 1e3), t.kd_k);
+  detail::visitPd(f, "torque.kp_h", t.kp_h, "torque.kd_h", t.kd_h);
+  detail::visitPd(f, "torque.kp_k", t.kp_k, "torque.kd_k", t.kd_k);
   f("torque.output_scale", positive(10.0), t.output_scale);
   f("torque.knee_from_hip", anyBool(), t.knee_from_hip);
   auto& a = p.ankle;
-  f("ankle.kp1", range(0.0, 1e4), a.kp1);
-  f("ankle.kd", range(0.0, 1e3), a.kd);
-  f("ankle.kp2", range(0.0, 1e4), a.kp2);
-  f("ankle.kd2", range(0.0, 1e3), a.kd2);
+  detail::visitPd(f, "ankle.kp1", a.kp1, "ankle.kd", a.kd);
+  detail::visitPd(f, "ankle.kp2", a.kp2, "ankle.kd2", a.kd2);
   f("ankle.contact_force", range(0.0, 1e3), a.contact_force);
   f("ankle.posture_axis", oneOf("pitch", "roll"), a.axis);
   auto& la = p.lateral;
-  f("lateral.kp_hip", range(0.0, 1e4), la.kp_hip);
-  f("lateral.kd_hip", range(0.0, 1e3), la.kd_hip);
-  f("lateral.kp_ankle", range(0.0, 1e4), la.kp_ankle);
-  f("lateral.kd_ankle", range(0.0, 1e3), la.kd_ankle);
-  f("lateral.kp_trunk_roll", range(0.0, 1e4), la.kp_trunk_roll);
-  f("lateral.kd_trunk_roll", range(0.0, 1e3), la.kd_trunk_roll);
+  detail::visitPd(f, "lateral.kp_hip", la.kp_hip, "lateral.kd_hip", la.kd_hip);
+  detail::visitPd(f, "lateral.kp_ankle", la.kp_ankle, "lateral.kd_ankle", la.kd_ankle);
+  detail::visitPd(f, "lateral.kp_trunk_roll", la.kp_trunk_roll, "lateral.kd_trunk_roll",
+                  la.kd_trunk_roll);
   auto& lim = p.limits;
   f("limits.hip_deg", degrees(0.0, 180.0, true), lim.hip);
   f("limits.knee_deg", degrees(0.0, 180.0, true), lim.knee);

@@ -1,0 +1,11 @@
+# write_if_changed(FILE TEXT): writes TEXT to FILE only when it differs, so that an unchanged
+# generated header does not rebuild its dependents (used by version.cmake and embed.cmake)
+function(write_if_changed file text)
+  set(old "")
+  if(EXISTS ${file})
+    file(READ ${file} old)
+  endif()
+  if(NOT "${old}" STREQUAL "${text}")
+    file(WRITE ${file} "${text}")
+  endif()
+endfunction()
