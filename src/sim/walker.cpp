@@ -121,6 +121,29 @@ std::vector<LogColumn> walkLogSchema(const RobotModel& m) {
   return c;
 }
 
+// what the controllers see in a state realized to Stage::Velocity, with the trunk pose of
+// that state (computed once per sample)
+RobotSample calcSample(const RobotModel& m, const SimTK::State& s, const TrunkPose& pose) {
+  RobotSample r;
+  for (int j = 0; j < kNumJoints; ++j) {
+    r.q[j] = m.getJointAngle(s, j);
+    r.qd[j] = m.getJointRate(s, j);
+  }
+  r.trunk_pitch = pose.pitch;
+  r.trunk_roll = pose.roll;
+  // angular velocity in the heading frame: x forward (roll rate), y left (pitch rate)
+  const SimTK::Vec3 w = m.trunk().getBodyAngularVelocity(s);
+  const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
+  r.trunk_roll_rate = c * w[0] + sn * w[1];
+  r.trunk_pitch_rate = -sn * w[0] + c * w[1];
+  for (int side : {kLeft, kRight}) {
+    const FootContact fc = m.forces().calcFootContact(s, side);
+    r.fn[side] = fc.normal;
+    r.slip[side] = fc.slip_speed;
+  }
+  return r;
+}
+
 }  // namespace
 
 std::vector<std::string> walkLogColumns(const RobotModel& m) {
@@ -131,28 +154,6 @@ std::vector<std::string> walkLogColumns(const RobotModel& m) {
 
 Walker::Walker(const Params& p) : p_(p), model_(std::make_unique<RobotModel>(p)) {}
 Walker::~Walker() = default;
-
-RobotSample Walker::calcSample(const SimTK::State& s) const {
-  RobotSample r;
-  for (int j = 0; j < kNumJoints; ++j) {
-    r.q[j] = model_->getJointAngle(s, j);
-    r.qd[j] = model_->getJointRate(s, j);
-  }
-  const TrunkPose pose = calcTrunkPose(*model_, s);
-  r.trunk_pitch = pose.pitch;
-  r.trunk_roll = pose.roll;
-  // angular velocity in the heading frame: x forward (roll rate), y left (pitch rate)
-  const SimTK::Vec3 w = model_->trunk().getBodyAngularVelocity(s);
-  const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
-  r.trunk_roll_rate = c * w[0] + sn * w[1];
-  r.trunk_pitch_rate = -sn * w[0] + c * w[1];
-  for (int side : {kLeft, kRight}) {
-    const FootContact fc = model_->forces().calcFootContact(s, side);
-    r.fn[side] = fc.normal;
-    r.slip[side] = fc.slip_speed;
-  }
-  return r;
-}
 
 WalkResult Walker::run(const WalkOptions& opts) {
   const auto t_start = clock_type::now();
@@ -187,7 +188,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
       res.t_end = t;
       break;
     }
-    const RobotSample smp = calcSample(s);
+    const RobotSample smp = calcSample(*model_, s, pose);
     // (2) update the CPG and the controllers
     const Controller::Output out = ctrl.update(smp);
     forces.setHeldTorques(out.tau);

@@ -55,9 +55,6 @@ class Walker {
   const RobotModel& model() const { return *model_; }
   WalkResult run(const WalkOptions& opts);
 
-  // what the controllers see in a state realized to Stage::Velocity
-  RobotSample calcSample(const SimTK::State& s) const;
-
  private:
   Params p_;
   std::unique_ptr<RobotModel> model_;
