@@ -337,6 +337,14 @@ std::vector<ParamSpec> describeParams(Params& p) {
          "chosen: fall when the trunk is below this fraction of its start height");
   l.real("sim.fall_tilt_deg", s.fall_tilt, 0.0, 180.0, "deg",
          "chosen: fall when |trunk pitch| or |trunk roll| exceeds it", true, kDeg);
+  l.real("sim.fall_hip_roll_deg", s.fall_hip_roll, 0.0, 180.0, "deg",
+         "chosen: fall when a |hip roll| exceeds it (legs splayed)", true, kDeg);
+  l.real("sim.fall_hip_pitch_deg", s.fall_hip_pitch, 0.0, 180.0, "deg",
+         "chosen: fall when a |hip pitch| exceeds it", true, kDeg);
+  l.real("sim.fall_knee_back_deg", s.fall_knee_back, 0.0, 180.0, "deg",
+         "chosen: fall when a knee bends backwards beyond it", true, kDeg);
+  l.real("sim.fall_ankle_deg", s.fall_ankle, 0.0, 180.0, "deg",
+         "chosen: fall when an |ankle pitch| or |ankle roll| exceeds it", true, kDeg);
   l.positive("sim.max_rate", s.max_rate, 1e6, "rad/s or m/s",
              "chosen: the integration diverged when a generalized speed exceeds it");
 
@@ -351,6 +359,8 @@ std::vector<ParamSpec> describeParams(Params& p) {
              "chosen: shorter contacts are scuffs, not steps");
   l.positive("analysis.stride_tolerance", p.analysis.stride_tolerance, 1.0, "",
              "entrainment: stride periods within this fraction of the final one");
+  l.positive("analysis.stride_spread", p.analysis.stride_spread, 1.0, "",
+             "chosen: a gait steps cleanly when its late strides are within this fraction");
   return l.specs;
 }
 

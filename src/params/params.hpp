@@ -160,6 +160,11 @@ struct SimParams {
   double fall_height = 0.6;  // fall: trunk centre below this fraction of its start height [-]
   double fall_tilt = 60.0 * 3.14159265358979323846 / 180.0;  // fall: |trunk pitch or roll| [rad]
   double max_rate = 1000.0;  // diverged: a generalized speed beyond this [rad/s or m/s], chosen
+  // fall: not standing on the feet (sim/fall.hpp) [rad], chosen
+  double fall_hip_roll = 40.0 * 3.14159265358979323846 / 180.0;   // |hip roll|: legs splayed
+  double fall_hip_pitch = 90.0 * 3.14159265358979323846 / 180.0;  // |hip pitch|
+  double fall_knee_back = 30.0 * 3.14159265358979323846 / 180.0;  // knee bent backwards
+  double fall_ankle = 60.0 * 3.14159265358979323846 / 180.0;      // |ankle pitch| or |roll|
 };
 
 // Initial standing posture (theta_h0, theta_k0 of eqs. 4-5).
@@ -174,6 +179,7 @@ struct AnalysisParams {
   double min_swing = 0.08;         // shorter lifts of a foot are bounces, not swings [s], chosen
   double min_stance = 0.05;        // shorter contacts are scuffs, not steps [s], chosen
   double stride_tolerance = 0.02;  // entrained: stride periods within this fraction [-]
+  double stride_spread = 0.1;      // steps cleanly: late strides within this fraction [-], chosen
 };
 
 struct Params {

@@ -4,8 +4,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "cpgwalk/version.hpp"
+#include "gait/cadence.hpp"
+#include "sim/fall.hpp"
 
 namespace cpgwalk {
 
@@ -27,6 +30,11 @@ TrunkPose calcTrunkPose(const RobotModel& m, const SimTK::State& s) {
   const SimTK::Vec3 a = R.convertThreeAxesRotationToThreeAngles(
       SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
   return {m.trunk().getBodyOriginLocation(s), a[0], a[1], a[2]};
+}
+
+// height of a joint: the origin of its child body [m]
+double jointHeight(const RobotModel& m, const SimTK::State& s, int joint) {
+  return m.matter().getMobilizedBody(m.joint(joint).body).getBodyOriginLocation(s)[2];
 }
 
 bool isFinite(const SimTK::Vector& v) {
@@ -110,7 +118,8 @@ WalkResult Walker::run(const WalkOptions& opts) {
   std::vector<double> row(res.log.columns().size());
 
   for (long k = 0;; ++k) {
-    const double t = k * ts;
+    // sample time, rounded to 1 ns so that it prints without float noise
+    const double t = std::round(k * ts * 1e9) / 1e9;
     // (1) sample
     const auto t0 = clock_type::now();
     const TrunkPose pose = calcTrunkPose(*model_, s);
@@ -150,20 +159,13 @@ WalkResult Walker::run(const WalkOptions& opts) {
         for (int a = 0; a < 3; ++a) row[c++] = p[a];
       res.log.addRow(row);
     }
-    // falls end the walk after their sample is logged
-    std::string fall;
-    if (pose.p[2] < p_.sim.fall_height * height0)
-      fall = fmt::format("trunk centre at {:.3f} m, below {:.0f} % of its start height", pose.p[2],
-                         100 * p_.sim.fall_height);
-    else if (std::fabs(pose.pitch) > p_.sim.fall_tilt || std::fabs(pose.roll) > p_.sim.fall_tilt)
-      fall = fmt::format("trunk tilted (pitch {:.1f} deg, roll {:.1f} deg)",
-                         pose.pitch * 180 / M_PI, pose.roll * 180 / M_PI);
-    else
-      for (int side : {kLeft, kRight})
-        if (model_->matter()
-                .getMobilizedBody(model_->joint(legJoint(side, 2)).body)
-                .getBodyOriginLocation(s)[2] < 0.0)
-          fall = fmt::format("{} knee touched the ground", side == kLeft ? "left" : "right");
+    // falls end the walk after their sample is logged (sim/fall.hpp)
+    FallPose fp{pose.p[2], height0, pose.pitch, pose.roll, smp.q, {}, {}};
+    for (int side : {kLeft, kRight}) {
+      fp.hip_z[side] = jointHeight(*model_, s, legJoint(side, 0));
+      fp.knee_z[side] = jointHeight(*model_, s, legJoint(side, 2));
+    }
+    const std::string fall = calcFallReason(fp, p_.sim);
     if (!fall.empty()) {
       res.outcome = Outcome::kFell;
       res.reason = fall;
@@ -183,30 +185,39 @@ WalkResult Walker::run(const WalkOptions& opts) {
   res.gait =
       calcGaitSummary(res.samples, p_.ankle.contact_force, model_->calcTotalMass(), p_.sim.gravity,
                       p_.analysis.min_swing, p_.analysis.min_stance, p_.analysis.stride_tolerance);
+  res.gait = calcSteppingGait(res.gait, p_.analysis.stride_spread);  // no period if not clean
   res.wall_s = seconds(clock_type::now() - t_start);
   return res;
 }
 
 std::string WalkResult::summaryJson() const {
-  auto num = [](double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x) : "null"; };
+  // non-finite numbers are null
+  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
   const double rtf = wall_s > 0 ? t_end / wall_s : 0.0;
-  return fmt::format(
-      "{{\n  \"version\": \"cpgwalk {}\",\n  \"outcome\": \"{}\",\n  \"reason\": \"{}\",\n  "
-      "\"t_end\": {},\n"
-      "  \"distance_m\": {},\n  \"lateral_drift_m\": {},\n  \"steps\": {},\n"
-      "  \"stride_period_s\": {},\n  \"speed_mps\": {},\n  \"flight_fraction\": {},\n"
-      "  \"double_support_fraction\": {},\n  \"entrainment_step\": {},\n"
-      "  \"max_abs_trunk_roll_deg\": {},\n  \"max_abs_trunk_pitch_deg\": {},\n"
-      "  \"swing_fraction_l\": {},\n  \"swing_fraction_r\": {},\n  \"slip_distance_m\": {},\n"
-      "  \"mechanical_work_j\": {},\n  \"cost_of_transport\": {},\n"
-      "  \"wall_s\": {},\n  \"realtime_factor\": {}\n}}\n",
-      kVersion, outcomeName(outcome), reason, num(t_end), num(gait.distance_m),
-      num(gait.lateral_drift_m), gait.steps, num(gait.stride_period_s), num(gait.speed_mps),
-      num(gait.flight_fraction), num(gait.double_support_fraction),
-      gait.entrainment_step >= 0 ? std::to_string(gait.entrainment_step) : "null",
-      num(gait.max_abs_roll_rad * 180 / M_PI), num(gait.max_abs_pitch_rad * 180 / M_PI),
-      num(gait.swing_fraction[0]), num(gait.swing_fraction[1]), num(gait.slip_distance_m),
-      num(gait.mechanical_work_j), num(gait.cost_of_transport), num(wall_s), num(rtf));
+  nlohmann::ordered_json j;
+  j["version"] = std::string("cpgwalk ") + kVersion;
+  j["outcome"] = outcomeName(outcome);
+  j["reason"] = reason;
+  j["t_end"] = num(t_end);
+  j["distance_m"] = num(gait.distance_m);
+  j["lateral_drift_m"] = num(gait.lateral_drift_m);
+  j["steps"] = gait.steps;
+  j["stride_period_s"] = num(gait.stride_period_s);
+  j["speed_mps"] = num(gait.speed_mps);
+  j["flight_fraction"] = num(gait.flight_fraction);
+  j["double_support_fraction"] = num(gait.double_support_fraction);
+  j["entrainment_step"] =
+      gait.entrainment_step >= 0 ? nlohmann::json(gait.entrainment_step) : nlohmann::json();
+  j["max_abs_trunk_roll_deg"] = num(gait.max_abs_roll_rad * 180 / M_PI);
+  j["max_abs_trunk_pitch_deg"] = num(gait.max_abs_pitch_rad * 180 / M_PI);
+  j["swing_fraction_l"] = num(gait.swing_fraction[0]);
+  j["swing_fraction_r"] = num(gait.swing_fraction[1]);
+  j["slip_distance_m"] = num(gait.slip_distance_m);
+  j["mechanical_work_j"] = num(gait.mechanical_work_j);
+  j["cost_of_transport"] = num(gait.cost_of_transport);
+  j["wall_s"] = num(wall_s);
+  j["realtime_factor"] = num(rtf);
+  return j.dump(2) + "\n";
 }
 
 }  // namespace cpgwalk

@@ -1,0 +1,52 @@
+#include "gait/cadence.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cpgwalk {
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+double calcCleanStridePeriod(const GaitSummary& g, double spread) {
+  const auto& td = g.touchdowns;
+  if (td.size() < 4 || !(g.stride_period_s > 0)) return NAN;
+  std::vector<double> periods;
+  for (size_t k = td.size() / 2; k < td.size(); ++k) {
+    if (k > td.size() / 2 && td[k].side == td[k - 1].side) return NAN;  // not alternating
+    if (td[k].stride_period > 0) periods.push_back(td[k].stride_period);
+  }
+  if (periods.size() < 2) return NAN;
+  const double m = median(periods);
+  for (double p : periods)
+    if (std::fabs(p / m - 1) > spread) return NAN;
+  return g.stride_period_s;
+}
+
+GaitSummary calcSteppingGait(GaitSummary g, double spread) {
+  g.stride_period_s = calcCleanStridePeriod(g, spread);
+  if (!std::isfinite(g.stride_period_s)) g.entrainment_step = -1;
+  return g;
+}
+
+double calcRhythmPeriod(const std::vector<double>& t, const std::vector<double>& x) {
+  if (t.size() < 2 || t.size() != x.size()) return NAN;
+  const double t_mid = 0.5 * (t.front() + t.back());
+  std::vector<double> up;
+  for (size_t k = 1; k < t.size(); ++k)
+    if (t[k] >= t_mid && x[k - 1] < 0.0 && x[k] >= 0.0)
+      up.push_back(t[k - 1] + (t[k] - t[k - 1]) * (-x[k - 1]) / (x[k] - x[k - 1]));
+  if (up.size() < 3) return NAN;
+  std::vector<double> periods;
+  for (size_t i = 1; i < up.size(); ++i) periods.push_back(up[i] - up[i - 1]);
+  return median(periods);
+}
+
+}  // namespace cpgwalk
