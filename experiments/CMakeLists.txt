@@ -41,7 +41,7 @@ set_tests_properties(experiment.claims.walk experiment.claims.variants experimen
 add_test(NAME experiment.claims
          COMMAND claims --quick --walk ${tmp}/data/walk.csv
                  --walk-summary ${tmp}/data/walk-summary.json
-                 --variants ${tmp}/data/walk-variants.csv
+                 --variants ${tmp}/data/walk-variants.json
                  --cpg-summary ${tmp}/data/cpg-time-constants-summary.csv
                  --report-dir ${tmp}/paper --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
 set_tests_properties(experiment.claims PROPERTIES FIXTURES_REQUIRED claim_inputs)

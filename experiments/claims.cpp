@@ -1,23 +1,22 @@
-// The reproduction report: every claim of the paper checked against the data (issue 5).
+// The reproduction report: every claim of the paper checked against the data (issue 5, 9).
 //
-//   claims --walk data/walk.csv --variants data/walk-variants.csv
-//          --cpg-summary data/cpg-time-constants-summary.csv --report-dir paper [--readme
-//          README.md]
+//   claims --walk data/walk.csv --walk-summary data/walk-summary.json
+//          --variants data/walk-variants.json --cpg-summary data/cpg-time-constants-summary.csv
+//          --report-dir paper [--readme README.md]
 //
-// Writes paper/claims.md (the verdict table), paper/report.md (the replication report) and
-// data/claims.csv, and rewrites the verdict table between the markers of README.md. Every
-// number comes from the data files; a check that cannot be computed stops with exit status 1.
+// Writes paper/claims.md (the verdict table with each verdict's threshold robustness),
+// paper/report.md (the replication report) and data/claims.csv (claim, verdict word, readings,
+// measured numbers and thresholds by name), and rewrites the verdict table between the markers
+// of README.md. Every sentence is computed from the data or states no result; a walk that fell
+// is judged, not an error. The text names its inputs by a hash of their contents (not by the
+// program version), so regenerating it from the same data changes no byte.
 
 #include "report/claims.hpp"
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <regex>
-#include <sstream>
-
-#include "cpgwalk/version.hpp"
 #include "harness.hpp"
+#include "report/outcomes.hpp"
 #include "variants.hpp"
 
 using namespace cpgwalk;
@@ -35,18 +34,42 @@ std::string cell(const std::string& text) {
   return out;
 }
 
+// 64-bit FNV-1a of a text, in hex: names the inputs without naming a commit
+std::string calcHash(const std::string& text) {
+  unsigned long long h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", h);
+}
+
 std::string verdictTable(const std::vector<Claim>& claims, bool full) {
   std::string out =
-      full ? "| claim | the paper says | check (threshold fixed in advance) | "
-             "measured | verdict |\n| --- | --- | --- | --- | --- |\n"
+      full ? "| claim | the paper says | check (threshold fixed in advance) | measured | verdict "
+             "| robustness to the analysis thresholds |\n| --- | --- | --- | --- | --- | --- |\n"
            : "| claim | the paper says | verdict | measured |\n| --- | --- | --- | --- |\n";
   for (const auto& c : claims) {
     if (full)
-      out += fmt::format("| {} ({}) | {} | {} | {} | **{}** |\n", c.id, c.section, cell(c.paper),
-                         cell(c.check), cell(c.measured), verdictName(c.verdict));
+      out +=
+          fmt::format("| {} ({}) | {} | {} | {} | **{}** | {} |\n", c.id, c.section, cell(c.paper),
+                      cell(c.check), cell(c.measured), calcVerdictText(c), cell(c.robustness));
     else
-      out += fmt::format("| {} | {} | **{}** | {} |\n", c.id, cell(c.paper), verdictName(c.verdict),
+      out += fmt::format("| {} | {} | **{}** | {} |\n", c.id, cell(c.paper), calcVerdictText(c),
                          cell(c.measured));
+  }
+  return out;
+}
+
+std::string claimsCsv(const std::vector<Claim>& claims) {
+  std::string out = "claim,verdict,readings,kind,name,value\n";
+  auto rows = [&](const Claim& c, const char* kind,
+                  const std::vector<std::pair<std::string, double>>& v) {
+    for (const auto& [name, x] : v)
+      out += fmt::format("{},{},{},{},{},{}\n", c.id, getVerdictWord(c.verdict),
+                         fmt::format("{}", fmt::join(c.readings, " ")), kind, name,
+                         std::isfinite(x) ? formatNumber(x) : std::string());
+  };
+  for (const auto& c : claims) {
+    rows(c, "measured", c.numbers);
+    rows(c, "threshold", c.thresholds);
   }
   return out;
 }
@@ -55,14 +78,15 @@ std::string verdictTable(const std::vector<Claim>& claims, bool full) {
 
 int main(int argc, char** argv) {
   std::string walk_file = "data/walk.csv", summary_file = "data/walk-summary.json",
-              variants_file = "data/walk-variants.csv",
+              variants_file = "data/walk-variants.json",
               cpg_file = "data/cpg-time-constants-summary.csv", report_dir = "paper", readme;
   return runExperiment(
       argc, argv, "claims", "check every claim of the paper against the data",
       [&](CLI::App& app) {
         app.add_option("--walk", walk_file, "main walk log")->capture_default_str();
         app.add_option("--walk-summary", summary_file, "main walk summary")->capture_default_str();
-        app.add_option("--variants", variants_file, "walk_variants table")->capture_default_str();
+        app.add_option("--variants", variants_file, "walk_variants outcomes (JSON)")
+            ->capture_default_str();
         app.add_option("--cpg-summary", cpg_file, "cpg_time_constants summary")
             ->capture_default_str();
         app.add_option("--report-dir", report_dir, "where claims.md and report.md go")
@@ -72,43 +96,41 @@ int main(int argc, char** argv) {
       [&](Experiment& e) {
         ensureWritableDir(report_dir);
         const DataTable walk = DataTable::read(walk_file);
-        std::vector<std::string> names;
-        for (const auto& v : kVariants) names.push_back(v.name);
-        ClaimInputs in;
-        in.params = e.params;
-        in.walk = &walk;
-        {
-          const std::string summary = readTextFile(summary_file);
-          std::smatch m;
-          if (!std::regex_search(summary, m, std::regex("\"outcome\": \"(\\w+)\"")))
-            throw OutputError(summary_file + ": no outcome (is it a cpgwalk walk summary?)");
-          in.walk_completed = m[1] == "completed";
-        }
-        in.variants = readVariantRows(variants_file, names);
-        in.cpg_readings = readRows(cpg_file);
-        const std::vector<Claim> claims = evaluateClaims(in);
+        const std::string summary_text = readTextFile(summary_file),
+                          variants_text = readTextFile(variants_file);
+        const ClaimContext ctx =
+            makeClaimContext(e.params, walk, readWalkSummaryJson(summary_text, summary_file),
+                             readOutcomesJson(variants_text, variants_file), readRows(cpg_file));
+        std::vector<Claim> claims = evaluateClaims(ctx);
+        calcRobustness(ctx, claims);
 
-        CsvTable csv({"claim", "verdict"});
         int counts[4] = {0, 0, 0, 0};
-        for (size_t i = 0; i < claims.size(); ++i) {
-          csv.addRow({double(i + 1), double(int(claims[i].verdict))});
-          ++counts[int(claims[i].verdict)];
-          e.say(fmt::format("{}: {} ({})", claims[i].id, verdictName(claims[i].verdict),
-                            claims[i].measured));
+        for (const auto& c : claims) {
+          ++counts[int(c.verdict)];
+          e.say(fmt::format("{}: {} ({}); {}", c.id, calcVerdictText(c), c.measured, c.robustness));
         }
-        e.writeTable("claims.csv", csv);
+        writeSidecar(e.dataPath("claims.csv"), e.params, e.provenance);
+        writeTextFile(e.dataPath("claims.csv"), claimsCsv(claims));
         const std::string tally = fmt::format(
             "{} reproduced, {} partly, {} not reproduced, {} reported without a verdict", counts[0],
             counts[1], counts[2], counts[3]);
+        // the summary is left out: it holds the wall-clock time (its outcome is in the log)
+        const std::string inputs = calcHash(readTextFile(walk_file) + variants_text +
+                                            readTextFile(cpg_file) + formatParams(e.params, ""));
         const std::string provenance = fmt::format(
-            "Generated by `build/experiments/claims` (cpgwalk {}) from `{}`, `{}` and `{}`; "
-            "parameters: {}.",
-            kVersion, walk_file, variants_file, cpg_file,
-            e.provenance.command.find("--params") != std::string::npos ? "the --params file"
-                                                                       : "the built-in defaults");
+            "Generated by `build/experiments/claims` from `{}`, `{}`, `{}` and `{}` and the "
+            "resolved parameters (inputs hash {}; the data files' `.params.toml` sidecars name "
+            "the program version that made them).",
+            walk_file, summary_file, variants_file, cpg_file, inputs);
 
         writeTextFile(fs::path(report_dir) / "claims.md",
                       "# Claims of the paper and their verdicts\n\n" + tally + ".\n\n" +
+                          "**The rule.** " + kVerdictRule + "\n\n" +
+                          "**Robustness.** Every verdict is recomputed with each analysis "
+                          "threshold it may depend on (ankle.contact_force, analysis.min_swing, "
+                          "analysis.min_stance, analysis.stride_tolerance) moved by -25, -12.5, "
+                          "+12.5 and +25 %: the main walk is re-analysed, the variant walks are "
+                          "taken as run. The last column gives the nearest flip on each side.\n\n" +
                           verdictTable(claims, true) + "\n" + provenance + "\n");
 
         // the report
@@ -117,10 +139,8 @@ int main(int argc, char** argv) {
              "Four-Compartmental Central Pattern Generator*, IEEE ICMA 2005. A CPG of four "
              "Matsuoka oscillators (left/right hip and knee) with stretch-reflex feedback "
              "drives the hip and knee pitch joints of a seven-link biped through PD torque "
-             "generators; an ankle posture controller and lateral PD joints keep it upright; "
-             "the paper reports a continuous walk that entrains within about three steps, "
-             "and limit cycles in the joints' phase portraits. Its simulations ran in "
-             "Yobotics; no code or data was published.\n\n";
+             "generators; an ankle posture controller and lateral PD joints keep it upright. "
+             "Its simulations ran in Yobotics; no code or data was published.\n\n";
         const Params& p = e.params;
         r += fmt::format(
             "## What cpgwalk implements\n\n"
@@ -130,57 +150,54 @@ int main(int argc, char** argv) {
             "figure 3).\n"
             "- The CPG of Table II: u0 = {}, beta = {}, tau = {} s, tau' = {} s, w_ef = {}, "
             "w_hk = w_kh = {}, w_lr = w_rl = {} (figures 1, 4).\n"
-            "- Torque generators with the printed gains kp_h = {}, kd_h = {}, kp_k = {}, kd_k = {} "
+            "- Torque generators with the gains kp_h = {}, kd_h = {}, kp_k = {}, kd_k = {} "
             "(eqs. 6-9); the posture controller of eqs. 10-11; lateral PD; joint limits of "
-            "{:.0f} and {:.0f} deg; the ground of Sec. IV (k = {} N/m, c = {} N s/m per contact "
-            "point); the loop of Sec. IV every Ts = {} s.\n"
-            "- Every value the paper leaves out is in `data/params/paper.toml`, marked chosen; "
-            "the gains come from a seeded search (`make search`).\n\n",
+            "{:.0f} and {:.0f} deg and a knee hyperextension stop at {:.0f} deg; the ground of "
+            "Sec. IV (k = {} N/m, c = {} N s/m per contact point); the loop of Sec. IV every "
+            "Ts = {} s.\n"
+            "- Every value the paper leaves out is in `data/params/paper.toml`, marked chosen.\n"
+            "- Readings and deviations in effect in the main walk: {}.\n\n",
             p.body.trunk.mass, p.body.thigh.mass, p.body.foot.mass, calcTotalMass(p.body), p.cpg.u0,
             p.cpg.beta, p.cpg.tau, p.cpg.tau_adapt, p.cpg.w_ef, p.cpg.w_hk, p.cpg.w_lr,
             p.torque.kp_h, p.torque.kd_h, p.torque.kp_k, p.torque.kd_k, p.limits.hip * 180 / M_PI,
-            p.limits.knee * 180 / M_PI, p.ground.stiffness, p.ground.damping, p.sim.ts);
-        r += "## Deviations and readings\n\nEach is an entry of "
-             "[ambiguities.md](ambiguities.md) with the experiment that runs the other reading: "
-             "A1 the time constants' lost primes; A2 eq. 7's hip terms (a typo); A3 eq. 2's u "
-             "against Matsuoka's y; A4 ankle roll against pitch; A5 eight against ten DOFs; A6 "
-             "the values the paper does not give; A7 the output scale walking needs "
-             "(**a deviation**: the printed scale falls); A8 trunk-roll feedback at the support "
-             "ankle (**a deviation**, chosen by the search); A9 how the joint limits act; A10 "
-             "the neurons the weights connect; A11 the stance foot slides with the printed "
-             "gains, and the walk depends on the friction it was found with (see the "
-             "friction variants below).\n\n";
+            p.limits.knee * 180 / M_PI, p.limits.knee_min * 180 / M_PI, p.ground.stiffness,
+            p.ground.damping, p.sim.ts,
+            calcReadings(p).empty() ? std::string("none")
+                                    : fmt::format("{}", fmt::join(calcReadings(p), ", ")));
+        r += "## The rule for verdicts\n\n" + std::string(kVerdictRule) +
+             " Each entry is in [ambiguities.md](ambiguities.md).\n\n";
         r += "## Results\n\n" + verdictTable(claims, true) + "\n" + tally + ".\n\n";
-        r += "The main walk: figures 5-13 (`../figures/README.md`), e.g.\n\n"
-             "![neural activity](../figures/fig06-neural-activity.png)\n\n"
-             "![hip phase portraits](../figures/fig13-hip-phase-portraits.png)\n\n"
-             "![ankle torques](../figures/fig09-ankle-torques.png)\n\n";
         r += "## Readings and ablations\n\nEach variant is the parameter file plus a few "
              "overrides, walked for the same time (`build/experiments/walk_variants`, "
-             "`data/walk-variants.csv`, figure `walk-variants.png`; the last column names the "
-             "ambiguity entry or claim each bears on):\n\n| variant | overrides | outcome | "
-             "distance | speed | steps | walks | bears on |\n| --- | --- | --- | --- | --- | --- "
-             "| --- | --- |\n";
+             "`data/walk-variants.csv`; the last column names the ambiguity entry or claim each "
+             "bears on; the limit columns are measured against the parameter file's 30/50 deg):"
+             "\n\n| variant | overrides | outcome | distance | speed | walks | max abs hip | max "
+             "knee | time at the limits | bears on |\n| --- | --- | --- | --- | --- | --- | --- "
+             "| --- | --- | --- |\n";
         for (const auto& v : kVariants) {
-          const auto& row = in.variants.at(v.name);
+          const auto it = ctx.variants.find(v.name);
+          if (it == ctx.variants.end()) throw ClaimError("no variant " + v.name);
+          const WalkOutcome& o = it->second;
           std::string sets;
           for (const auto& s : v.sets) sets += (sets.empty() ? "`" : ", `") + s + "`";
-          r += fmt::format("| {} | {} | {} | {:.2f} m | {:.3f} m/s | {:.0f} | {} | {} |\n", v.label,
-                           sets.empty() ? "none" : sets,
-                           row.at("completed") > 0.5
-                               ? "completed"
-                               : fmt::format("fell at {:.2f} s", row.at("t_end")),
-                           row.at("distance_m"), row.at("speed_mps"), row.at("steps"),
-                           row.at("walks") > 0.5 ? "yes" : "no", v.about);
+          r += fmt::format(
+              "| {} | {} | {} | {:.2f} m | {:.3f} m/s | {} | {:.1f} deg | {:.1f} deg | {:.2f} s "
+              "| {} |\n",
+              v.label, sets.empty() ? "none" : sets, cell(calcOutcomeText(o)),
+              o.getMeasure("distance_m"), o.getMeasure("speed_mps"), o.walks ? "yes" : "no",
+              o.getMeasure("max_abs_hip_pitch_deg"), o.getMeasure("max_knee_deg"),
+              o.getMeasure("t_at_paper_limits_s"), v.about);
         }
         r += "\n![variants](../figures/walk-variants.png)\n\n";
         r += "## What did not reproduce, and why\n\n";
         for (const auto& c : claims)
           if (c.verdict == Verdict::kNotReproduced || c.verdict == Verdict::kPartly)
-            r += fmt::format("- **{}** ({}): {} Measured: {}. {}\n", c.id, verdictName(c.verdict),
+            r += fmt::format("- **{}** ({}): {} Measured: {}. {}\n", c.id, calcVerdictText(c),
                              c.paper, c.measured, c.why);
         r += "\n## Why each verdict\n\n";
-        for (const auto& c : claims) r += fmt::format("- **{}**: {}\n", c.id, c.why);
+        for (const auto& c : claims)
+          r += fmt::format("- **{}** ({}): {} Robustness: {}.\n", c.id, calcVerdictText(c), c.why,
+                           c.robustness);
         r += "\n" + provenance + "\n";
         writeTextFile(fs::path(report_dir) / "report.md", r);
         e.say(

@@ -7,9 +7,12 @@
 // ankle roll (A4); the joint limits as reference clip only, stops only, or off (A9); a higher
 // friction coefficient (A11).
 // Ablations (issue 5): no stretch reflex, no ankle posture controller, no cross-oscillator
-// inhibition, no joint limits, no lateral PD.
+// inhibition, no joint limits, no lateral PD; the paper's 30/50 deg limits and cpgwalk's knee
+// hyperextension stop each removed alone, and walks in which the limits engage (output scale 1
+// or 0.5, u0 = 12) with and without them (C9).
 //
-// data/walk-variants.csv               one row per variant: outcome and gait measures
+// data/walk-variants.csv               one row per variant: name, outcome word, reason, measures
+// data/walk-variants.json              the same, read by claims (report/outcomes.hpp)
 // data/walk-variant-<name>.csv         trunk x, z, pitch, roll every 10 ms
 // figures/walk-variants.pdf|png        trunk height and forward position of every variant
 
@@ -18,8 +21,12 @@
 #include <atomic>
 #include <thread>
 
+#include "gait/cadence.hpp"
 #include "gait/gait.hpp"
 #include "harness.hpp"
+#include "report/limit_use.hpp"
+#include "report/log_access.hpp"
+#include "report/outcomes.hpp"
 #include "sim/walker.hpp"
 #include "variants.hpp"
 
@@ -61,25 +68,39 @@ int main(int argc, char** argv) {
         for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
         for (auto& t : pool) t.join();
 
-        CsvTable table({"variant", "completed", "fell", "t_end", "distance_m", "speed_mps",
-                        "flight_fraction", "steps", "stride_period_s", "entrainment_step",
-                        "lateral_drift_m", "max_abs_trunk_roll_deg", "walks"});
+        std::vector<WalkOutcome> outcomes;
         std::string plot_z, plot_x;
         for (size_t i = 0; i < kVariants.size(); ++i) {
           const auto& r = results[i];
           const auto& g = r.gait;
-          const bool completed = r.outcome == Outcome::kCompleted;
-          table.addRow({double(i), double(completed), double(r.outcome == Outcome::kFell), r.t_end,
-                        g.distance_m, g.speed_mps, g.flight_fraction, double(g.steps),
-                        g.stride_period_s, double(g.entrainment_step), g.lateral_drift_m,
-                        g.max_abs_roll_rad * 180 / M_PI,
-                        double(calcWalkVerdict(g, completed).walks())});
+          const auto& v = kVariants[i];
+          WalkOutcome o{v.name,   v.label, v.sets, v.about, outcomeName(r.outcome),
+                        r.reason, r.t_end, false,  {}};
+          o.walks = calcWalkVerdict(g, r.outcome == Outcome::kCompleted).walks();
+          // the limits measured against the parameter file's (the paper's 30/50 deg)
+          const DataTable log = DataTable::parse(r.log.str(), v.name);
+          const LimitUse lu = calcLimitUse(log, e.params.limits, params[i].torque.output_scale);
+          o.measures = {{"distance_m", g.distance_m},
+                        {"speed_mps", g.speed_mps},
+                        {"flight_fraction", g.flight_fraction},
+                        {"steps", double(g.steps)},
+                        {"stride_period_s", g.stride_period_s},
+                        {"hip_period_s", calcRhythmPeriod(getLogColumn(log, "t"),
+                                                          getLogColumn(log, "theta_hat_lh"))},
+                        {"entrainment_step", g.entrainment_step > 0 ? g.entrainment_step : NAN},
+                        {"lateral_drift_m", g.lateral_drift_m},
+                        {"max_abs_trunk_roll_deg", g.max_abs_roll_rad * 180 / M_PI},
+                        {"max_abs_hip_pitch_deg", lu.max_abs_hip_deg},
+                        {"max_knee_deg", lu.max_knee_deg},
+                        {"min_knee_deg", lu.min_knee_deg},
+                        {"t_at_paper_limits_s", lu.t_at_limit_s},
+                        {"t_past_knee_stop_s", lu.t_knee_stop_s}};
+          outcomes.push_back(o);
           e.say(
-              fmt::format("{:>26}: {} at {:.2f} s{}, {:.2f} m, {:.3f} m/s, {} steps, flight "
-                          "{:.1f} %",
-                          kVariants[i].name, outcomeName(r.outcome), r.t_end,
-                          r.reason.empty() ? "" : " (" + r.reason + ")", g.distance_m, g.speed_mps,
-                          g.steps, 100 * g.flight_fraction));
+              fmt::format("{:>30}: {}, {:.2f} m, {:.3f} m/s, {} steps, max |hip| {:.1f} deg, "
+                          "max knee {:.1f} deg, {:.2f} s at the limits",
+                          v.name, calcOutcomeText(o), g.distance_m, g.speed_mps, g.steps,
+                          lu.max_abs_hip_deg, lu.max_knee_deg, lu.t_at_limit_s));
           CsvTable trace({"t", "trunk_x", "trunk_z", "trunk_pitch", "trunk_roll"});
           for (size_t k = 0; k < r.samples.size(); k += 20) {
             const auto& s = r.samples[k];
@@ -94,7 +115,11 @@ int main(int argc, char** argv) {
           plot_x += fmt::format("{}{} using \"t\":\"trunk_x\" with lines {} notitle", sep,
                                 gpQuote(e.dataPath(file)), style);
         }
-        e.writeTable("walk-variants.csv", table);
+        writeSidecar(e.dataPath("walk-variants.csv"), e.params, e.provenance);
+        writeTextFile(e.dataPath("walk-variants.csv"), writeOutcomesCsv(outcomes));
+        writeTextFile(e.dataPath("walk-variants.json"), writeOutcomesJson(outcomes));
+        e.say("wrote " + e.dataPath("walk-variants.csv").string() + " and .json (" +
+              std::to_string(outcomes.size()) + " variants)");
         const std::string script = fmt::format(
             "set multiplot layout 2,1\nset key outside right top vertical font ',8'\n"
             "set ylabel 'trunk height [m]'\nset xrange [0:{0}]\nplot {1}\n"

@@ -1,95 +1,441 @@
-// The claim checks: computed from data, able to fail, and never silently skipped.
+// The claim checks: each verdict branch on a synthetic context, each check shown able to fail,
+// and the claims judged (not aborted) on walks that fall or go backwards.
 #include <catch2/catch.hpp>
+#include <cmath>
 
+#include "control/controllers.hpp"
+#include "gait/cadence.hpp"
 #include "report/claims.hpp"
+#include "report/limit_use.hpp"
+#include "sim/fall.hpp"
 #include "sim/walker.hpp"
 
 using namespace cpgwalk;
 
 namespace {
 
-// a 12 s walk of the parameter file, read back as `make figures` reads its log
-const DataTable& shortWalk() {
-  static const DataTable table = [] {
-    const Params p;
-    Walker w(p);
-    WalkOptions o;
-    o.duration = 12.0;
-    const WalkResult r = w.run(o);
-    return DataTable::parse(r.log.str(), "12 s walk");
-  }();
-  return table;
+// a synthetic walk log: an oscillation of period T whose first cycles are faster (`jerk`), hips
+// and knees following the controller's references (`track`), ankle torques with a first-step
+// peak `ankle_rise` times the steady one (left, right)
+struct LogShape {
+  double T = 0.6, duration = 20.0, jerk = 0.3;
+  bool track = true, periodic_knees = true;
+  double tau_offset = 0.0;   // added to the logged left hip torque
+  double knee_offset = 0.0;  // added to the logged left knee torque
+  std::array<double, 2> ankle_rise{3.0, 3.0};
+  double first_touchdown = 0.3;
+};
+
+DataTable makeLog(const Params& p, const LogShape& s) {
+  std::vector<std::string> cols = {"t"};
+  const char* osc[] = {"lh", "lk", "rh", "rk"};
+  const char* joint[] = {"l_hip_pitch", "l_knee", "r_hip_pitch", "r_knee"};
+  for (const char* o : osc) cols.push_back(std::string("theta_hat_") + o);
+  for (const char* j : joint)
+    for (const char* v : {"q_", "qd_", "tau_"}) cols.push_back(v + std::string(j));
+  for (const char* j : {"l_ankle_pitch", "r_ankle_pitch"})
+    for (const char* v : {"q_", "qd_", "tau_"}) cols.push_back(v + std::string(j));
+  CsvTable log(cols);
+  const double dt = 0.005, w = 2 * M_PI / s.T;
+  double phase = 0.0;
+  std::array<double, 4> q_prev{};
+  unsigned noise = 1;
+  auto rnd = [&] { return (noise = noise * 1103515245u + 12345u) / 4294967296.0 - 0.5; };
+  for (int k = 0; k * dt <= s.duration + 1e-9; ++k) {
+    const double t = k * dt;
+    const double ramp = 1 - std::exp(-(t / 0.3) * (t / 0.3));
+    const std::array<double, 4> hat = {std::sin(phase), 0.5 + 0.5 * std::sin(phase + 1),
+                                       -std::sin(phase), 0.5 - 0.5 * std::sin(phase + 1)};
+    const auto ref = calcJointReferences(p.torque, p.limits, hat);
+    std::array<double, 4> q, qd;
+    for (int i = 0; i < 4; ++i) {
+      q[i] = s.track ? ramp * ref[i] : 0.1 * ramp * rnd();
+      if (i % 2 && !s.periodic_knees) q[i] = 0.2 * ramp * rnd();
+      qd[i] = k ? (q[i] - q_prev[i]) / dt : 0.0;
+    }
+    q_prev = q;
+    auto tau = calcCpgJointTorques(p.torque, ref, q, qd);
+    tau[0] += s.tau_offset;
+    tau[1] += s.knee_offset;
+    std::vector<double> row = {t};
+    for (double h : hat) row.push_back(h);
+    for (int i = 0; i < 4; ++i)
+      for (double v : {q[i], qd[i], tau[i]}) row.push_back(v);
+    for (int side = 0; side < 2; ++side) {
+      const double a = ramp * 0.1 * std::sin(phase + 2 + side * M_PI);
+      const double gain = t <= s.first_touchdown ? s.ankle_rise[side] : 1.0;
+      for (double v : {a, 0.0, gain * std::sin(phase + side * M_PI)}) row.push_back(v);
+    }
+    log.addRow(row);
+    phase += w * (1 + s.jerk * std::exp(-t / 0.5)) * dt;
+  }
+  return DataTable::parse(log.str(), "synthetic log");
 }
 
-ClaimInputs inputs(bool feedback_variant_walks) {
-  ClaimInputs in;
-  in.walk = &shortWalk();
-  in.walk_completed = true;
-  const VariantRow walking = {{"completed", 1},
-                              {"t_end", 30},
-                              {"speed_mps", 0.2},
-                              {"walks", 1},
-                              {"max_abs_trunk_roll_deg", 1.0},
-                              {"distance_m", 6},
-                              {"steps", 90}};
-  VariantRow fallen = walking;
-  fallen["completed"] = 0;
-  fallen["walks"] = 0;
-  fallen["t_end"] = 1.0;
-  for (const char* n : {"no-ankle-controller", "no-joint-limits", "literal-scale", "no-lateral-pd"})
-    in.variants[n] = fallen;
-  in.variants["no-feedback"] = feedback_variant_walks ? walking : fallen;
-  in.cpg_readings = {{{"tau_s", 0.1},
-                      {"tau_adapt_s", 0.15},
-                      {"condition_w_ef_min", 1.667},
-                      {"isolated_inside_region", 1},
-                      {"network_oscillates", 1},
-                      {"network_period_s", 0.88}},
-                     {{"tau_s", 0.15},
-                      {"tau_adapt_s", 0.1},
-                      {"condition_w_ef_min", 2.5},
-                      {"isolated_inside_region", 0},
-                      {"network_oscillates", 1},
-                      {"network_period_s", 0.56}}};
-  return in;
+WalkOutcome outcome(const std::string& name, const std::string& word, double t_end, bool walks,
+                    double t_at_limits = 0.0) {
+  WalkOutcome w;
+  w.name = name;
+  w.outcome = word;
+  w.reason = word == "completed" ? "" : "trunk tilted";
+  w.t_end = t_end;
+  w.walks = walks;
+  w.measures = {{"distance_m", 6.0},
+                {"speed_mps", 0.2},
+                {"stride_period_s", 0.6},
+                {"hip_period_s", 0.6},
+                {"max_abs_trunk_roll_deg", 1.0},
+                {"max_abs_hip_pitch_deg", 20.0},
+                {"max_knee_deg", 30.0},
+                {"t_at_paper_limits_s", t_at_limits}};
+  return w;
 }
 
-const Claim& find(const std::vector<Claim>& cs, const std::string& id) {
-  for (const auto& c : cs)
-    if (c.id == id) return c;
+// a context in which every claim reproduces; `log` must outlive it
+ClaimContext baseContext(const DataTable& log) {
+  ClaimContext c;
+  c.walk = &log;
+  c.main = outcome("main", "completed", 20.0, true);
+  const double T = 0.6;
+  c.gait.distance_m = 4.0;
+  c.gait.lateral_drift_m = 0.1;
+  c.gait.speed_mps = 0.2;
+  c.gait.stride_period_s = T;
+  c.gait.entrainment_step = 3;
+  c.gait.max_abs_roll_rad = 0.02;
+  c.gait.swing_fraction = {0.35, 0.35};
+  c.gait.mechanical_work_j = 100;
+  c.gait.cost_of_transport = 0.9;
+  for (int k = 0; 0.3 + k * T / 2 < 20.0; ++k)
+    c.gait.touchdowns.push_back({0.3 + k * T / 2, k % 2, k >= 2 ? T : 0.0});
+  c.gait.steps = int(c.gait.touchdowns.size());
+  c.criteria = calcWalkVerdict(c.gait, true);
+  c.cpg_alone.periods = std::vector<double>(20, 0.878);
+  for (const char* fell : {"no-ankle-controller", "no-feedback", "no-lateral-pd", "no-joint-limits",
+                           "no-knee-stop", "paper-limits-off"})
+    c.variants[fell] = outcome(fell, "fell", 2.0, false);
+  c.variants["paper-toml"] = outcome("paper-toml", "completed", 30.0, true);
+  // the limits engage and keep the robot up at the literal scale
+  c.variants["literal-scale"] = outcome("literal-scale", "completed", 30.0, true, 5.0);
+  c.variants["literal-scale-paper-limits-off"] =
+      outcome("literal-scale-paper-limits-off", "fell", 1.0, false, 0.5);
+  for (const char* n :
+       {"scale-0.5", "scale-0.5-paper-limits-off", "u0-12", "u0-12-paper-limits-off"})
+    c.variants[n] = outcome(n, "fell", 2.0, false);
+  c.cpg_readings = {{{"tau_s", 0.1},
+                     {"tau_adapt_s", 0.15},
+                     {"condition_w_ef_min", 1.667},
+                     {"isolated_inside_region", 1},
+                     {"network_oscillates", 1},
+                     {"network_period_s", 0.88}},
+                    {{"tau_s", 0.15},
+                     {"tau_adapt_s", 0.1},
+                     {"condition_w_ef_min", 2.5},
+                     {"isolated_inside_region", 0},
+                     {"network_oscillates", 0},
+                     {"network_period_s", 0}}};
+  return c;
+}
+
+const DataTable& baseLog() {
+  static const DataTable log = makeLog(Params{}, LogShape{});
+  return log;
+}
+
+Claim run(const ClaimContext& c, const std::string& id) {
+  for (const auto& spec : getClaimTable())
+    if (spec.id == id) return spec.check(c);
   throw std::runtime_error("no claim " + id);
+}
+
+Verdict verdictOf(const ClaimContext& c, const std::string& id) {
+  const Claim cl = run(c, id);
+  INFO(id << ": " << cl.measured << " / " << cl.why);
+  return cl.verdict;
+}
+
+Params printedParams() {
+  Params p;
+  p.cpg.tau = 0.15;
+  p.cpg.tau_adapt = 0.10;
+  p.torque.knee_from_hip = true;
+  p.cpg.adaptation_input = AdaptationInput::kPotential;
+  p.ankle.axis = PostureAxis::kRoll;
+  p.torque.output_scale = 1.0;
+  p.lateral.kp_trunk_roll = p.lateral.kd_trunk_roll = 0.0;
+  return p;
 }
 
 }  // namespace
 
-TEST_CASE("every claim C1-C12 gets a check and a verdict from the data") {
-  const auto claims = evaluateClaims(inputs(false));
+TEST_CASE("the synthetic context reproduces every claim (C12 is reported)") {
+  const ClaimContext c = baseContext(baseLog());
+  const auto claims = evaluateClaims(c);
   REQUIRE(claims.size() == 12);
-  for (const auto& c : claims) {
-    INFO(c.id << ": " << c.measured);
-    CHECK_FALSE(c.check.empty());
-    CHECK_FALSE(c.measured.empty());
+  for (const auto& cl : claims) {
+    INFO(cl.id << ": " << cl.measured << " / " << cl.why);
+    CHECK(cl.verdict == (cl.id == "C12" ? Verdict::kReported : Verdict::kReproduced));
   }
-  CHECK(find(claims, "C7").verdict == Verdict::kReproduced);  // the walk settles on a cycle
-  CHECK(find(claims, "C12").verdict == Verdict::kReported);
 }
 
-TEST_CASE("a claim check can fail: feedback is not essential if the robot walks without it") {
-  CHECK(find(evaluateClaims(inputs(false)), "C8").verdict == Verdict::kReproduced);
-  CHECK(find(evaluateClaims(inputs(true)), "C8").verdict == Verdict::kNotReproduced);
-  ClaimInputs in = inputs(false);
-  in.walk_completed = false;  // a walk that fell does not reproduce C1
-  CHECK(find(evaluateClaims(in), "C1").verdict == Verdict::kNotReproduced);
+TEST_CASE("C1: reproduced, partly (completes, misses a criterion), not (falls)") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK(verdictOf(c, "C1") == Verdict::kReproduced);
+  c.gait.speed_mps = -0.01;  // backwards
+  c.criteria = calcWalkVerdict(c.gait, true);
+  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
+  CHECK_THAT(run(c, "C1").why, Catch::Contains("too slow or backwards"));
+  c.main = outcome("main", "fell", 3.2, false);
+  c.criteria = calcWalkVerdict(c.gait, false);
+  CHECK(verdictOf(c, "C1") == Verdict::kNotReproduced);
+  CHECK_THAT(run(c, "C1").measured, Catch::Contains("fell at 3.20 s"));
+}
+
+TEST_CASE("C2: entrained by step 4 reproduced, by 8 partly, later or never not") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK(verdictOf(c, "C2") == Verdict::kReproduced);
+  c.gait.entrainment_step = 6;
+  CHECK(verdictOf(c, "C2") == Verdict::kPartly);
+  c.gait.entrainment_step = 12;
+  CHECK(verdictOf(c, "C2") == Verdict::kNotReproduced);
+  c.gait.entrainment_step = -1;
+  CHECK(verdictOf(c, "C2") == Verdict::kNotReproduced);
+  c.gait.entrainment_step = 3;  // entrained but not walking: partly
+  c.criteria.fast_enough = false;
+  CHECK(verdictOf(c, "C2") == Verdict::kPartly);
+}
+
+TEST_CASE("C3: jerky then steady by feedback reproduced; steady only partly; too short not") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK(verdictOf(c, "C3") == Verdict::kReproduced);
+  c.cpg_alone.periods = {0.5, 0.7, 0.9, 0.878, 0.878};  // the CPG alone as irregular
+  CHECK(verdictOf(c, "C3") == Verdict::kPartly);
+  LogShape smooth;
+  smooth.jerk = 0.0;
+  const DataTable even = makeLog(Params{}, smooth);
+  ClaimContext d = baseContext(even);
+  CHECK(verdictOf(d, "C3") == Verdict::kPartly);
+  LogShape brief;
+  brief.duration = 3.0;
+  const DataTable short_log = makeLog(Params{}, brief);
+  CHECK(verdictOf(baseContext(short_log), "C3") == Verdict::kNotReproduced);
+}
+
+TEST_CASE("C4: hip and knee torques from the NO outputs reproduced; one of them partly; none not") {
+  CHECK(verdictOf(baseContext(baseLog()), "C4") == Verdict::kReproduced);
+  LogShape loose;
+  loose.track = false;  // joints that do not follow: reported, not judged
+  const DataTable untracked = makeLog(Params{}, loose);
+  CHECK(verdictOf(baseContext(untracked), "C4") == Verdict::kReproduced);
+  LogShape extra;
+  extra.tau_offset = 0.5;  // something else adds to the hip torque
+  const DataTable offset = makeLog(Params{}, extra);
+  CHECK(verdictOf(baseContext(offset), "C4") == Verdict::kPartly);
+  extra.knee_offset = 0.5;
+  const DataTable both = makeLog(Params{}, extra);
+  CHECK(verdictOf(baseContext(both), "C4") == Verdict::kNotReproduced);
+  // the recomputation honours limits.mode: the same log judged under another mode fails
+  ClaimContext c = baseContext(baseLog());
+  c.params.limits.mode = LimitMode::kOff;
+  c.params.torque.output_scale = 1.0;
+  CHECK(verdictOf(c, "C4") == Verdict::kNotReproduced);
+}
+
+TEST_CASE("C5: a first-step ankle peak in both legs reproduced, one partly, none not") {
+  CHECK(verdictOf(baseContext(baseLog()), "C5") == Verdict::kReproduced);
+  LogShape one;
+  one.ankle_rise = {3.0, 1.0};
+  const DataTable one_log = makeLog(Params{}, one);
+  CHECK(verdictOf(baseContext(one_log), "C5") == Verdict::kPartly);
+  LogShape none;
+  none.ankle_rise = {1.0, 1.0};
+  const DataTable none_log = makeLog(Params{}, none);
+  CHECK(verdictOf(baseContext(none_log), "C5") == Verdict::kNotReproduced);
+  ClaimContext c = baseContext(baseLog());
+  c.gait.touchdowns.clear();  // no steps: judged, not an error
+  CHECK(verdictOf(c, "C5") == Verdict::kNotReproduced);
+}
+
+TEST_CASE("C6, C8: a part is needed when the walk without it fails while the main walk walks") {
+  for (const char* id : {"C6", "C8"}) {
+    const std::string v = std::string(id) == "C6" ? "no-ankle-controller" : "no-feedback";
+    ClaimContext c = baseContext(baseLog());
+    CHECK(verdictOf(c, id) == Verdict::kReproduced);
+    c.variants[v] = outcome(v, "completed", 30.0, true);
+    CHECK(verdictOf(c, id) == Verdict::kNotReproduced);
+    c = baseContext(baseLog());
+    c.criteria.upright = false;  // the main walk does not walk either
+    CHECK(verdictOf(c, id) == Verdict::kNotReproduced);
+  }
+  ClaimContext c = baseContext(baseLog());
+  c.variants["no-feedback"].measures["stride_period_s"] = NAN;  // does not step cleanly
+  CHECK_THAT(run(c, "C8").measured, Catch::Contains("stride period n/a"));
+}
+
+TEST_CASE("C7: every joint on a cycle reproduced; the hips only partly; a fallen walk not") {
+  CHECK(verdictOf(baseContext(baseLog()), "C7") == Verdict::kReproduced);
+  LogShape shape;
+  shape.periodic_knees = false;
+  const DataTable knees = makeLog(Params{}, shape);
+  CHECK(verdictOf(baseContext(knees), "C7") == Verdict::kPartly);
+  ClaimContext c = baseContext(baseLog());
+  c.main = outcome("main", "fell", 3.2, false);
+  CHECK(verdictOf(c, "C7") == Verdict::kNotReproduced);
+}
+
+TEST_CASE("C10: inside the region and oscillating reproduced; oscillating only partly; else not") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK(verdictOf(c, "C10") == Verdict::kReproduced);
+  CHECK_THAT(run(c, "C10").measured, Catch::Contains("does not oscillate"));
+  c.cpg_readings[1]["network_oscillates"] = 1;  // the text follows the data
+  CHECK_THAT(run(c, "C10").measured, !Catch::Contains("does not oscillate"));
+  c.cpg_readings[0]["isolated_inside_region"] = 0;
+  CHECK(verdictOf(c, "C10") == Verdict::kPartly);
+  c.cpg_readings[0]["network_oscillates"] = 0;
+  CHECK(verdictOf(c, "C10") == Verdict::kNotReproduced);
+}
+
+TEST_CASE("C11: small lateral motion that needs the lateral PD reproduced, not needed partly") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK(verdictOf(c, "C11") == Verdict::kReproduced);
+  c.variants["no-lateral-pd"] = outcome("no-lateral-pd", "completed", 30.0, true);
+  CHECK(verdictOf(c, "C11") == Verdict::kPartly);
+  c.criteria.upright = false;
+  CHECK(verdictOf(c, "C11") == Verdict::kNotReproduced);
+  c = baseContext(baseLog());
+  c.variants["no-lateral-pd"] = outcome("no-lateral-pd", "diverged", 1.24, false);
+  CHECK(verdictOf(c, "C11") == Verdict::kReproduced);
+  CHECK_THAT(run(c, "C11").measured, Catch::Contains("diverged at 1.24 s"));
+}
+
+TEST_CASE("C12 is reported, with no cost of transport for a walk that does not progress") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK(verdictOf(c, "C12") == Verdict::kReported);
+  c.gait.distance_m = -0.3;
+  CHECK_THAT(run(c, "C12").measured, Catch::Contains("undefined"));
+}
+
+TEST_CASE("one rule for readings: C1 and C4 name the same deviation at the same level") {
+  ClaimContext c = baseContext(baseLog());
+  c.params.torque.output_scale = 0.12;  // A7
+  const DataTable scaled = makeLog(c.params, LogShape{});
+  c.walk = &scaled;
+  const Claim c1 = run(c, "C1"), c4 = run(c, "C4");
+  CHECK(c1.verdict == Verdict::kReproduced);
+  CHECK(c4.verdict == Verdict::kReproduced);
+  CHECK_THAT(calcVerdictText(c1), Catch::Contains("A7"));
+  CHECK(calcVerdictText(c1) == calcVerdictText(c4));
+  CHECK(calcReadings(printedParams()).empty());
+  Claim as_printed = c1;
+  as_printed.readings = calcReadings(printedParams());
+  CHECK(calcVerdictText(as_printed) == "reproduced as printed");
+}
+
+TEST_CASE("the fall detector sees legs splayed, a knee bent back, the trunk below a hip") {
+  const SimParams sim;
+  FallPose pose;
+  pose.trunk_z = pose.trunk_z0 = 0.5;
+  pose.hip_z = {0.4, 0.4};
+  pose.knee_z = {0.25, 0.25};
+  CHECK(calcFallReason(pose, sim).empty());
+  FallPose splayed = pose;
+  splayed.q[kRHipRoll] = sim.fall_hip_roll + 0.01;
+  CHECK_THAT(calcFallReason(splayed, sim), Catch::Contains("legs splayed"));
+  FallPose back = pose;
+  back.q[kLKnee] = -sim.fall_knee_back - 0.01;
+  CHECK_THAT(calcFallReason(back, sim), Catch::Contains("knee bent backwards"));
+  FallPose low = pose;
+  low.hip_z[kLeft] = 0.55;
+  CHECK_THAT(calcFallReason(low, sim), Catch::Contains("below the left hip"));
+}
+
+TEST_CASE("without the lateral PD the robot falls (legs splayed) before its state runs away") {
+  Params p;
+  p.lateral.kp_hip = p.lateral.kd_hip = p.lateral.kp_ankle = p.lateral.kd_ankle = 0;
+  p.lateral.kp_trunk_roll = p.lateral.kd_trunk_roll = 0;
+  Walker w(p);
+  WalkOptions o;
+  o.duration = 3.0;
+  const WalkResult r = w.run(o);
+  CHECK(r.outcome == Outcome::kFell);
+  CHECK_THAT(r.reason, Catch::Contains("legs splayed"));
+  CHECK(r.t_end < 1.5);
+}
+
+TEST_CASE("claims are judged on a walk that falls and on one that goes backwards") {
+  Params fall = Params{};
+  fall.torque.output_scale = 1.0;  // the literal scale falls within 2 s
+  Params back = Params{};
+  back.feedback.k_h = back.feedback.k_k = 0;  // without feedback it drifts backwards
+  for (const Params* p : {&fall, &back}) {
+    Walker w(*p);
+    WalkOptions o;
+    o.duration = 12.0;
+    const WalkResult r = w.run(o);
+    const DataTable log = DataTable::parse(r.log.str(), "walk");
+    WalkOutcome main = outcome("main", outcomeName(r.outcome), r.t_end, false);
+    main.reason = r.reason;
+    std::vector<WalkOutcome> variants;
+    for (const auto& [name, v] : baseContext(baseLog()).variants) variants.push_back(v);
+    const ClaimContext c =
+        makeClaimContext(*p, log, main, variants, baseContext(baseLog()).cpg_readings);
+    std::vector<Claim> claims;
+    REQUIRE_NOTHROW(claims = evaluateClaims(c));
+    const Claim& c1 = claims.front();
+    INFO(c1.measured);
+    if (p == &fall) {
+      CHECK(r.outcome == Outcome::kFell);
+      CHECK(c1.verdict == Verdict::kNotReproduced);
+      CHECK_THAT(c1.measured, Catch::Contains("fell at"));
+    } else {
+      CHECK(r.outcome == Outcome::kCompleted);
+      CHECK(c.gait.distance_m < 0);
+      CHECK(c1.verdict == Verdict::kPartly);
+      CHECK(std::isnan(c.gait.stride_period_s));  // it does not step cleanly
+    }
+    REQUIRE_NOTHROW(calcRobustness(c, claims));
+    for (const auto& cl : claims) CHECK_FALSE(cl.robustness.empty());
+  }
+}
+
+TEST_CASE("C9: the paper's limits judged on pairs of walks where they engage") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK(verdictOf(c, "C9") == Verdict::kReproduced);
+  // with the limits it only lasts longer: partly
+  c.variants["literal-scale"] = outcome("literal-scale", "fell", 1.5, false, 0.5);
+  CHECK(verdictOf(c, "C9") == Verdict::kPartly);
+  // and in another pair it lasts longer without them: help and harm even, not reproduced
+  c.variants["u0-12"] = outcome("u0-12", "fell", 2.0, false, 0.4);
+  c.variants["u0-12-paper-limits-off"] = outcome("u0-12-paper-limits-off", "fell", 3.0, false);
+  CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
+  CHECK_THAT(run(c, "C9").why, Catch::Contains("hasten it in 1"));
+  // limits that never engage bear no evidence, whatever the outcomes
+  c = baseContext(baseLog());
+  c.variants["literal-scale"] = outcome("literal-scale", "completed", 30.0, true, 0.0);
+  CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
+}
+
+TEST_CASE("a gait that does not alternate its feet has no stride period; the rhythm is measured") {
+  GaitSummary g;
+  g.stride_period_s = 0.6;
+  for (int k = 0; k < 20; ++k) g.touchdowns.push_back({0.3 * k, k % 2, k >= 2 ? 0.6 : 0.0});
+  CHECK(calcCleanStridePeriod(g, 0.1) == Approx(0.6));
+  g.touchdowns[15].side = g.touchdowns[14].side;  // a foot touches down twice in a row
+  CHECK(std::isnan(calcCleanStridePeriod(g, 0.1)));
+  std::vector<double> t, x;
+  for (int k = 0; k < 2000; ++k)
+    t.push_back(0.01 * k), x.push_back(std::sin(2 * M_PI * t.back() / 0.878));
+  CHECK(calcRhythmPeriod(t, x) == Approx(0.878).epsilon(0.01));
 }
 
 TEST_CASE("a check that cannot be computed is an error, not a verdict") {
-  ClaimInputs in = inputs(false);
-  in.variants.erase("no-feedback");
-  CHECK_THROWS_AS(evaluateClaims(in), ClaimError);
-  in = inputs(false);
-  in.cpg_readings.clear();
-  CHECK_THROWS_AS(evaluateClaims(in), ClaimError);
-  in = inputs(false);
-  in.walk = nullptr;
-  CHECK_THROWS_AS(evaluateClaims(in), ClaimError);
+  ClaimContext c = baseContext(baseLog());
+  c.variants.erase("no-feedback");
+  CHECK_THROWS_AS(evaluateClaims(c), ClaimError);
+  c = baseContext(baseLog());
+  c.cpg_readings.clear();
+  CHECK_THROWS_AS(evaluateClaims(c), ClaimError);
+  c = baseContext(baseLog());
+  c.walk = nullptr;
+  CHECK_THROWS_AS(evaluateClaims(c), ClaimError);
 }

@@ -22,9 +22,25 @@ std::array<double, 4> calcJointReferences(const TorqueParams& t, const LimitPara
     if (i == kLeftHip || i == kRightHip)
       ref[i] = std::clamp(ref[i], -lim.hip, lim.hip);
     else
-      ref[i] = std::clamp(ref[i], 0.0, lim.knee);
+      ref[i] = std::clamp(ref[i], lim.knee_min, lim.knee);
   }
   return ref;
+}
+
+std::array<double, 4> calcCpgJointTorques(const TorqueParams& t, const std::array<double, 4>& ref,
+                                          const std::array<double, 4>& q,
+                                          const std::array<double, 4>& qd) {
+  std::array<double, 4> tau;
+  for (int i = 0; i < 4; ++i) {
+    const bool hip = i == kLeftHip || i == kRightHip;
+    if (hip)
+      tau[i] = calcPdTorque(t.kp_h, t.kd_h, ref[i], q[i], qd[i]);  // eq. 6
+    else if (!t.knee_from_hip)
+      tau[i] = calcPdTorque(t.kp_k, t.kd_k, ref[i], q[i], qd[i]);  // eq. 7
+    else  // eq. 7 as printed: the hip's reference, angle and rate (A2)
+      tau[i] = calcPdTorque(t.kp_k, t.kd_k, ref[i - 1], q[i - 1], qd[i - 1]);
+  }
+  return tau;
 }
 
 double calcPostureTorque(const AnkleParams& a, double ref, double q, double qd, double pitch,
@@ -59,19 +75,10 @@ Controller::Output Controller::update(const RobotSample& s) {
   Output out;
   out.theta_hat = CpgNetwork::calcThetaHat(x_);
   out.theta_ref = calcJointReferences(p_.torque, p_.limits, out.theta_hat);
-  const TorqueParams& tq = p_.torque;
-  for (int i = 0; i < 4; ++i) {
-    const int j = kOscJoint[i];
-    const bool hip = i == kLeftHip || i == kRightHip;
-    if (hip) {
-      out.tau[j] = calcPdTorque(tq.kp_h, tq.kd_h, out.theta_ref[i], s.q[j], s.qd[j]);  // eq. 6
-    } else if (!tq.knee_from_hip) {
-      out.tau[j] = calcPdTorque(tq.kp_k, tq.kd_k, out.theta_ref[i], s.q[j], s.qd[j]);  // eq. 7
-    } else {  // eq. 7 as printed: the hip's reference, angle and rate (A2)
-      const int h = kOscJoint[i - 1];
-      out.tau[j] = calcPdTorque(tq.kp_k, tq.kd_k, out.theta_ref[i - 1], s.q[h], s.qd[h]);
-    }
-  }
+  std::array<double, 4> rate;
+  for (int i = 0; i < 4; ++i) rate[i] = s.qd[kOscJoint[i]];
+  const auto tau4 = calcCpgJointTorques(p_.torque, out.theta_ref, theta, rate);
+  for (int i = 0; i < 4; ++i) out.tau[kOscJoint[i]] = tau4[i];
   for (int side : {kLeft, kRight}) {
     const int hp = legJoint(side, 0), hr = legJoint(side, 1), kn = legJoint(side, 2),
               ap = legJoint(side, 3), ar = legJoint(side, 4);

@@ -48,6 +48,12 @@ inline double calcPdTorque(double kp, double kd, double ref, double q, double qd
 std::array<double, 4> calcJointReferences(const TorqueParams& t, const LimitParams& lim,
                                           const std::array<double, 4>& theta_hat);
 
+// eqs. 6-7 for the four CPG-driven joints, order lh lk rh rk: references, angles, rates; with
+// torque.knee_from_hip the knees use the hip's terms (A2) [N m]
+std::array<double, 4> calcCpgJointTorques(const TorqueParams& t, const std::array<double, 4>& ref,
+                                          const std::array<double, 4>& q,
+                                          const std::array<double, 4>& qd);
+
 // eq. 11 in cpgwalk's sign convention [rad]
 inline double calcAnkleReference(double hip, double knee) {
   return knee - hip;

@@ -304,6 +304,9 @@ std::vector<ParamSpec> describeParams(Params& p) {
   auto& lim = p.limits;
   l.real("limits.hip_deg", lim.hip, 0.0, 180.0, "deg", "Sec. III-E", true, kDeg);
   l.real("limits.knee_deg", lim.knee, 0.0, 180.0, "deg", "Sec. III-E", true, kDeg);
+  l.real("limits.knee_min_deg", lim.knee_min, -180.0, 0.0, "deg",
+         "chosen: the knee does not hyperextend beyond it (the paper has no such limit)", true,
+         kDeg);
   l.choice("limits.mode", lim.mode, {"reference", "stop", "both", "off"}, "chosen");
   l.real("limits.stop_stiffness", lim.stop_stiffness, 0.0, 1e5, "N m/rad", "chosen");
   l.real("limits.stop_damping", lim.stop_damping, 0.0, 1e3, "N m s/rad", "chosen");

@@ -104,6 +104,7 @@ struct LateralParams {
 struct LimitParams {
   double hip = 30.0 * 3.14159265358979323846 / 180.0;   // |hip pitch| limit [rad], Sec. III-E
   double knee = 50.0 * 3.14159265358979323846 / 180.0;  // knee flexion limit [rad], Sec. III-E
+  double knee_min = 0.0;  // knee hyperextension stop [rad], chosen (not the paper's, A9)
   LimitMode mode = LimitMode::kBoth;                    // chosen
   double stop_stiffness = 3000.0;  // mechanical stop [N m/rad], chosen: 10 kp_h
   double stop_damping = 2.0;       // mechanical stop [N m s/rad], chosen

@@ -3,88 +3,104 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
+#include "control/controllers.hpp"
 #include "cpg/analysis.hpp"
 #include "cpg/network.hpp"
+#include "gait/cadence.hpp"
 #include "io/output.hpp"
+#include "report/limit_use.hpp"
+#include "report/log_access.hpp"
 
 namespace cpgwalk {
 
-const char* verdictName(Verdict v) {
-  switch (v) {
-    case Verdict::kReproduced:
-      return "reproduced";
-    case Verdict::kPartly:
-      return "partly reproduced";
-    case Verdict::kNotReproduced:
-      return "not reproduced";
-    case Verdict::kReported:
-      return "reported (no verdict)";
-  }
-  return "?";
-}
-
-std::vector<VariantRow> readRows(const std::string& path) {
-  const DataTable t = DataTable::read(path);
-  std::vector<VariantRow> rows(t.rows());
-  for (const auto& name : t.columns())
-    for (size_t k = 0; k < t.rows(); ++k) rows[k][name] = t.col(name)[k];
-  return rows;
-}
-
-std::map<std::string, VariantRow> readVariantRows(const std::string& path,
-                                                  const std::vector<std::string>& names) {
-  std::map<std::string, VariantRow> out;
-  for (const auto& row : readRows(path)) {
-    const auto it = row.find("variant");
-    if (it == row.end()) throw ClaimError(path + ": no column 'variant'");
-    const size_t i = size_t(it->second);
-    if (i >= names.size()) throw ClaimError(fmt::format("{}: unknown variant {}", path, i));
-    out[names[i]] = row;
-  }
-  return out;
-}
-
 namespace {
 
-double need(double x, const std::string& what) {
-  if (!std::isfinite(x)) throw ClaimError("claim check not computable: " + what + " is not finite");
-  return x;
-}
+constexpr double kDeg = 180 / M_PI;
 
-const VariantRow& variant(const ClaimInputs& in, const std::string& name) {
-  const auto it = in.variants.find(name);
-  if (it == in.variants.end()) throw ClaimError("claim check not computable: no variant " + name);
-  return it->second;
-}
+// thresholds fixed in advance (stated in each check's text)
+constexpr int kEntrainedBy = 4;          // C2: reproduced if entrained by this step
+constexpr int kEntrainedLate = 8;        // C2: partly if by this one
+constexpr double kJerky = 0.05;          // C3: first three cycles deviate more
+constexpr double kSteady = 0.01;         // C3: last ten cycles deviate less
+constexpr int kMinCycles = 14;           // C3, C7: cycles needed
+constexpr double kResidual = 1e-6;       // C4: relative torque residual at round-off
+constexpr double kAnkleRise = 1.5;       // C5: first-step peak over steady peak
+constexpr double kStart = 1e-9;          // C7: at the origin
+constexpr double kCycleMismatch = 0.02;  // C7: last cycle against the one before
+constexpr double kLongerUp = 1.25;       // C9: limits prolong standing by this factor
+constexpr double kRollFactor = 2.0;      // C11: without the lateral PD it rolls this much more
+constexpr double kRobustStep[] = {-0.125, -0.25, 0.125, 0.25};  // robustness: outward moves
 
-double value(const VariantRow& r, const std::string& col) {
-  const auto it = r.find(col);
-  if (it == r.end()) throw ClaimError("claim check not computable: no column " + col);
-  return need(it->second, col);
+std::string num(double x, const char* f = "{:.3f}") {
+  return std::isfinite(x) ? fmt::format(fmt::runtime(f), x) : std::string("n/a");
 }
 
 std::string pct(double x) {
-  return fmt::format("{:.1f} %", 100 * x);
+  return std::isfinite(x) ? fmt::format("{:.1f} %", 100 * x) : std::string("n/a");
 }
 
-std::string variantText(const VariantRow& r) {
-  return value(r, "completed") > 0.5
-             ? fmt::format("completed {:.0f} s, {:.3f} m/s{}", value(r, "t_end"),
-                           value(r, "speed_mps"),
-                           value(r, "walks") > 0.5 ? ", walks" : ", does not meet the criteria")
-             : fmt::format("fell at {:.2f} s", value(r, "t_end"));
+std::string joined(const std::vector<std::string>& v, const char* sep) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
+  return out;
 }
 
-bool walks(const VariantRow& r) {
-  return value(r, "walks") > 0.5;
+const WalkOutcome& variant(const ClaimContext& c, const std::string& name) {
+  const auto it = c.variants.find(name);
+  if (it == c.variants.end()) throw ClaimError("claim check not computable: no variant " + name);
+  return it->second;
+}
+
+double measure(const WalkOutcome& w, const std::string& key) {
+  try {
+    return w.getMeasure(key);
+  } catch (const OutputError& e) {
+    throw ClaimError(std::string("claim check not computable: ") + e.what());
+  }
+}
+
+const std::vector<double>& column(const ClaimContext& c, const std::string& name) {
+  try {
+    return getLogColumn(*c.walk, name);
+  } catch (const OutputError& e) {
+    throw ClaimError(std::string("claim check not computable: ") + e.what());
+  }
+}
+
+// "completed 30.0 s, walks" / "fell at 1.18 s (legs splayed ...), does not walk"
+std::string outcomeText(const WalkOutcome& w) {
+  return calcOutcomeText(w) + (w.walks ? ", walks" : ", does not walk");
+}
+
+Claim makeClaim(const char* id, const char* section, const char* paper, std::string check,
+                const ClaimContext& ctx) {
+  Claim c;
+  c.id = id;
+  c.section = section;
+  c.paper = paper;
+  c.check = std::move(check);
+  c.readings = calcReadings(ctx.params);
+  return c;
+}
+
+// a claim about the main walk when that walk fell or diverged: judged on it
+bool judgeFailedWalk(const ClaimContext& ctx, Claim& c) {
+  if (ctx.main.completed()) return false;
+  c.verdict = Verdict::kNotReproduced;
+  c.measured = "the main walk " + calcOutcomeText(ctx.main);
+  c.numbers.push_back({"t_end_s", ctx.main.t_end});
+  c.why = "The main walk did not last: it " + calcOutcomeText(ctx.main) + ".";
+  return true;
 }
 
 // cycle periods of a signal from its upward crossings of its overall mid-range level
 std::vector<double> cyclePeriods(const std::vector<double>& t, const std::vector<double>& x) {
-  const OscillationStats s = calcOscillationStats(t, x, t.front());
   std::vector<double> p;
+  if (t.size() < 3) return p;
+  const OscillationStats s = calcOscillationStats(t, x, t.front());
   for (size_t i = 1; i < s.crossings.size(); ++i) p.push_back(s.crossings[i] - s.crossings[i - 1]);
   return p;
 }
@@ -96,8 +112,7 @@ double cycleMismatch(const std::vector<double>& t, const std::vector<double>& x,
   int n = 0;
   for (size_t k = 0; k < t.size(); ++k) {
     if (t[k] < t_end - T) continue;
-    // x one period earlier, linearly interpolated
-    const double tp = t[k] - T;
+    const double tp = t[k] - T;  // one period earlier, linearly interpolated
     const size_t j = std::lower_bound(t.begin(), t.end(), tp) - t.begin();
     if (j == 0 || j >= t.size()) continue;
     const double a = (tp - t[j - 1]) / (t[j] - t[j - 1]);
@@ -111,334 +126,692 @@ double cycleMismatch(const std::vector<double>& t, const std::vector<double>& x,
   return std::sqrt(sum / n) / (hi - lo);
 }
 
+double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  const size_t n = a.size();
+  double ma = 0, mb = 0;
+  for (size_t k = 0; k < n; ++k) ma += a[k] / n, mb += b[k] / n;
+  double sab = 0, saa = 0, sbb = 0;
+  for (size_t k = 0; k < n; ++k) {
+    sab += (a[k] - ma) * (b[k] - mb);
+    saa += (a[k] - ma) * (a[k] - ma);
+    sbb += (b[k] - mb) * (b[k] - mb);
+  }
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : NAN;
+}
+
 // a claim that a part is needed: reproduced when the walk without it (an ablation variant)
 // does not walk while the main walk does
-Claim ablationClaim(const ClaimInputs& in, bool main_walks, const std::string& variant_name,
-                    const std::string& without, Claim c, const std::string& why_needed,
-                    const std::string& why_not) {
-  const VariantRow& v = variant(in, variant_name);
-  c.measured = without + ": " + variantText(v);
-  c.verdict = main_walks && !walks(v) ? Verdict::kReproduced : Verdict::kNotReproduced;
-  c.why = c.verdict == Verdict::kReproduced ? why_needed : why_not;
+Claim checkNeeded(const ClaimContext& ctx, Claim c, const std::string& variant_name,
+                  const std::string& without) {
+  const WalkOutcome& v = variant(ctx, variant_name);
+  const bool main_walks = ctx.criteria.walks();
+  c.measured = fmt::format("main walk: {}; {}: {}", main_walks ? "walks" : "does not walk", without,
+                           outcomeText(v));
+  c.numbers = {{"main_walks", double(main_walks)},
+               {"variant_walks", double(v.walks)},
+               {"variant_t_end_s", v.t_end}};
+  c.verdict = main_walks && !v.walks ? Verdict::kReproduced : Verdict::kNotReproduced;
+  c.why = !main_walks ? "The main walk does not walk, so the part's necessity is not shown."
+          : v.walks   ? fmt::format(
+                            "The robot also walks {}: the part is not needed in cpgwalk's "
+                              "model.",
+                            without)
+                    : fmt::format("{} the robot {}, while the main walk walks.", without,
+                                  calcOutcomeText(v));
+  if (!c.why.empty()) c.why[0] = char(std::toupper(c.why[0]));
+  return c;
+}
+
+Claim checkC1(const ClaimContext& ctx) {
+  Claim c = makeClaim(
+      "C1", "Sec. IV", "With the Table II parameters the robot walks continuously.",
+      "the main walk (from standing, the length `make figures` runs) completes and meets every "
+      "walking criterion (WalkCriteria, src/gait/gait.hpp: speed, no flight, straight, upright, "
+      "each foot swings): reproduced if both, partly if it completes only",
+      ctx);
+  const GaitSummary& g = ctx.gait;
+  const WalkVerdict& v = ctx.criteria;
+  const double drift = g.distance_m > 0 ? g.lateral_drift_m / g.distance_m : NAN;
+  c.measured = fmt::format(
+      "{}; {} m at {} m/s, flight {}, drift {} of the distance, max roll {} deg, swing {} / {}; "
+      "the feet slide {} m (weight-weighted)",
+      calcOutcomeText(ctx.main), num(g.distance_m, "{:.2f}"), num(g.speed_mps),
+      pct(g.flight_fraction), pct(drift), num(g.max_abs_roll_rad * kDeg, "{:.1f}"),
+      pct(g.swing_fraction[0]), pct(g.swing_fraction[1]), num(g.slip_distance_m, "{:.2f}"));
+  c.numbers = {{"t_end_s", ctx.main.t_end},
+               {"distance_m", g.distance_m},
+               {"speed_mps", g.speed_mps},
+               {"flight_fraction", g.flight_fraction},
+               {"drift_ratio", drift},
+               {"max_abs_roll_deg", g.max_abs_roll_rad * kDeg},
+               {"swing_l", g.swing_fraction[0]},
+               {"swing_r", g.swing_fraction[1]},
+               {"slip_distance_m", g.slip_distance_m}};
+  std::vector<std::string> failed;
+  if (!v.fast_enough) failed.push_back("too slow or backwards");
+  if (!v.no_flight) failed.push_back("flight");
+  if (!v.straight) failed.push_back("drifts sideways or makes no progress");
+  if (!v.upright) failed.push_back("rolls");
+  if (!v.steps) failed.push_back("a foot does not swing");
+  c.verdict = v.walks()              ? Verdict::kReproduced
+              : ctx.main.completed() ? Verdict::kPartly
+                                     : Verdict::kNotReproduced;
+  c.why = v.walks() ? "The main walk completes and meets every walking criterion."
+          : ctx.main.completed()
+              ? "The main walk completes but misses walking criteria: " + joined(failed, ", ") + "."
+              : "The main walk " + calcOutcomeText(ctx.main) + ".";
+  return c;
+}
+
+Claim checkC2(const ClaimContext& ctx) {
+  Claim c = makeClaim(
+      "C2", "Sec. IV",
+      "The first steps are awkward; the CPG entrains with the robot within about three steps, "
+      "after which a stable limit-cycle walk emerges.",
+      fmt::format("entrainment step (the first step after which every stride period stays within "
+                  "analysis.stride_tolerance of the final one) on a walk that walks: reproduced "
+                  "if <= {}, partly if <= {} or if it entrains without walking",
+                  kEntrainedBy, kEntrainedLate),
+      ctx);
+  c.thresholds = {{"entrained_by_step", kEntrainedBy}, {"entrained_late_step", kEntrainedLate}};
+  if (judgeFailedWalk(ctx, c)) return c;
+  const GaitSummary& g = ctx.gait;
+  const int e = g.entrainment_step;
+  double early = 0.0;
+  for (int k = 0; k + 1 < e && k < int(g.touchdowns.size()); ++k)
+    if (g.touchdowns[k].stride_period > 0)
+      early = std::max(early, std::fabs(g.touchdowns[k].stride_period / g.stride_period_s - 1));
+  c.numbers = {{"entrainment_step", e > 0 ? double(e) : NAN},
+               {"stride_period_s", g.stride_period_s},
+               {"early_deviation", e > 0 ? early : NAN}};
+  const bool walks = ctx.criteria.walks();
+  if (e <= 0) {
+    c.measured = std::isfinite(g.stride_period_s)
+                     ? "the stride period never settles within the tolerance"
+                     : "the gait does not step cleanly: no stride period";
+    c.verdict = Verdict::kNotReproduced;
+    c.why = "No periodic gait settles within the walk.";
+    return c;
+  }
+  c.measured = fmt::format(
+      "entrained from step {} (t = {:.2f} s); final stride period {:.3f} s; strides before it "
+      "deviate up to {}{}",
+      e, g.touchdowns[e - 1].t, g.stride_period_s, pct(early), walks ? "" : "; does not walk");
+  c.verdict = walks && e <= kEntrainedBy ? Verdict::kReproduced
+              : e <= kEntrainedLate      ? Verdict::kPartly
+                                         : Verdict::kNotReproduced;
+  c.why = !walks ? fmt::format("The gait settles by step {}, but the robot does not walk.", e)
+          : e <= kEntrainedBy
+              ? fmt::format("The gait settles by step {}, within the paper's few steps.", e)
+              : fmt::format("The gait settles at step {}, later than the paper's three steps.", e);
+  return c;
+}
+
+Claim checkC3(const ClaimContext& ctx) {
+  Claim c = makeClaim(
+      "C3", "Sec. IV-A",
+      "The oscillator outputs are jerky at the start and then stabilize, because of the sensory "
+      "feedback.",
+      fmt::format("cycle periods of the left hip NO output: reproduced if the first three "
+                  "deviate more than {} from the final period, the last ten less than {}, and "
+                  "the start-up deviation is larger than that of the CPG alone (no feedback); "
+                  "partly if it only settles",
+                  pct(kJerky), pct(kSteady)),
+      ctx);
+  c.thresholds = {{"jerky", kJerky}, {"steady", kSteady}, {"min_cycles", kMinCycles}};
+  const auto per = cyclePeriods(column(ctx, "t"), column(ctx, "theta_hat_lh"));
+  const auto& alone = ctx.cpg_alone.periods;
+  if (per.size() < size_t(kMinCycles) || alone.size() < 3) {
+    c.measured = fmt::format("{} NO cycles in the main walk ({}), fewer than {}", per.size(),
+                             calcOutcomeText(ctx.main), kMinCycles);
+    c.numbers = {{"cycles", double(per.size())}};
+    c.verdict = Verdict::kNotReproduced;
+    c.why = "Too few oscillator cycles to see them settle.";
+    return c;
+  }
+  const double final_p = per.back();
+  double early = 0, late = 0, early_alone = 0;
+  for (size_t i = 0; i < 3; ++i) early = std::max(early, std::fabs(per[i] / final_p - 1));
+  for (size_t i = per.size() - 10; i < per.size(); ++i)
+    late = std::max(late, std::fabs(per[i] / final_p - 1));
+  for (size_t i = 0; i < 3; ++i)
+    early_alone = std::max(early_alone, std::fabs(alone[i] / alone.back() - 1));
+  c.measured = fmt::format(
+      "first three cycles deviate up to {}, last ten up to {} (final period {:.3f} s); the CPG "
+      "alone deviates up to {} at its start (period {:.3f} s)",
+      pct(early), pct(late), final_p, pct(early_alone), alone.back());
+  c.numbers = {{"early_deviation", early},
+               {"late_deviation", late},
+               {"final_period_s", final_p},
+               {"alone_early_deviation", early_alone},
+               {"alone_period_s", alone.back()}};
+  const bool jerky = early > kJerky, stable = late<kSteady, by_feedback = early> early_alone;
+  c.verdict = jerky && stable && by_feedback ? Verdict::kReproduced
+              : stable                       ? Verdict::kPartly
+                                             : Verdict::kNotReproduced;
+  c.why = fmt::format(
+      "The first cycles are {} irregular ({} against {}), the rhythm {} ({} "
+      "against {}), and the start-up is {} than the CPG's alone.",
+      jerky ? "markedly" : "not markedly", pct(early), pct(kJerky),
+      stable ? "settles" : "does not settle", pct(late), pct(kSteady),
+      by_feedback ? "more irregular" : "no more irregular");
+  return c;
+}
+
+Claim checkC4(const ClaimContext& ctx) {
+  Claim c = makeClaim(
+      "C4", "Sec. IV-A",
+      "The four oscillator outputs drive the hip and knee torque generators directly.",
+      fmt::format("the logged hip and knee torques against eqs. 6-9 recomputed from the logged "
+                  "NO outputs, angles and rates through the controller's own functions "
+                  "(calcJointReferences, calcCpgJointTorques; limits.mode and torque.knee_from_"
+                  "hip honoured). This checks that the walk ran these equations with these "
+                  "parameters and that nothing else enters those torques, not the arithmetic "
+                  "(the unit tests check that). Reproduced if the largest residual is below {:g} "
+                  "of the largest torque at the hips and at the knees, partly if at one of them; "
+                  "how well each joint follows its reference (correlation) is reported, not "
+                  "judged",
+                  kResidual),
+      ctx);
+  c.thresholds = {{"relative_residual", kResidual}};
+  const Params& p = ctx.params;
+  static const char* osc[] = {"lh", "lk", "rh", "rk"};
+  static const char* joint[] = {"l_hip_pitch", "l_knee", "r_hip_pitch", "r_knee"};
+  std::array<const std::vector<double>*, 4> hat, q, qd, tau;
+  for (int i = 0; i < 4; ++i) {
+    hat[i] = &column(ctx, std::string("theta_hat_") + osc[i]);
+    q[i] = &column(ctx, std::string("q_") + joint[i]);
+    qd[i] = &column(ctx, std::string("qd_") + joint[i]);
+    tau[i] = &column(ctx, std::string("tau_") + joint[i]);
+  }
+  // residual and peak torque: [0] hips, [1] knees
+  std::array<double, 2> res{}, peak{};
+  std::array<std::vector<double>, 4> refs;
+  for (size_t k = 0; k < ctx.walk->rows(); ++k) {
+    std::array<double, 4> h, a, r;
+    for (int i = 0; i < 4; ++i) h[i] = (*hat[i])[k], a[i] = (*q[i])[k], r[i] = (*qd[i])[k];
+    const auto ref = calcJointReferences(p.torque, p.limits, h);
+    const auto t = calcCpgJointTorques(p.torque, ref, a, r);
+    for (int i = 0; i < 4; ++i) {
+      res[i % 2] = std::max(res[i % 2], std::fabs((*tau[i])[k] - t[i]));
+      peak[i % 2] = std::max(peak[i % 2], std::fabs((*tau[i])[k]));
+      refs[i].push_back(ref[i]);
+    }
+  }
+  std::array<double, 2> rel;
+  for (int j = 0; j < 2; ++j) rel[j] = peak[j] > 0 ? res[j] / peak[j] : NAN;
+  std::vector<std::string> corrs;
+  for (int i = 0; i < 4; ++i) {
+    const double r = correlation(*q[i], refs[i]);
+    corrs.push_back(fmt::format("{} {}", joint[i], num(r, "{:.2f}")));
+    c.numbers.push_back({std::string("correlation_") + joint[i], r});
+  }
+  c.measured = fmt::format(
+      "largest torque residual: hips {:.2g} N m of {:.3g} N m, knees {:.2g} N m of {:.3g} N m; "
+      "reference = {} x NO output (limits.mode {}); angle-reference correlation: {}",
+      res[0], peak[0], res[1], peak[1], p.torque.output_scale,
+      std::array<const char*, 4>{"reference", "stop", "both", "off"}[int(p.limits.mode)],
+      joined(corrs, ", "));
+  c.numbers.push_back({"relative_residual_hips", rel[0]});
+  c.numbers.push_back({"relative_residual_knees", rel[1]});
+  c.numbers.push_back({"output_scale", p.torque.output_scale});
+  const bool hips = rel[0] < kResidual, knees = rel[1] < kResidual;
+  c.verdict = hips && knees   ? Verdict::kReproduced
+              : hips || knees ? Verdict::kPartly
+                              : Verdict::kNotReproduced;
+  const std::string scale = p.torque.output_scale != 1.0
+                                ? fmt::format(", scaled by {} (A7)", p.torque.output_scale)
+                                : std::string();
+  c.why = !hips && !knees ? "Neither the hip nor the knee torques are eqs. 6-9 of the logged NO "
+                            "outputs: something else drives them."
+                          : fmt::format(
+                                "The logged {} torques are eqs. 6-9 of the logged NO "
+                                "outputs{}{}.",
+                                hips && knees ? "hip and knee"
+                                : hips        ? "hip"
+                                              : "knee",
+                                scale,
+                                hips && knees ? ""
+                                : hips        ? "; the knee torques are not"
+                                              : "; the hip torques are not");
+  return c;
+}
+
+Claim checkC5(const ClaimContext& ctx) {
+  Claim c = makeClaim(
+      "C5", "Sec. IV-B", "The ankle torque rises sharply in both legs during the first step.",
+      fmt::format("peak absolute ankle torque from the start to the first touchdown, over the "
+                  "median of the per-stride peaks of the second half: reproduced if >= {} in "
+                  "both legs, partly in one",
+                  kAnkleRise),
+      ctx);
+  c.thresholds = {{"first_over_steady", kAnkleRise}};
+  const GaitSummary& g = ctx.gait;
+  const auto& t = column(ctx, "t");
+  const double t_end = t.back();
+  std::array<double, 2> ratio{NAN, NAN};
+  const double t1 = g.touchdowns.empty() ? NAN : g.touchdowns.front().t;
+  for (int side = 0; side < 2 && std::isfinite(t1); ++side) {
+    const auto& tau = column(ctx, side == 0 ? "tau_l_ankle_pitch" : "tau_r_ankle_pitch");
+    double first = 0;
+    for (size_t k = 0; k < t.size() && t[k] <= t1; ++k) first = std::max(first, std::fabs(tau[k]));
+    std::vector<double> peaks;
+    size_t k = 0;
+    for (size_t i = 1; i < g.touchdowns.size(); ++i) {
+      const double a = g.touchdowns[i - 1].t, b = g.touchdowns[i].t;
+      if (a < t_end / 2) continue;
+      double m = 0;
+      while (k < t.size() && t[k] < a) ++k;
+      for (size_t j = k; j < t.size() && t[j] < b; ++j) m = std::max(m, std::fabs(tau[j]));
+      peaks.push_back(m);
+    }
+    if (peaks.empty()) break;
+    std::nth_element(peaks.begin(), peaks.begin() + peaks.size() / 2, peaks.end());
+    ratio[side] = first / peaks[peaks.size() / 2];
+  }
+  c.numbers = {{"ratio_l", ratio[0]}, {"ratio_r", ratio[1]}, {"first_touchdown_s", t1}};
+  if (!std::isfinite(ratio[0]) || !std::isfinite(ratio[1])) {
+    c.measured = fmt::format("{} touchdowns, no steady strides in the second half ({})",
+                             g.touchdowns.size(), calcOutcomeText(ctx.main));
+    c.verdict = Verdict::kNotReproduced;
+    c.why = "There is no steady gait to compare the first step with.";
+    return c;
+  }
+  c.measured = fmt::format(
+      "first-step peak over steady peak: left {:.2f}, right {:.2f} (first touchdown at {:.2f} s)",
+      ratio[0], ratio[1], t1);
+  const int n = (ratio[0] >= kAnkleRise) + (ratio[1] >= kAnkleRise);
+  c.verdict = n == 2 ? Verdict::kReproduced : n == 1 ? Verdict::kPartly : Verdict::kNotReproduced;
+  c.why = fmt::format(
+      "The first step's ankle torque is {:.2f} and {:.2f} times the steady peak "
+      "({} of 2 legs at {} or more).",
+      ratio[0], ratio[1], n, kAnkleRise);
+  return c;
+}
+
+Claim checkC6(const ClaimContext& ctx) {
+  return checkNeeded(
+      ctx,
+      makeClaim("C6", "Sec. IV-B",
+                "Before the CPG oscillates stably, the ankle controller keeps the posture.",
+                "the walk without the ankle posture controller (ablation): reproduced if it does "
+                "not walk while the main walk does",
+                ctx),
+      "no-ankle-controller", "without the ankle controller");
+}
+
+Claim checkC7(const ClaimContext& ctx) {
+  Claim c = makeClaim(
+      "C7", "Sec. IV-C",
+      "The hip phase portraits start at the origin and converge to a constant oscillation; knee "
+      "and ankle show similar limit cycles.",
+      fmt::format("start: absolute hip angle and rate at t = 0 below {:g}; convergence: rms "
+                  "difference between the last cycle and the one before, over the cycle's range, "
+                  "below {} for hips, knees and ankles (both legs): reproduced if all, partly if "
+                  "the hips only",
+                  kStart, pct(kCycleMismatch)),
+      ctx);
+  c.thresholds = {{"start", kStart}, {"cycle_mismatch", kCycleMismatch}};
+  if (judgeFailedWalk(ctx, c)) return c;
+  const auto& t = column(ctx, "t");
+  const auto per = cyclePeriods(t, column(ctx, "theta_hat_lh"));
+  if (per.size() < size_t(kMinCycles)) {
+    c.measured = fmt::format("{} NO cycles, fewer than {}", per.size(), kMinCycles);
+    c.numbers = {{"cycles", double(per.size())}};
+    c.verdict = Verdict::kNotReproduced;
+    c.why = "Too few cycles to see a limit cycle.";
+    return c;
+  }
+  double T = 0;
+  for (size_t i = per.size() - 10; i < per.size(); ++i) T += per[i] / 10;
+  double start = 0, worst_hip = 0, worst_other = 0;
+  for (const char* j :
+       {"l_hip_pitch", "r_hip_pitch", "l_knee", "r_knee", "l_ankle_pitch", "r_ankle_pitch"}) {
+    const std::string s = j;
+    const auto& q = column(ctx, "q_" + s);
+    const double m = cycleMismatch(t, q, T);
+    const bool hip = s.find("hip") != std::string::npos;
+    double& worst = hip ? worst_hip : worst_other;
+    worst = std::isfinite(m) ? std::max(worst, m) : INFINITY;
+    if (hip) start = std::max({start, std::fabs(q[0]), std::fabs(column(ctx, "qd_" + s)[0])});
+  }
+  c.measured = fmt::format(
+      "start {:.1g}; last-cycle mismatch: hips {}, knees and ankles {} (cycle {:.3f} s)", start,
+      pct(worst_hip), pct(worst_other), T);
+  c.numbers = {{"start", start},
+               {"hip_mismatch", worst_hip},
+               {"other_mismatch", worst_other},
+               {"cycle_s", T}};
+  const bool origin = start < kStart, hips = worst_hip < kCycleMismatch,
+             others = worst_other < kCycleMismatch;
+  c.verdict = origin && hips && others ? Verdict::kReproduced
+              : origin && hips         ? Verdict::kPartly
+                                       : Verdict::kNotReproduced;
+  c.why = fmt::format(
+      "The hips start {} the origin; the hips {} and the knees and ankles {} onto "
+      "a periodic orbit.",
+      origin ? "at" : "away from", hips ? "settle" : "do not settle",
+      others ? "settle" : "do not settle");
+  return c;
+}
+
+Claim checkC8(const ClaimContext& ctx) {
+  Claim c = checkNeeded(
+      ctx,
+      makeClaim("C8", "Sec. II, III-B",
+                "The sensory feedback is essential for the limit cycle and the entrainment.",
+                "the walk with k_h = k_k = 0 (ablation): reproduced if it does not walk while the "
+                "main walk does; its stride period (null if it does not step cleanly) and hip "
+                "rhythm reported beside",
+                ctx),
+      "no-feedback", "without feedback");
+  const WalkOutcome& v = variant(ctx, "no-feedback");
+  const double stride = measure(v, "stride_period_s"), hip = measure(v, "hip_period_s");
+  c.measured += fmt::format("; its stride period {} s, hip rhythm {} s, speed {} m/s", num(stride),
+                            num(hip), num(measure(v, "speed_mps")));
+  c.numbers.push_back({"variant_stride_period_s", stride});
+  c.numbers.push_back({"variant_hip_period_s", hip});
+  return c;
+}
+
+// C9: one with/without pair of walks in which the paper's limits may engage
+struct LimitPair {
+  const char* with;
+  const char* without;
+};
+constexpr LimitPair kLimitPairs[] = {
+    {"paper-toml", "paper-limits-off"},
+    {"literal-scale", "literal-scale-paper-limits-off"},
+    {"scale-0.5", "scale-0.5-paper-limits-off"},
+    {"u0-12", "u0-12-paper-limits-off"},
+};
+
+Claim checkC9(const ClaimContext& ctx) {
+  Claim c = makeClaim(
+      "C9", "Sec. III-E",
+      "The joint limits keep the robot stable when the CPG asks for an unrealizable pattern.",
+      fmt::format("pairs of walks with and without the paper's 30/50 deg limits (cpgwalk's knee "
+                  "hyperextension stop kept in both; removed alone in `no-knee-stop`), in "
+                  "conditions where the CPG asks for more (a larger output scale or u0: the C9 "
+                  "variants of experiments/variants.hpp) and in the main reading; a pair counts "
+                  "where the limits engage (time at them > 0). The limits keep the robot up when "
+                  "with them it completes and without them it falls or diverges; they help when "
+                  "with them it stands {0}x as long, harm when without them it stands {0}x as "
+                  "long: reproduced if they keep it up in an engaged pair and harm in none, "
+                  "partly if the pairs where they keep it up or help outnumber those where they "
+                  "harm, not reproduced otherwise (also when they never engage)",
+                  kLongerUp),
+      ctx);
+  c.thresholds = {{"longer_up_factor", kLongerUp}};
+  std::vector<std::string> parts;
+  int engaged = 0, kept = 0, helped = 0, harmed = 0;
+  for (const auto& pr : kLimitPairs) {
+    const WalkOutcome &a = variant(ctx, pr.with), &b = variant(ctx, pr.without);
+    const double t_lim = measure(a, "t_at_paper_limits_s");
+    const bool eng = t_lim > 0;
+    const bool keeps = eng && a.completed() && !b.completed();
+    const bool helps = eng && !keeps && !b.completed() && a.t_end >= kLongerUp * b.t_end;
+    const bool harms = eng && !a.completed() && b.t_end >= kLongerUp * a.t_end;
+    engaged += eng;
+    kept += keeps;
+    helped += helps;
+    harmed += harms;
+    parts.push_back(fmt::format(
+        "{}: {} (max |hip| {:.1f} deg, max knee {:.1f} deg, {:.2f} s at the limits); without "
+        "them: {} (max |hip| {:.1f} deg)",
+        pr.with, outcomeText(a), measure(a, "max_abs_hip_pitch_deg"), measure(a, "max_knee_deg"),
+        t_lim, outcomeText(b), measure(b, "max_abs_hip_pitch_deg")));
+    c.numbers.push_back({std::string(pr.with) + ".t_at_limits_s", t_lim});
+    c.numbers.push_back({std::string(pr.with) + ".t_end_s", a.t_end});
+    c.numbers.push_back({std::string(pr.without) + ".t_end_s", b.t_end});
+  }
+  const WalkOutcome &stop = variant(ctx, "no-knee-stop"), &none = variant(ctx, "no-joint-limits");
+  parts.push_back("without the knee stop alone: " + outcomeText(stop) +
+                  "; without any limit or stop: " + outcomeText(none));
+  c.measured = joined(parts, "; ");
+  c.numbers.push_back({"engaged_pairs", double(engaged)});
+  c.numbers.push_back({"kept_up_pairs", double(kept)});
+  c.numbers.push_back({"helped_pairs", double(helped)});
+  c.numbers.push_back({"harmed_pairs", double(harmed)});
+  c.verdict = kept > 0 && harmed == 0  ? Verdict::kReproduced
+              : kept + helped > harmed ? Verdict::kPartly
+                                       : Verdict::kNotReproduced;
+  c.why = fmt::format(
+      "The paper's limits engage in {} of {} pairs; they keep the robot up in {}, only delay its "
+      "fall in {} and hasten it in {}. Without cpgwalk's knee stop alone the robot {}.",
+      engaged, std::size(kLimitPairs), kept, helped, harmed, calcOutcomeText(stop));
+  return c;
+}
+
+Claim checkC10(const ClaimContext& ctx) {
+  Claim c = makeClaim(
+      "C10", "Sec. II", "The Table II parameters satisfy Matsuoka's conditions for oscillation.",
+      "1 + tau/tau' < w_ef < 1 + beta for one NO, and the network oscillates, under the reading "
+      "used (A1); the literal order of the printed constants reported beside",
+      ctx);
+  c.readings.clear();  // the CPG alone: only its time constants' reading applies
+  for (const auto& r : calcReadings(ctx.params))
+    if (r == "A1") c.readings.push_back(r);
+  if (ctx.cpg_readings.size() < 2) throw ClaimError("claim check not computable: CPG readings");
+  auto value = [](const std::map<std::string, double>& row, const std::string& k) {
+    const auto it = row.find(k);
+    if (it == row.end()) throw ClaimError("claim check not computable: no column " + k);
+    return it->second;
+  };
+  const auto &a = ctx.cpg_readings[0], &b = ctx.cpg_readings[1];
+  auto describe = [&](const std::map<std::string, double>& r) {
+    return fmt::format(
+        "tau = {} s, tau' = {} s: needs w_ef > {:.3f}, w_ef = {}: {}; the network {}",
+        value(r, "tau_s"), value(r, "tau_adapt_s"), value(r, "condition_w_ef_min"),
+        ctx.params.cpg.w_ef, value(r, "isolated_inside_region") > 0.5 ? "inside" : "outside",
+        value(r, "network_oscillates") > 0.5
+            ? fmt::format("oscillates (period {:.3f} s)", value(r, "network_period_s"))
+            : std::string("does not oscillate"));
+  };
+  c.measured = "reading used: " + describe(a) + ". Other order: " + describe(b);
+  const bool inside = value(a, "isolated_inside_region") > 0.5,
+             osc = value(a, "network_oscillates") > 0.5;
+  c.numbers = {{"w_ef_min", value(a, "condition_w_ef_min")},
+               {"inside", double(inside)},
+               {"network_oscillates", double(osc)},
+               {"other_w_ef_min", value(b, "condition_w_ef_min")},
+               {"other_inside", value(b, "isolated_inside_region")},
+               {"other_network_oscillates", value(b, "network_oscillates")}};
+  c.verdict = inside && osc ? Verdict::kReproduced
+              : osc         ? Verdict::kPartly
+                            : Verdict::kNotReproduced;
+  c.why = fmt::format(
+      "Under the reading used the condition {} and the network {}; under the "
+      "other order the condition {} and the network {}.",
+      inside ? "holds" : "fails", osc ? "oscillates" : "does not oscillate",
+      value(b, "isolated_inside_region") > 0.5 ? "holds" : "fails",
+      value(b, "network_oscillates") > 0.5 ? "oscillates" : "does not oscillate");
+  return c;
+}
+
+Claim checkC11(const ClaimContext& ctx) {
+  Claim c = makeClaim(
+      "C11", "Sec. III-A", "The lateral PD keeps the motion in the lateral plane small.",
+      fmt::format("main walk: upright and straight by the walking criteria; and without the "
+                  "lateral PD (ablation) the walk must end early (fall or divergence) or roll "
+                  "{}x more: reproduced if both, partly if the first only",
+                  kRollFactor),
+      ctx);
+  c.thresholds = {{"roll_factor", kRollFactor}};
+  const WalkOutcome& v = variant(ctx, "no-lateral-pd");
+  const GaitSummary& g = ctx.gait;
+  const double drift = g.distance_m > 0 ? g.lateral_drift_m / g.distance_m : NAN;
+  const double roll = g.max_abs_roll_rad * kDeg, v_roll = measure(v, "max_abs_trunk_roll_deg");
+  c.measured = fmt::format(
+      "main walk {}: max roll {} deg, drift {}; without the lateral PD: {} (max roll {:.1f} deg)",
+      calcOutcomeText(ctx.main), num(roll, "{:.1f}"), pct(drift), outcomeText(v), v_roll);
+  c.numbers = {{"max_abs_roll_deg", roll},
+               {"drift_ratio", drift},
+               {"variant_t_end_s", v.t_end},
+               {"variant_max_abs_roll_deg", v_roll}};
+  const bool small = ctx.main.completed() && ctx.criteria.upright && ctx.criteria.straight;
+  const bool needed = !v.completed() || v_roll > kRollFactor * roll;
+  c.verdict = small && needed ? Verdict::kReproduced
+              : small         ? Verdict::kPartly
+                              : Verdict::kNotReproduced;
+  c.why = fmt::format("The main walk's lateral motion is {}; without the lateral PD the robot {}.",
+                      small ? "small" : "not small (or the walk did not last)", calcOutcomeText(v));
+  return c;
+}
+
+Claim checkC12(const ClaimContext& ctx) {
+  Claim c = makeClaim(
+      "C12", "Sec. I",
+      "Limit-cycle control is energy-efficient (a claim the paper cites, not one it measures).",
+      "cost of transport: the integral of the sum of abs(tau dq/dt) over m g distance; reported",
+      ctx);
+  const GaitSummary& g = ctx.gait;
+  const double cot = g.distance_m > 0 ? g.cost_of_transport : NAN;
+  c.measured = fmt::format(
+      "{} J of positive and negative joint work over {} m ({}): cost of transport {}",
+      num(g.mechanical_work_j, "{:.1f}"), num(g.distance_m, "{:.2f}"), calcOutcomeText(ctx.main),
+      std::isfinite(cot) ? num(cot, "{:.2f}") : "undefined (no forward progress)");
+  c.numbers = {{"mechanical_work_j", g.mechanical_work_j},
+               {"distance_m", g.distance_m},
+               {"cost_of_transport", cot}};
+  c.verdict = Verdict::kReported;
+  c.why =
+      "The paper gives no number to compare with and no trajectory-based baseline, so the "
+      "claim is not tested; the number is reported for later comparison.";
   return c;
 }
 
 }  // namespace
 
-std::vector<Claim> evaluateClaims(const ClaimInputs& in) {
-  if (!in.walk) throw ClaimError("claim check not computable: no walk log");
-  std::vector<Claim> out;
-  try {
-    const DataTable& w = *in.walk;
-    const Params& p = in.params;
-    const auto& t = w.col("t");
-    const double t_end = need(t.back(), "walk end time");
-    const bool completed = in.walk_completed;
-    const GaitSummary g = calcGaitSummary(
-        calcGaitSamplesFromLog(w), p.ankle.contact_force, calcTotalMass(p.body), p.sim.gravity,
-        p.analysis.min_swing, p.analysis.min_stance, p.analysis.stride_tolerance);
-    const WalkVerdict wv = calcWalkVerdict(g, completed);
-    const double drift_ratio = g.distance_m > 0 ? g.lateral_drift_m / g.distance_m : NAN;
-    // cycles of the left hip NO output (C3, C7)
-    const auto periods = cyclePeriods(t, w.col("theta_hat_lh"));
+std::string calcVerdictText(const Claim& c) {
+  const std::string r = joined(c.readings, ", ");
+  switch (c.verdict) {
+    case Verdict::kReproduced:
+      return r.empty() ? "reproduced as printed" : "reproduced with readings " + r;
+    case Verdict::kPartly:
+      return r.empty() ? "partly reproduced" : "partly reproduced (readings " + r + ")";
+    case Verdict::kNotReproduced:
+      return r.empty() ? "not reproduced" : "not reproduced (readings " + r + ")";
+    case Verdict::kReported:
+      return "reported (no verdict)";
+  }
+  return "?";
+}
 
-    {  // C1
-      Claim c{"C1", "Sec. IV", "With the Table II parameters the robot walks continuously.",
-              "the main walk (from standing, the length `make figures` runs) completes and "
-              "meets every walking criterion: speed >= 0.1 m/s, flight < 1 %, drift < 10 % of "
-              "the distance, trunk roll < 10 deg, each foot off the ground >= 20 % of the time"};
-      c.measured = fmt::format(
-          "{} at {:.1f} s; {:.2f} m at {:.3f} m/s, flight {}, drift {} of the distance, max roll "
-          "{:.1f} deg, swing {} / {}; the feet slide {:.2f} m (weight-weighted)",
-          completed ? "completed" : "ended", t_end, g.distance_m, need(g.speed_mps, "speed"),
-          pct(g.flight_fraction), pct(need(drift_ratio, "drift ratio")),
-          g.max_abs_roll_rad * 180 / M_PI, pct(g.swing_fraction[0]), pct(g.swing_fraction[1]),
-          g.slip_distance_m);
-      c.verdict = wv.walks()  ? Verdict::kReproduced
-                  : completed ? Verdict::kPartly
-                              : Verdict::kNotReproduced;
-      c.why = wv.walks()
-                  ? "It walks with Table II as printed, but only with the CPG output scaled down "
-                    "before it becomes the joint reference (deviation A7) and with searched "
-                    "values for the gains the paper leaves out (A6); with the literal scale it "
-                    "falls (C9, walk_variants)."
-                  : "The walk does not meet the criteria.";
-      out.push_back(c);
-    }
-    {  // C2
-      Claim c{"C2", "Sec. IV",
-              "The first steps are awkward; the CPG entrains with the robot within about three "
-              "steps, after which a stable limit-cycle walk emerges.",
-              "entrainment step (the first step after which every stride period stays within "
-              "2 % of the final one): reproduced if <= 4, partly if <= 8"};
-      const int e = g.entrainment_step;
-      double early = 0.0;
-      for (const auto& td : g.touchdowns)
-        if (td.stride_period > 0 && g.stride_period_s > 0 &&
-            &td - &g.touchdowns[0] < std::max(0, e - 1))
-          early = std::max(early, std::fabs(td.stride_period / g.stride_period_s - 1));
-      c.measured = e > 0 ? fmt::format(
-                               "entrained from step {} (t = {:.2f} s); final stride period "
-                               "{:.3f} s; strides before it deviate up to {}",
-                               e, g.touchdowns[e - 1].t, g.stride_period_s, pct(early))
-                         : "the stride period never settles within 2 %";
-      c.verdict = e > 0 && e <= 4   ? Verdict::kReproduced
-                  : e > 0 && e <= 8 ? Verdict::kPartly
-                                    : Verdict::kNotReproduced;
-      c.why = e > 0 && e <= 4 ? "The gait settles within the first few steps, as reported."
-              : e > 0         ? "The gait settles, but later than the paper's three steps."
-                              : "No periodic gait settles within the walk.";
-      out.push_back(c);
-    }
-    {  // C3
-      Claim c{"C3", "Sec. IV-A",
-              "The oscillator outputs are jerky at the start and then stabilize, because of the "
-              "sensory feedback.",
-              "cycle periods of the left hip NO output: reproduced if the first three deviate "
-              "more than 5 % from the final period and the last ten less than 1 %, and the "
-              "start-up deviation is larger than that of the CPG alone (no feedback)"};
-      const auto& per = periods;
-      if (per.size() < 14) throw ClaimError("claim check not computable: fewer than 14 NO cycles");
-      const double final_p = per.back();
-      double early = 0, late = 0;
-      for (size_t i = 0; i < 3; ++i) early = std::max(early, std::fabs(per[i] / final_p - 1));
-      for (size_t i = per.size() - 10; i < per.size(); ++i)
-        late = std::max(late, std::fabs(per[i] / final_p - 1));
-      const auto alone = simulateCpg(p.cpg, 20.0, p.sim.cpg_dt, 0.005);
-      const auto per_alone = cyclePeriods(alone.t, alone.thetaHat(kLeftHip));
-      double early_alone = 0;
-      for (size_t i = 0; i < 3 && i < per_alone.size(); ++i)
-        early_alone = std::max(early_alone, std::fabs(per_alone[i] / per_alone.back() - 1));
-      c.measured = fmt::format(
-          "first three cycles deviate up to {}, last ten up to {} (final "
-          "period {:.3f} s); the CPG alone deviates up to {} at its start "
-          "(period {:.3f} s)",
-          pct(early), pct(late), final_p, pct(early_alone), per_alone.back());
-      const bool jerky = early > 0.05, stable = late<0.01, by_feedback = early> early_alone;
-      c.verdict = jerky && stable && by_feedback ? Verdict::kReproduced
-                  : stable                       ? Verdict::kPartly
-                                                 : Verdict::kNotReproduced;
-      c.why = jerky && stable && by_feedback
-                  ? "The feedback perturbs the first cycles, then the entrained rhythm is "
-                    "steady; the feedback also sets the walking period (shorter than the CPG's "
-                    "own)."
-              : stable ? "The output settles, but its first cycles are not markedly irregular."
-                       : "The output does not settle to a steady rhythm.";
-      out.push_back(c);
-    }
-    {  // C4
-      Claim c{"C4", "Sec. IV-A",
-              "The four oscillator outputs drive the hip and knee torque generators directly.",
-              "reconstruct eqs. 6-7 from the logged columns (largest residual); reproduced if it "
-              "is at round-off and the reference is the NO output itself (scale 1)"};
-      double res = 0.0, ref_res = 0.0;
-      const auto& tq = p.torque;
-      for (const char* sd : {"l", "r"}) {
-        const std::string s = sd;
-        const auto& th = w.col("theta_hat_" + s + "h");
-        const auto& ref = w.col("theta_ref_" + s + "h");
-        const auto& q = w.col("q_" + s + "_hip_pitch");
-        const auto& qd = w.col("qd_" + s + "_hip_pitch");
-        const auto& tau = w.col("tau_" + s + "_hip_pitch");
-        for (size_t k = 1; k < w.rows(); ++k) {
-          res = std::max(res, std::fabs(tau[k] - (tq.kp_h * (ref[k] - q[k]) - tq.kd_h * qd[k])));
-          const double r = std::clamp(tq.output_scale * th[k], -p.limits.hip, p.limits.hip);
-          ref_res = std::max(ref_res, std::fabs(ref[k] - r));
-        }
-      }
-      c.measured = fmt::format(
-          "eq. 6 residual {:.2g} N m, reference = {} x NO output (clipped "
-          "to +-{:.0f} deg) within {:.2g} rad",
-          res, tq.output_scale, p.limits.hip * 180 / M_PI, ref_res);
-      const bool exact = res < 1e-6 && ref_res < 1e-9;
-      c.verdict = exact && tq.output_scale == 1.0 ? Verdict::kReproduced
-                  : exact                         ? Verdict::kPartly
-                                                  : Verdict::kNotReproduced;
-      c.why = tq.output_scale == 1.0
-                  ? "The outputs are the references of eqs. 6-7."
-                  : "The outputs drive the torque generators, but through the output scale that "
-                    "walking needs (A7), not directly as eqs. 8-9 print.";
-      out.push_back(c);
-    }
-    {  // C5
-      Claim c{"C5", "Sec. IV-B",
-              "The ankle torque rises sharply in both legs during the first step.",
-              "peak absolute ankle torque from the start to the first touchdown, over the median "
-              "of the "
-              "per-stride peaks of the second half; reproduced if >= 1.5 in both legs, partly "
-              "in one"};
-      if (g.touchdowns.empty()) throw ClaimError("claim check not computable: no touchdown");
-      const double t1 = g.touchdowns.front().t;
-      std::array<double, 2> ratio{};
-      for (int side = 0; side < 2; ++side) {
-        const auto& tau = w.col(side == 0 ? "tau_l_ankle_pitch" : "tau_r_ankle_pitch");
-        double first = 0;
-        for (size_t k = 0; k < w.rows() && t[k] <= t1; ++k)
-          first = std::max(first, std::fabs(tau[k]));
-        std::vector<double> peaks;
-        for (size_t i = 1; i < g.touchdowns.size(); ++i) {
-          const double a = g.touchdowns[i - 1].t, b = g.touchdowns[i].t;
-          if (a < t_end / 2) continue;
-          double m = 0;
-          for (size_t k = 0; k < w.rows(); ++k)
-            if (t[k] >= a && t[k] < b) m = std::max(m, std::fabs(tau[k]));
-          peaks.push_back(m);
-        }
-        if (peaks.empty()) throw ClaimError("claim check not computable: no late strides");
-        std::sort(peaks.begin(), peaks.end());
-        ratio[side] = need(first / peaks[peaks.size() / 2], "ankle torque ratio");
-      }
-      c.measured = fmt::format(
-          "first-step peak over steady peak: left {:.2f}, right {:.2f} "
-          "(first touchdown at {:.2f} s)",
-          ratio[0], ratio[1], t1);
-      const int n = (ratio[0] >= 1.5) + (ratio[1] >= 1.5);
-      c.verdict = n == 2   ? Verdict::kReproduced
-                  : n == 1 ? Verdict::kPartly
-                           : Verdict::kNotReproduced;
-      c.why = n == 2 ? "Starting from rest takes a larger ankle effort than the steady gait."
-                     : "The first step's ankle torques are not much larger than the steady ones.";
-      out.push_back(c);
-    }
-    out.push_back(ablationClaim(
-        in, wv.walks(), "no-ankle-controller", "without the ankle controller",
-        {"C6", "Sec. IV-B",
-         "Before the CPG oscillates stably, the ankle controller keeps the posture.",
-         "the walk without the ankle posture controller (ablation): reproduced if it falls or "
-         "fails the criteria while the main walk walks"},
-        "Without it the robot does not walk.",
-        "In cpgwalk's model the robot also walks without the ankle controller: with the printed "
-        "hip gains and the search's values the posture does not need it, so the claim's "
-        "necessity is not supported."));
-    {  // C7
-      Claim c{"C7", "Sec. IV-C",
-              "The hip phase portraits start at the origin and converge to a constant "
-              "oscillation; knee and ankle show similar limit cycles.",
-              "start: absolute angle and rate at t = 0 below 1e-9; convergence: rms difference "
-              "between the last cycle and the one before, over the cycle's range, below 2 % "
-              "for hip, knee and ankle (both legs)"};
-      const auto& per = periods;
-      if (per.size() < 10) throw ClaimError("claim check not computable: too few cycles");
-      double T = 0;
-      for (size_t i = per.size() - 10; i < per.size(); ++i) T += per[i] / 10;
-      double start = 0, worst_hip = 0, worst_other = 0;
-      for (const char* j :
-           {"l_hip_pitch", "r_hip_pitch", "l_knee", "r_knee", "l_ankle_pitch", "r_ankle_pitch"}) {
-        const std::string s = j;
-        const double m = need(cycleMismatch(t, w.col("q_" + s), T), "cycle mismatch " + s);
-        const bool hip = s.find("hip") != std::string::npos;
-        double& worst = hip ? worst_hip : worst_other;
-        worst = std::max(worst, m);
-        if (hip)
-          start = std::max({start, std::fabs(w.col("q_" + s)[0]), std::fabs(w.col("qd_" + s)[0])});
-      }
-      c.measured = fmt::format(
-          "start {:.1g}; last-cycle mismatch: hips {}, knees and ankles {} "
-          "(cycle {:.3f} s)",
-          start, pct(worst_hip), pct(worst_other), T);
-      const bool origin = start < 1e-9;
-      c.verdict = origin && worst_hip < 0.02 && worst_other < 0.02 ? Verdict::kReproduced
-                  : origin && worst_hip < 0.02                     ? Verdict::kPartly
-                                                                   : Verdict::kNotReproduced;
-      c.why = c.verdict == Verdict::kReproduced
-                  ? "All six pitch joints settle onto a periodic orbit (figure 13 for the hips)."
-                  : "Not every joint settles onto a periodic orbit within the walk.";
-      out.push_back(c);
-    }
-    out.push_back(ablationClaim(
-        in, wv.walks(), "no-feedback", "without feedback",
-        {"C8", "Sec. II, III-B",
-         "The sensory feedback is essential for the limit cycle and the entrainment.",
-         "the walk with k_h = k_k = 0 (ablation): reproduced if it does not walk while the main "
-         "walk does"},
-        "Without the stretch reflex the robot steps but does not progress: the CPG's own rhythm "
-        "does not entrain with the body.",
-        "The robot also walks without feedback."));
-    {  // C9
-      const VariantRow& none = variant(in, "no-joint-limits");
-      const VariantRow& lit = variant(in, "literal-scale");
-      Claim c{"C9", "Sec. III-E",
-              "The joint limits keep the robot stable when the CPG asks for an unrealizable "
-              "pattern.",
-              "(a) the walk without limits (ablation) must fail; (b) the literal output scale "
-              "(references of +-2.3 rad, far beyond the limits) must walk with them: "
-              "reproduced if both, partly if (a) only"};
-      c.measured = "without limits: " + variantText(none) +
-                   "; literal scale with limits: " + variantText(lit);
-      const bool a = !walks(none), b = walks(lit);
-      c.verdict = a && b ? Verdict::kReproduced : a ? Verdict::kPartly : Verdict::kNotReproduced;
-      c.why = a && b ? "The limits absorb the unrealizable references."
-              : a    ? "The limits are needed (without them the robot falls), but they do not save "
-                       "the literal pattern: clipped at +-30 deg the hips slam between the limits "
-                       "and the robot hops and falls."
-                     : "The robot walks without the limits too.";
-      out.push_back(c);
-    }
-    {  // C10
-      if (in.cpg_readings.size() < 2) throw ClaimError("claim check not computable: CPG readings");
-      const auto& a = in.cpg_readings[0];
-      const auto& b = in.cpg_readings[1];
-      Claim c{"C10", "Sec. II",
-              "The Table II parameters satisfy Matsuoka's conditions for oscillation.",
-              "1 + tau/tau' < w_ef < 1 + beta for one NO, and the network oscillates, under the "
-              "reading used (A1); the literal order of the printed constants reported beside"};
-      c.measured = fmt::format(
-          "reading A (tau = {} s, tau' = {} s): needs w_ef > {:.3f}, w_ef = {}: {}; network "
-          "period {:.3f} s. Literal order (tau = {} s, tau' = {} s): needs w_ef > {:.3f}: {}",
-          value(a, "tau_s"), value(a, "tau_adapt_s"), value(a, "condition_w_ef_min"), p.cpg.w_ef,
-          value(a, "isolated_inside_region") > 0.5 ? "inside" : "outside",
-          value(a, "network_period_s"), value(b, "tau_s"), value(b, "tau_adapt_s"),
-          value(b, "condition_w_ef_min"),
-          value(b, "isolated_inside_region") > 0.5 ? "inside" : "outside");
-      const bool ok =
-          value(a, "isolated_inside_region") > 0.5 && value(a, "network_oscillates") > 0.5;
-      c.verdict = ok ? Verdict::kReproduced : Verdict::kNotReproduced;
-      c.why = ok ? "Under the reading that restores the lost primes (A1); the literal order fails "
-                   "the condition and does not oscillate."
-                 : "The parameters do not satisfy the condition.";
-      out.push_back(c);
-    }
-    {  // C11
-      const VariantRow& v = variant(in, "no-lateral-pd");
-      Claim c{"C11", "Sec. III-A", "The lateral PD keeps the motion in the lateral plane small.",
-              "main walk: max trunk roll < 10 deg and drift < 10 % of the distance; and without "
-              "the lateral PD (ablation) the walk must fail or roll more: reproduced if both"};
-      c.measured = fmt::format(
-          "max roll {:.1f} deg, drift {}; without the lateral PD: {} (max "
-          "roll {:.1f} deg)",
-          g.max_abs_roll_rad * 180 / M_PI, pct(drift_ratio), variantText(v),
-          value(v, "max_abs_trunk_roll_deg"));
-      const bool small = wv.upright && wv.straight;
-      const bool needed =
-          !walks(v) || value(v, "max_abs_trunk_roll_deg") > 2 * g.max_abs_roll_rad * 180 / M_PI;
-      c.verdict = small && needed ? Verdict::kReproduced
-                  : small         ? Verdict::kPartly
-                                  : Verdict::kNotReproduced;
-      c.why = small && needed ? "The lateral motion is small, and it is the lateral PD's doing."
-              : small         ? "The lateral motion is small, but also without the lateral PD."
-                              : "The lateral motion is not small.";
-      out.push_back(c);
-    }
-    {  // C12
-      Claim c{"C12", "Sec. I",
-              "Limit-cycle control is energy-efficient (a claim the paper cites, not one it "
-              "measures).",
-              "cost of transport: the integral of the sum of abs(tau dq/dt) over m g distance; "
-              "reported"};
-      c.measured = fmt::format(
-          "{:.1f} J of positive and negative joint work over {:.2f} m: "
-          "cost of transport {:.2f}",
-          g.mechanical_work_j, g.distance_m, need(g.cost_of_transport, "CoT"));
-      c.verdict = Verdict::kReported;
-      c.why =
-          "The paper gives no number to compare with and no trajectory-based baseline, so "
-          "the claim is not tested; the number is reported for later comparison.";
-      out.push_back(c);
-    }
+const char* getVerdictWord(Verdict v) {
+  switch (v) {
+    case Verdict::kReproduced:
+      return "reproduced";
+    case Verdict::kPartly:
+      return "partly";
+    case Verdict::kNotReproduced:
+      return "not-reproduced";
+    case Verdict::kReported:
+      return "reported";
+  }
+  return "?";
+}
+
+std::vector<std::string> calcReadings(const Params& p) {
+  std::vector<std::string> r;
+  if (p.cpg.tau < p.cpg.tau_adapt) r.push_back("A1");  // Table II prints tau above tau'
+  if (!p.torque.knee_from_hip) r.push_back("A2");      // eq. 7 prints the hip's terms
+  if (p.cpg.adaptation_input != AdaptationInput::kPotential) r.push_back("A3");  // eq. 2 prints u
+  if (p.ankle.axis != PostureAxis::kRoll) r.push_back("A4");  // Sec. III-C says ankle roll
+  if (p.torque.output_scale != 1.0) r.push_back("A7");        // eqs. 8-9: scale 1
+  if (p.lateral.kp_trunk_roll != 0.0 || p.lateral.kd_trunk_roll != 0.0) r.push_back("A8");
+  return r;
+}
+
+ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis) {
+  ClaimContext out = c;
+  out.params.analysis = analysis.analysis;
+  out.params.ankle.contact_force = analysis.ankle.contact_force;
+  const Params& p = out.params;
+  try {
+    out.gait =
+        calcSteppingGait(calcGaitSummary(calcGaitSamplesFromLog(*c.walk), p.ankle.contact_force,
+                                         calcTotalMass(p.body), p.sim.gravity, p.analysis.min_swing,
+                                         p.analysis.min_stance, p.analysis.stride_tolerance),
+                         p.analysis.stride_spread);
   } catch (const OutputError& e) {
     throw ClaimError(std::string("claim check not computable: ") + e.what());
   }
+  out.criteria = calcWalkVerdict(out.gait, c.main.completed());
   return out;
+}
+
+ClaimContext makeClaimContext(const Params& p, const DataTable& walk, const WalkOutcome& main,
+                              const std::vector<WalkOutcome>& variants,
+                              std::vector<std::map<std::string, double>> cpg_readings) {
+  ClaimContext c;
+  c.params = p;
+  c.walk = &walk;
+  c.main = main;
+  for (const auto& v : variants) c.variants[v.name] = v;
+  c.cpg_readings = std::move(cpg_readings);
+  const auto alone = simulateCpg(p.cpg, 20.0, p.sim.cpg_dt, 0.005);
+  c.cpg_alone.periods = cyclePeriods(alone.t, alone.thetaHat(kLeftHip));
+  return calcReanalysedContext(c, p);
+}
+
+const std::vector<ClaimSpec>& getClaimTable() {
+  static const std::vector<ClaimSpec> table = {
+      {"C1", checkC1}, {"C2", checkC2},   {"C3", checkC3},   {"C4", checkC4},
+      {"C5", checkC5}, {"C6", checkC6},   {"C7", checkC7},   {"C8", checkC8},
+      {"C9", checkC9}, {"C10", checkC10}, {"C11", checkC11}, {"C12", checkC12}};
+  return table;
+}
+
+std::vector<Claim> evaluateClaims(const ClaimContext& ctx) {
+  if (!ctx.walk) throw ClaimError("claim check not computable: no walk log");
+  std::vector<Claim> out;
+  for (const auto& spec : getClaimTable()) out.push_back(spec.check(ctx));
+  return out;
+}
+
+void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims) {
+  struct Knob {
+    const char* key;
+    const char* unit;
+    double& (*get)(Params&);
+  };
+  static const Knob knobs[] = {
+      {"ankle.contact_force", "N", [](Params& p) -> double& { return p.ankle.contact_force; }},
+      {"analysis.min_swing", "s", [](Params& p) -> double& { return p.analysis.min_swing; }},
+      {"analysis.min_stance", "s", [](Params& p) -> double& { return p.analysis.min_stance; }},
+      {"analysis.stride_tolerance", "",
+       [](Params& p) -> double& { return p.analysis.stride_tolerance; }},
+  };
+  std::vector<std::vector<std::string>> flips(claims.size());
+  for (const auto& k : knobs)
+    for (double sign : {-1.0, 1.0}) {
+      std::vector<bool> flipped(claims.size(), false);  // the nearest flip on this side
+      for (double step : kRobustStep) {
+        if (step * sign < 0) continue;
+        Params p = ctx.params;
+        k.get(p) *= 1 + step;
+        const auto moved = evaluateClaims(calcReanalysedContext(ctx, p));
+        for (size_t i = 0; i < claims.size(); ++i) {
+          if (flipped[i] || moved[i].verdict == claims[i].verdict) continue;
+          flipped[i] = true;
+          flips[i].push_back(fmt::format("{} at {} = {:g}{}{} ({:+.1f} %)",
+                                         getVerdictWord(moved[i].verdict), k.key, k.get(p),
+                                         *k.unit ? " " : "", k.unit, 100 * step));
+        }
+      }
+    }
+  for (size_t i = 0; i < claims.size(); ++i)
+    claims[i].robustness = flips[i].empty() ? "holds across -25..+25 % of every analysis threshold"
+                                            : "flips: " + joined(flips[i], "; ");
+}
+
+std::vector<std::map<std::string, double>> readRows(const std::string& path) {
+  const DataTable t = DataTable::read(path);
+  std::vector<std::map<std::string, double>> rows(t.rows());
+  for (const auto& name : t.columns())
+    for (size_t k = 0; k < t.rows(); ++k) rows[k][name] = t.col(name)[k];
+  return rows;
 }
 
 }  // namespace cpgwalk

@@ -1,12 +1,14 @@
 #pragma once
-// The paper's claims, each with a check computed from the simulation data, a threshold stated
-// before the run, the measured value and a verdict (issue 5, in the spirit of ReScience).
+// The paper's claims, each checked by its own function over one context: the main walk (its
+// log, outcome, gait summary and walking-criteria verdict), the CPG runs and the outcomes of the
+// walk variants (experiments/variants.hpp). Each check states its threshold in advance, reports
+// the numbers it rests on and gives a verdict under one rule (kVerdictRule).
 //
-// Inputs are the data files `make figures` writes: the main walk's log, the table of walk
-// variants (readings and ablations, experiments/variants.hpp) and the CPG time-constant summary.
-// A check that cannot be computed (a missing column or variant, a non-finite value) throws
-// ClaimError: a broken pipeline is never reported as a verdict.
+// A walk that falls or diverges is evidence, not an error: its claims are judged on it ("not
+// reproduced: the main walk fell at 3.20 s ..."). Only a broken pipeline (a missing column or
+// variant) throws ClaimError.
 
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -15,6 +17,7 @@
 #include "gait/gait.hpp"
 #include "io/table.hpp"
 #include "params/params.hpp"
+#include "report/outcomes.hpp"
 
 namespace cpgwalk {
 
@@ -24,40 +27,81 @@ class ClaimError : public std::runtime_error {
 };
 
 enum class Verdict { kReproduced, kPartly, kNotReproduced, kReported };
-const char* verdictName(Verdict v);
+
+// what a deviation or reading does to a verdict, stated in claims.md
+inline constexpr const char* kVerdictRule =
+    "A claim is **reproduced as printed** when its check passes on runs that use only the "
+    "paper's printed values and equations (with values chosen where the paper is silent: A5, A6, "
+    "A9, A10, A11); **reproduced with readings A..** when the check passes but the runs it rests "
+    "on depart from a printed value or pick one of two printed versions (A1, A2, A3, A4) or "
+    "deviate from the paper (A7, A8); **partly reproduced** when only part of the check passes; "
+    "**not reproduced** when it fails. The readings in effect are named with every verdict and "
+    "never change its level: a claim that needs a deviation to pass is reproduced with that "
+    "deviation named, not partly.";
 
 struct Claim {
-  Claim(std::string id_, std::string section_, std::string paper_, std::string check_)
-      : id(std::move(id_)),
-        section(std::move(section_)),
-        paper(std::move(paper_)),
-        check(std::move(check_)) {}
-
   std::string id;        // "C1"
   std::string section;   // where the paper makes it
   std::string paper;     // the claim, paraphrased
   std::string check;     // what is measured and the threshold, stated in advance
-  std::string measured;  // the numbers
+  std::string measured;  // the numbers, as text
   Verdict verdict = Verdict::kNotReproduced;
-  std::string why;  // one or two sentences: why it did or did not reproduce
+  std::vector<std::string> readings;                       // entries of ambiguities.md in effect
+  std::string why;                                         // computed from the numbers
+  std::vector<std::pair<std::string, double>> numbers;     // measured, by name
+  std::vector<std::pair<std::string, double>> thresholds;  // fixed in advance, by name
+  std::string robustness;                                  // filled by calcRobustness
 };
 
-// one row of data/walk-variants.csv, by column name
-using VariantRow = std::map<std::string, double>;
+// "reproduced as printed", "reproduced with readings A1, A7", "partly reproduced (readings A7)",
+// "not reproduced", "reported (no verdict)"
+std::string calcVerdictText(const Claim& c);
+// one word for tables and CSV: reproduced, partly, not-reproduced, reported
+const char* getVerdictWord(Verdict v);
 
-struct ClaimInputs {
+// the CPG alone (no feedback), for C3
+struct CpgRun {
+  std::vector<double> periods;  // cycle periods of the left hip NO output [s]
+};
+
+struct ClaimContext {
   Params params;
-  const DataTable* walk = nullptr;             // data/walk.csv
-  bool walk_completed = false;                 // data/walk-summary.json: outcome completed
-  std::map<std::string, VariantRow> variants;  // data/walk-variants.csv by variant name
-  std::vector<VariantRow> cpg_readings;        // data/cpg-time-constants-summary.csv
+  const DataTable* walk = nullptr;  // the main walk's log
+  WalkOutcome main;                 // its outcome
+  GaitSummary gait;                 // its gait summary
+  WalkVerdict criteria;             // its walking-criteria verdict
+  CpgRun cpg_alone;
+  std::map<std::string, WalkOutcome> variants;              // by name
+  std::vector<std::map<std::string, double>> cpg_readings;  // cpg-time-constants-summary rows
 };
 
-// reads data/walk-variants.csv (rows in experiments/variants.hpp order) into named rows
-std::map<std::string, VariantRow> readVariantRows(const std::string& path,
-                                                  const std::vector<std::string>& names);
-std::vector<VariantRow> readRows(const std::string& path);
+// The context from the main walk's log and outcome, the variants and the CPG readings: the one
+// place that computes the main walk's gait summary and criteria verdict (and simulates the CPG
+// alone).
+ClaimContext makeClaimContext(const Params& p, const DataTable& walk, const WalkOutcome& main,
+                              const std::vector<WalkOutcome>& variants,
+                              std::vector<std::map<std::string, double>> cpg_readings);
+// the context re-analysed with other analysis thresholds (gait summary and criteria only)
+ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis);
 
-std::vector<Claim> evaluateClaims(const ClaimInputs& in);
+// the entries of ambiguities.md in effect for a run with these parameters (kVerdictRule)
+std::vector<std::string> calcReadings(const Params& p);
+
+struct ClaimSpec {
+  const char* id;
+  std::function<Claim(const ClaimContext&)> check;
+};
+// the twelve claims, C1..C12
+const std::vector<ClaimSpec>& getClaimTable();
+
+std::vector<Claim> evaluateClaims(const ClaimContext& ctx);
+
+// every verdict recomputed with each analysis threshold (ankle.contact_force, min_swing,
+// min_stance, stride_tolerance) at -25, -12.5, +12.5, +25 % (the main walk re-analysed; the
+// variant walks as run); fills Claim::robustness: "holds" or where it flips
+void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims);
+
+// reads a numeric CSV into rows by column name
+std::vector<std::map<std::string, double>> readRows(const std::string& path);
 
 }  // namespace cpgwalk

@@ -85,7 +85,7 @@ RobotModel::RobotModel(const Params& p) : p_(p), matter_(system_), force_subsyst
                                   Vec3(0, 1, 0),
                                   sd + "_thigh",
                                   sd + "_shank",
-                                  0.0,
+                                  p_.limits.knee_min,
                                   knee};
     joints_[legJoint(side, 3)] = {kJointNames[legJoint(side, 3)],
                                   foot_[side],

@@ -1,0 +1,38 @@
+#include "report/limit_use.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "report/log_access.hpp"
+
+namespace cpgwalk {
+
+LimitUse calcLimitUse(const DataTable& log, const LimitParams& paper, double output_scale) {
+  LimitUse u;
+  const auto& t = getLogColumn(log, "t");
+  if (t.size() < 2) return u;
+  const double dt = t[1] - t[0], near = kNearLimitDeg * M_PI / 180, deg = 180 / M_PI;
+  std::vector<bool> engaged(t.size(), false), stopped(t.size(), false);
+  for (const char* sd : {"l", "r"}) {
+    const std::string s = sd;
+    const auto& hip = getLogColumn(log, "q_" + s + "_hip_pitch");
+    const auto& knee = getLogColumn(log, "q_" + s + "_knee");
+    const auto& hat_h = getLogColumn(log, "theta_hat_" + s + "h");
+    const auto& hat_k = getLogColumn(log, "theta_hat_" + s + "k");
+    for (size_t k = 0; k < t.size(); ++k) {
+      u.max_abs_hip_deg = std::max(u.max_abs_hip_deg, std::fabs(hip[k]) * deg);
+      u.max_knee_deg = std::max(u.max_knee_deg, knee[k] * deg);
+      u.min_knee_deg = std::min(u.min_knee_deg, knee[k] * deg);
+      const double ref_h = output_scale * hat_h[k], ref_k = output_scale * hat_k[k];
+      if (std::fabs(ref_h) > paper.hip || ref_k > paper.knee ||
+          std::fabs(hip[k]) >= paper.hip - near || knee[k] >= paper.knee - near)
+        engaged[k] = true;
+      if (knee[k] < paper.knee_min) stopped[k] = true;
+    }
+  }
+  u.t_at_limit_s = dt * double(std::count(engaged.begin(), engaged.end(), true));
+  u.t_knee_stop_s = dt * double(std::count(stopped.begin(), stopped.end(), true));
+  return u;
+}
+
+}  // namespace cpgwalk

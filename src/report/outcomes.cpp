@@ -1,0 +1,120 @@
+#include "report/outcomes.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "io/output.hpp"
+
+namespace cpgwalk {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+double WalkOutcome::getMeasure(const std::string& key) const {
+  const auto it = measures.find(key);
+  if (it == measures.end()) throw OutputError(fmt::format("walk {}: no measure {}", name, key));
+  return it->second;
+}
+
+std::string calcOutcomeText(const WalkOutcome& w) {
+  if (w.completed()) return fmt::format("completed {:.1f} s", w.t_end);
+  return fmt::format("{} at {:.2f} s{}", w.outcome, w.t_end,
+                     w.reason.empty() ? "" : " (" + w.reason + ")");
+}
+
+namespace {
+
+WalkOutcome fromJson(const json& j) {
+  WalkOutcome w;
+  w.name = j.value("name", "main");
+  w.label = j.value("label", "");
+  w.sets = j.value("sets", std::vector<std::string>{});
+  w.about = j.value("about", "");
+  w.outcome = j.at("outcome").get<std::string>();
+  if (w.outcome != "completed" && w.outcome != "fell" && w.outcome != "diverged")
+    throw OutputError("unknown outcome " + w.outcome);
+  w.reason = j.value("reason", "");
+  w.t_end = j.at("t_end").get<double>();
+  w.walks = j.value("walks", false);
+  if (j.contains("measures"))
+    for (const auto& [k, v] : j.at("measures").items())
+      w.measures[k] = v.is_null() ? NAN : v.get<double>();
+  return w;
+}
+
+}  // namespace
+
+namespace {
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+}  // namespace
+
+std::string writeOutcomesCsv(const std::vector<WalkOutcome>& walks) {
+  std::string out = "variant,outcome,t_end,walks,reason";
+  if (!walks.empty())
+    for (const auto& [k, v] : walks.front().measures) out += "," + k;
+  out += "\n";
+  for (const auto& w : walks) {
+    out += fmt::format("{},{},{},{},{}", w.name, w.outcome, formatNumber(w.t_end),
+                       w.walks ? "yes" : "no", quoted(w.reason));
+    for (const auto& [k, v] : walks.front().measures) {
+      const auto it = w.measures.find(k);
+      out += "," + (it != w.measures.end() && std::isfinite(it->second) ? formatNumber(it->second)
+                                                                        : std::string());
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string writeOutcomesJson(const std::vector<WalkOutcome>& walks) {
+  ordered_json out;
+  out["variants"] = ordered_json::array();
+  for (const auto& w : walks) {
+    ordered_json j;
+    j["name"] = w.name;
+    j["label"] = w.label;
+    j["sets"] = w.sets;
+    j["about"] = w.about;
+    j["outcome"] = w.outcome;
+    j["reason"] = w.reason;
+    j["t_end"] = w.t_end;
+    j["walks"] = w.walks;
+    ordered_json m = ordered_json::object();
+    for (const auto& [k, v] : w.measures)
+      m[k] = std::isfinite(v) ? ordered_json(v) : ordered_json();
+    j["measures"] = m;
+    out["variants"].push_back(j);
+  }
+  return out.dump(2) + "\n";
+}
+
+std::vector<WalkOutcome> readOutcomesJson(const std::string& text, const std::string& name) {
+  try {
+    std::vector<WalkOutcome> out;
+    const json doc = json::parse(text);
+    for (const auto& j : doc.at("variants")) out.push_back(fromJson(j));
+    return out;
+  } catch (const json::exception& e) {
+    throw OutputError(name + ": " + e.what());
+  } catch (const OutputError& e) {
+    throw OutputError(name + ": " + e.what());
+  }
+}
+
+WalkOutcome readWalkSummaryJson(const std::string& text, const std::string& name) {
+  try {
+    return fromJson(json::parse(text));
+  } catch (const json::exception& e) {
+    throw OutputError(name + ": " + e.what() + " (is it a cpgwalk walk summary?)");
+  } catch (const OutputError& e) {
+    throw OutputError(name + ": " + e.what());
+  }
+}
+
+}  // namespace cpgwalk

@@ -1,0 +1,43 @@
+#pragma once
+// The outcome of one walk as the claims read it: completed, fell (when, why) or diverged (when,
+// why), with its gait measures by name; written and read as JSON (nlohmann-json).
+//
+// data/walk-variants.json   {"variants": [{"name", "label", "sets", "about", "outcome", "reason",
+//                            "t_end", "walks", "measures": {name: number or null}}]}
+// data/walk-summary.json    the main walk (`cpgwalk walk --summary`): "outcome", "reason",
+//                           "t_end" are read from it
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cpgwalk {
+
+struct WalkOutcome {
+  std::string name;                        // variant name ("no-feedback"), "main" for the main walk
+  std::string label;                       // legend text
+  std::vector<std::string> sets;           // the overrides
+  std::string about;                       // the ambiguity entry or claim it bears on
+  std::string outcome;                     // "completed", "fell" or "diverged"
+  std::string reason;                      // why it ended early ("" if completed)
+  double t_end = 0.0;                      // [s]
+  bool walks = false;                      // meets the walking criteria
+  std::map<std::string, double> measures;  // by name; NaN where not defined
+
+  bool completed() const { return outcome == "completed"; }
+  // a measure by name; throws OutputError naming it when absent
+  double getMeasure(const std::string& key) const;
+};
+
+// "completed 30 s", "fell at 1.18 s (legs splayed ...)", "diverged at 1.24 s (...)"
+std::string calcOutcomeText(const WalkOutcome& w);
+
+// one row per walk: variant, outcome, t_end, walks, reason (quoted text), then its measures
+std::string writeOutcomesCsv(const std::vector<WalkOutcome>& walks);
+std::string writeOutcomesJson(const std::vector<WalkOutcome>& walks);
+// throws OutputError naming `name` on malformed text
+std::vector<WalkOutcome> readOutcomesJson(const std::string& text, const std::string& name);
+// the main walk's outcome, reason and t_end from a walk summary
+WalkOutcome readWalkSummaryJson(const std::string& text, const std::string& name);
+
+}  // namespace cpgwalk
