@@ -17,7 +17,7 @@ RUN_EXP  = $< --params $(PARAMS) --data-dir data --fig-dir figures
 PACKAGES := cmake make g++ git libsimbody-dev libeigen3-dev libboost-dev \
             libboost-iostreams-dev libboost-filesystem-dev libboost-system-dev \
             libgnuplot-iostream-dev gnuplot-nox catch2 libtomlplusplus-dev libcli11-dev \
-            libfmt-dev fonts-dejavu-core
+            libfmt-dev nlohmann-json3-dev fonts-dejavu-core
 
 WALK    := data/walk.csv
 PAPER_FIG = $(EXP)/paper_figures --params $(PARAMS) --walk $(WALK) --data-dir data --fig-dir figures
@@ -119,7 +119,7 @@ figures/walk-variants.png: $(EXP)/walk_variants $(PARAMS)
 paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figures/cpg-time-constants.png
 	@echo "==> the claims: paper/claims.md, paper/report.md, README's verdict table"
 	@$(EXP)/claims --params $(PARAMS) --walk $(WALK) --walk-summary data/walk-summary.json \
-	  --variants data/walk-variants.csv --cpg-summary data/cpg-time-constants-summary.csv \
+	  --variants data/walk-variants.json --cpg-summary data/cpg-time-constants-summary.csv \
 	  --report-dir paper --readme README.md --data-dir data --fig-dir figures
 
 # the seeded search behind the chosen values of data/params/paper.toml (minutes; not part of

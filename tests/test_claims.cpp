@@ -24,7 +24,18 @@ struct LogShape {
   double knee_offset = 0.0;  // added to the logged left knee torque
   std::array<double, 2> ankle_rise{3.0, 3.0};
   double first_touchdown = 0.3;
+  // the gait columns (trunk, foot forces, every joint): each foot on the ground for 0.46 T of
+  // T from its touchdown, bouncing off for 65 ms late in every stance until `bounce_until`
+  bool gait_columns = false;
+  double bounce_until = 0.0;
 };
+
+// normal force under a foot whose stance starts at phase offset `start` of cycle T [N]
+double footForce(const LogShape& s, double t, double start) {
+  const double u = std::fmod(t - start + 10 * s.T, s.T);
+  const bool bounce = t < s.bounce_until && u >= 0.32 && u < 0.38;
+  return u < 0.46 * s.T / 0.6 && !bounce ? 10.0 : 0.0;
+}
 
 DataTable makeLog(const Params& p, const LogShape& s) {
   std::vector<std::string> cols = {"t"};
@@ -35,6 +46,14 @@ DataTable makeLog(const Params& p, const LogShape& s) {
     for (const char* v : {"q_", "qd_", "tau_"}) cols.push_back(v + std::string(j));
   for (const char* j : {"l_ankle_pitch", "r_ankle_pitch"})
     for (const char* v : {"q_", "qd_", "tau_"}) cols.push_back(v + std::string(j));
+  const char* rest[] = {"l_hip_roll", "l_ankle_roll", "r_hip_roll", "r_ankle_roll"};
+  if (s.gait_columns) {
+    for (const char* j : rest)
+      for (const char* v : {"qd_", "tau_"}) cols.push_back(v + std::string(j));
+    for (const char* c : {"trunk_x", "trunk_y", "trunk_z", "trunk_pitch", "trunk_roll", "fn_l",
+                          "fn_r", "slip_l", "slip_r"})
+      cols.push_back(c);
+  }
   CsvTable log(cols);
   const double dt = 0.005, w = 2 * M_PI / s.T;
   double phase = 0.0;
@@ -65,6 +84,12 @@ DataTable makeLog(const Params& p, const LogShape& s) {
       const double a = ramp * 0.1 * std::sin(phase + 2 + side * M_PI);
       const double gain = t <= s.first_touchdown ? s.ankle_rise[side] : 1.0;
       for (double v : {a, 0.0, gain * std::sin(phase + side * M_PI)}) row.push_back(v);
+    }
+    if (s.gait_columns) {
+      for (int j = 0; j < 8; ++j) row.push_back(0.0);
+      for (double v :
+           {0.2 * t, 0.0, 0.5, 0.0, 0.0, footForce(s, t, 0.0), footForce(s, t, s.T / 2), 0.0, 0.0})
+        row.push_back(v);
     }
     log.addRow(row);
     phase += w * (1 + s.jerk * std::exp(-t / 0.5)) * dt;
@@ -393,8 +418,9 @@ TEST_CASE("claims are judged on a walk that falls and on one that goes backwards
       CHECK(c1.verdict == Verdict::kPartly);
       CHECK(std::isnan(c.gait.stride_period_s));  // it does not step cleanly
     }
+    // a fall or a backward walk is no threshold's doing: C1 holds across the analysis range
     REQUIRE_NOTHROW(calcRobustness(c, claims));
-    for (const auto& cl : claims) CHECK_FALSE(cl.robustness.empty());
+    CHECK_THAT(claims.front().robustness, Catch::StartsWith("holds"));
   }
 }
 
@@ -413,6 +439,22 @@ TEST_CASE("C9: the paper's limits judged on pairs of walks where they engage") {
   c = baseContext(baseLog());
   c.variants["literal-scale"] = outcome("literal-scale", "completed", 30.0, true, 0.0);
   CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
+}
+
+TEST_CASE("robustness: a verdict that rests on a threshold says where it flips") {
+  LogShape shape;
+  shape.gait_columns = true;
+  shape.bounce_until = 3.0;  // 65 ms bounces: swings once min_swing is below 65 ms
+  const DataTable log = makeLog(Params{}, shape);
+  ClaimContext base = baseContext(log);
+  const ClaimContext c = calcReanalysedContext(base, base.params);
+  std::vector<Claim> claims = evaluateClaims(c);
+  const Claim& c2 = claims[1];
+  INFO(c2.measured);
+  REQUIRE(c2.verdict == Verdict::kReproduced);
+  calcRobustness(c, claims);
+  CHECK_THAT(claims[1].robustness, Catch::Contains("at analysis.min_swing = 0.06 s (-25.0 %)"));
+  CHECK_THAT(claims[9].robustness, Catch::StartsWith("holds"));  // C10: the CPG alone
 }
 
 TEST_CASE("a gait that does not alternate its feet has no stride period; the rhythm is measured") {

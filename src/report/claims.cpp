@@ -75,13 +75,101 @@ std::string outcomeText(const WalkOutcome& w) {
   return calcOutcomeText(w) + (w.walks ? ", walks" : ", does not walk");
 }
 
-Claim makeClaim(const char* id, const char* section, const char* paper, std::string check,
-                const ClaimContext& ctx) {
+// what the paper claims, where, and the check with its threshold (one row per claim, C1..C12)
+struct ClaimText {
+  const char* id;
+  const char* section;
+  const char* paper;
+  std::string check;
+};
+const std::vector<ClaimText>& getClaimTexts() {
+  static const std::vector<ClaimText> texts = {
+      {"C1", "Sec. IV", "With the Table II parameters the robot walks continuously.",
+       "the main walk (from standing, the length `make figures` runs) completes and meets every "
+       "walking criterion (WalkCriteria, src/gait/gait.hpp: speed, no flight, straight, upright, "
+       "each foot swings): reproduced if both, partly if it completes only"},
+      {"C2", "Sec. IV",
+       "The first steps are awkward; the CPG entrains with the robot within about three steps, "
+       "after which a stable limit-cycle walk emerges.",
+       fmt::format("entrainment step (the first step after which every stride period stays within "
+                   "analysis.stride_tolerance of the final one) on a walk that walks: reproduced "
+                   "if <= {}, partly if <= {} or if it entrains without walking",
+                   kEntrainedBy, kEntrainedLate)},
+      {"C3", "Sec. IV-A",
+       "The oscillator outputs are jerky at the start and then stabilize, because of the sensory "
+       "feedback.",
+       fmt::format("cycle periods of the left hip NO output: reproduced if the first three "
+                   "deviate more than {} from the final period, the last ten less than {}, and "
+                   "the start-up deviation is larger than that of the CPG alone (no feedback); "
+                   "partly if it only settles",
+                   pct(kJerky), pct(kSteady))},
+      {"C4", "Sec. IV-A",
+       "The four oscillator outputs drive the hip and knee torque generators directly.",
+       fmt::format("the logged hip and knee torques against eqs. 6-9 recomputed from the logged "
+                   "NO outputs, angles and rates through the controller's own functions "
+                   "(calcJointReferences, calcCpgJointTorques; limits.mode and torque.knee_from_"
+                   "hip honoured). This checks that the walk ran these equations with these "
+                   "parameters and that nothing else enters those torques, not the arithmetic "
+                   "(the unit tests check that). Reproduced if the largest residual is below {:g} "
+                   "of the largest torque at the hips and at the knees, partly if at one of them; "
+                   "how well each joint follows its reference (correlation) is reported, not "
+                   "judged",
+                   kResidual)},
+      {"C5", "Sec. IV-B", "The ankle torque rises sharply in both legs during the first step.",
+       fmt::format("peak absolute ankle torque from the start to the first touchdown, over the "
+                   "median of the per-stride peaks of the second half: reproduced if >= {} in "
+                   "both legs, partly in one",
+                   kAnkleRise)},
+      {"C6", "Sec. IV-B",
+       "Before the CPG oscillates stably, the ankle controller keeps the posture.",
+       "the walk without the ankle posture controller (ablation): reproduced if it does "
+       "not walk while the main walk does"},
+      {"C7", "Sec. IV-C",
+       "The hip phase portraits start at the origin and converge to a constant oscillation; knee "
+       "and ankle show similar limit cycles.",
+       fmt::format("start: absolute hip angle and rate at t = 0 below {:g}; convergence: rms "
+                   "difference between the last cycle and the one before, over the cycle's range, "
+                   "below {} for hips, knees and ankles (both legs): reproduced if all, partly if "
+                   "the hips only",
+                   kStart, pct(kCycleMismatch))},
+      {"C8", "Sec. II, III-B",
+       "The sensory feedback is essential for the limit cycle and the entrainment.",
+       "the walk with k_h = k_k = 0 (ablation): reproduced if it does not walk while the "
+       "main walk does; its stride period (null if it does not step cleanly) and hip "
+       "rhythm reported beside"},
+      {"C9", "Sec. III-E",
+       "The joint limits keep the robot stable when the CPG asks for an unrealizable pattern.",
+       fmt::format("pairs of walks with and without the paper's 30/50 deg limits (cpgwalk's knee "
+                   "hyperextension stop kept in both; removed alone in `no-knee-stop`), in "
+                   "conditions where the CPG asks for more (a larger output scale or u0: the C9 "
+                   "variants of experiments/variants.hpp) and in the main reading; a pair counts "
+                   "where the limits engage (time at them > 0). The limits keep the robot up when "
+                   "with them it completes and without them it falls or diverges; they help when "
+                   "with them it stands {0}x as long, harm when without them it stands {0}x as "
+                   "long: reproduced if they keep it up in an engaged pair and harm in none, "
+                   "partly if the pairs where they keep it up or help outnumber those where they "
+                   "harm, not reproduced otherwise (also when they never engage)",
+                   kLongerUp)},
+      {"C10", "Sec. II", "The Table II parameters satisfy Matsuoka's conditions for oscillation.",
+       "1 + tau/tau' < w_ef < 1 + beta for one NO, and the network oscillates, under the reading "
+       "used (A1); the literal order of the printed constants reported beside"},
+      {"C11", "Sec. III-A", "The lateral PD keeps the motion in the lateral plane small.",
+       fmt::format("main walk: upright and straight by the walking criteria; and without the "
+                   "lateral PD (ablation) the walk must end early (fall or divergence) or roll "
+                   "{}x more: reproduced if both, partly if the first only",
+                   kRollFactor)},
+      {"C12", "Sec. I",
+       "Limit-cycle control is energy-efficient (a claim the paper cites, not one it measures).",
+       "cost of transport: the integral of the sum of abs(tau dq/dt) over m g distance; reported"},
+  };
+  return texts;
+}
+
+Claim makeClaim(const char* id, const ClaimContext& ctx) {
   Claim c;
-  c.id = id;
-  c.section = section;
-  c.paper = paper;
-  c.check = std::move(check);
+  for (const auto& t : getClaimTexts())
+    if (std::string(t.id) == id)
+      c.id = t.id, c.section = t.section, c.paper = t.paper, c.check = t.check;
   c.readings = calcReadings(ctx.params);
   return c;
 }
@@ -163,21 +251,18 @@ Claim checkNeeded(const ClaimContext& ctx, Claim c, const std::string& variant_n
 }
 
 Claim checkC1(const ClaimContext& ctx) {
-  Claim c = makeClaim(
-      "C1", "Sec. IV", "With the Table II parameters the robot walks continuously.",
-      "the main walk (from standing, the length `make figures` runs) completes and meets every "
-      "walking criterion (WalkCriteria, src/gait/gait.hpp: speed, no flight, straight, upright, "
-      "each foot swings): reproduced if both, partly if it completes only",
-      ctx);
+  Claim c = makeClaim("C1", ctx);
   const GaitSummary& g = ctx.gait;
   const WalkVerdict& v = ctx.criteria;
   const double drift = g.distance_m > 0 ? g.lateral_drift_m / g.distance_m : NAN;
+  const double hip_period = calcRhythmPeriod(column(ctx, "t"), column(ctx, "theta_hat_lh"));
   c.measured = fmt::format(
       "{}; {} m at {} m/s, flight {}, drift {} of the distance, max roll {} deg, swing {} / {}; "
-      "the feet slide {} m (weight-weighted)",
+      "the feet slide {} m (weight-weighted); stride period {} s, hip rhythm {} s",
       calcOutcomeText(ctx.main), num(g.distance_m, "{:.2f}"), num(g.speed_mps),
       pct(g.flight_fraction), pct(drift), num(g.max_abs_roll_rad * kDeg, "{:.1f}"),
-      pct(g.swing_fraction[0]), pct(g.swing_fraction[1]), num(g.slip_distance_m, "{:.2f}"));
+      pct(g.swing_fraction[0]), pct(g.swing_fraction[1]), num(g.slip_distance_m, "{:.2f}"),
+      num(g.stride_period_s), num(hip_period));
   c.numbers = {{"t_end_s", ctx.main.t_end},
                {"distance_m", g.distance_m},
                {"speed_mps", g.speed_mps},
@@ -186,7 +271,9 @@ Claim checkC1(const ClaimContext& ctx) {
                {"max_abs_roll_deg", g.max_abs_roll_rad * kDeg},
                {"swing_l", g.swing_fraction[0]},
                {"swing_r", g.swing_fraction[1]},
-               {"slip_distance_m", g.slip_distance_m}};
+               {"slip_distance_m", g.slip_distance_m},
+               {"stride_period_s", g.stride_period_s},
+               {"hip_period_s", hip_period}};
   std::vector<std::string> failed;
   if (!v.fast_enough) failed.push_back("too slow or backwards");
   if (!v.no_flight) failed.push_back("flight");
@@ -204,15 +291,7 @@ Claim checkC1(const ClaimContext& ctx) {
 }
 
 Claim checkC2(const ClaimContext& ctx) {
-  Claim c = makeClaim(
-      "C2", "Sec. IV",
-      "The first steps are awkward; the CPG entrains with the robot within about three steps, "
-      "after which a stable limit-cycle walk emerges.",
-      fmt::format("entrainment step (the first step after which every stride period stays within "
-                  "analysis.stride_tolerance of the final one) on a walk that walks: reproduced "
-                  "if <= {}, partly if <= {} or if it entrains without walking",
-                  kEntrainedBy, kEntrainedLate),
-      ctx);
+  Claim c = makeClaim("C2", ctx);
   c.thresholds = {{"entrained_by_step", kEntrainedBy}, {"entrained_late_step", kEntrainedLate}};
   if (judgeFailedWalk(ctx, c)) return c;
   const GaitSummary& g = ctx.gait;
@@ -248,16 +327,7 @@ Claim checkC2(const ClaimContext& ctx) {
 }
 
 Claim checkC3(const ClaimContext& ctx) {
-  Claim c = makeClaim(
-      "C3", "Sec. IV-A",
-      "The oscillator outputs are jerky at the start and then stabilize, because of the sensory "
-      "feedback.",
-      fmt::format("cycle periods of the left hip NO output: reproduced if the first three "
-                  "deviate more than {} from the final period, the last ten less than {}, and "
-                  "the start-up deviation is larger than that of the CPG alone (no feedback); "
-                  "partly if it only settles",
-                  pct(kJerky), pct(kSteady)),
-      ctx);
+  Claim c = makeClaim("C3", ctx);
   c.thresholds = {{"jerky", kJerky}, {"steady", kSteady}, {"min_cycles", kMinCycles}};
   const auto per = cyclePeriods(column(ctx, "t"), column(ctx, "theta_hat_lh"));
   const auto& alone = ctx.cpg_alone.periods;
@@ -299,20 +369,7 @@ Claim checkC3(const ClaimContext& ctx) {
 }
 
 Claim checkC4(const ClaimContext& ctx) {
-  Claim c = makeClaim(
-      "C4", "Sec. IV-A",
-      "The four oscillator outputs drive the hip and knee torque generators directly.",
-      fmt::format("the logged hip and knee torques against eqs. 6-9 recomputed from the logged "
-                  "NO outputs, angles and rates through the controller's own functions "
-                  "(calcJointReferences, calcCpgJointTorques; limits.mode and torque.knee_from_"
-                  "hip honoured). This checks that the walk ran these equations with these "
-                  "parameters and that nothing else enters those torques, not the arithmetic "
-                  "(the unit tests check that). Reproduced if the largest residual is below {:g} "
-                  "of the largest torque at the hips and at the knees, partly if at one of them; "
-                  "how well each joint follows its reference (correlation) is reported, not "
-                  "judged",
-                  kResidual),
-      ctx);
+  Claim c = makeClaim("C4", ctx);
   c.thresholds = {{"relative_residual", kResidual}};
   const Params& p = ctx.params;
   static const char* osc[] = {"lh", "lk", "rh", "rk"};
@@ -378,13 +435,7 @@ Claim checkC4(const ClaimContext& ctx) {
 }
 
 Claim checkC5(const ClaimContext& ctx) {
-  Claim c = makeClaim(
-      "C5", "Sec. IV-B", "The ankle torque rises sharply in both legs during the first step.",
-      fmt::format("peak absolute ankle torque from the start to the first touchdown, over the "
-                  "median of the per-stride peaks of the second half: reproduced if >= {} in "
-                  "both legs, partly in one",
-                  kAnkleRise),
-      ctx);
+  Claim c = makeClaim("C5", ctx);
   c.thresholds = {{"first_over_steady", kAnkleRise}};
   const GaitSummary& g = ctx.gait;
   const auto& t = column(ctx, "t");
@@ -430,27 +481,12 @@ Claim checkC5(const ClaimContext& ctx) {
 }
 
 Claim checkC6(const ClaimContext& ctx) {
-  return checkNeeded(
-      ctx,
-      makeClaim("C6", "Sec. IV-B",
-                "Before the CPG oscillates stably, the ankle controller keeps the posture.",
-                "the walk without the ankle posture controller (ablation): reproduced if it does "
-                "not walk while the main walk does",
-                ctx),
-      "no-ankle-controller", "without the ankle controller");
+  return checkNeeded(ctx, makeClaim("C6", ctx), "no-ankle-controller",
+                     "without the ankle controller");
 }
 
 Claim checkC7(const ClaimContext& ctx) {
-  Claim c = makeClaim(
-      "C7", "Sec. IV-C",
-      "The hip phase portraits start at the origin and converge to a constant oscillation; knee "
-      "and ankle show similar limit cycles.",
-      fmt::format("start: absolute hip angle and rate at t = 0 below {:g}; convergence: rms "
-                  "difference between the last cycle and the one before, over the cycle's range, "
-                  "below {} for hips, knees and ankles (both legs): reproduced if all, partly if "
-                  "the hips only",
-                  kStart, pct(kCycleMismatch)),
-      ctx);
+  Claim c = makeClaim("C7", ctx);
   c.thresholds = {{"start", kStart}, {"cycle_mismatch", kCycleMismatch}};
   if (judgeFailedWalk(ctx, c)) return c;
   const auto& t = column(ctx, "t");
@@ -496,15 +532,7 @@ Claim checkC7(const ClaimContext& ctx) {
 }
 
 Claim checkC8(const ClaimContext& ctx) {
-  Claim c = checkNeeded(
-      ctx,
-      makeClaim("C8", "Sec. II, III-B",
-                "The sensory feedback is essential for the limit cycle and the entrainment.",
-                "the walk with k_h = k_k = 0 (ablation): reproduced if it does not walk while the "
-                "main walk does; its stride period (null if it does not step cleanly) and hip "
-                "rhythm reported beside",
-                ctx),
-      "no-feedback", "without feedback");
+  Claim c = checkNeeded(ctx, makeClaim("C8", ctx), "no-feedback", "without feedback");
   const WalkOutcome& v = variant(ctx, "no-feedback");
   const double stride = measure(v, "stride_period_s"), hip = measure(v, "hip_period_s");
   c.measured += fmt::format("; its stride period {} s, hip rhythm {} s, speed {} m/s", num(stride),
@@ -527,21 +555,7 @@ constexpr LimitPair kLimitPairs[] = {
 };
 
 Claim checkC9(const ClaimContext& ctx) {
-  Claim c = makeClaim(
-      "C9", "Sec. III-E",
-      "The joint limits keep the robot stable when the CPG asks for an unrealizable pattern.",
-      fmt::format("pairs of walks with and without the paper's 30/50 deg limits (cpgwalk's knee "
-                  "hyperextension stop kept in both; removed alone in `no-knee-stop`), in "
-                  "conditions where the CPG asks for more (a larger output scale or u0: the C9 "
-                  "variants of experiments/variants.hpp) and in the main reading; a pair counts "
-                  "where the limits engage (time at them > 0). The limits keep the robot up when "
-                  "with them it completes and without them it falls or diverges; they help when "
-                  "with them it stands {0}x as long, harm when without them it stands {0}x as "
-                  "long: reproduced if they keep it up in an engaged pair and harm in none, "
-                  "partly if the pairs where they keep it up or help outnumber those where they "
-                  "harm, not reproduced otherwise (also when they never engage)",
-                  kLongerUp),
-      ctx);
+  Claim c = makeClaim("C9", ctx);
   c.thresholds = {{"longer_up_factor", kLongerUp}};
   std::vector<std::string> parts;
   int engaged = 0, kept = 0, helped = 0, harmed = 0;
@@ -584,11 +598,7 @@ Claim checkC9(const ClaimContext& ctx) {
 }
 
 Claim checkC10(const ClaimContext& ctx) {
-  Claim c = makeClaim(
-      "C10", "Sec. II", "The Table II parameters satisfy Matsuoka's conditions for oscillation.",
-      "1 + tau/tau' < w_ef < 1 + beta for one NO, and the network oscillates, under the reading "
-      "used (A1); the literal order of the printed constants reported beside",
-      ctx);
+  Claim c = makeClaim("C10", ctx);
   c.readings.clear();  // the CPG alone: only its time constants' reading applies
   for (const auto& r : calcReadings(ctx.params))
     if (r == "A1") c.readings.push_back(r);
@@ -630,13 +640,7 @@ Claim checkC10(const ClaimContext& ctx) {
 }
 
 Claim checkC11(const ClaimContext& ctx) {
-  Claim c = makeClaim(
-      "C11", "Sec. III-A", "The lateral PD keeps the motion in the lateral plane small.",
-      fmt::format("main walk: upright and straight by the walking criteria; and without the "
-                  "lateral PD (ablation) the walk must end early (fall or divergence) or roll "
-                  "{}x more: reproduced if both, partly if the first only",
-                  kRollFactor),
-      ctx);
+  Claim c = makeClaim("C11", ctx);
   c.thresholds = {{"roll_factor", kRollFactor}};
   const WalkOutcome& v = variant(ctx, "no-lateral-pd");
   const GaitSummary& g = ctx.gait;
@@ -660,11 +664,7 @@ Claim checkC11(const ClaimContext& ctx) {
 }
 
 Claim checkC12(const ClaimContext& ctx) {
-  Claim c = makeClaim(
-      "C12", "Sec. I",
-      "Limit-cycle control is energy-efficient (a claim the paper cites, not one it measures).",
-      "cost of transport: the integral of the sum of abs(tau dq/dt) over m g distance; reported",
-      ctx);
+  Claim c = makeClaim("C12", ctx);
   const GaitSummary& g = ctx.gait;
   const double cot = g.distance_m > 0 ? g.cost_of_transport : NAN;
   c.measured = fmt::format(
@@ -699,17 +699,8 @@ std::string calcVerdictText(const Claim& c) {
 }
 
 const char* getVerdictWord(Verdict v) {
-  switch (v) {
-    case Verdict::kReproduced:
-      return "reproduced";
-    case Verdict::kPartly:
-      return "partly";
-    case Verdict::kNotReproduced:
-      return "not-reproduced";
-    case Verdict::kReported:
-      return "reported";
-  }
-  return "?";
+  static const char* words[] = {"reproduced", "partly", "not-reproduced", "reported"};
+  return words[int(v)];
 }
 
 std::vector<std::string> calcReadings(const Params& p) {
