@@ -45,3 +45,27 @@ add_test(NAME experiment.claims
                  --cpg-summary ${tmp}/data/cpg-time-constants-summary.csv
                  --report-dir ${tmp}/paper --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
 set_tests_properties(experiment.claims PROPERTIES FIXTURES_REQUIRED claim_inputs)
+
+# the claims judged (not aborted) on a main walk that falls (the literal output scale) and on one
+# that goes backwards (no feedback): the same variants and CPG inputs
+set(claims_fall_sets --set torque.output_scale=1)
+set(claims_back_sets --set feedback.k_h=0 --set feedback.k_k=0)
+set(claims_fall_expect "C1: not reproduced[^;]*[(]fell at")
+set(claims_back_expect "C1: partly reproduced")
+foreach(kind fall back)
+  add_test(NAME experiment.claims.${kind}.walk
+           COMMAND cpgwalk walk --duration 12 --quiet ${claims_${kind}_sets}
+                   --out ${tmp}/data/walk-${kind}.csv
+                   --summary ${tmp}/data/walk-${kind}-summary.json)
+  set_tests_properties(experiment.claims.${kind}.walk PROPERTIES FIXTURES_SETUP claims_${kind})
+  add_test(NAME experiment.claims.${kind}
+           COMMAND claims --quick ${claims_${kind}_sets} --walk ${tmp}/data/walk-${kind}.csv
+                   --walk-summary ${tmp}/data/walk-${kind}-summary.json
+                   --variants ${tmp}/data/walk-variants.json
+                   --cpg-summary ${tmp}/data/cpg-time-constants-summary.csv
+                   --report-dir ${tmp}/paper-${kind} --data-dir ${tmp}/data-${kind}
+                   --fig-dir ${tmp}/figures-${kind})
+  set_tests_properties(experiment.claims.${kind} PROPERTIES
+                       FIXTURES_REQUIRED "claim_inputs;claims_${kind}"
+                       PASS_REGULAR_EXPRESSION "${claims_${kind}_expect}")
+endforeach()
