@@ -240,12 +240,12 @@ Claim checkNeeded(const ClaimContext& ctx, Claim c, const std::string& variant_n
                {"variant_t_end_s", v.t_end}};
   c.verdict = main_walks && !v.walks ? Verdict::kReproduced : Verdict::kNotReproduced;
   c.why = !main_walks ? "The main walk does not walk, so the part's necessity is not shown."
-          : v.walks   ? fmt::format(
-                            "The robot also walks {}: the part is not needed in cpgwalk's "
-                              "model.",
-                            without)
-                    : fmt::format("{} the robot {}, while the main walk walks.", without,
-                                  calcOutcomeText(v));
+          : v.walks
+              ? fmt::format(
+                    "The robot also walks {}: the part is not needed in cpgwalk's "
+                    "model.",
+                    without)
+              : fmt::format("{} the robot {}, while the main walk walks.", without, outcomeText(v));
   if (!c.why.empty()) c.why[0] = char(std::toupper(c.why[0]));
   return c;
 }
@@ -793,8 +793,10 @@ void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims) {
       }
     }
   for (size_t i = 0; i < claims.size(); ++i)
-    claims[i].robustness = flips[i].empty() ? "holds across -25..+25 % of every analysis threshold"
-                                            : "flips: " + joined(flips[i], "; ");
+    claims[i].robustness = claims[i].verdict == Verdict::kReported ? "no verdict to move"
+                           : flips[i].empty()
+                               ? "holds across -25..+25 % of every analysis threshold"
+                               : "flips: " + joined(flips[i], "; ");
 }
 
 std::vector<std::map<std::string, double>> readRows(const std::string& path) {
