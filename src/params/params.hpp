@@ -97,6 +97,7 @@ struct LateralParams {
 struct LimitParams {
   double hip;             // |hip pitch| limit [rad], Sec. III-E
   double knee;            // knee flexion limit [rad], Sec. III-E
+  double knee_min;        // knee hyperextension stop [rad], chosen (not the paper's, A9)
   LimitMode mode;         // chosen
   double stop_stiffness;  // mechanical stop [N m/rad], chosen: 10 kp_h
   double stop_damping;    // mechanical stop [N m s/rad], chosen
@@ -154,6 +155,11 @@ struct SimParams {
   double fall_height;     // fall: trunk centre below this fraction of its start height [-]
   double fall_tilt;       // fall: |trunk pitch or roll| [rad]
   double max_rate;        // diverged: a generalized speed beyond this [rad/s or m/s], chosen
+  // fall: not standing on the feet (sim/fall.hpp) [rad], chosen
+  double fall_hip_roll;   // |hip roll|: legs splayed
+  double fall_hip_pitch;  // |hip pitch|
+  double fall_knee_back;  // knee bent backwards
+  double fall_ankle;      // |ankle pitch| or |roll|
 };
 
 // Initial standing posture (theta_h0, theta_k0 of eqs. 4-5).
@@ -168,6 +174,7 @@ struct AnalysisParams {
   double min_swing;         // shorter lifts of a foot are bounces, not swings [s], chosen
   double min_stance;        // shorter contacts are scuffs, not steps [s], chosen
   double stride_tolerance;  // entrained: stride periods within this fraction [-]
+  double stride_spread;     // steps cleanly: late strides within this fraction [-], chosen
 };
 
 struct Params {
@@ -285,6 +292,7 @@ void visitParams(P& p, F&& f) {
   auto& lim = p.limits;
   f("limits.hip_deg", degrees(0.0, 180.0, true), lim.hip);
   f("limits.knee_deg", degrees(0.0, 180.0, true), lim.knee);
+  f("limits.knee_min_deg", degrees(-180.0, 0.0, false), lim.knee_min);
   f("limits.mode", oneOf("reference", "stop", "both", "off"), lim.mode);
   f("limits.stop_stiffness", range(0.0, 1e5), lim.stop_stiffness);
   f("limits.stop_damping", range(0.0, 1e3), lim.stop_damping);
@@ -313,6 +321,10 @@ void visitParams(P& p, F&& f) {
   f("sim.gravity", positive(100.0), s.gravity);
   f("sim.fall_height", range(0.0, 1.0), s.fall_height);
   f("sim.fall_tilt_deg", degrees(0.0, 180.0, true), s.fall_tilt);
+  f("sim.fall_hip_roll_deg", degrees(0.0, 180.0, true), s.fall_hip_roll);
+  f("sim.fall_hip_pitch_deg", degrees(0.0, 180.0, true), s.fall_hip_pitch);
+  f("sim.fall_knee_back_deg", degrees(0.0, 180.0, true), s.fall_knee_back);
+  f("sim.fall_ankle_deg", degrees(0.0, 180.0, true), s.fall_ankle);
   f("sim.max_rate", positive(1e6), s.max_rate);
   auto& in = p.init;
   f("init.hip_pitch_deg", degrees(-90.0, 90.0, false), in.hip_pitch);
@@ -321,6 +333,7 @@ void visitParams(P& p, F&& f) {
   f("analysis.min_swing", positive(10.0), p.analysis.min_swing);
   f("analysis.min_stance", positive(10.0), p.analysis.min_stance);
   f("analysis.stride_tolerance", positive(1.0), p.analysis.stride_tolerance);
+  f("analysis.stride_spread", positive(1.0), p.analysis.stride_spread);
 }
 
 // the unit and note of a key, from the trailing comment of its line in
