@@ -47,7 +47,8 @@ target_link_libraries(cpgwalk_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
                       tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt)
 target_include_directories(cpgwalk_core SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 
-add_executable(cpgwalk src/cli/main.cpp)
+file(GLOB CPGWALK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(cpgwalk ${CPGWALK_CLI_SOURCES})
 target_link_libraries(cpgwalk PRIVATE cpgwalk_core)
 
 enable_testing()

@@ -17,6 +17,7 @@
 #include "gait/gait.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
+#include "plot/walk_animation.hpp"
 #include "robot/model.hpp"
 
 using namespace cpgwalk;
@@ -71,22 +72,6 @@ std::string leftRightScript(const std::string& file, const std::string& left,
       "'left'\nset xlabel 'time t [s]'\nplot {3} using \"t\":(column(\"{5}\")*{6}) with lines "
       "ls 2 title 'right'\nunset multiplot\n",
       title, ylabel, kShowSeconds, file, left, right, scale);
-}
-
-// stick-figure segments of one log row in the x-z (side) or y-z (front) plane, as gnuplot
-// data blocks "a b" separated by blank lines; offset shifts the horizontal coordinate
-std::string stickFigure(const DataTable& log, size_t k, bool side, double offset) {
-  const char* h = side ? "_x" : "_y";
-  auto pt = [&](const std::string& n) {
-    return fmt::format("{},{}\n", log.col("p_" + n + h)[k] + offset, log.col("p_" + n + "_z")[k]);
-  };
-  std::string out = pt("trunk_top") + pt("trunk_bottom") + "\n";
-  for (const char* s : {"l_", "r_"}) {
-    out += pt("trunk_bottom") + pt(std::string(s) + "hip") + pt(std::string(s) + "knee") +
-           pt(std::string(s) + "ankle") + pt(std::string(s) + "heel") + pt(std::string(s) + "toe") +
-           pt(std::string(s) + "ankle") + "\n";
-  }
-  return out;
 }
 
 // the frame of the drawn diagrams (figures 1, 2, 4): no axes, equal scales
@@ -327,7 +312,7 @@ plot NaN notitle
             const double ti = t_end * i / (n - 1);
             const size_t k = std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin();
             const double offset = 0.12 * i - log.col("trunk_x")[k];
-            blocks += stickFigure(log, std::min(k, log.rows() - 1), true, offset) + "\n";
+            blocks += calcStickFigure(log, std::min(k, log.rows() - 1), true, offset) + "\n";
             tab.addRow({t[k], offset});
           }
           e.writeTable(stem + ".csv", tab);
@@ -415,37 +400,13 @@ plot NaN notitle
           script += "unset multiplot\n";
           e.render({stem, script, 10.0, 4.6});
         } else {  // animation: side and front view, following the trunk
-          const double t_max = e.quick ? 0.5 : 8.0, frame_dt = 0.05;
-          const auto& t = log.col("t");
-          std::string frames;
+          AnimationOptions ao;
+          ao.t_max = e.quick ? 0.5 : 8.0;
+          const auto times = renderWalkAnimation(log, e.fig_dir, e.data_dir, stem, ao);
           CsvTable tab({"frame", "t"});
-          int n_frames = 0;
-          for (double tf = 0; tf <= t_max + 1e-9; tf += frame_dt, ++n_frames) {
-            const size_t k = std::min<size_t>(
-                std::lower_bound(t.begin(), t.end(), tf - 1e-9) - t.begin(), log.rows() - 1);
-            const double x0 = log.col("trunk_x")[k];
-            writeTextFile(
-                e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames)),
-                stickFigure(log, k, true, -x0) + "\n\n" + stickFigure(log, k, false, 0.0));
-            tab.addRow({double(n_frames), t[k]});
-            frames += fmt::format(
-                "set multiplot layout 1,2 title 't = {:.2f} s, x = {:.2f} m'\nset title 'side'\n"
-                "set xrange [-0.2:0.2]\nplot {} index 0 using 1:2 with lines ls 1 lw 3, 0 with "
-                "lines ls 8\nset title 'front'\nset xrange [-0.2:0.2]\nplot {} index 1 using 1:2 "
-                "with lines ls 2 lw 3, 0 with lines ls 8\nunset multiplot\n",
-                t[k], x0, gpQuote(e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames))),
-                gpQuote(e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames))));
-          }
+          for (size_t i = 0; i < times.size(); ++i) tab.addRow({double(i), times[i]});
           e.writeTable(stem + ".csv", tab);
-          renderAnimation(e.fig_dir,
-                          {stem,
-                           "set size ratio -1\nunset key\nset yrange [-0.02:0.3]\n"
-                           "set xtics 0.1\n" +
-                               frames,
-                           6.4, 3.2},
-                          5);
-          for (int i = 0; i < n_frames; ++i)
-            fs::remove(e.dataPath(fmt::format("{}-{:03d}.dat", stem, i)));
+          const size_t n_frames = times.size();
           e.say(fmt::format("animation {} ({} frames)", (e.fig_dir / (stem + ".gif")).string(),
                             n_frames));
         }

@@ -1,5 +1,6 @@
 // cpgwalk: the command-line entry point. Subcommands:
 //   cpgwalk cpg    --duration S --out FILE.csv   the four-oscillator CPG alone (eqs. 1-3, 8-9)
+//                  [--summary] [--single]        period, amplitude, lags, Matsuoka's prediction
 //   cpgwalk walk   --duration S --out log.csv --summary summary.json   the walking robot
 //   cpgwalk info                                 the robot model as JSON
 //   cpgwalk params [--out FILE.toml]             the resolved parameters
@@ -11,7 +12,9 @@
 #include <iostream>
 
 #include "app/options.hpp"
+#include "cli/coursework.hpp"
 #include "cpg/network.hpp"
+#include "cpg/summary.hpp"
 #include "cpgwalk/version.hpp"
 #include "io/output.hpp"
 #include "sim/walker.hpp"
@@ -22,11 +25,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // columns of `cpgwalk cpg`: t, then per oscillator its states, outputs and theta_hat
-CsvTable makeCpgTable(const CpgTrace& trace) {
+// (single: the left hip NO alone, columns without the oscillator suffix)
+CsvTable makeCpgTable(const CpgTrace& trace, bool single) {
   std::vector<std::string> cols = {"t"};
-  for (const char* n : kOscNames)
+  const int n_osc = single ? 1 : 4;
+  for (int i = 0; i < n_osc; ++i)
     for (const char* v : {"u_e", "u_f", "v_e", "v_f", "y_e", "y_f", "theta_hat"})
-      cols.push_back(fmt::format("{}_{}", v, n));
+      cols.push_back(single ? std::string(v) : fmt::format("{}_{}", v, kOscNames[i]));
   CsvTable table(cols);
   std::vector<double> row(cols.size());
   for (size_t k = 0; k < trace.t.size(); ++k) {
@@ -34,7 +39,7 @@ CsvTable makeCpgTable(const CpgTrace& trace) {
     const auto th = CpgNetwork::calcThetaHat(x);
     size_t c = 0;
     row[c++] = trace.t[k];
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < n_osc; ++i) {
       const double* s = &x[kVarsPerOsc * i];
       row[c++] = s[kUe];
       row[c++] = s[kUf];
@@ -64,8 +69,13 @@ int main(int argc, char** argv) {
   cpg->add_option("--duration", duration, "simulated time [s]")
       ->check(kFinite & CLI::Range(1e-3, 3600.0))
       ->capture_default_str();
-  cpg->add_option("--out", out, "CSV file to write (a .params.toml is written beside it)")
-      ->required();
+  bool cpg_summary = false, cpg_single = false;
+  cpg->add_option("--out", out, "CSV file to write (a .params.toml is written beside it)");
+  cpg->add_flag("--summary", cpg_summary,
+                "print period, amplitude and phase lags of the four NOs beside Matsuoka's "
+                "prediction");
+  cpg->add_flag("--single", cpg_single,
+                "one NO alone (cross weights zero): its Matsuoka region, frequency, simulation");
   cpg->add_option("--log-every", log_every, "time between rows [s] (a multiple of sim.cpg_dt)")
       ->check(kFinite & CLI::Range(1e-5, 10.0))
       ->capture_default_str();
@@ -95,17 +105,31 @@ int main(int argc, char** argv) {
   auto* info = app.add_subcommand("info", "print the robot model as JSON");
   addParamOptions(*info, popts);
 
+  CourseworkCommands coursework;
+  coursework.add(app, popts);
+
   const std::string command = joinCommand(argc, argv);
   return parseAndRun(app, argc, argv, [&]() -> int {
     const Params p = resolveParams(popts);
     const Provenance prov{command};
     if (*cpg) {
-      const fs::path path(out);
-      ensureWritableDir(path.parent_path());
-      const Stepper st = stepper_name == "rk4" ? Stepper::kRk4 : Stepper::kDopri5;
-      const auto trace = simulateCpg(p.cpg, duration, p.sim.cpg_dt, log_every, st);
-      makeCpgTable(trace).write(path, p, prov);
-      fmt::print("cpg: {} rows, {} s simulated -> {}\n", trace.t.size(), duration, path.string());
+      if (out.empty() && !cpg_summary && !cpg_single)
+        throw ParamError("cpg: --out FILE.csv, --summary or --single is required");
+      if (!out.empty()) {
+        const fs::path path(out);
+        ensureWritableDir(path.parent_path());
+        const Stepper st = stepper_name == "rk4" ? Stepper::kRk4 : Stepper::kDopri5;
+        const CpgParams cp = cpg_single ? isolateOscillators(p.cpg) : p.cpg;
+        const auto trace = simulateCpg(cp, duration, p.sim.cpg_dt, log_every, st);
+        makeCpgTable(trace, cpg_single).write(path, p, prov);
+        fmt::print("cpg: {} rows, {} s simulated -> {}\n", trace.t.size(), duration, path.string());
+      }
+      if (cpg_single)
+        fmt::print("{}", formatSingleNo(calcSingleNo(p.cpg, duration, p.sim.cpg_dt), p.cpg));
+      else if (cpg_summary)
+        fmt::print("{}", formatCpgSummary(calcCpgSummary(p.cpg, duration, p.sim.cpg_dt), p.cpg));
+    } else if (coursework.parsed()) {
+      return coursework.run(p, prov);
     } else if (*walk) {
       for (const auto& f : {walk_out, walk_summary})
         if (!f.empty()) ensureWritableDir(fs::path(f).parent_path());

@@ -83,15 +83,31 @@ void renderAnimation(const fs::path& dir, const Figure& f, int delay_cs) {
             f);
 }
 
+namespace {
+
+const char* const kFont = "font 'DejaVu Sans,9'";
+
+std::string pdfTerminal(const Figure& f) {
+  return fmt::format("set terminal pdfcairo size {}in,{}in {}", f.width_in, f.height_in, kFont);
+}
+
+std::string pngTerminal(const Figure& f) {
+  return fmt::format("set terminal pngcairo size {},{} {}", int(f.width_in * 110),
+                     int(f.height_in * 110), kFont);
+}
+
+}  // namespace
+
 void renderFigure(const fs::path& dir, const Figure& f) {
-  const std::string font = "font 'DejaVu Sans,9'";
-  renderOne(dir / (f.stem + ".pdf"),
-            fmt::format("set terminal pdfcairo size {}in,{}in {}", f.width_in, f.height_in, font),
-            f);
-  renderOne(dir / (f.stem + ".png"),
-            fmt::format("set terminal pngcairo size {},{} {}", int(f.width_in * 110),
-                        int(f.height_in * 110), font),
-            f);
+  renderOne(dir / (f.stem + ".pdf"), pdfTerminal(f), f);
+  renderOne(dir / (f.stem + ".png"), pngTerminal(f), f);
+}
+
+void renderFigureFile(const fs::path& file, const Figure& f) {
+  const std::string ext = file.extension().string();
+  if (ext != ".png" && ext != ".pdf")
+    throw PlotError(fmt::format("{}: the figure's file must end in .png or .pdf", file.string()));
+  renderOne(file, ext == ".pdf" ? pdfTerminal(f) : pngTerminal(f), f);
 }
 
 }  // namespace cpgwalk

@@ -36,6 +36,9 @@ std::string gpQuote(const std::filesystem::path& p);
 // Renders f into dir as PDF and PNG; throws PlotError.
 void renderFigure(const std::filesystem::path& dir, const Figure& f);
 
+// Renders f into one file, PDF or PNG by its extension; throws PlotError for any other.
+void renderFigureFile(const std::filesystem::path& file, const Figure& f);
+
 // Renders f, whose script draws one plot (or multiplot) per frame, as an animated GIF
 // "<dir>/<stem>.gif" with `delay_cs` hundredths of a second per frame; throws PlotError.
 void renderAnimation(const std::filesystem::path& dir, const Figure& f, int delay_cs);

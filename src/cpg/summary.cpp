@@ -1,0 +1,106 @@
+#include "cpg/summary.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "cpg/network.hpp"
+
+namespace cpgwalk {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// the measured window: the second half of the run, after the start-up
+double measureFrom(double duration) {
+  return 0.5 * duration;
+}
+
+std::string periodText(double x) {
+  return std::isfinite(x) ? fmt::format("{:.4f} s", x) : std::string("none");
+}
+
+}  // namespace
+
+MatsuokaPrediction calcMatsuokaPrediction(const CpgParams& p) {
+  MatsuokaPrediction m;
+  m.region = calcMatsuokaRegion(p.w_ef, p.beta, p.tau, p.tau_adapt);
+  m.omega = calcMatsuokaFrequency(p.w_ef, p.beta, p.tau, p.tau_adapt);
+  m.period = std::isfinite(m.omega) && m.omega > 0 ? 2 * M_PI / m.omega : kNaN;
+  return m;
+}
+
+SingleNoSummary calcSingleNo(const CpgParams& p, double duration, double dt) {
+  SingleNoSummary s;
+  s.duration = duration;
+  s.t_from = measureFrom(duration);
+  s.matsuoka = calcMatsuokaPrediction(p);
+  s.stats = measureOscillation(isolateOscillators(p), kLeftHip, duration, s.t_from, dt);
+  return s;
+}
+
+CpgSummary calcCpgSummary(const CpgParams& p, double duration, double dt) {
+  CpgSummary s;
+  s.duration = duration;
+  s.t_from = measureFrom(duration);
+  const auto trace = simulateCpg(p, duration, dt, dt);
+  std::array<std::vector<double>, 4> th;
+  s.oscillating = true;
+  for (int i = 0; i < 4; ++i) {
+    th[i] = trace.thetaHat(i);
+    s.osc[i] = calcOscillationStats(trace.t, th[i], s.t_from);
+    s.oscillating = s.oscillating && s.osc[i].oscillating;
+  }
+  for (int i = 0; i < 4; ++i)
+    s.lag[i] = i == kLeftHip ? (s.osc[i].oscillating ? 0.0 : kNaN)
+                             : calcPhaseLag(trace.t, th[kLeftHip], th[i], s.t_from);
+  s.single = calcSingleNo(p, duration, dt);
+  return s;
+}
+
+std::string formatSingleNo(const SingleNoSummary& s, const CpgParams& p) {
+  const auto& m = s.matsuoka;
+  std::string out = fmt::format(
+      "one NO alone (eqs. 1-3): u0 = {}, beta = {}, tau = {} s, tau' = {} s, w_ef = {}\n"
+      "matsuoka region: {:.4f} < w_ef < {:.4f} (1 + tau/tau' < w_ef < 1 + beta): w_ef = {} is "
+      "{}\n"
+      "matsuoka frequency: omega = {} rad/s, period 2 pi/omega = {}\n",
+      p.u0, p.beta, p.tau, p.tau_adapt, p.w_ef, m.region.w_ef_min, m.region.w_ef_max, p.w_ef,
+      m.region.inside ? "inside (oscillates)" : "outside (no sustained oscillation)",
+      std::isfinite(m.omega) ? fmt::format("{:.4f}", m.omega) : std::string("none"),
+      periodText(m.period));
+  out += fmt::format("simulated ({} s, measured from {} s): oscillating = {}, period = {}",
+                     s.duration, s.t_from, s.stats.oscillating ? "yes" : "no",
+                     s.stats.oscillating ? periodText(s.stats.period) : std::string("none"));
+  if (s.stats.oscillating && std::isfinite(m.period))
+    out +=
+        fmt::format(" ({:+.1f} % from Matsuoka's)", 100 * (s.stats.period - m.period) / m.period);
+  out += fmt::format(", amplitude of theta_hat = {:.4f}\n", s.stats.amplitude);
+  return out;
+}
+
+std::string formatCpgSummary(const CpgSummary& s, const CpgParams& p) {
+  std::string out = fmt::format(
+      "four-NO network (Fig. 4, zero feedback), {} s, measured from {} s: oscillating = {}\n",
+      s.duration, s.t_from, s.oscillating ? "yes" : "no");
+  out += "NO  oscillating  period [s]  amplitude [-]  lag behind lh [cycles]\n";
+  for (int i = 0; i < 4; ++i) {
+    const auto& o = s.osc[i];
+    out += fmt::format(
+        "{:<3} {:<12} {:<11} {:<14.4f} {}\n", kOscNames[i], o.oscillating ? "yes" : "no",
+        o.oscillating ? fmt::format("{:.4f}", o.period) : std::string("-"), o.amplitude,
+        std::isfinite(s.lag[i]) ? fmt::format("{:.3f}", s.lag[i]) : "-");
+  }
+  const double net = s.osc[kLeftHip].oscillating ? s.osc[kLeftHip].period : kNaN;
+  out += fmt::format(
+      "network period {} beside one NO alone: simulated {}, Matsuoka's prediction {}\n",
+      periodText(net),
+      s.single.stats.oscillating ? periodText(s.single.stats.period) : std::string("none"),
+      periodText(s.single.matsuoka.period));
+  out += formatSingleNo(s.single, p);
+  return out;
+}
+
+}  // namespace cpgwalk

@@ -1,0 +1,48 @@
+#pragma once
+// What a student asks of a CPG run: does it oscillate, at which period and amplitude, with
+// which phase lags, and how does that compare with Matsuoka's analytic results.
+//
+//   calcCpgSummary     the four-NO network of Table II with zero feedback (Fig. 4)
+//   calcSingleNo       one NO alone (every cross-oscillator weight zero), the isolated pair
+//                      of eqs. 1-3 for which Matsuoka's region and frequency are derived
+// Both measure theta_hat = y_e - y_f (eqs. 8-9) over the second half of the run.
+
+#include <array>
+#include <string>
+
+#include "cpg/analysis.hpp"
+#include "params/params.hpp"
+
+namespace cpgwalk {
+
+// Matsuoka's predictions for one isolated NO with the given parameters
+struct MatsuokaPrediction {
+  MatsuokaRegion region;  // 1 + tau/tau' < w_ef < 1 + beta (Matsuoka 1985)
+  double omega = 0.0;     // natural angular frequency (Matsuoka 2011) [rad/s]; NaN if none
+  double period = 0.0;    // 2 pi / omega [s]; NaN if none
+};
+MatsuokaPrediction calcMatsuokaPrediction(const CpgParams& p);
+
+struct SingleNoSummary {
+  double duration = 0.0;  // simulated [s]
+  double t_from = 0.0;    // start of the measured window [s]
+  MatsuokaPrediction matsuoka;
+  OscillationStats stats;  // theta_hat of the NO
+};
+SingleNoSummary calcSingleNo(const CpgParams& p, double duration, double dt);
+
+struct CpgSummary {
+  double duration = 0.0;                // simulated [s]
+  double t_from = 0.0;                  // start of the measured window [s]
+  std::array<OscillationStats, 4> osc;  // theta_hat of lh lk rh rk
+  std::array<double, 4> lag{};          // lag behind the left hip NO [cycles], NaN if none
+  bool oscillating = false;             // all four NOs oscillate
+  SingleNoSummary single;               // one NO alone with the same parameters
+};
+CpgSummary calcCpgSummary(const CpgParams& p, double duration, double dt);
+
+// plain-text reports, one quantity a line ("name: value unit")
+std::string formatSingleNo(const SingleNoSummary& s, const CpgParams& p);
+std::string formatCpgSummary(const CpgSummary& s, const CpgParams& p);
+
+}  // namespace cpgwalk

@@ -1,0 +1,38 @@
+#include "tools/run_log.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "io/output.hpp"
+
+namespace cpgwalk {
+
+RunLog RunLog::read(const std::filesystem::path& path) {
+  RunLog r;
+  r.path_ = path;
+  r.table_ = DataTable::read(path);
+  if (!r.table_.has(logcol::kTime))
+    throw OutputError(fmt::format("{}: not a cpgwalk log (no column 't')", path.string()));
+  if (r.table_.rows() == 0) throw OutputError(fmt::format("{}: no rows", path.string()));
+  return r;
+}
+
+bool RunLog::isWalk() const {
+  return has(logcol::point("trunk_top", 'x')) && has(logcol::kTrunkX);
+}
+
+size_t RunLog::rowAt(double t) const {
+  const auto& ts = time();
+  const size_t k = std::lower_bound(ts.begin(), ts.end(), t - 1e-9) - ts.begin();
+  return std::min(k, rows() - 1);
+}
+
+void RunLog::require(const std::vector<std::string>& columns) const {
+  for (const auto& c : columns)
+    if (!has(c))
+      throw OutputError(fmt::format("{}: no column '{}' (see the header row for the columns)",
+                                    path_.string(), c));
+}
+
+}  // namespace cpgwalk
