@@ -17,7 +17,9 @@ RUN_EXP  = $< --params $(PARAMS) --data-dir data --fig-dir figures
 PACKAGES := cmake make g++ git libsimbody-dev libeigen3-dev libboost-dev \
             libboost-iostreams-dev libboost-filesystem-dev libboost-system-dev \
             libgnuplot-iostream-dev gnuplot-nox catch2 libtomlplusplus-dev libcli11-dev \
-            libfmt-dev fonts-dejavu-core
+            libfmt-dev fonts-dejavu-core libjs-three
+# for `make test`: the viewer's test opens `cpgwalk view` pages in a headless browser
+PACKAGES += chromium
 
 WALK    := data/walk.csv
 PAPER_FIG = $(EXP)/paper_figures --params $(PARAMS) --walk $(WALK) --data-dir data --fig-dir figures

@@ -4,10 +4,12 @@
 
 #include <filesystem>
 
+#include "cpgwalk/version.hpp"
 #include "io/output.hpp"
 #include "plot/run_plots.hpp"
 #include "plot/walk_animation.hpp"
 #include "tools/compare.hpp"
+#include "view/viewer.hpp"
 
 namespace cpgwalk {
 
@@ -82,6 +84,15 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
       ->check(kFinite & CLI::Range(0.05, 3600.0))
       ->capture_default_str();
   out_option(animate_, "GIF file (default: run/<run>.gif)");
+
+  view_ =
+      app.add_subcommand("view", "an interactive 3D view of a walk: one self-contained HTML file");
+  addParamOptions(*view_, popts);
+  view_->add_option("run", runs_, "the walk's CSV (cpgwalk walk --out)")
+      ->required()
+      ->expected(1)
+      ->check(CLI::ExistingFile);
+  out_option(view_, "HTML file (default: run/<run>.html); open it in a browser");
 }
 
 bool CourseworkCommands::parsed() const {
@@ -120,6 +131,21 @@ int CourseworkCommands::run(const Params& p, const Provenance&) const {
     const auto times = renderWalkAnimation(log.table(), dir, dir, file.stem().string(), ao);
     fmt::print("wrote {} ({} frames, t = 0 .. {:.2f} s)\n", file.string(), times.size(),
                times.back());
+  } else if (view_->parsed()) {
+    const RunLog log = RunLog::read(runs_[0]);
+    const fs::path file = outputPath(out_, runs_[0], ".html");
+    requireExtension(file, {".html"});
+    ensureWritableDir(file.parent_path());
+    ViewerOptions vo;
+    const Params rp = loadRunParams(log, p);
+    vo.contact_force = rp.ankle.contact_force;
+    vo.title = fmt::format("{} ({} s), viewed with cpgwalk {}; parameters: {}", runs_[0],
+                           log.time().back(), kVersion,
+                           fs::exists(sidecarPath(runs_[0])) ? sidecarPath(runs_[0]).string()
+                                                             : std::string("as given"));
+    writeTextFile(file, makeViewerHtml(log, vo));
+    fmt::print("wrote {}: open it in a browser (file://{})\n", file.string(),
+               fs::absolute(file).string());
   }
   return 0;
 }
