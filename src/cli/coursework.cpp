@@ -4,7 +4,10 @@
 
 #include <filesystem>
 
+#include "cpg/summary.hpp"
 #include "cpgwalk/version.hpp"
+#include "exercise/exercises.hpp"
+#include "exercise/single_joint.hpp"
 #include "io/output.hpp"
 #include "plot/run_plots.hpp"
 #include "plot/walk_animation.hpp"
@@ -44,6 +47,7 @@ void renderTo(const fs::path& file, const Figure& f) {
 }  // namespace
 
 void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
+  popts_ = &popts;
   auto out_option = [&](CLI::App* sub, const std::string& what) {
     sub->add_option("--out", out_, what);
   };
@@ -59,6 +63,8 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
   plot_->add_option("--x", x_column_, "the x axis: t (time series) or a column (x-y plot)")
       ->capture_default_str();
   out_option(plot_, "figure file .png or .pdf (default: run/<run>-plot.png)");
+  plot_->add_flag("--stats", stats_,
+                  "print each column's period and amplitude over the second half of the run");
 
   compare_ = app.add_subcommand(
       "compare", "two walks: gait summaries side by side with differences, and an overlay plot");
@@ -93,18 +99,140 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
       ->expected(1)
       ->check(CLI::ExistingFile);
   out_option(view_, "HTML file (default: run/<run>.html); open it in a browser");
+
+  joint_ = app.add_subcommand(
+      "joint", "the single joint of Fig. 2: the thigh under the hip's PD, sampled every Ts");
+  addParamOptions(*joint_, popts);
+  joint_
+      ->add_option("--period", joint_period_,
+                   "period of the sine reference to track [s] (default: the CPG's period)")
+      ->check(kFinite & CLI::Range(0.01, 100.0));
+
+  exercise_ = app.add_subcommand("exercise", "the exercises of paper/exercises.md: check answers");
+  addParamOptions(*exercise_, popts);
+  exercise_->add_option("number", exercise_arg_, "1 .. 9, or all (with --solutions)")->required();
+  exercise_->add_option("--check", check_file_, "a TOML file of `key = number` answers");
+  exercise_->add_option("--template", template_file_,
+                        "write an answer file with every key of the exercise, to fill in");
+  exercise_->add_option("--reference", reference_file_,
+                        "write the package's own answers as an answer file");
+  exercise_->add_option("--solutions", solutions_file_,
+                        "write the worked solutions (markdown) of the exercise(s)");
 }
 
 bool CourseworkCommands::parsed() const {
-  for (const CLI::App* s : {plot_, compare_, animate_, view_, exercise_})
+  for (const CLI::App* s : {plot_, compare_, animate_, view_, exercise_, joint_})
     if (s && s->parsed()) return true;
   return false;
 }
 
+namespace {
+
+// "data/params/paper.toml --set a=1" or "the built-in parameters"
+std::string describeParamSource(const ParamOptions& o) {
+  std::string out = o.params_file.empty() ? "the built-in parameters (= data/params/paper.toml)"
+                                          : "`" + o.params_file + "`";
+  for (const auto& s : o.sets) out += " --set " + s;
+  return out;
+}
+
+int runJoint(const Params& p, double period) {
+  const double inertia = calcThighInertia(p.body), kp = p.torque.kp_h, kd = p.torque.kd_h;
+  const double ts = p.sim.ts;
+  if (period <= 0) period = calcCpgSummary(p.cpg, 20.0, p.sim.cpg_dt).osc[kLeftHip].period;
+  const double radius = calcSampleHoldRadius(inertia, kp, kd, ts);
+  fmt::print(
+      "single joint (Fig. 2): thigh about the hip I = Iyy + m (l/2)^2 = {:.5g} kg m^2, kp = {} "
+      "N m/rad, kd = {} N m s/rad, Ts = {} ms\n"
+      "sample-and-hold map: spectral radius {:.4f}: {}\n"
+      "largest stable Ts: {:.4f} ms (estimate 2 I / kd = {:.4f} ms)\n"
+      "largest stable kd at Ts = {} ms: {:.3f} N m s/rad\n",
+      inertia, kp, kd, 1e3 * ts, radius, radius < 1 ? "stable" : "UNSTABLE",
+      1e3 * calcMaxStableTs(inertia, kp, kd), 2e3 * inertia / kd, 1e3 * ts,
+      calcMaxStableKd(inertia, kp, ts));
+  if (radius < 1) {
+    const auto tr = calcSineTracking(inertia, kp, kd, ts, period);
+    fmt::print("tracking a sine of period {:.4f} s: amplitude ratio {:.4f}, lag {:.2f} ms\n",
+               period, tr.amplitude_ratio, 1e3 * tr.lag_s);
+  }
+  return 0;
+}
+
+int runExercise(const Params& p, const std::string& params_name, const std::string& which,
+                const std::string& check, const std::string& templ, const std::string& reference,
+                const std::string& solutions) {
+  std::vector<int> numbers;
+  if (which == "all") {
+    if (solutions.empty())
+      throw ParamError("exercise all: only with --solutions FILE (check one exercise at a time)");
+    for (int n = 1; n <= kNumExercises; ++n) numbers.push_back(n);
+  } else {
+    char* end = nullptr;
+    const long n = std::strtol(which.c_str(), &end, 10);
+    if (*end != '\0' || n < 1 || n > kNumExercises)
+      throw ParamError(
+          fmt::format("exercise: '{}' is not an exercise (1 .. {} or all)", which, kNumExercises));
+    numbers.push_back(int(n));
+  }
+  for (const auto& f : {templ, reference, solutions})
+    if (!f.empty()) ensureWritableDir(fs::path(f).parent_path());
+  if (!check.empty() && !fs::exists(check))
+    throw ParamError(fmt::format("--check: {}: no such answer file", check));
+  std::vector<Exercise> done;
+  int status = 0;
+  for (int n : numbers) {
+    fmt::print(stderr, "exercise {}: computing the package's answers\n", n);
+    done.push_back(calcExercise(n, p));
+    const Exercise& e = done.back();
+    if (!templ.empty()) {
+      writeTextFile(templ, formatAnswerFile(e, false));
+      fmt::print("wrote {}: fill in the answers and run cpgwalk exercise {} --check {}\n", templ, n,
+                 templ);
+    }
+    if (!reference.empty()) writeTextFile(reference, formatAnswerFile(e, true));
+    if (!check.empty()) {
+      int right = 0, wrong = 0, missing = 0;
+      for (const auto& c : checkAnswers(e, readAnswerFile(check, e))) {
+        fmt::print("{}\n", c.message);
+        right += c.status == AnswerStatus::kRight;
+        wrong += c.status == AnswerStatus::kWrong;
+        missing += c.status == AnswerStatus::kMissing;
+      }
+      fmt::print("exercise {}: {} right, {} wrong, {} missing\n", n, right, wrong, missing);
+      status = right == int(e.answers.size()) ? 0 : 1;
+    }
+    if (check.empty() && templ.empty() && reference.empty() && solutions.empty())
+      fmt::print("{}", formatAnswerFile(e, false));
+  }
+  if (!solutions.empty()) {
+    writeTextFile(solutions, formatSolutions(done, params_name));
+    fmt::print("wrote {}\n", solutions);
+  }
+  return status;
+}
+
+}  // namespace
+
 int CourseworkCommands::run(const Params& p, const Provenance&) const {
+  if (joint_->parsed()) return runJoint(p, joint_period_);
+  if (exercise_->parsed())
+    return runExercise(p, describeParamSource(*popts_), exercise_arg_, check_file_, template_file_,
+                       reference_file_, solutions_file_);
   if (plot_->parsed()) {
     const RunLog log = RunLog::read(runs_[0]);
     const fs::path file = outputPath(out_, runs_[0], "-plot.png");
+    if (stats_) {
+      log.require(columns_);
+      for (const auto& c : columns_) {
+        const auto st = calcColumnOscillation(log.table(), c);
+        fmt::print(
+            "{}: oscillating = {}, period = {}, amplitude = {:.5g}, mean = {:.5g} (t >= {:.3g} "
+            "s)\n",
+            c, st.oscillating ? "yes" : "no",
+            st.oscillating ? fmt::format("{:.4f} s", st.period) : std::string("none"), st.amplitude,
+            st.mean, 0.5 * (log.time().front() + log.time().back()));
+      }
+    }
     renderTo(file, makeColumnsFigure(log, columns_, x_column_, file.stem().string()));
   } else if (compare_->parsed()) {
     const RunLog a = RunLog::read(runs_[0]), b = RunLog::read(runs_[1]);

@@ -1,10 +1,12 @@
 #pragma once
 // The subcommands for looking at runs and for the exercises (issue 13):
-//   cpgwalk plot RUN.csv --columns a,b [--x col] [--out run/F.png|pdf]
+//   cpgwalk plot RUN.csv --columns a,b [--x col] [--out run/F.png|pdf] [--stats]
 //   cpgwalk compare A.csv B.csv [--columns a,b] [--out run/F.png|pdf]
 //   cpgwalk animate RUN.csv [--out run/F.gif] [--t-max S]
 //   cpgwalk view RUN.csv [--out run/F.html]
-//   cpgwalk exercise N [--check answers.toml] [--solution]
+//   cpgwalk joint                                  the single joint of Fig. 2 (exercise 4)
+//   cpgwalk exercise N [--check answers.toml | --template F | --reference F]
+//   cpgwalk exercise all --solutions paper/solutions.md
 // Outputs go to the scratch folder run/ unless --out says otherwise.
 
 #include <CLI/CLI.hpp>
@@ -24,13 +26,15 @@ class CourseworkCommands {
 
  private:
   CLI::App *plot_ = nullptr, *compare_ = nullptr, *animate_ = nullptr, *view_ = nullptr,
-           *exercise_ = nullptr;
+           *exercise_ = nullptr, *joint_ = nullptr;
   std::vector<std::string> runs_;  // the run logs given
   std::vector<std::string> columns_;
   std::string x_column_ = "t", out_, check_file_;
   double t_max_ = 8.0;
-  int exercise_number_ = 0;
-  bool solution_ = false;
+  std::string exercise_arg_, template_file_, reference_file_, solutions_file_;
+  double joint_period_ = 0.0;
+  bool stats_ = false;
+  const ParamOptions* popts_ = nullptr;
 };
 
 }  // namespace cpgwalk

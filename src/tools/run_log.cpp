@@ -35,4 +35,9 @@ void RunLog::require(const std::vector<std::string>& columns) const {
                                     path_.string(), c));
 }
 
+OscillationStats calcColumnOscillation(const DataTable& log, const std::string& column) {
+  const auto& t = log.col(logcol::kTime);
+  return calcOscillationStats(t, log.col(column), 0.5 * (t.front() + t.back()));
+}
+
 }  // namespace cpgwalk

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cpg/analysis.hpp"
 #include "io/table.hpp"
 
 namespace cpgwalk {
@@ -58,5 +59,9 @@ class RunLog {
   std::filesystem::path path_;
   DataTable table_;
 };
+
+// Period and amplitude of one column over the second half of the log (the window every
+// coursework measurement uses: `cpgwalk plot --stats` and the exercises' reference answers).
+OscillationStats calcColumnOscillation(const DataTable& log, const std::string& column);
 
 }  // namespace cpgwalk

@@ -1,0 +1,64 @@
+#pragma once
+// The graded ladder of paper/exercises.md: for each exercise the answers a student gives
+// (keys of an answer file), their reference values and the ranges accepted, computed by the
+// package itself from the parameters in force (the walker's exercises walk the robot at check
+// time, so a change of the parameter file changes the references with it).
+//
+//   calcExercise       the reference answers and the worked solution of exercise n (1..9)
+//   readAnswerFile     a student's answers: a TOML file of `key = number`
+//   checkAnswers       right (inside the range), wrong (how far off), missing, per key
+//   formatSolutions    paper/solutions.md, from the same computations
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "params/params.hpp"
+
+namespace cpgwalk {
+
+inline constexpr int kNumExercises = 9;
+
+struct ExerciseAnswer {
+  std::string key;               // in the answer file, e.g. "period_s"
+  std::string what;              // what is asked, one line
+  double reference = 0;          // the package's value
+  double tolerance = 0;          // accepted: |given - reference| <= tolerance
+  std::string tolerance_reason;  // why that much
+};
+
+struct Exercise {
+  int number = 0;
+  std::string title;
+  std::vector<ExerciseAnswer> answers;
+  std::string solution;  // worked solution (markdown), with the computed numbers
+};
+
+// Computes exercise n's references (simulations included); throws ParamError for n outside
+// 1..kNumExercises.
+Exercise calcExercise(int n, const Params& p);
+
+// `key = number` pairs of a TOML file; throws ParamError naming the file, key and value for
+// anything that is not a finite number or a key the exercise does not ask for.
+std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, const Exercise& e);
+
+enum class AnswerStatus { kRight, kWrong, kMissing };
+
+struct AnswerCheck {
+  const ExerciseAnswer* answer = nullptr;
+  AnswerStatus status = AnswerStatus::kMissing;
+  double given = 0;
+  std::string message;  // one line: the verdict and, if wrong, how far off
+};
+
+std::vector<AnswerCheck> checkAnswers(const Exercise& e,
+                                      const std::map<std::string, double>& given);
+
+// an answer file with every key, commented, and the reference values if `with_reference`
+std::string formatAnswerFile(const Exercise& e, bool with_reference);
+
+// paper/solutions.md: every exercise's references, ranges and worked solution
+std::string formatSolutions(const std::vector<Exercise>& exercises, const std::string& params_name);
+
+}  // namespace cpgwalk
