@@ -37,7 +37,7 @@ FIGURES := $(PAPER_FIGURES:%=figures/%.png) \
            figures/walk-variants.png
 N := $(words $(FIGURES))
 
-.PHONY: all deps build test figures figure-files search bench clean
+.PHONY: all deps build test figures figure-files search bench clean solutions
 
 all: build
 
@@ -67,7 +67,7 @@ test: build
 	cd $(BUILD) && ctest -j$(JOBS) --output-on-failure
 
 figures: build
-	@$(MAKE) --no-print-directory figure-files paper/claims.md
+	@$(MAKE) --no-print-directory figure-files paper/claims.md paper/solutions.md
 	@echo "figures: $$(ls figures/*.png | wc -l) figures (PDF + PNG) and $$(ls figures/*.gif | wc -l) animation in figures/, their data in data/"
 
 figure-files: $(FIGURES)
@@ -123,6 +123,17 @@ paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figur
 	@$(EXP)/claims --params $(PARAMS) --walk $(WALK) --walk-summary data/walk-summary.json \
 	  --variants data/walk-variants.csv --cpg-summary data/cpg-time-constants-summary.csv \
 	  --report-dir paper --readme README.md --data-dir data --fig-dir figures
+
+# the exercises' worked solutions, computed from the parameter file (about 25 s)
+paper/solutions.md: $(BUILD)/cpgwalk $(PARAMS)
+	@echo "==> the exercises' worked solutions: paper/solutions.md"
+	@$(BUILD)/cpgwalk exercise all --params $(PARAMS) --solutions $@
+solutions: build paper/solutions.md
+
+# a student's self-check: `make exercise-3` checks run/exercise-3.toml (or ANSWERS=file);
+# `cpgwalk exercise 3 --template run/exercise-3.toml` writes the file to fill in
+exercise-%: build
+	$(BUILD)/cpgwalk exercise $* --params $(PARAMS) --check $(or $(ANSWERS),run/exercise-$*.toml)
 
 # the seeded search behind the chosen values of data/params/paper.toml (minutes; not part of
 # `make figures`: its result is already in the parameter file)

@@ -24,7 +24,7 @@ constexpr double kWalkSeconds = 20.0;
 const char* const kPeriodTol = "periods from zero crossings over 10 s: 2 %";
 const char* const kSpeedTol = "speed read from the walk's line (3 digits) and rounding: 0.02 m/s";
 const char* const kRatioTol = "a ratio of two measured periods: 0.03";
-const char* const kLagTol = "lags from crossings, 5 ms rows: 0.02 cycles";
+const char* const kLagTol = "lags from zero crossings: 0.02 cycles";
 
 ExerciseAnswer answer(std::string key, std::string what, double ref, double tol,
                       std::string reason) {
@@ -152,7 +152,7 @@ Exercise twoOscillators(const Params& p) {
       "With the knees uncoupled and w_lr = w_rl = 1 the two hip NOs lock in antiphase (lag "
       "{:.3f} cycles) at a period of {:.4f} s, {:.2f} times one NO alone ({:.4f} s, the same "
       "simulation with all cross weights zero: like with like). The inhibition from the other "
-      "NO acts as a slow extra input and lengthens the cycle. Above w = {:.2f} one hip NO "
+      "NO acts as a slow extra input and lengthens the cycle. Beyond w = {:.3f} one hip NO "
       "suppresses the other and both stop: with Table II's w_lr = w_rl = {} the hip pair alone "
       "does not oscillate, the knees' coupling is what keeps the network of Fig. 4 going.",
       pair.lag[kRightHip], period, period / single, single, lo, p.cpg.w_lr);
@@ -343,7 +343,8 @@ Exercise sampleTime(const Params& p) {
   };
   e.solution = fmt::format(
       "Walks of 5 s with `--set sim.ts=T --set sim.cpg_dt=T`:\n\n{}\nThe loop diverges "
-      "between {} and {} ms. The single-joint bound of exercise 4 (the thigh alone) is "
+      "between {} and {} ms (look at the stride and speed just below it: the gait breaks down "
+      "before the loop diverges). The single-joint bound of exercise 4 (the thigh alone) is "
       "{:.3f} ms: the same order, lower in the robot because a joint's inertia is smaller "
       "than the thigh's where a light link (foot, shank) is driven, and the ground springs "
       "and stops add their own stiffness. Ts = 2 ms diverges after {:.3f} s: within a few "
