@@ -230,9 +230,15 @@ int main(int argc, char** argv) {
 
         const std::string file = gpQuote(e.dataPath("search-walk.csv"));
         e.render({"search-walk",
-                  fmt::format("set xlabel 'candidate'\nset ylabel 'score (< 1: fell at "
-                              "score x duration; > 1: completed; >= 2: meets every criterion)'\n"
+                  fmt::format("set xlabel 'candidate'\nset ylabel 'search score [-]'\n"
                               "set yrange [0:3.05]\nset key bottom right\n"
+                              "set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead "
+                              "ls 8\nset arrow 2 from graph 0, first 2 to graph 1, first 2 "
+                              "nohead ls 8\nset label 1 'fell (score = fall time / duration)' "
+                              "at graph 0.02, first 0.9 font ',8'\nset label 2 'completed, "
+                              "misses a criterion' at graph 0.02, first 1.9 font ',8'\nset "
+                              "label 3 'meets every walking criterion' at graph 0.02, first "
+                              "2.9 font ',8'\n"
                               "plot {0} using \"evaluation\":(column(\"phase\") == 1 ? "
                               "column(\"score\") : 1/0) with points ls 1 pt 7 ps 0.5 title "
                               "'phase 1: uniform', {0} using \"evaluation\":(column(\"phase\") "

@@ -11,7 +11,10 @@
 //
 // data/walk-variants.csv               one row per variant: outcome and gait measures
 // data/walk-variant-<name>.csv         trunk x, z, pitch, roll every 10 ms
-// figures/walk-variants.pdf|png        trunk height and forward position of every variant
+// figures/walk-variants.pdf|png        small multiples, one panel per group of variants: the
+//                                      trunk's forward position, the parameter file's walk in
+//                                      black in every panel, falls and divergences marked with
+//                                      their time
 
 #include <fmt/format.h>
 
@@ -24,6 +27,32 @@
 #include "variants.hpp"
 
 using namespace cpgwalk;
+
+namespace {
+
+// the panels of the figure: a title and the variants it shows (names of kVariants)
+struct Panel {
+  const char* title;
+  std::vector<std::string> variants;
+};
+const std::vector<Panel> kPanels = {
+    {"readings of the paper (paper/ambiguities.md)",
+     {"literal-scale", "literal-scale-no-feedback", "time-constants-swapped", "adaptation-by-u",
+      "eq7-as-printed", "posture-on-roll"}},
+    {"joint limits (A9, C9)", {"limits-reference-only", "limits-stops-only", "no-joint-limits"}},
+    {"ablations (C6, C8, C11)",
+     {"no-feedback", "no-ankle-controller", "no-cross-inhibition", "no-lateral-pd"}},
+    {"friction (A11)", {"friction-1.5", "friction-3"}},
+};
+const std::string kReference = "paper-toml";
+
+size_t variantIndex(const std::string& name) {
+  for (size_t i = 0; i < kVariants.size(); ++i)
+    if (kVariants[i].name == name) return i;
+  throw std::logic_error("walk_variants: no variant " + name);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   double duration = 30.0;
@@ -64,7 +93,7 @@ int main(int argc, char** argv) {
         CsvTable table({"variant", "completed", "fell", "t_end", "distance_m", "speed_mps",
                         "flight_fraction", "steps", "stride_period_s", "entrainment_step",
                         "lateral_drift_m", "max_abs_trunk_roll_deg", "walks"});
-        std::string plot_z, plot_x;
+        std::vector<std::string> files;
         for (size_t i = 0; i < kVariants.size(); ++i) {
           const auto& r = results[i];
           const auto& g = r.gait;
@@ -87,20 +116,43 @@ int main(int argc, char** argv) {
           }
           const std::string file = "walk-variant-" + kVariants[i].name + ".csv";
           e.writeTable(file, trace, params[i]);
-          const std::string sep = i ? ", " : "";
-          const std::string style = fmt::format("ls {} dt {}", 1 + i % 8, 1 + int(i / 8));
-          plot_z += fmt::format("{}{} using \"t\":\"trunk_z\" with lines {} title {}", sep,
-                                gpQuote(e.dataPath(file)), style, gpQuote(kVariants[i].label));
-          plot_x += fmt::format("{}{} using \"t\":\"trunk_x\" with lines {} notitle", sep,
-                                gpQuote(e.dataPath(file)), style);
+          files.push_back(file);
         }
         e.writeTable("walk-variants.csv", table);
-        const std::string script = fmt::format(
-            "set multiplot layout 2,1\nset key outside right top vertical font ',8'\n"
-            "set ylabel 'trunk height [m]'\nset xrange [0:{0}]\nplot {1}\n"
-            "set xlabel 'time t [s]'\nset ylabel 'trunk forward position [m]'\n"
-            "set key off\nplot {2}\nunset multiplot\n",
-            duration, plot_z, plot_x);
-        e.render({"walk-variants", script, 10.0, 6.5});
+        // one panel per group; a fall or divergence is a cross at its time and position
+        std::string script = fmt::format(
+            "set multiplot layout 2,2 title 'the walk under other readings and ablations "
+            "({} s from standing; x: fell, +: diverged)'\nset key top left font ',8' "
+            "noenhanced\nset xrange [0:{}]\nset xlabel 'time t [s]'\nset ylabel 'trunk "
+            "forward position x [m]'\n",
+            duration, duration);
+        int label = 1;
+        for (const auto& panel : kPanels) {
+          std::string marks, plots = fmt::format(
+                                 "{} using \"t\":\"trunk_x\" with lines ls 7 lw 2 title "
+                                 "{}",
+                                 gpQuote(e.dataPath(files[variantIndex(kReference)])),
+                                 gpQuote(kVariants[variantIndex(kReference)].label));
+          int style = 1;
+          for (const auto& name : panel.variants) {
+            const size_t i = variantIndex(name);
+            const auto& r = results[i];
+            std::string title = kVariants[i].label;
+            if (r.outcome != Outcome::kCompleted) {
+              const bool fell = r.outcome == Outcome::kFell;
+              title += fmt::format(": {} at {:.2f} s", fell ? "fell" : "diverged", r.t_end);
+              // the time is in the key; the cross marks where the walk ended
+              marks += fmt::format("set label {} '' at {},{} point pt {} ps 1.8 lc rgb '#000000'\n",
+                                   label++, r.t_end, r.samples.empty() ? 0.0 : r.samples.back().x,
+                                   fell ? 2 : 1);
+            }
+            plots += fmt::format(", {} using \"t\":\"trunk_x\" with lines ls {} title {}",
+                                 gpQuote(e.dataPath(files[i])), style++, gpQuote(title));
+          }
+          script += fmt::format("set title {}\n{}plot {}\nunset label\n", gpQuote(panel.title),
+                                marks, plots);
+        }
+        script += "unset multiplot\n";
+        e.render({"walk-variants", script, 12.0, 8.0});
       });
 }

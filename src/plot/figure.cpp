@@ -4,6 +4,8 @@
 #include <gnuplot-iostream.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -91,9 +93,18 @@ std::string pdfTerminal(const Figure& f) {
   return fmt::format("set terminal pdfcairo size {}in,{}in {}", f.width_in, f.height_in, kFont);
 }
 
+// PNGs for slides: at least kPngMinWidth px wide, drawn as at 110 px/in and scaled up (fonts
+// and lines with it), so that every PNG looks like its PDF
+constexpr double kPngBaseDensity = 110.0;  // [px/in]
+constexpr double kPngMinWidth = 1600.0;    // [px]
+
 std::string pngTerminal(const Figure& f) {
-  return fmt::format("set terminal pngcairo size {},{} {}", int(f.width_in * 110),
-                     int(f.height_in * 110), kFont);
+  const double density = std::max(2 * kPngBaseDensity, kPngMinWidth / f.width_in);
+  const double scale = density / kPngBaseDensity;
+  return fmt::format(
+      "set terminal pngcairo size {},{} {} fontscale {:.3f} linewidth {:.3f} pointscale {:.3f}",
+      int(std::ceil(f.width_in * density)), int(std::ceil(f.height_in * density)), kFont, scale,
+      scale, scale);
 }
 
 }  // namespace

@@ -33,7 +33,8 @@ std::string plotStyle();
 // a gnuplot single-quoted string literal of text (a path, a title); quotes are doubled
 std::string gpQuote(const std::filesystem::path& p);
 
-// Renders f into dir as PDF and PNG; throws PlotError.
+// Renders f into dir as PDF (vector) and PNG (at least 1600 px wide, for slides); throws
+// PlotError.
 void renderFigure(const std::filesystem::path& dir, const Figure& f);
 
 // Renders f into one file, PDF or PNG by its extension; throws PlotError for any other.
