@@ -1,12 +1,9 @@
 // The command line: outputs with their parameters, identical bytes twice, bad input rejected
 // with exit status 2 and nothing written.
-#include <sys/wait.h>
-
 #include <catch2/catch.hpp>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "cli_runner.hpp"
 
 using namespace std::string_literals;
 namespace fs = std::filesystem;
@@ -15,18 +12,8 @@ namespace {
 
 const fs::path kTmp = fs::path(CPGWALK_TEST_TMP) / "cli";
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(CPGWALK_BINARY) + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using clitest::slurp;
+const auto& run = clitest::runCpgwalk;
 
 }  // namespace
 

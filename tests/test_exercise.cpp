@@ -1,13 +1,11 @@
 // The exercises' self-check: every exercise's reference answers pass its own check, answers
 // off by more than the accepted range fail it (and say by how much), a missing answer is
 // reported, and a bad answer file stops with exit status 2.
-#include <sys/wait.h>
-
 #include <catch2/catch.hpp>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
+#include "cli_runner.hpp"
 #include "exercise/exercises.hpp"
 
 using namespace cpgwalk;
@@ -17,11 +15,7 @@ namespace {
 
 const fs::path kTmp = fs::path(CPGWALK_TEST_TMP) / "exercise";
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(CPGWALK_BINARY) + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+const auto& run = clitest::runCpgwalk;
 
 int count(const std::vector<AnswerCheck>& checks, AnswerStatus s) {
   return int(std::count_if(checks.begin(), checks.end(),

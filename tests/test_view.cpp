@@ -1,15 +1,12 @@
 // The browser view of a walk (`cpgwalk view`): the page opens in headless Chromium without a
 // JavaScript error, and a screenshot at t = 2 s shows the robot (pixels of both leg colours in
 // the 3D view). A page with a broken script must be reported as broken.
-#include <sys/wait.h>
-
 #include <catch2/catch.hpp>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "cli_runner.hpp"
 #include "png_pixels.hpp"
 
 namespace fs = std::filesystem;
@@ -18,17 +15,8 @@ namespace {
 
 const fs::path kTmp = fs::path(CPGWALK_TEST_TMP) / "view";
 
-int sh(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using clitest::slurp;
+const auto& sh = clitest::shellStatus;
 
 // headless Chromium as root with a fresh profile, no network services; `what` is
 // "--dump-dom" or "--screenshot=FILE"; stdout goes to `out`

@@ -51,12 +51,14 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
   auto out_option = [&](CLI::App* sub, const std::string& what) {
     sub->add_option("--out", out_, what);
   };
+  // the run log(s) a subcommand reads, as positional arguments
+  auto run_option = [&](CLI::App* sub, const std::string& name, const std::string& what,
+                        int count) {
+    sub->add_option(name, runs_, what)->required()->expected(count)->check(CLI::ExistingFile);
+  };
   plot_ = app.add_subcommand("plot", "plot columns of a run's CSV against time or each other");
   addParamOptions(*plot_, popts);
-  plot_->add_option("run", runs_, "the run's CSV (cpgwalk walk or cpg --out)")
-      ->required()
-      ->expected(1)
-      ->check(CLI::ExistingFile);
+  run_option(plot_, "run", "the run's CSV (cpgwalk walk or cpg --out)", 1);
   plot_->add_option("--columns", columns_, "columns to plot, e.g. q_l_hip_pitch,q_r_hip_pitch")
       ->required()
       ->delimiter(',');
@@ -69,10 +71,7 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
   compare_ = app.add_subcommand(
       "compare", "two walks: gait summaries side by side with differences, and an overlay plot");
   addParamOptions(*compare_, popts);
-  compare_->add_option("runs", runs_, "A.csv B.csv (cpgwalk walk --out)")
-      ->required()
-      ->expected(2)
-      ->check(CLI::ExistingFile);
+  run_option(compare_, "runs", "A.csv B.csv (cpgwalk walk --out)", 2);
   compare_
       ->add_option("--columns", columns_,
                    "columns to overlay (default: trunk_x, left hip "
@@ -82,10 +81,7 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
 
   animate_ = app.add_subcommand("animate", "the walking animation (GIF) of any walk log");
   addParamOptions(*animate_, popts);
-  animate_->add_option("run", runs_, "the walk's CSV (cpgwalk walk --out)")
-      ->required()
-      ->expected(1)
-      ->check(CLI::ExistingFile);
+  run_option(animate_, "run", "the walk's CSV (cpgwalk walk --out)", 1);
   animate_->add_option("--t-max", t_max_, "last frame time [s]")
       ->check(kFinite & CLI::Range(0.05, 3600.0))
       ->capture_default_str();
@@ -94,10 +90,7 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
   view_ =
       app.add_subcommand("view", "an interactive 3D view of a walk: one self-contained HTML file");
   addParamOptions(*view_, popts);
-  view_->add_option("run", runs_, "the walk's CSV (cpgwalk walk --out)")
-      ->required()
-      ->expected(1)
-      ->check(CLI::ExistingFile);
+  run_option(view_, "run", "the walk's CSV (cpgwalk walk --out)", 1);
   out_option(view_, "HTML file (default: run/<run>.html); open it in a browser");
 
   joint_ = app.add_subcommand(

@@ -24,6 +24,9 @@ constexpr double kWalkSeconds = 20.0;
 const char* const kPeriodTol = "periods from zero crossings over 10 s: 2 %";
 const char* const kSpeedTol = "speed read from the walk's line (3 digits) and rounding: 0.02 m/s";
 const char* const kRatioTol = "a ratio of two measured periods: 0.03";
+const char* const kFormulaTol = kFormulaTol;
+const char* const kEndTol = kEndTol;
+const char* const kSummaryTol = kSummaryTol;
 const char* const kLagTol = "lags from zero crossings: 0.02 cycles";
 
 ExerciseAnswer answer(std::string key, std::string what, double ref, double tol,
@@ -98,9 +101,9 @@ Exercise oneOscillator(const Params& p) {
       answer("amplitude_ratio_double_u0", "amplitude with 2 u0 over amplitude with u0 [-]", ratio,
              0.02, "the ratio is exact (eqs. 1-3 are homogeneous); 0.02 for reading"),
       answer("w_ef_min", "smallest w_ef that oscillates, 1 + tau/tau' [-]", m.region.w_ef_min, 0.01,
-             "a formula: 0.01"),
+             kFormulaTol),
       answer("w_ef_max", "largest w_ef that oscillates, 1 + beta [-]", m.region.w_ef_max, 0.01,
-             "a formula: 0.01"),
+             kFormulaTol),
   };
   e.solution = fmt::format(
       "`cpgwalk cpg --single --duration 20` prints Matsuoka's region {:.4f} < w_ef < {:.4f}, so "
@@ -269,12 +272,11 @@ Exercise ankle(const Params& p) {
   const auto &g = base.result.gait, &h = none.result.gait;
   e.answers = {
       answer("max_pitch_deg", "largest trunk pitch of the walk [deg]", deg(g.max_abs_pitch_rad),
-             rel(deg(g.max_abs_pitch_rad), 0.05), "read from the summary: 5 %"),
+             rel(deg(g.max_abs_pitch_rad), 0.05), kSummaryTol),
       answer("max_pitch_no_ankle_deg", "largest trunk pitch without the ankle controller [deg]",
-             deg(h.max_abs_pitch_rad), rel(deg(h.max_abs_pitch_rad), 0.05),
-             "read from the summary: 5 %"),
+             deg(h.max_abs_pitch_rad), rel(deg(h.max_abs_pitch_rad), 0.05), kSummaryTol),
       answer("t_end_no_ankle_s", "how long the walk without the ankle controller lasts [s]",
-             none.result.t_end, 0.05, "read from the walk's line: 0.05 s"),
+             none.result.t_end, 0.05, kEndTol),
       answer("speed_no_ankle_mps", "speed without the ankle controller [m/s]", h.speed_mps, 0.02,
              kSpeedTol),
   };
@@ -296,13 +298,13 @@ Exercise friction(const Params& p) {
   e.answers = {
       answer("slip_m", "weight-weighted slip of the feet in the walk [m]",
              base.result.gait.slip_distance_m, rel(base.result.gait.slip_distance_m, 0.05),
-             "read from the summary: 5 %"),
+             kSummaryTol),
       answer("slip_mu_1_5_m", "the same with mu = 1.5 [m]", mid.result.gait.slip_distance_m,
-             rel(mid.result.gait.slip_distance_m, 0.05), "read from the summary: 5 %"),
+             rel(mid.result.gait.slip_distance_m, 0.05), kSummaryTol),
       answer("speed_mu_1_5_mps", "speed with mu = 1.5 [m/s]", mid.result.gait.speed_mps, 0.02,
              kSpeedTol),
       answer("t_end_mu_3_s", "how long the walk lasts with mu = 3 [s]", high.result.t_end, 0.05,
-             "read from the walk's line: 0.05 s"),
+             kEndTol),
   };
   e.solution = fmt::format(
       "mu = {}: {}, slip {:.3f} m. mu = 1.5: {}, slip {:.3f} m. mu = 3: {}. The gait was "
@@ -365,11 +367,9 @@ Exercise trunkInertia(const Params& p) {
       answer("speed_large_iyy_mps", "speed with the trunk's Iyy multiplied by 5 [m/s]",
              gl.speed_mps, 0.02, kSpeedTol),
       answer("max_pitch_small_iyy_deg", "largest trunk pitch with Iyy / 5 [deg]",
-             deg(gs.max_abs_pitch_rad), rel(deg(gs.max_abs_pitch_rad), 0.05),
-             "read from the summary: 5 %"),
+             deg(gs.max_abs_pitch_rad), rel(deg(gs.max_abs_pitch_rad), 0.05), kSummaryTol),
       answer("max_pitch_large_iyy_deg", "largest trunk pitch with 5 Iyy [deg]",
-             deg(gl.max_abs_pitch_rad), rel(deg(gl.max_abs_pitch_rad), 0.05),
-             "read from the summary: 5 %"),
+             deg(gl.max_abs_pitch_rad), rel(deg(gl.max_abs_pitch_rad), 0.05), kSummaryTol),
   };
   e.solution = fmt::format(
       "Table I gives the trunk Iyy = {} kg m^2 for a 1 kg, 0.12 m trunk: a uniform rod would "
@@ -390,28 +390,13 @@ std::string num(double x) {
 }  // namespace
 
 Exercise calcExercise(int n, const Params& p) {
-  switch (n) {
-    case 1:
-      return oneOscillator(p);
-    case 2:
-      return twoOscillators(p);
-    case 3:
-      return network(p);
-    case 4:
-      return singleJoint(p);
-    case 5:
-      return feedback(p);
-    case 6:
-      return ankle(p);
-    case 7:
-      return friction(p);
-    case 8:
-      return sampleTime(p);
-    case 9:
-      return trunkInertia(p);
-    default:
-      throw ParamError(fmt::format("exercise: {} is not an exercise (1 .. {})", n, kNumExercises));
-  }
+  using Maker = Exercise (*)(const Params&);
+  static const Maker kMakers[kNumExercises] = {oneOscillator, twoOscillators, network,
+                                               singleJoint,   feedback,       ankle,
+                                               friction,      sampleTime,     trunkInertia};
+  if (n < 1 || n > kNumExercises)
+    throw ParamError(fmt::format("exercise: {} is not an exercise (1 .. {})", n, kNumExercises));
+  return kMakers[n - 1](p);
 }
 
 std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, const Exercise& e) {
