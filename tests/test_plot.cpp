@@ -1,8 +1,9 @@
-// Figures: a gnuplot error is reported and leaves no file behind.
+// Figures: PNGs wide enough for slides; a gnuplot error is reported and leaves no file behind.
 #include <catch2/catch.hpp>
 #include <filesystem>
 
 #include "plot/figure.hpp"
+#include "png_pixels.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
@@ -13,6 +14,8 @@ TEST_CASE("a figure renders to PDF and PNG, a broken script throws and writes no
   renderFigure(dir, {"ok", "plot sin(x) title 'sin'\n", 3.0, 2.0});
   CHECK(fs::file_size(dir / "ok.png") > 1000);
   CHECK(fs::file_size(dir / "ok.pdf") > 1000);
+  // PNGs for slides: at least 1600 px wide, whatever the figure's size in inches
+  CHECK(pngtest::readPng((dir / "ok.png").string()).width >= 1600);
   CHECK_THROWS_AS(renderFigure(dir, {"broken", "plot nosuchfunction(x) title 'it's'\n"}),
                   PlotError);
   CHECK_FALSE(fs::exists(dir / "broken.pdf"));
