@@ -24,9 +24,9 @@ constexpr double kWalkSeconds = 20.0;
 const char* const kPeriodTol = "periods from zero crossings over 10 s: 2 %";
 const char* const kSpeedTol = "speed read from the walk's line (3 digits) and rounding: 0.02 m/s";
 const char* const kRatioTol = "a ratio of two measured periods: 0.03";
-const char* const kFormulaTol = kFormulaTol;
-const char* const kEndTol = kEndTol;
-const char* const kSummaryTol = kSummaryTol;
+const char* const kFormulaTol = "a formula: 0.01";
+const char* const kEndTol = "read from the walk's line: 0.05 s";
+const char* const kSummaryTol = "read from the summary: 5 %";
 const char* const kLagTol = "lags from zero crossings: 0.02 cycles";
 
 ExerciseAnswer answer(std::string key, std::string what, double ref, double tol,
