@@ -20,7 +20,9 @@ RUN_EXP  = $< --params $(PARAMS) --data-dir data --fig-dir figures
 PACKAGES := cmake make g++ git libsimbody-dev libeigen3-dev libboost-dev \
             libboost-iostreams-dev libboost-filesystem-dev libboost-system-dev \
             libgnuplot-iostream-dev gnuplot-nox catch2 libtomlplusplus-dev libcli11-dev \
-            libfmt-dev nlohmann-json3-dev fonts-dejavu-core
+            libfmt-dev nlohmann-json3-dev fonts-dejavu-core libjs-three
+# for `make test`: the viewer's test opens `cpgwalk view` pages in a headless browser
+PACKAGES += chromium
 
 WALK    := data/walk.csv
 PAPER_FIG = $(EXP)/paper_figures --params $(PARAMS) --walk $(WALK) --data-dir data --fig-dir figures
@@ -38,7 +40,7 @@ FIGURES := $(PAPER_FIGURES:%=figures/%.png) \
            figures/walk-variants.png
 N := $(words $(FIGURES))
 
-.PHONY: all deps build test figures figure-files search bench clean
+.PHONY: all deps build test figures figure-files search bench clean solutions
 
 all: build
 
@@ -68,7 +70,7 @@ test: build
 	cd $(BUILD) && ctest -j$(JOBS) --output-on-failure
 
 figures: build
-	@$(MAKE) --no-print-directory figure-files paper/claims.md
+	@$(MAKE) --no-print-directory figure-files paper/claims.md paper/solutions.md
 	@echo "figures: $(words $(filter %.png,$(FIGURES))) figures (PDF + PNG) and $(words $(filter %.gif,$(FIGURES))) animation in figures/, their data in data/"
 
 figure-files: $(FIGURES)
@@ -124,6 +126,17 @@ paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figur
 	@$(EXP)/claims --params $(PARAMS) --walk $(WALK) --walk-summary data/walk-summary.json \
 	  --variants data/walk-variants.json --cpg-summary data/cpg-time-constants-summary.csv \
 	  --report-dir paper --readme README.md --data-dir data --fig-dir figures
+
+# the exercises' worked solutions, computed from the parameter file (about 25 s)
+paper/solutions.md: $(BUILD)/cpgwalk $(PARAMS)
+	@echo "==> the exercises' worked solutions: paper/solutions.md"
+	@$(BUILD)/cpgwalk exercise all --params $(PARAMS) --solutions $@
+solutions: build paper/solutions.md
+
+# a student's self-check: `make exercise-3` checks run/exercise-3.toml (or ANSWERS=file);
+# `cpgwalk exercise 3 --template run/exercise-3.toml` writes the file to fill in
+exercise-%: build
+	$(BUILD)/cpgwalk exercise $* --params $(PARAMS) --check $(or $(ANSWERS),run/exercise-$*.toml)
 
 # the seeded search behind the chosen values of data/params/paper.toml (minutes; not part of
 # `make figures`: its result is already in the parameter file)

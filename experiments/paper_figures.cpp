@@ -20,7 +20,9 @@
 #include "gait/gait.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
+#include "gait/cadence.hpp"
 #include "io/walk_log.hpp"
+#include "plot/walk_animation.hpp"
 #include "robot/model.hpp"
 
 using namespace cpgwalk;
@@ -69,23 +71,6 @@ std::string leftRightScript(const std::string& file, const std::string& left,
       "'left'\nset xlabel 'time t [s]'\nplot {3} using \"{7}\":(column(\"{5}\")*{6}) with lines "
       "ls 2 title 'right'\nunset multiplot\n",
       title, ylabel, kShowSeconds, file, left, right, scale, walklog::time());
-}
-
-// stick-figure segments of one log row in the x-z (side) or y-z (front) plane, as gnuplot
-// data blocks "a b" separated by blank lines; offset shifts the horizontal coordinate
-std::string stickFigure(const DataTable& log, size_t k, bool side, double offset) {
-  const int h = side ? 0 : 1;
-  auto pt = [&](const std::string& n) {
-    return fmt::format("{},{}\n", log.col(walklog::point(n, h))[k] + offset,
-                       log.col(walklog::point(n, 2))[k]);
-  };
-  std::string out = pt("trunk_top") + pt("trunk_bottom") + "\n";
-  for (const char* s : {"l_", "r_"}) {
-    out += pt("trunk_bottom") + pt(std::string(s) + "hip") + pt(std::string(s) + "knee") +
-           pt(std::string(s) + "ankle") + pt(std::string(s) + "heel") + pt(std::string(s) + "toe") +
-           pt(std::string(s) + "ankle") + "\n";
-  }
-  return out;
 }
 
 // the frame of the drawn diagrams (figures 1, 2, 4): no axes, equal scales
@@ -298,7 +283,7 @@ void drawCpgNetwork(const FigureContext& ctx) {
 void plotSnapshots(const FigureContext& ctx) {
   auto& [e, p, log, stem, file, figure] = ctx;
   // snapshots within the first two steps, evenly spaced in time
-  const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), calcGaitOptions(p));
+  const auto g = calcLogGait(log, p);
   const double t_end = g.touchdowns.size() >= 2 ? g.touchdowns[1].t : 2.0;
   const int n = 9;
   const auto& t = log.col(walklog::time());
@@ -308,7 +293,7 @@ void plotSnapshots(const FigureContext& ctx) {
     const double ti = t_end * i / (n - 1);
     const size_t k = std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin();
     const double offset = 0.12 * i - log.col(walklog::trunk(walklog::kX))[k];
-    blocks += stickFigure(log, std::min(k, log.rows() - 1), true, offset) + "\n";
+    blocks += calcStickFigure(log, std::min(k, log.rows() - 1), true, offset) + "\n";
     tab.addRow({t[k], offset});
   }
   e.writeTable(stem + ".csv", tab);
@@ -376,7 +361,7 @@ void plotHipPhasePortraits(const FigureContext& ctx) {
   // hip phase portraits: the first seconds coloured by time, the last two cycles bold
   const auto& t = log.col(walklog::time());
   const double t_last = t.back();
-  const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), calcGaitOptions(p));
+  const auto g = calcLogGait(log, p);
   const double cycle = g.stride_period_s > 0 ? g.stride_period_s : 1.0;
   e.writeTable(stem + ".csv",
                extract(log,
@@ -407,39 +392,17 @@ void plotHipPhasePortraits(const FigureContext& ctx) {
   e.render({stem, script, 10.0, 4.6});
 }
 
-void renderWalkAnimation(const FigureContext& ctx) {
-  // animation: side and front view, following the trunk
+void drawWalkAnimation(const FigureContext& ctx) {
+  // side and front view, following the trunk (plot/walk_animation.hpp)
   auto& [e, p, log, stem, file, figure] = ctx;
-  const double t_max = e.quick ? 0.5 : 8.0, frame_dt = 0.05;
-  const auto& t = log.col(walklog::time());
-  std::string frames;
+  AnimationOptions ao;
+  ao.t_max = e.quick ? 0.5 : 8.0;
+  const auto times = renderWalkAnimation(log, e.fig_dir, e.data_dir, stem, ao);
   CsvTable tab({"frame", "t"});
-  int n_frames = 0;
-  for (double tf = 0; tf <= t_max + 1e-9; tf += frame_dt, ++n_frames) {
-    const size_t k = std::min<size_t>(std::lower_bound(t.begin(), t.end(), tf - 1e-9) - t.begin(),
-                                      log.rows() - 1);
-    const double x0 = log.col(walklog::trunk(walklog::kX))[k];
-    writeTextFile(e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames)),
-                  stickFigure(log, k, true, -x0) + "\n\n" + stickFigure(log, k, false, 0.0));
-    tab.addRow({double(n_frames), t[k]});
-    frames += fmt::format(
-        "set multiplot layout 1,2 title 't = {:.2f} s, x = {:.2f} m'\nset title 'side'\n"
-        "set xrange [-0.2:0.2]\nplot {} index 0 using 1:2 with lines ls 1 lw 3, 0 with "
-        "lines ls 8\nset title 'front'\nset xrange [-0.2:0.2]\nplot {} index 1 using 1:2 "
-        "with lines ls 2 lw 3, 0 with lines ls 8\nunset multiplot\n",
-        t[k], x0, gpQuote(e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames))),
-        gpQuote(e.dataPath(fmt::format("{}-{:03d}.dat", stem, n_frames))));
-  }
+  for (size_t i = 0; i < times.size(); ++i) tab.addRow({double(i), times[i]});
   e.writeTable(stem + ".csv", tab);
-  renderAnimation(e.fig_dir,
-                  {stem,
-                   "set size ratio -1\nunset key\nset yrange [-0.02:0.3]\n"
-                   "set xtics 0.1\n" +
-                       frames,
-                   6.4, 3.2},
-                  5);
-  for (int i = 0; i < n_frames; ++i) fs::remove(e.dataPath(fmt::format("{}-{:03d}.dat", stem, i)));
-  e.say(fmt::format("animation {} ({} frames)", (e.fig_dir / (stem + ".gif")).string(), n_frames));
+  e.say(fmt::format("animation {} ({} frames)", (e.fig_dir / (stem + ".gif")).string(),
+                    times.size()));
 }
 
 // One entry per figure, in the paper's order: its id (--figure), output stem, whether it reads
@@ -466,7 +429,7 @@ const std::vector<PaperFigure>& paperFigures() {
       {"11", "fig11-knee-angles", true, plotLeftRight},
       {"12", "fig12-ankle-angles", true, plotLeftRight},
       {"13", "fig13-hip-phase-portraits", true, plotHipPhasePortraits},
-      {"animation", "walk-animation", true, renderWalkAnimation},
+      {"animation", "walk-animation", true, drawWalkAnimation},
   };
   return figures;
 }

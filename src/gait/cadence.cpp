@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "params/params.hpp"
+
 namespace cpgwalk {
 
 namespace {
@@ -47,6 +49,11 @@ double calcRhythmPeriod(const std::vector<double>& t, const std::vector<double>&
   std::vector<double> periods;
   for (size_t i = 1; i < up.size(); ++i) periods.push_back(up[i] - up[i - 1]);
   return median(periods);
+}
+
+GaitSummary calcLogGait(const DataTable& log, const Params& p) {
+  return calcSteppingGait(calcGaitSummary(calcGaitSamplesFromLog(log), calcGaitOptions(p)),
+                          p.analysis.stride_spread);
 }
 
 }  // namespace cpgwalk

@@ -20,6 +20,10 @@ double calcCleanStridePeriod(const GaitSummary& g, double spread);
 // the summary with stride_period_s = NaN and entrainment_step = -1 unless it steps cleanly
 GaitSummary calcSteppingGait(GaitSummary g, double spread);
 
+// the gait summary of a walk log with parameters p, stepping checked as above: the one way
+// readers of a log (claims, figures, compare, exercises) measure its gait
+GaitSummary calcLogGait(const DataTable& log, const Params& p);
+
 // median period of the upward zero crossings of x(t) over the second half; NaN if fewer than
 // three crossings there [s]
 double calcRhythmPeriod(const std::vector<double>& t, const std::vector<double>& x);

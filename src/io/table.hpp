@@ -19,6 +19,8 @@ class DataTable {
   const std::vector<std::string>& columns() const { return names_; }
   // a column by name; throws OutputError naming the file and the column
   const std::vector<double>& col(const std::string& column) const;
+  // whether the table has that column
+  bool has(const std::string& column) const { return index_.count(column) > 0; }
 
  private:
   std::string file_;

@@ -4,6 +4,8 @@
 #include <gnuplot-iostream.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -83,15 +85,40 @@ void renderAnimation(const fs::path& dir, const Figure& f, int delay_cs) {
             f);
 }
 
+namespace {
+
+const char* const kFont = "font 'DejaVu Sans,9'";
+
+std::string pdfTerminal(const Figure& f) {
+  return fmt::format("set terminal pdfcairo size {}in,{}in {}", f.width_in, f.height_in, kFont);
+}
+
+// PNGs for slides: at least kPngMinWidth px wide, drawn as at 110 px/in and scaled up (fonts
+// and lines with it), so that every PNG looks like its PDF
+constexpr double kPngBaseDensity = 110.0;  // [px/in]
+constexpr double kPngMinWidth = 1600.0;    // [px]
+
+std::string pngTerminal(const Figure& f) {
+  const double density = std::max(2 * kPngBaseDensity, kPngMinWidth / f.width_in);
+  const double scale = density / kPngBaseDensity;
+  return fmt::format(
+      "set terminal pngcairo size {},{} {} fontscale {:.3f} linewidth {:.3f} pointscale {:.3f}",
+      int(std::ceil(f.width_in * density)), int(std::ceil(f.height_in * density)), kFont, scale,
+      scale, scale);
+}
+
+}  // namespace
+
 void renderFigure(const fs::path& dir, const Figure& f) {
-  const std::string font = "font 'DejaVu Sans,9'";
-  renderOne(dir / (f.stem + ".pdf"),
-            fmt::format("set terminal pdfcairo size {}in,{}in {}", f.width_in, f.height_in, font),
-            f);
-  renderOne(dir / (f.stem + ".png"),
-            fmt::format("set terminal pngcairo size {},{} {}", int(f.width_in * 110),
-                        int(f.height_in * 110), font),
-            f);
+  renderOne(dir / (f.stem + ".pdf"), pdfTerminal(f), f);
+  renderOne(dir / (f.stem + ".png"), pngTerminal(f), f);
+}
+
+void renderFigureFile(const fs::path& file, const Figure& f) {
+  const std::string ext = file.extension().string();
+  if (ext != ".png" && ext != ".pdf")
+    throw PlotError(fmt::format("{}: the figure's file must end in .png or .pdf", file.string()));
+  renderOne(file, ext == ".pdf" ? pdfTerminal(f) : pngTerminal(f), f);
 }
 
 }  // namespace cpgwalk

@@ -33,8 +33,12 @@ std::string plotStyle();
 // a gnuplot single-quoted string literal of text (a path, a title); quotes are doubled
 std::string gpQuote(const std::filesystem::path& p);
 
-// Renders f into dir as PDF and PNG; throws PlotError.
+// Renders f into dir as PDF (vector) and PNG (at least 1600 px wide, for slides); throws
+// PlotError.
 void renderFigure(const std::filesystem::path& dir, const Figure& f);
+
+// Renders f into one file, PDF or PNG by its extension; throws PlotError for any other.
+void renderFigureFile(const std::filesystem::path& file, const Figure& f);
 
 // Renders f, whose script draws one plot (or multiplot) per frame, as an animated GIF
 // "<dir>/<stem>.gif" with `delay_cs` hundredths of a second per frame; throws PlotError.

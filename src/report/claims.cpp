@@ -718,8 +718,7 @@ ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis
   out.params.ankle.contact_force = analysis.ankle.contact_force;
   const Params& p = out.params;
   try {
-    out.gait = calcSteppingGait(calcGaitSummary(calcGaitSamplesFromLog(*c.walk), calcGaitOptions(p)),
-                                p.analysis.stride_spread);
+    out.gait = calcLogGait(*c.walk, p);
   } catch (const OutputError& e) {
     throw ClaimError(std::string("claim check not computable: ") + e.what());
   }
