@@ -8,12 +8,21 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# Debian's Simbody 3.7 is compiled without NDEBUG, and some SimTK class layouts depend on it:
-# a client compiled with -DNDEBUG crashes in realizeTopology() (simbody issue #701).
-# So Release here means -O2 without NDEBUG, and -UNDEBUG is forced on every target.
+# Simbody: Debian's package by default, or the -DNDEBUG source build of `make simbody-release`
+# (tools/simbody-release.sh) when CPGWALK_SIMBODY_DIR names its install folder.
+set(CPGWALK_SIMBODY_DIR "" CACHE PATH "install folder of a Simbody built with -DNDEBUG (empty: Debian's package)")
+
+# Some SimTK class layouts depend on NDEBUG, and a client whose NDEBUG differs from the
+# library's crashes in realizeTopology() (simbody issue #701). Debian's Simbody 3.7 is compiled
+# without NDEBUG, so with it Release means -O2 and -UNDEBUG is forced on every target; with
+# the source build every target gets -DNDEBUG, as the library has.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
-add_compile_options(-Wall -Wextra -UNDEBUG)
+if(CPGWALK_SIMBODY_DIR)
+  add_compile_options(-Wall -Wextra -DNDEBUG)
+else()
+  add_compile_options(-Wall -Wextra -UNDEBUG)
+endif()
 
 # ccache, when the machine has it, makes rebuilds after a checkout cheap (optional)
 find_program(CCACHE_PROGRAM ccache)
@@ -21,7 +30,15 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-find_package(Simbody REQUIRED)
+if(CPGWALK_SIMBODY_DIR)
+  find_package(Simbody REQUIRED PATHS ${CPGWALK_SIMBODY_DIR} NO_DEFAULT_PATH)
+  file(STRINGS ${CPGWALK_SIMBODY_DIR}/FLAGS CPGWALK_SIMBODY_BUILD LIMIT_COUNT 1)
+  set(CPGWALK_SIMBODY_BUILD "source build in ${CPGWALK_SIMBODY_DIR}: ${CPGWALK_SIMBODY_BUILD}")
+else()
+  find_package(Simbody REQUIRED)
+  set(CPGWALK_SIMBODY_BUILD "Debian package libsimbody-dev (compiled without NDEBUG)")
+endif()
+message(STATUS "Simbody ${Simbody_VERSION}: ${CPGWALK_SIMBODY_BUILD}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem system)
 find_package(tomlplusplus REQUIRED)

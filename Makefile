@@ -5,10 +5,27 @@
 #   make build     configure and build into build/ (main program: build/cpgwalk)
 #   make test      the Catch2 tests and a short run of every experiment (ctest)
 #   make figures   run the experiments: data/ (CSV + .params.toml) and figures/ (PDF + PNG)
-#   make bench     speed benchmarks
+#   make bench     speed benchmarks (with both Simbodies once the source build exists)
+#   make simbody-release   optional: Simbody from Debian's source with -DNDEBUG, and the
+#                  project built against it in build/release-simbody (about 10 min on 2 cores)
 #   make clean     remove build/
+#
+# SIMBODY=release makes test, figures and bench use that source build (they build it first if
+# needed); the default SIMBODY=package uses Debian's libsimbody-dev. Both give the same bytes.
 
+SIMBODY ?= package
+SIMBODY_SRC_BUILD := build/simbody-release
+SIMBODY_PREFIX    := $(SIMBODY_SRC_BUILD)/install
+SIMBODY_OPT       ?= -O3
+ifeq ($(SIMBODY),release)
+BUILD   ?= build/release-simbody
+CMAKE_SIMBODY := -DCPGWALK_SIMBODY_DIR=$(CURDIR)/$(SIMBODY_PREFIX)
+SIMBODY_DEP   := $(SIMBODY_PREFIX)/FLAGS
+else ifeq ($(SIMBODY),package)
 BUILD   ?= build
+else
+$(error SIMBODY=$(SIMBODY): allowed values are package and release)
+endif
 JOBS    ?= 2
 EXP     := $(BUILD)/experiments
 PARAMS  := data/params/paper.toml
@@ -35,7 +52,7 @@ FIGURES := $(PAPER_FIGURES:%=figures/%.png) \
            figures/walk-variants.png
 N := $(words $(FIGURES))
 
-.PHONY: all deps build test figures figure-files search bench clean
+.PHONY: all deps build test figures figure-files search bench simbody-release clean
 
 all: build
 
@@ -55,8 +72,16 @@ deps:
 	  exit 1; \
 	fi
 
-$(BUILD)/Makefile: CMakeLists.txt
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+$(BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_SIMBODY)
+
+# Debian's source of the installed libsimbody-dev, fetched with a private apt state (the
+# machine's apt configuration is left as it is), libraries only, $(SIMBODY_OPT) -DNDEBUG
+$(SIMBODY_PREFIX)/FLAGS: tools/simbody-release.sh
+	tools/simbody-release.sh $(SIMBODY_SRC_BUILD) $(SIMBODY_OPT)
+
+simbody-release: deps
+	@$(MAKE) --no-print-directory build SIMBODY=release
 
 build: deps $(BUILD)/Makefile
 	cmake --build $(BUILD) -j$(JOBS)
@@ -130,6 +155,11 @@ search: build
 bench: build
 	$(BUILD)/tests/bench_cpg
 	$(BUILD)/tests/bench_walk
+	@if [ "$(SIMBODY)" = package ] && [ -f $(SIMBODY_PREFIX)/FLAGS ]; then \
+	  $(MAKE) --no-print-directory bench SIMBODY=release; \
+	elif [ "$(SIMBODY)" = package ]; then \
+	  echo "bench: the source-built Simbody is not there; \`make simbody-release\` adds its numbers"; \
+	fi
 
 clean:
 	rm -rf $(BUILD)

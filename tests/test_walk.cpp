@@ -1,9 +1,11 @@
 // The closed loop: the robot walks with the parameter file, deterministically, and its gait
 // does not depend on the sample time or the integrator's step.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "gait/gait.hpp"
+#include "io/output.hpp"
 #include "sim/walker.hpp"
 
 using namespace cpgwalk;
@@ -36,6 +38,17 @@ TEST_CASE("with the parameter file the robot walks for 60 s") {
 TEST_CASE("two walks give identical bytes") {
   const Params p;
   CHECK(walk(p, 2.0).log.str() == walk(p, 2.0).log.str());
+}
+
+TEST_CASE("a 2 s walk reproduces the committed reference log byte for byte") {
+  // tests/data/README.md says how the reference was made and when to regenerate it
+  const std::string ref = readTextFile(CPGWALK_SOURCE_DIR "/tests/data/walk-2s.csv");
+  const std::string log = walk(Params{}, 2.0, 0.02).log.str();
+  size_t line = 1, at = 0;
+  while (at < std::min(ref.size(), log.size()) && ref[at] == log[at])
+    if (ref[at++] == '\n') ++line;
+  INFO("first difference in line " << line << " of " << std::count(ref.begin(), ref.end(), '\n'));
+  CHECK(log == ref);
 }
 
 TEST_CASE("halving Ts or a 10x finer integrator step changes speed and stride by < 1 %") {
