@@ -103,10 +103,21 @@ std::string joinCommand(int argc, char** argv) {
   return out;
 }
 
-std::string formatNumber(double x) {
+namespace {
+
+// the shortest text that reads back as x
+void appendNumber(std::string& out, double x) {
   char buf[64];
   auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
+  out.append(buf, r.ptr);
+}
+
+}  // namespace
+
+std::string formatNumber(double x) {
+  std::string s;
+  appendNumber(s, x);
+  return s;
 }
 
 CsvTable::CsvTable(std::vector<std::string> columns) : columns_(std::move(columns)) {}
@@ -115,24 +126,36 @@ void CsvTable::addRow(const std::vector<double>& row) {
   if (row.size() != columns_.size())
     throw std::logic_error(
         fmt::format("CsvTable: row of {} values for {} columns", row.size(), columns_.size()));
-  for (size_t i = 0; i < row.size(); ++i) {
-    if (i) body_ += ',';
-    body_ += formatNumber(row[i]);
+  values_.insert(values_.end(), row.begin(), row.end());
+}
+
+void CsvTable::writeTo(std::ostream& out) const {
+  std::string text;
+  for (size_t i = 0; i < columns_.size(); ++i) text += (i ? "," : "") + columns_[i];
+  text += '\n';
+  // formatted in chunks of about 64 kB, so the whole text never sits in memory
+  const size_t n = columns_.size();
+  for (size_t k = 0; k < values_.size(); ++k) {
+    appendNumber(text, values_[k]);
+    text += (k + 1) % n ? ',' : '\n';
+    if (text.size() > 65536 && (k + 1) % n == 0) {
+      out << text;
+      text.clear();
+    }
   }
-  body_ += '\n';
-  ++rows_;
+  out << text;
 }
 
 std::string CsvTable::str() const {
-  std::string head;
-  for (size_t i = 0; i < columns_.size(); ++i) head += (i ? "," : "") + columns_[i];
-  return head + "\n" + body_;
+  std::ostringstream out;
+  writeTo(out);
+  return out.str();
 }
 
 void CsvTable::write(const fs::path& path, const Params& p, const Provenance& prov) const {
   // both files are complete before either is renamed into place
   AtomicFile data(path), side(sidecarPath(path));
-  data.stream() << str();
+  writeTo(data.stream());
   side.stream() << formatParams(p, prov.header(path));
   data.commit();
   side.commit();

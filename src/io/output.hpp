@@ -66,20 +66,23 @@ std::string joinCommand(int argc, char** argv);
 // Formats a number for data files: shortest text that reads back as the same double.
 std::string formatNumber(double x);
 
-// A CSV table built in memory and written atomically with its sidecar.
+// A CSV table built in memory and written atomically with its sidecar. The rows are kept as
+// numbers and formatted (formatNumber) only when written, so a long log costs no text growth.
 class CsvTable {
  public:
   explicit CsvTable(std::vector<std::string> columns);
   void addRow(const std::vector<double>& row);  // must match the number of columns
-  size_t rows() const { return rows_; }
+  void reserveRows(size_t rows) { values_.reserve(rows * columns_.size()); }
+  size_t rows() const { return columns_.empty() ? 0 : values_.size() / columns_.size(); }
   const std::vector<std::string>& columns() const { return columns_; }
   std::string str() const;
   void write(const std::filesystem::path& path, const Params& p, const Provenance& prov) const;
 
  private:
+  void writeTo(std::ostream& out) const;  // the header row, then every row
+
   std::vector<std::string> columns_;
-  std::string body_;
-  size_t rows_ = 0;
+  std::vector<double> values_;  // row-major
 };
 
 }  // namespace cpgwalk

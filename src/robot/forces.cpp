@@ -5,24 +5,39 @@
 
 namespace cpgwalk {
 
-RobotForces::RobotForces(const RobotModel& model) : model_(model) {}
+RobotForces::RobotForces(const RobotModel& model)
+    : model_(model),
+      ground_(model.params().ground),
+      limits_(model.params().limits),
+      has_stops_(model.hasStops()) {
+  for (int side : {kLeft, kRight}) {
+    feet_[side] = &model.foot(side);
+    foot_index_[side] = model.foot(side).getMobilizedBodyIndex();
+  }
+  const double g = model.params().sim.gravity;
+  for (auto mbx : model.links()) {
+    const auto& mb = model.matter().getMobilizedBody(mbx);
+    const auto& mp = mb.getBody().getDefaultRigidBodyMassProperties();
+    weights_.push_back({&mb, mp.getMassCenter(), SimTK::Vec3(0, 0, -mp.getMass() * g)});
+  }
+}
 
 namespace {
 
-// calls f(corner in foot frame, contact, corner velocity) for every sole corner below the
-// ground; the foot's
-// pose and velocity are read once (each Simbody call costs a lookup)
+// calls f(r, contact, corner velocity) for every sole corner below the ground, r being the
+// corner's offset from the foot origin in the ground frame; the foot's pose and velocity are
+// read once
 template <class F>
-void forEachContact(const RobotModel& m, const SimTK::State& s, int side, F&& f) {
-  const auto& foot = m.foot(side);
+void forEachContact(const SimTK::MobilizedBody& foot, const std::array<SimTK::Vec3, 4>& corners,
+                    const GroundParams& ground, const SimTK::State& s, F&& f) {
   const SimTK::Transform& X = foot.getBodyTransform(s);
   const SimTK::SpatialVec& V = foot.getBodyVelocity(s);
-  for (const auto& c : m.soleCorners()) {
+  for (const auto& c : corners) {
     const SimTK::Vec3 r = X.R() * c;
     const SimTK::Vec3 p = X.p() + r;
     if (p[2] >= 0.0) continue;
     const SimTK::Vec3 v = V[1] + V[0] % r;
-    f(c, calcGroundContact(m.params().ground, p, v), v);
+    f(r, calcGroundContact(ground, p, v), v);
   }
 }
 
@@ -31,7 +46,7 @@ void forEachContact(const RobotModel& m, const SimTK::State& s, int side, F&& f)
 FootContact RobotForces::calcFootContact(const SimTK::State& s, int side) const {
   FootContact fc;
   double weighted = 0.0;
-  forEachContact(model_, s, side,
+  forEachContact(*feet_[side], model_.soleCorners(), ground_, s,
                  [&](const SimTK::Vec3&, const PointContact& pc, const SimTK::Vec3& v) {
                    fc.force += pc.force;
                    weighted += pc.force[2] * std::hypot(v[0], v[1]);
@@ -42,14 +57,16 @@ FootContact RobotForces::calcFootContact(const SimTK::State& s, int side) const 
 }
 
 double RobotForces::calcStopTorque(const SimTK::State& s, int j) const {
+  return calcStopTorque(j, model_.getJointAngle(s, j), model_.getJointRate(s, j));
+}
+
+double RobotForces::calcStopTorque(int j, double q, double qd) const {
   const JointInfo& ji = model_.joint(j);
-  if (!model_.hasStops() || !std::isfinite(ji.upper)) return 0.0;
-  const LimitParams& lim = model_.params().limits;
-  const double q = model_.getJointAngle(s, j), qd = model_.getJointRate(s, j);
+  if (!has_stops_ || !std::isfinite(ji.upper)) return 0.0;
   if (q > ji.upper)
-    return std::min(0.0, -lim.stop_stiffness * (q - ji.upper) - lim.stop_damping * qd);
+    return std::min(0.0, -limits_.stop_stiffness * (q - ji.upper) - limits_.stop_damping * qd);
   if (q < ji.lower)
-    return std::max(0.0, -lim.stop_stiffness * (q - ji.lower) - lim.stop_damping * qd);
+    return std::max(0.0, -limits_.stop_stiffness * (q - ji.lower) - limits_.stop_damping * qd);
   return 0.0;
 }
 
@@ -66,30 +83,26 @@ double RobotForces::calcGravityPotential(const SimTK::State& s) const {
 
 void RobotForces::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                             SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const {
-  const auto& matter = model_.matter();
-  if (switches_.gravity) {
-    const double g = model_.params().sim.gravity;
-    for (auto mbx : model_.links()) {
-      const auto& mp = matter.getMobilizedBody(mbx).getBodyMassProperties(s);
-      matter.addInStationForce(s, mbx, mp.getMassCenter(), SimTK::Vec3(0, 0, -mp.getMass() * g),
-                               body_forces);
-    }
-  }
-  if (switches_.contact) {
+  // a force f at a point r from a body's origin (ground frame) adds (r x f, f) to the body
+  // (what SimbodyMatterSubsystem::addInStationForce does)
+  if (switches_.gravity)
+    for (const LinkWeight& w : weights_)
+      body_forces[w.body->getMobilizedBodyIndex()] +=
+          SimTK::SpatialVec((w.body->getBodyRotation(s) * w.com) % w.weight, w.weight);
+  if (switches_.contact)
     for (int side : {kLeft, kRight}) {
-      const auto mbx = model_.foot(side).getMobilizedBodyIndex();
-      forEachContact(model_, s, side,
-                     [&](const SimTK::Vec3& c, const PointContact& pc, const SimTK::Vec3&) {
-                       matter.addInStationForce(s, mbx, c, pc.force, body_forces);
+      SimTK::SpatialVec& foot_force = body_forces[foot_index_[side]];
+      forEachContact(*feet_[side], model_.soleCorners(), ground_, s,
+                     [&](const SimTK::Vec3& r, const PointContact& pc, const SimTK::Vec3&) {
+                       foot_force += SimTK::SpatialVec(r % pc.force, pc.force);
                      });
     }
-  }
+  const SimTK::Vector &q = s.getQ(), &u = s.getU();
   for (int j = 0; j < kNumJoints; ++j) {
     double tau = switches_.actuation ? held_[j] : 0.0;
-    if (switches_.stops) tau += calcStopTorque(s, j);
-    if (tau == 0.0) continue;
-    const JointInfo& ji = model_.joint(j);
-    matter.getMobilizedBody(ji.body).applyOneMobilityForce(s, ji.q_index, tau, mobility_forces);
+    const SimTK::UIndex ux = model_.getJointUIndex(j);
+    if (switches_.stops) tau += calcStopTorque(j, q[model_.getJointQIndex(j)], u[ux]);
+    if (tau != 0.0) mobility_forces[ux] += tau;
   }
 }
 

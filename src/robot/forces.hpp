@@ -11,6 +11,7 @@
 #include <SimTKsimbody.h>
 
 #include <array>
+#include <vector>
 
 #include "params/params.hpp"
 
@@ -56,9 +57,25 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
 
  private:
+  // a link's weight at its centre of mass (constant: cached at construction)
+  struct LinkWeight {
+    const SimTK::MobilizedBody* body;
+    SimTK::Vec3 com;     // in the body frame [m]
+    SimTK::Vec3 weight;  // (0, 0, -m g) in the ground frame [N]
+  };
+  // the stop torque for angle q and rate qd at joint j [N m]
+  double calcStopTorque(int j, double q, double qd) const;
+
   const RobotModel& model_;
   ForceSwitches switches_;
   std::array<double, 10> held_{};
+  // constants and body handles read once (calcForce runs at every evaluation)
+  GroundParams ground_;
+  LimitParams limits_;
+  bool has_stops_;
+  std::array<const SimTK::MobilizedBody*, 2> feet_;
+  std::array<SimTK::MobilizedBodyIndex, 2> foot_index_;
+  std::vector<LinkWeight> weights_;
 };
 
 }  // namespace cpgwalk

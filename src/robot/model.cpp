@@ -126,18 +126,18 @@ RobotModel::RobotModel(const Params& p) : p_(p), matter_(system_), force_subsyst
   forces_ = new RobotForces(*this);
   SimTK::Force::Custom(force_subsystem_, forces_);  // the subsystem owns forces_
   system_.realizeTopology();
+  SimTK::State layout = system_.getDefaultState();
+  matter_.setUseEulerAngles(layout, true);  // as in buildInitialState()
+  system_.realizeModel(layout);
+  for (int j = 0; j < kNumJoints; ++j) {
+    const auto& mb = matter_.getMobilizedBody(joints_[j].body);
+    q_index_[j] = SimTK::QIndex(mb.getFirstQIndex(layout) + joints_[j].q_index);
+    u_index_[j] = SimTK::UIndex(mb.getFirstUIndex(layout) + joints_[j].q_index);
+  }
   standing_height_ = buildInitialState().second;
 }
 
 RobotModel::~RobotModel() = default;
-
-double RobotModel::getJointAngle(const SimTK::State& s, int j) const {
-  return matter_.getMobilizedBody(joints_[j].body).getOneQ(s, joints_[j].q_index);
-}
-
-double RobotModel::getJointRate(const SimTK::State& s, int j) const {
-  return matter_.getMobilizedBody(joints_[j].body).getOneU(s, joints_[j].q_index);
-}
 
 void RobotModel::setJointAngle(SimTK::State& s, int j, double q) const {
   matter_.getMobilizedBody(joints_[j].body).setOneQ(s, joints_[j].q_index, q);

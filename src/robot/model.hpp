@@ -85,9 +85,13 @@ class RobotModel {
   // the four sole corners of a foot, in its body frame [m]
   const std::array<SimTK::Vec3, 4>& soleCorners() const { return corners_; }
 
-  // joint angle and rate [rad, rad/s]
-  double getJointAngle(const SimTK::State& s, int j) const;
-  double getJointRate(const SimTK::State& s, int j) const;
+  // joint angle and rate [rad, rad/s], read by index from a state of makeInitialState()'s
+  // layout (Euler angles at the trunk)
+  double getJointAngle(const SimTK::State& s, int j) const { return s.getQ()[q_index_[j]]; }
+  double getJointRate(const SimTK::State& s, int j) const { return s.getU()[u_index_[j]]; }
+  // where joint j sits in the State's q and u (and in a vector of mobility forces)
+  SimTK::QIndex getJointQIndex(int j) const { return q_index_[j]; }
+  SimTK::UIndex getJointUIndex(int j) const { return u_index_[j]; }
   void setJointAngle(SimTK::State& s, int j, double q) const;
 
   // Upright standing state: joints at init.*, feet flat with the static penetration that the
@@ -122,6 +126,8 @@ class RobotModel {
   std::vector<SimTK::MobilizedBodyIndex> links_;
   std::vector<std::string> link_names_;
   std::array<JointInfo, kNumJoints> joints_;
+  std::array<SimTK::QIndex, kNumJoints> q_index_;
+  std::array<SimTK::UIndex, kNumJoints> u_index_;
   std::array<SimTK::Vec3, 4> corners_;
   std::vector<std::string> skeleton_names_;
   std::vector<std::pair<SimTK::MobilizedBodyIndex, SimTK::Vec3>> skeleton_;

@@ -29,44 +29,54 @@ void RobotIntegrator::advance(SimTK::State& s, double t_next) {
     return;
   }
   s.invalidateAllCacheAtOrAbove(Stage::Dynamics);  // the held torques may have changed
-  const int n = sim_.substeps;
+  const int n = sim_.substeps, nq = s.getNQ(), nu = s.getNU();
   const double t0 = s.getTime(), h = (t_next - t0) / n;
   for (int k = 0; k < n; ++k) {
     const double t = t0 + k * h;
     if (sim_.integrator == Integrator::kSymplecticEuler) {
       sys.realize(s, Stage::Acceleration);
-      s.updU() += h * s.getUDot();
-      // qdot = N(q) u_new; q has not changed, so Stage::Position is still valid
-      model_.matter().multiplyByN(s, false, s.getU(), qdot_);
-      s.updQ() += h * qdot_;
+      // u_new = u + h udot, and qdot = N(q) u_new while the cache still holds q
+      const SimTK::Vector &u = s.getU(), &udot = s.getUDot();
+      u_new_.resize(nu);
+      for (int i = 0; i < nu; ++i) u_new_[i] = u[i] + h * udot[i];
+      model_.matter().multiplyByN(s, false, u_new_, qdot_);
+      // one in-place update of y = (q, u): one invalidation per step
+      SimTK::Vector& y = s.updY();
+      for (int i = 0; i < nq; ++i) y[i] += h * qdot_[i];
+      for (int i = 0; i < nu; ++i) y[nq + i] = u_new_[i];
     } else {  // rk4
       q0_ = s.getQ();
       u0_ = s.getU();
-      dq_.resize(q0_.size());
-      du_.resize(u0_.size());
+      dq_.resize(nq);
+      du_.resize(nu);
       dq_ = 0;
       du_ = 0;
       static constexpr double kA[4] = {0.0, 0.5, 0.5, 1.0}, kB[4] = {1, 2, 2, 1};
-      SimTK::Vector kq, ku;
       for (int stage = 0; stage < 4; ++stage) {
         if (stage > 0) {
           s.updTime() = t + kA[stage] * h;
-          s.updQ() = q0_ + (kA[stage] * h) * kq;
-          s.updU() = u0_ + (kA[stage] * h) * ku;
+          setY(s, kA[stage] * h, kq_, ku_);
         }
         sys.realize(s, Stage::Acceleration);
-        kq = s.getQDot();
-        ku = s.getUDot();
-        dq_ += kB[stage] * kq;
-        du_ += kB[stage] * ku;
+        kq_ = s.getQDot();
+        ku_ = s.getUDot();
+        for (int i = 0; i < nq; ++i) dq_[i] += kB[stage] * kq_[i];
+        for (int i = 0; i < nu; ++i) du_[i] += kB[stage] * ku_[i];
       }
-      s.updQ() = q0_ + (h / 6) * dq_;
-      s.updU() = u0_ + (h / 6) * du_;
+      setY(s, h / 6, dq_, du_);
     }
-    s.updTime() = t + h;
+    if (k + 1 < n) s.updTime() = t + h;  // the last step ends exactly at t_next
   }
   s.updTime() = t_next;
   sys.realize(s, Stage::Velocity);
+}
+
+void RobotIntegrator::setY(SimTK::State& s, double c, const SimTK::Vector& dq,
+                           const SimTK::Vector& du) const {
+  SimTK::Vector& y = s.updY();
+  const int nq = q0_.size(), nu = u0_.size();
+  for (int i = 0; i < nq; ++i) y[i] = q0_[i] + c * dq[i];
+  for (int i = 0; i < nu; ++i) y[nq + i] = u0_[i] + c * du[i];
 }
 
 }  // namespace cpgwalk

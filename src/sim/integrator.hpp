@@ -29,11 +29,14 @@ class RobotIntegrator {
   void advance(SimTK::State& s, double t_next);
 
  private:
+  // rk4: y = (q0 + c dq, u0 + c du), one in-place update
+  void setY(SimTK::State& s, double c, const SimTK::Vector& dq, const SimTK::Vector& du) const;
+
   const RobotModel& model_;
   SimParams sim_;
   std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> merson_;
-  SimTK::Vector q0_, u0_, dq_, du_;  // scratch for rk4
-  SimTK::Vector qdot_;               // scratch for symplectic Euler
+  SimTK::Vector q0_, u0_, dq_, du_, kq_, ku_;  // scratch for rk4
+  SimTK::Vector u_new_, qdot_;                 // scratch for symplectic Euler
 };
 
 }  // namespace cpgwalk

@@ -35,6 +35,13 @@ bool isFinite(const SimTK::Vector& v) {
   return true;
 }
 
+// max |v_i| without a temporary vector
+double calcMaxAbs(const SimTK::Vector& v) {
+  double m = 0.0;
+  for (int i = 0; i < v.size(); ++i) m = std::max(m, std::fabs(v[i]));
+  return m;
+}
+
 }  // namespace
 
 const char* outcomeName(Outcome o) {
@@ -107,6 +114,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
   const long progress_stride = std::lround(1.0 / ts);
   const double height0 = model_->standingTrunkHeight();
   res.samples.reserve(n_samples + 1);
+  res.log.reserveRows(n_samples / log_stride + 1);
   std::vector<double> row(res.log.columns().size());
 
   for (long k = 0;; ++k) {
@@ -114,8 +122,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
     // (1) sample
     const auto t0 = clock_type::now();
     const TrunkPose pose = calcTrunkPose(*model_, s);
-    if (!isFinite(s.getQ()) || !isFinite(s.getU()) ||
-        SimTK::max(SimTK::abs(s.getU())) > p_.sim.max_rate) {
+    if (!isFinite(s.getQ()) || !isFinite(s.getU()) || calcMaxAbs(s.getU()) > p_.sim.max_rate) {
       res.outcome = Outcome::kDiverged;
       res.reason = fmt::format("non-finite or runaway state at t = {:.4f} s", t);
       res.t_end = t;
