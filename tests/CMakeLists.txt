@@ -20,3 +20,15 @@ add_executable(bench_cpg bench/bench_cpg.cpp)
 target_link_libraries(bench_cpg PRIVATE cpgwalk_core)
 add_executable(bench_walk bench/bench_walk.cpp)
 target_link_libraries(bench_walk PRIVATE cpgwalk_core)
+add_dependencies(bench_walk cpgwalk)
+if(CPGWALK_SIMBODY_DIR)
+  set(simbody_source 1)
+else()
+  set(simbody_source 0)
+endif()
+target_compile_definitions(bench_walk PRIVATE
+  CPGWALK_BINARY="$<TARGET_FILE:cpgwalk>"
+  CPGWALK_BENCH_TMP="${CMAKE_BINARY_DIR}/bench-tmp"
+  CPGWALK_SIMBODY_VERSION="${Simbody_VERSION}"
+  CPGWALK_SIMBODY_BUILD="${CPGWALK_SIMBODY_BUILD}"
+  CPGWALK_SIMBODY_SOURCE=${simbody_source})

@@ -12,11 +12,12 @@ using namespace cpgwalk;
 
 namespace {
 
-WalkResult walk(const Params& p, double duration, double log_every = 0.005) {
+WalkResult walk(const Params& p, double duration, double log_every = 0.005, bool timing = false) {
   Walker w(p);
   WalkOptions o;
   o.duration = duration;
   o.log_every = log_every;
+  o.timing = timing;
   return w.run(o);
 }
 
@@ -43,12 +44,16 @@ TEST_CASE("two walks give identical bytes") {
 TEST_CASE("a 2 s walk reproduces the committed reference log byte for byte") {
   // tests/data/README.md says how the reference was made and when to regenerate it
   const std::string ref = readTextFile(CPGWALK_SOURCE_DIR "/tests/data/walk-2s.csv");
-  const std::string log = walk(Params{}, 2.0, 0.02).log.str();
-  size_t line = 1, at = 0;
-  while (at < std::min(ref.size(), log.size()) && ref[at] == log[at])
-    if (ref[at++] == '\n') ++line;
-  INFO("first difference in line " << line << " of " << std::count(ref.begin(), ref.end(), '\n'));
-  CHECK(log == ref);
+  // with and without make bench's stage timing (which realizes stage by stage)
+  for (bool timing : {false, true}) {
+    const std::string log = walk(Params{}, 2.0, 0.02, timing).log.str();
+    size_t line = 1, at = 0;
+    while (at < std::min(ref.size(), log.size()) && ref[at] == log[at])
+      if (ref[at++] == '\n') ++line;
+    INFO("timing " << timing << ": first difference in line " << line << " of "
+                   << std::count(ref.begin(), ref.end(), '\n'));
+    CHECK(log == ref);
+  }
 }
 
 TEST_CASE("halving Ts or a 10x finer integrator step changes speed and stride by < 1 %") {

@@ -1,5 +1,7 @@
 #include "robot/forces.hpp"
 
+#include <chrono>
+
 #include "contact/ground.hpp"
 #include "robot/model.hpp"
 
@@ -83,6 +85,14 @@ double RobotForces::calcGravityPotential(const SimTK::State& s) const {
 
 void RobotForces::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                             SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const {
+  if (!timing_) return addForces(s, body_forces, mobility_forces);
+  const auto t0 = std::chrono::steady_clock::now();
+  addForces(s, body_forces, mobility_forces);
+  force_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void RobotForces::addForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                            SimTK::Vector& mobility_forces) const {
   // a force f at a point r from a body's origin (ground frame) adds (r x f, f) to the body
   // (what SimbodyMatterSubsystem::addInStationForce does)
   if (switches_.gravity)

@@ -51,6 +51,13 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   // potential energy of gravity alone [J]; needs Stage::Position
   double calcGravityPotential(const SimTK::State& s) const;
 
+  // times calcForce from now on (make bench)
+  void setTiming(bool on) {
+    timing_ = on;
+    force_s_ = 0.0;
+  }
+  double getForceSeconds() const { return force_s_; }  // [s] spent in calcForce
+
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces,
                  SimTK::Vector& mobility_forces) const override;
@@ -65,6 +72,9 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   };
   // the stop torque for angle q and rate qd at joint j [N m]
   double calcStopTorque(int j, double q, double qd) const;
+  // calcForce's work: gravity, contact, held torques and stops
+  void addForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector& mobility_forces) const;
 
   const RobotModel& model_;
   ForceSwitches switches_;
@@ -76,6 +86,8 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   std::array<const SimTK::MobilizedBody*, 2> feet_;
   std::array<SimTK::MobilizedBodyIndex, 2> foot_index_;
   std::vector<LinkWeight> weights_;
+  bool timing_ = false;
+  mutable double force_s_ = 0.0;
 };
 
 }  // namespace cpgwalk

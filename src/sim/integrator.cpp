@@ -1,5 +1,7 @@
 #include "sim/integrator.hpp"
 
+#include <chrono>
+
 namespace cpgwalk {
 
 using SimTK::Stage;
@@ -34,7 +36,7 @@ void RobotIntegrator::advance(SimTK::State& s, double t_next) {
   for (int k = 0; k < n; ++k) {
     const double t = t0 + k * h;
     if (sim_.integrator == Integrator::kSymplecticEuler) {
-      sys.realize(s, Stage::Acceleration);
+      realize(s, Stage::Acceleration);
       // u_new = u + h udot, and qdot = N(q) u_new while the cache still holds q
       const SimTK::Vector &u = s.getU(), &udot = s.getUDot();
       u_new_.resize(nu);
@@ -57,7 +59,7 @@ void RobotIntegrator::advance(SimTK::State& s, double t_next) {
           s.updTime() = t + kA[stage] * h;
           setY(s, kA[stage] * h, kq_, ku_);
         }
-        sys.realize(s, Stage::Acceleration);
+        realize(s, Stage::Acceleration);
         kq_ = s.getQDot();
         ku_ = s.getUDot();
         for (int i = 0; i < nq; ++i) dq_[i] += kB[stage] * kq_[i];
@@ -68,7 +70,26 @@ void RobotIntegrator::advance(SimTK::State& s, double t_next) {
     if (k + 1 < n) s.updTime() = t + h;  // the last step ends exactly at t_next
   }
   s.updTime() = t_next;
-  sys.realize(s, Stage::Velocity);
+  realize(s, Stage::Velocity);
+}
+
+void RobotIntegrator::realize(SimTK::State& s, Stage stage) {
+  const auto& sys = model_.system();
+  if (!timing_) {
+    sys.realize(s, stage);
+    return;
+  }
+  using clock = std::chrono::steady_clock;
+  for (auto [st, sum] : {std::pair{Stage::Position, &stage_s_.position},
+                         std::pair{Stage::Velocity, &stage_s_.velocity},
+                         std::pair{Stage::Dynamics, &stage_s_.dynamics},
+                         std::pair{Stage::Acceleration, &stage_s_.acceleration}}) {
+    if (st > stage) break;
+    if (s.getSystemStage() >= st) continue;
+    const auto t0 = clock::now();
+    sys.realize(s, st);
+    *sum += std::chrono::duration<double>(clock::now() - t0).count();
+  }
 }
 
 void RobotIntegrator::setY(SimTK::State& s, double c, const SimTK::Vector& dq,

@@ -17,6 +17,13 @@
 
 namespace cpgwalk {
 
+// wall time spent realizing each Simbody stage (Stage::Time is counted with Position; the
+// robot's own Force::Custom runs inside Dynamics) [s]
+struct StageSeconds {
+  double position = 0.0, velocity = 0.0, dynamics = 0.0, acceleration = 0.0;
+  double total() const { return position + velocity + dynamics + acceleration; }
+};
+
 class RobotIntegrator {
  public:
   RobotIntegrator(const RobotModel& model, const SimParams& sim);
@@ -27,8 +34,13 @@ class RobotIntegrator {
   // Advances s to t_next with the forces as they are now; afterwards s is realized to
   // Stage::Velocity (enough to sample it). The held torques may change between calls.
   void advance(SimTK::State& s, double t_next);
+  // times every realize stage by stage from now on (make bench; symplectic-euler and rk4 only)
+  void setTiming(bool on) { timing_ = on; }
+  const StageSeconds& getStageSeconds() const { return stage_s_; }
 
  private:
+  // realizes s up to `stage`, timing each stage when asked to
+  void realize(SimTK::State& s, SimTK::Stage stage);
   // rk4: y = (q0 + c dq, u0 + c du), one in-place update
   void setY(SimTK::State& s, double c, const SimTK::Vector& dq, const SimTK::Vector& du) const;
 
@@ -37,6 +49,8 @@ class RobotIntegrator {
   std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> merson_;
   SimTK::Vector q0_, u0_, dq_, du_, kq_, ku_;  // scratch for rk4
   SimTK::Vector u_new_, qdot_;                 // scratch for symplectic Euler
+  bool timing_ = false;
+  StageSeconds stage_s_;
 };
 
 }  // namespace cpgwalk

@@ -103,6 +103,8 @@ WalkResult Walker::run(const WalkOptions& opts) {
   Controller ctrl(p_);
   ctrl.setFeedbackEnabled(opts.feedback);
   RobotIntegrator integ(*model_, p_.sim);
+  integ.setTiming(opts.timing);
+  forces.setTiming(opts.timing);
   SimTK::State s = model_->makeInitialState();
   integ.initialize(s);
 
@@ -187,6 +189,8 @@ WalkResult Walker::run(const WalkOptions& opts) {
     res.wall_dynamics_s += seconds(clock_type::now() - t1);
     ++res.samples_run;
   }
+  res.wall_stages = integ.getStageSeconds();
+  res.wall_force_s = forces.getForceSeconds();
   res.gait =
       calcGaitSummary(res.samples, p_.ankle.contact_force, model_->calcTotalMass(), p_.sim.gravity,
                       p_.analysis.min_swing, p_.analysis.min_stance, p_.analysis.stride_tolerance);

@@ -29,6 +29,7 @@ struct WalkOptions {
   double log_every = 0.005;                // [s] between log rows (rounded to a multiple of Ts)
   ForceSwitches switches;                  // for ablations and tests
   bool feedback = true;                    // the stretch reflex of eqs. 4-5
+  bool timing = false;                     // time the Simbody stages and the force (make bench)
   std::function<void(double t)> progress;  // called about every simulated second
 };
 
@@ -40,6 +41,8 @@ struct WalkResult {
   std::vector<GaitSample> samples;  // every sample
   GaitSummary gait;
   double wall_s = 0.0, wall_dynamics_s = 0.0, wall_control_s = 0.0;  // [s]
+  StageSeconds wall_stages;   // with WalkOptions::timing: each Simbody stage [s]
+  double wall_force_s = 0.0;  // with WalkOptions::timing: the robot's Force::Custom [s]
   long samples_run = 0;
   // summary.json text
   std::string summaryJson() const;

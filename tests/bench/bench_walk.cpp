@@ -1,59 +1,116 @@
-// make bench: the real-time factor of the 60 s walk on one core, and where the time goes.
+// make bench: the 60 s walk's real-time factor (the whole `cpgwalk walk` process), where the
+// time of one sample goes (each Simbody stage, the project's own code), and the floor: one
+// Simbody realize from Stage::Position to Stage::Acceleration per sample. The targets are
+// issue 11's: >= 32x with Debian's Simbody; >= 80x and within 15 % of the floor with the
+// source build of `make simbody-release`.
 #include <fmt/format.h>
+#include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
 
 #include "sim/walker.hpp"
 
 using namespace cpgwalk;
 using clock_type = std::chrono::steady_clock;
 
+namespace {
+
+double secondsSince(clock_type::time_point t0) {
+  return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+
+// user + system time of the finished child processes [s]
+double childCpuSeconds() {
+  rusage r{};
+  getrusage(RUSAGE_CHILDREN, &r);
+  return r.ru_utime.tv_sec + r.ru_stime.tv_sec + 1e-6 * (r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+}
+
+const char* metText(bool met) {
+  return met ? "met" : "NOT met";
+}
+
+}  // namespace
+
 int main() {
   const Params p;
+  const double duration = 60.0, ts = p.sim.ts;
+#ifdef NDEBUG
+  const char* client = "-DNDEBUG";
+#else
+  const char* client = "without NDEBUG";
+#endif
+  fmt::print("bench walk: Simbody {} ({}); the project -O2 {}\n", CPGWALK_SIMBODY_VERSION,
+             CPGWALK_SIMBODY_BUILD, client);
+
+  // the whole process, log and summary written; best of three against the machine's load
+  const std::filesystem::path dir = CPGWALK_BENCH_TMP;
+  std::filesystem::create_directories(dir);
+  const std::string cmd = fmt::format(
+      "{} walk --duration {} --out {}/walk.csv --summary {}/walk-summary.json --quiet >/dev/null",
+      CPGWALK_BINARY, duration, dir.string(), dir.string());
+  double process_s = 1e30, process_cpu_s = 1e30;
+  for (int rep = 0; rep < 3; ++rep) {
+    const double cpu0 = childCpuSeconds();
+    const auto t0 = clock_type::now();
+    if (std::system(cmd.c_str()) != 0) {
+      fmt::print(stderr, "bench walk: `{}` failed\n", cmd);
+      return 1;
+    }
+    process_s = std::min(process_s, secondsSince(t0));
+    process_cpu_s = std::min(process_cpu_s, childCpuSeconds() - cpu0);
+  }
+  const double rtf = duration / process_s;
+  fmt::print(
+      "  60 s walk, whole process (best of 3): {:.2f} s wall, {:.1f}x real time ({:.2f} s of "
+      "CPU: {:.1f}x per CPU second)\n",
+      process_s, rtf, process_cpu_s, duration / process_cpu_s);
+  if (process_cpu_s < 0.9 * process_s)
+    fmt::print("  (the machine is busy: the wall time includes waiting for a core)\n");
+
+  // one sample in the process: untimed for the total, timed stage by stage for the split
   Walker w(p);
   WalkOptions o;
-  o.duration = 60.0;
-  o.log_every = 0.005;
-  const WalkResult r = w.run(o);
-  const double per_sample_us = 1e6 * r.wall_s / std::max(1L, r.samples_run);
+  o.duration = duration;
+  const WalkResult plain = w.run(o);
+  o.timing = true;
+  const WalkResult timed = w.run(o);
+  const double n = double(std::max(1L, plain.samples_run));
+  const double sample_us = 1e6 * plain.wall_s / n;
+  const StageSeconds& st = timed.wall_stages;
+  auto us = [&](double s) { return 1e6 * s / n; };
+  const double simbody_us = us(st.total() - timed.wall_force_s);
+  fmt::print("  one {} ms sample in the walk: {:.2f} us\n", 1e3 * ts, sample_us);
   fmt::print(
-      "bench walk: {} after {:.1f} s simulated in {:.2f} s wall: {:.1f}x real time, "
-      "{:.1f} us per 0.5 ms sample\n",
-      outcomeName(r.outcome), r.t_end, r.wall_s, r.t_end / r.wall_s, per_sample_us);
-  fmt::print("  dynamics (Simbody realize + integration): {:.0f} %\n",
-             100 * r.wall_dynamics_s / r.wall_s);
-  fmt::print("  sampling, CPG update, controllers, logging: {:.0f} %\n",
-             100 * r.wall_control_s / r.wall_s);
+      "    Simbody   Position {:.2f}, Velocity {:.2f}, Dynamics {:.2f}, Acceleration {:.2f} us\n",
+      us(st.position), us(st.velocity), us(st.dynamics - timed.wall_force_s), us(st.acceleration));
+  fmt::print(
+      "    project   {:.2f} us: the robot's Force::Custom {:.2f} us (inside Dynamics), the rest "
+      "{:.2f} us (sampling, CPG and controllers, log rows, integrator update)\n",
+      sample_us - simbody_us, us(timed.wall_force_s), sample_us - us(st.total()));
 
-  // one Simbody evaluation of the equations of motion, realized from Stage::Position up
+  // the floor: one realize per sample and nothing else
   const RobotModel& m = w.model();
   SimTK::State s = m.makeInitialState();
-  const int n = 20000;
+  const int reps = 20000;
   const auto t0 = clock_type::now();
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < reps; ++k) {
     s.updQ()[0] += 0.0;  // invalidates Stage::Position
     m.system().realize(s, SimTK::Stage::Acceleration);
   }
-  const double realize_us = 1e6 * std::chrono::duration<double>(clock_type::now() - t0).count() / n;
+  const double realize_us = 1e6 * secondsSince(t0) / reps;
+  const double bound = ts / (1e-6 * realize_us);
   fmt::print(
-      "  one realize(Position .. Acceleration): {:.1f} us ({} evaluations per sample "
-      "with {}); the 100x target needs 5 us per sample in all\n",
-      realize_us, p.sim.substeps,
-      std::array<const char*, 3>{"symplectic-euler", "rk4", "rkmerson"}[int(p.sim.integrator)]);
-  // the same, stage by stage
-  const std::array<SimTK::Stage, 4> stages = {SimTK::Stage::Position, SimTK::Stage::Velocity,
-                                              SimTK::Stage::Dynamics, SimTK::Stage::Acceleration};
-  double previous = 0.0;
-  for (const auto stage : stages) {
-    const auto t1 = clock_type::now();
-    for (int k = 0; k < n; ++k) {
-      s.updQ()[0] += 0.0;
-      m.system().realize(s, stage);
-    }
-    const double us = 1e6 * std::chrono::duration<double>(clock_type::now() - t1).count() / n;
-    fmt::print("    up to {:<12} {:5.1f} us (this stage {:4.1f} us)\n", stage.getName(), us,
-               us - previous);
-    previous = us;
-  }
+      "  realize-only bound: one realize(Position .. Acceleration) {:.2f} us (standing state), "
+      "{:.1f}x real time; the walk reaches {:.0f} % of it\n",
+      realize_us, bound, 100 * rtf / bound);
+  if (CPGWALK_SIMBODY_SOURCE)
+    fmt::print("  targets (source build): >= 80x {}; within 15 % of the bound {}\n",
+               metText(rtf >= 80), metText(rtf >= 0.85 * bound));
+  else
+    fmt::print("  target (Debian's package): >= 32x {}\n", metText(rtf >= 32));
   return 0;
 }
