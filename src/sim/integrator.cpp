@@ -30,7 +30,8 @@ void RobotIntegrator::advance(SimTK::State& s, double t_next) {
     sys.realize(s, Stage::Velocity);
     return;
   }
-  s.invalidateAllCacheAtOrAbove(Stage::Dynamics);  // the held torques may have changed
+  // the held torques may have changed (below Stage::Dynamics nothing of it is cached)
+  if (s.getSystemStage() >= Stage::Dynamics) s.invalidateAllCacheAtOrAbove(Stage::Dynamics);
   const int n = sim_.substeps, nq = s.getNQ(), nu = s.getNU();
   const double t0 = s.getTime(), h = (t_next - t0) / n;
   for (int k = 0; k < n; ++k) {
