@@ -7,7 +7,7 @@
 #   make figures   run the experiments: data/ (CSV + .params.toml) and figures/ (PDF + PNG)
 #   make bench     speed benchmarks (with both Simbodies once the source build exists)
 #   make simbody-release   optional: Simbody from Debian's source with -DNDEBUG, and the
-#                  project built against it in build/release-simbody (about 10 min on 2 cores)
+#                  project built against it in build/release-simbody (6-11 min on 2 idle cores)
 #   make clean     remove build/
 #
 # SIMBODY=release makes test, figures and bench use that source build (they build it first if
