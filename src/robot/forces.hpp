@@ -11,6 +11,7 @@
 #include <SimTKsimbody.h>
 
 #include <array>
+#include <vector>
 
 #include "params/params.hpp"
 #include "robot/joints.hpp"
@@ -51,15 +52,43 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   // potential energy of gravity alone [J]; needs Stage::Position
   double calcGravityPotential(const SimTK::State& s) const;
 
+  // times calcForce from now on (make bench)
+  void setTiming(bool on) {
+    timing_ = on;
+    force_s_ = 0.0;
+  }
+  double getForceSeconds() const { return force_s_; }  // [s] spent in calcForce
+
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces,
                  SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
 
  private:
+  // a link's weight at its centre of mass (constant: cached at construction)
+  struct LinkWeight {
+    const SimTK::MobilizedBody* body;
+    SimTK::Vec3 com;     // in the body frame [m]
+    SimTK::Vec3 weight;  // (0, 0, -m g) in the ground frame [N]
+  };
+  // the stop torque for angle q and rate qd at joint j [N m]
+  double calcStopTorque(int j, double q, double qd) const;
+  // calcForce's work: gravity, contact, held torques and stops
+  void addForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector& mobility_forces) const;
+
   const RobotModel& model_;
   ForceSwitches switches_;
   std::array<double, kNumJoints> held_{};
+  // constants and body handles read once (calcForce runs at every evaluation)
+  GroundParams ground_;
+  LimitParams limits_;
+  bool has_stops_;
+  std::array<const SimTK::MobilizedBody*, 2> feet_;
+  std::array<SimTK::MobilizedBodyIndex, 2> foot_index_;
+  std::vector<LinkWeight> weights_;
+  bool timing_ = false;
+  mutable double force_s_ = 0.0;
 };
 
 }  // namespace cpgwalk

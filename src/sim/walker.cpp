@@ -59,6 +59,13 @@ bool isFinite(const SimTK::Vector& v) {
   return true;
 }
 
+// max |v_i| without a temporary vector
+double calcMaxAbs(const SimTK::Vector& v) {
+  double m = 0.0;
+  for (int i = 0; i < v.size(); ++i) m = std::max(m, std::fabs(v[i]));
+  return m;
+}
+
 }  // namespace
 
 const char* outcomeName(Outcome o) {
@@ -170,6 +177,8 @@ WalkResult Walker::run(const WalkOptions& opts) {
   Controller ctrl(p_);
   ctrl.setFeedbackEnabled(opts.feedback);
   RobotIntegrator integ(*model_, p_.sim);
+  integ.setTiming(opts.timing);
+  forces.setTiming(opts.timing);
   SimTK::State s = model_->makeInitialState();
   integ.initialize(s);
 
@@ -182,6 +191,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
   const long progress_stride = std::lround(1.0 / ts);
   const double height0 = model_->standingTrunkHeight();
   res.samples.reserve(n_samples + 1);
+  res.log.reserveRows(n_samples / log_stride + 1);
   std::vector<double> row(res.log.columns().size());
 
   for (long k = 0;; ++k) {
@@ -190,8 +200,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
     // (1) sample
     const auto t0 = clock_type::now();
     const TrunkPose pose = calcTrunkPose(*model_, s);
-    if (!isFinite(s.getQ()) || !isFinite(s.getU()) ||
-        SimTK::max(SimTK::abs(s.getU())) > p_.sim.max_rate) {
+    if (!isFinite(s.getQ()) || !isFinite(s.getU()) || calcMaxAbs(s.getU()) > p_.sim.max_rate) {
       res.outcome = Outcome::kDiverged;
       res.reason = fmt::format("non-finite or runaway state at t = {:.4f} s", t);
       res.t_end = t;
@@ -240,6 +249,8 @@ WalkResult Walker::run(const WalkOptions& opts) {
   // no stride period for a gait that does not step cleanly (gait/cadence.hpp)
   res.gait = calcSteppingGait(calcGaitSummary(res.samples, calcGaitOptions(p_)),
                               p_.analysis.stride_spread);
+  res.wall_stages = integ.getStageSeconds();
+  res.wall_force_s = forces.getForceSeconds();
   res.wall_s = seconds(clock_type::now() - t_start);
   return res;
 }
