@@ -14,7 +14,7 @@
 #include <map>
 
 #include "cpg/network.hpp"
-#include "gait/gait.hpp"
+#include "gait/criteria.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
 #include "robot/model.hpp"
@@ -315,9 +315,7 @@ plot NaN notitle
           e.render({stem, script, 6.5, 4.0});
         } else if (figure == "5") {
           // snapshots within the first two steps, evenly spaced in time
-          const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), p.ankle.contact_force,
-                                         calcTotalMass(p.body), p.sim.gravity, p.analysis.min_swing,
-                                         p.analysis.min_stance, p.analysis.stride_tolerance);
+          const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), calcTotalMass(p.body), p.sim.gravity, calcGaitOptions(p));
           const double t_end = g.touchdowns.size() >= 2 ? g.touchdowns[1].t : 2.0;
           const int n = 9;
           const auto& t = log.col("t");
@@ -385,9 +383,7 @@ plot NaN notitle
           // hip phase portraits: the first seconds coloured by time, the last two cycles bold
           const auto& t = log.col("t");
           const double t_last = t.back();
-          const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), p.ankle.contact_force,
-                                         calcTotalMass(p.body), p.sim.gravity, p.analysis.min_swing,
-                                         p.analysis.min_stance, p.analysis.stride_tolerance);
+          const auto g = calcGaitSummary(calcGaitSamplesFromLog(log), calcTotalMass(p.body), p.sim.gravity, calcGaitOptions(p));
           const double cycle = g.stride_period_s > 0 ? g.stride_period_s : 1.0;
           e.writeTable(stem + ".csv", extract(log,
                                               {"t", "q_l_hip_pitch", "qd_l_hip_pitch",

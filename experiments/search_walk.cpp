@@ -23,7 +23,7 @@
 #include <random>
 #include <thread>
 
-#include "gait/gait.hpp"
+#include "gait/criteria.hpp"
 #include "harness.hpp"
 #include "sim/walker.hpp"
 

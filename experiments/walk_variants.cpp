@@ -18,7 +18,7 @@
 #include <atomic>
 #include <thread>
 
-#include "gait/gait.hpp"
+#include "gait/criteria.hpp"
 #include "harness.hpp"
 #include "sim/walker.hpp"
 #include "variants.hpp"

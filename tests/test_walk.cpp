@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "gait/gait.hpp"
+#include "gait/criteria.hpp"
 #include "sim/walker.hpp"
 
 using namespace cpgwalk;
@@ -26,10 +26,10 @@ TEST_CASE("with the parameter file the robot walks for 60 s") {
   INFO(r.summaryJson());
   const WalkVerdict v = calcWalkVerdict(g, r.outcome == Outcome::kCompleted);
   CHECK(v.completed);
-  CHECK(v.fast_enough);  // >= 0.1 m/s
-  CHECK(v.no_flight);    // both feet off the ground < 1 % of the time
-  CHECK(v.straight);     // lateral drift < 10 % of the distance
-  CHECK(v.upright);      // trunk roll < 10 deg
+  for (const auto& c : v.checks) {  // every criterion of gait/criteria.hpp
+    INFO(c.text);
+    CHECK(c.pass);
+  }
   CHECK(g.steps > 20);   // a walk, not a lean: the CPG's rhythm gives about 3 steps per second
 }
 

@@ -4,10 +4,16 @@
 //
 // For a point at height z with velocity v (ground frame, the ground plane is z = 0):
 //   penetration d = -z;  normal force  f_n = max(0, k d - c v_z)  when d > 0, else 0
-//   tangential   f_t = -mu f_n v_t / max(|v_t|, v_slip)
-// so friction grows linearly with slip speed up to v_slip and is mu f_n beyond. Each contact
-// point carries the full k and c (as ground contact points do in Yobotics, the paper's
-// simulator); four points per sole share the load.
+//   tangential, ground.friction = regularised:
+//                f_t = -mu f_n v_t / max(|v_t|, v_slip)
+//     so friction grows linearly with slip speed up to v_slip and is mu f_n beyond (a loaded
+//     point always creeps);
+//   tangential, ground.friction = spring (A12):
+//                f_t = -k_t (p - a)_t - c_t v_t,  |f_t| <= mu f_n
+//     with a the point's anchor: where it touched down, dragged along while it slides
+//     (calcAnchorUpdate), so a loaded point that is not pushed beyond mu f_n stays put.
+// Each contact point carries the full k and c (as ground contact points do in Yobotics, the
+// paper's simulator); four points per sole share the load.
 
 #include <SimTKcommon.h>
 
@@ -20,7 +26,14 @@ struct PointContact {
   double penetration = 0.0;  // [m], > 0 when below the ground
 };
 
+// the contact force at a point; `anchor` is used by the spring friction only (nullptr: the
+// point touches down now, its anchor is where it is)
 PointContact calcGroundContact(const GroundParams& g, const SimTK::Vec3& position,
-                               const SimTK::Vec3& velocity);
+                               const SimTK::Vec3& velocity, const SimTK::Vec3* anchor = nullptr);
+
+// the spring friction's anchor after a sample: unchanged while the spring's pull stays within
+// mu f_n (the point sticks), else moved towards the point until it equals mu f_n (it slides)
+SimTK::Vec3 calcAnchorUpdate(const GroundParams& g, const SimTK::Vec3& position,
+                             const SimTK::Vec3& anchor, double normal_force);
 
 }  // namespace cpgwalk

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "io/table.hpp"
+#include "params/params.hpp"
 
 namespace cpgwalk {
 
@@ -36,14 +37,26 @@ std::vector<GaitSample> calcGaitSamplesFromLog(const DataTable& log) {
                    log.col("trunk_roll")[k],
                    {log.col("fn_l")[k], log.col("fn_r")[k]},
                    power,
-                   {log.col("slip_l")[k], log.col("slip_r")[k]}});
+                   {log.col("slip_l")[k], log.col("slip_r")[k]},
+                   {log.col("sole_z_l")[k], log.col("sole_z_r")[k]},
+                   {log.col("p_l_ankle_x")[k], log.col("p_r_ankle_x")[k]},
+                   {log.col("p_l_ankle_y")[k], log.col("p_r_ankle_y")[k]}});
   }
   return out;
 }
 
-GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, double contact_force,
-                            double total_mass, double gravity, double min_swing, double min_stance,
-                            double stride_tolerance) {
+GaitOptions calcGaitOptions(const Params& p) {
+  GaitOptions o;
+  o.footfall.contact_force = p.analysis.contact_force;
+  o.footfall.min_swing = p.analysis.min_swing;
+  o.footfall.min_stance = p.analysis.min_stance;
+  o.footfall.max_gap = p.analysis.max_gap;
+  o.stride_tolerance = p.analysis.stride_tolerance;
+  return o;
+}
+
+GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, double total_mass,
+                            double gravity, const GaitOptions& o) {
   GaitSummary g;
   if (samples.size() < 2) return g;
   const GaitSample &first = samples.front(), &last = samples.back();
@@ -54,41 +67,27 @@ GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, double conta
   const double t_mid = first.t + 0.5 * (last.t - first.t);
   const auto mid = std::lower_bound(samples.begin(), samples.end(), t_mid,
                                     [](const GaitSample& s, double t) { return s.t < t; });
-  if (mid != samples.end() && last.t > mid->t) g.speed_mps = (last.x - mid->x) / (last.t - mid->t);
+  if (mid != samples.end() && last.t > mid->t) {
+    g.speed_mps = (last.x - mid->x) / (last.t - mid->t);
+    g.half_distance_m = last.x - mid->x;
+    g.half_drift_m = std::fabs(last.y - mid->y);
+  }
 
-  // contact intervals per foot: contacts shorter than min_stance are dropped (a scuff of the
-  // swing foot is no step), then gaps shorter than min_swing are closed (a bounce is no swing)
+  // stances and swings per foot (footfall.hpp); a touchdown is the start of a stance that is
+  // not a scuff and not the stance the feet start in
   size_t flight = 0, dbl = 0;
   for (int side = 0; side < 2; ++side) {
-    std::vector<std::pair<double, double>> spans;
-    bool was_on = false;
-    for (const GaitSample& s : samples) {
-      const bool on = s.fn[side] > contact_force;
-      if (on && !was_on) spans.push_back({s.t, s.t});
-      if (on) spans.back().second = s.t;
-      was_on = on;
-    }
-    // scuffs first: contacts shorter than min_stance (but the stance at t = 0 is kept)
-    std::vector<std::pair<double, double>> kept, merged;
-    for (const auto& sp : spans)
-      if (sp.second - sp.first >= min_stance || sp.first <= first.t) kept.push_back(sp);
-    // then bounces: gaps shorter than min_swing are closed
-    for (const auto& sp : kept) {
-      if (!merged.empty() && sp.first - merged.back().second < min_swing)
-        merged.back().second = sp.second;
-      else
-        merged.push_back(sp);
-    }
+    g.feet[side] = calcFootGait(samples, side, o.footfall);
     double last_touch = -1.0;
-    for (const auto& sp : merged) {
-      if (sp.first <= first.t) {  // standing at the start: not a step
-        last_touch = -1.0;
-        continue;
-      }
-      g.touchdowns.push_back({sp.first, side, last_touch >= 0 ? sp.first - last_touch : 0.0});
-      last_touch = sp.first;
+    for (const Stance& st : g.feet[side].stances) {
+      if (st.scuff) continue;
+      if (st.t_on <= first.t) continue;
+      g.touchdowns.push_back({st.t_on, side, last_touch >= 0 ? st.t_on - last_touch : 0.0});
+      last_touch = st.t_on;
     }
   }
+  g.footfall = calcFootfallSummary(g.feet, t_mid);
+  const double contact_force = o.footfall.contact_force;
   std::sort(g.touchdowns.begin(), g.touchdowns.end(),
             [](const Touchdown& a, const Touchdown& b) { return a.t < b.t; });
   for (size_t k = 0; k < samples.size(); ++k) {
@@ -124,50 +123,13 @@ GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, double conta
     for (int k = int(g.touchdowns.size()) - 1; k >= 0; --k) {
       const double p = g.touchdowns[k].stride_period;
       if (p <= 0) break;  // the first touchdown of a foot has no period
-      if (std::fabs(p / g.stride_period_s - 1) > stride_tolerance) break;
+      if (std::fabs(p / g.stride_period_s - 1) > o.stride_tolerance) break;
       k_ok = k;
     }
     // steps are numbered from 1
     g.entrainment_step = k_ok >= 0 ? k_ok + 1 : -1;
   }
   return g;
-}
-
-}  // namespace cpgwalk
-
-namespace cpgwalk {
-
-WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c) {
-  WalkVerdict v;
-  v.completed = completed;
-  v.fast_enough = g.speed_mps >= c.min_speed_mps;
-  v.no_flight = g.flight_fraction < c.max_flight_fraction;
-  v.straight = g.distance_m > 0 && g.lateral_drift_m < c.max_drift_ratio * g.distance_m;
-  v.upright = g.max_abs_roll_rad * 180 / M_PI < c.max_roll_deg;
-  v.steps = std::min(g.swing_fraction[0], g.swing_fraction[1]) >= c.min_swing_fraction;
-  return v;
-}
-
-double calcWalkScore(const GaitSummary& g, bool completed, double t_end, double duration,
-                     const WalkCriteria& c) {
-  if (!completed) return std::min(t_end / duration, 0.999);
-  double pen = 0.0;
-  pen += std::max(0.0, c.min_speed_mps - g.speed_mps) / c.min_speed_mps;
-  pen += g.flight_fraction / c.max_flight_fraction;
-  pen += g.distance_m > 0 ? std::max(0.0, g.lateral_drift_m / g.distance_m - c.max_drift_ratio) /
-                                c.max_drift_ratio
-                          : 1.0;
-  pen += std::max(0.0, g.max_abs_roll_rad * 180 / M_PI - c.max_roll_deg) / c.max_roll_deg;
-  pen += 0.2 * std::max(0.0, g.max_abs_pitch_rad * 180 / M_PI - 15.0) / 15.0;
-  pen += std::max(0.0, c.min_swing_fraction - std::min(g.swing_fraction[0], g.swing_fraction[1])) /
-         c.min_swing_fraction;
-  if (pen > 0) return 1.0 + 1.0 / (1.0 + pen);
-  // a clean walk: prefer margin over the speed threshold (up to twice it), an upright trunk and
-  // less sliding (not a criterion, see WalkCriteria)
-  const double speed_margin = std::clamp(g.speed_mps / c.min_speed_mps - 1.0, 0.0, 1.0);
-  const double pitch_margin = std::clamp(1.0 - g.max_abs_pitch_rad * 180 / M_PI / 30.0, 0.0, 1.0);
-  const double slip_margin = std::clamp(1.0 - g.slip_distance_m / g.distance_m, 0.0, 1.0);
-  return 2.0 + 0.5 * speed_margin + 0.25 * pitch_margin + 0.25 * slip_margin;
 }
 
 }  // namespace cpgwalk

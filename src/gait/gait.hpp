@@ -25,6 +25,8 @@
 #include <array>
 #include <vector>
 
+#include "gait/footfall.hpp"
+
 namespace cpgwalk {
 
 struct GaitSample {
@@ -34,6 +36,8 @@ struct GaitSample {
   std::array<double, 2> fn;      // normal force under left, right foot [N]
   double power;                  // sum over joints of |tau * qdot| [W]
   std::array<double, 2> slip{};  // force-weighted slip speed under each foot [m/s]
+  std::array<double, 2> sole_z{};  // height of each foot's lowest sole corner [m]
+  std::array<double, 2> foot_x{}, foot_y{};  // each ankle's position [m]
 };
 
 struct Touchdown {
@@ -51,53 +55,28 @@ struct GaitSummary {
   double mechanical_work_j = 0, cost_of_transport = 0;
   std::array<double, 2> swing_fraction{};  // fraction of samples each foot is unloaded
   double slip_distance_m = 0;              // weight-weighted sliding of the feet [m]
+  double half_distance_m = 0, half_drift_m = 0;  // second half: forward, |lateral| travel [m]
   std::vector<Touchdown> touchdowns;
+  std::array<FootGait, 2> feet;  // stances and swings of each foot (footfall.hpp)
+  FootfallSummary footfall;      // over the second half
+};
+
+// how the gait is measured (data/params/paper.toml [analysis])
+struct GaitOptions {
+  FootfallOptions footfall;
+  double stride_tolerance = 0.02;  // entrained: later strides within this fraction [-]
 };
 
 class DataTable;
+struct Params;
+
+// the gait options of a parameter set ([analysis])
+GaitOptions calcGaitOptions(const Params& p);
+
 // the gait samples of a walk log written by `cpgwalk walk` (its rows, not every sample)
 std::vector<GaitSample> calcGaitSamplesFromLog(const DataTable& log);
 
-GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, double contact_force,
-                            double total_mass, double gravity, double min_swing, double min_stance,
-                            double stride_tolerance);
-
-}  // namespace cpgwalk
-
-namespace cpgwalk {
-
-// What "walks" means in cpgwalk (issue 3): the whole duration without a fall, forward speed of
-// at least 0.1 m/s, both feet off the ground less than 1 % of the time (no hopping or running),
-// lateral drift below 10 % of the distance, trunk roll small (below 10 deg).
-// cpgwalk adds that each foot must swing: be off the ground at least 20 % of the time (a
-// shuffle that never lifts its feet is not a walk). How far the loaded feet slide is measured
-// (slip_distance_m) and reported, and the search prefers less of it, but it is no criterion:
-// with the printed hip gains (kp_h = 300 N m/rad on a 2.8 kg robot) the chosen gait slides its
-// stance foot after each touchdown (paper/ambiguities.md A11).
-struct WalkCriteria {
-  double min_speed_mps = 0.1;
-  double max_flight_fraction = 0.01;
-  double max_drift_ratio = 0.1;
-  double max_roll_deg = 10.0;
-  double min_swing_fraction = 0.2;
-};
-
-struct WalkVerdict {
-  bool completed = false, fast_enough = false, no_flight = false, straight = false, upright = false,
-       steps = false;
-  bool walks() const {
-    return completed && fast_enough && no_flight && straight && upright && steps;
-  }
-};
-
-WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c = {});
-
-// Search objective, higher is better: t_end / duration (< 1) for a walk that fell;
-// 1 + 1 / (1 + penalties) (in (1, 2)) for one that completed but misses a criterion, each
-// criterion (the swing fraction included) adding its shortfall relative to its threshold and a
-// trunk pitch beyond 15 deg a mild penalty; for a clean walk 2 + 0.5 (speed margin up to twice
-// the threshold) + 0.25 (1 - max pitch / 30 deg) + 0.25 (1 - slip / distance), in [2, 3].
-double calcWalkScore(const GaitSummary& g, bool completed, double t_end, double duration,
-                     const WalkCriteria& c = {});
+GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, double total_mass,
+                            double gravity, const GaitOptions& o);
 
 }  // namespace cpgwalk

@@ -323,6 +323,12 @@ std::vector<ParamSpec> describeParams(Params& p) {
   l.real("ground.damping", g.damping, 0.0, 1e6, "N s/m", "Sec. IV");
   l.real("ground.mu", g.mu, 0.0, 10.0, "", "chosen: not in the paper");
   l.positive("ground.slip_velocity", g.slip_velocity, 1.0, "m/s", "chosen: not in the paper");
+  l.choice("ground.friction", g.friction, {"regularised", "spring"},
+           "A12: regularised Coulomb or a tangential spring to the touchdown point");
+  l.real("ground.tangential_stiffness", g.tangential_stiffness, 0.0, 1e8, "N/m",
+         "A12: Sec. IV's spring, read as acting tangentially too");
+  l.real("ground.tangential_damping", g.tangential_damping, 0.0, 1e6, "N s/m",
+         "A12: Sec. IV's damper, read as acting tangentially too");
 
   auto& s = p.sim;
   l.positive("sim.ts", s.ts, 0.1, "s", "Sec. IV: sample time Ts");
@@ -345,6 +351,10 @@ std::vector<ParamSpec> describeParams(Params& p) {
   l.real("init.knee_deg", in.knee, -90.0, 90.0, "deg", "chosen: upright", false, kDeg);
   l.real("init.ankle_pitch_deg", in.ankle_pitch, -90.0, 90.0, "deg", "chosen: upright", false,
          kDeg);
+  l.positive("analysis.contact_force", p.analysis.contact_force, 1e3, "N",
+             "chosen: a foot is loaded above this normal force");
+  l.positive("analysis.max_gap", p.analysis.max_gap, 10.0, "s",
+             "issue 8: a longer airborne gap inside a stance is a hop");
   l.positive("analysis.min_swing", p.analysis.min_swing, 10.0, "s",
              "chosen: shorter lifts of a foot are bounces, not swings");
   l.positive("analysis.min_stance", p.analysis.min_stance, 10.0, "s",

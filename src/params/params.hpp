@@ -133,12 +133,21 @@ inline double calcTotalMass(const BodyParams& b) {
   return b.trunk.mass + 2 * (b.thigh.mass + b.shank.mass + b.foot.mass);
 }
 
-// Spring-damper ground of Sec. IV and a regularised Coulomb friction (chosen).
+// how the ground resists tangential motion of a contact point (A12)
+enum class FrictionModel {
+  kRegularised,  // f_t = -mu f_n v_t / max(|v_t|, v_slip): every loaded point creeps
+  kSpring,       // a tangential spring-damper to the touchdown point, sliding at mu f_n
+};
+
+// Spring-damper ground of Sec. IV and its friction (chosen: the paper gives none).
 struct GroundParams {
   double stiffness = 40000.0;   // normal spring [N/m], Sec. IV
   double damping = 100.0;       // normal damper [N s/m], Sec. IV
   double mu = 0.8;              // friction coefficient [-], chosen
   double slip_velocity = 0.01;  // velocity at which friction saturates [m/s], chosen
+  FrictionModel friction = FrictionModel::kRegularised;  // A12, chosen
+  double tangential_stiffness = 40000.0;  // spring to the touchdown point [N/m], A12
+  double tangential_damping = 100.0;      // its damper [N s/m], A12
 };
 
 // how the robot's equations of motion are integrated between samples
@@ -171,6 +180,8 @@ struct InitParams {
 
 // Gait measures (gait/gait.hpp): what counts as a step, when a gait is entrained.
 struct AnalysisParams {
+  double contact_force = 1.0;      // a foot is loaded above this normal force [N], chosen
+  double max_gap = 0.010;          // longer airborne gaps inside a stance are hops [s], issue 8
   double min_swing = 0.08;         // shorter lifts of a foot are bounces, not swings [s], chosen
   double min_stance = 0.05;        // shorter contacts are scuffs, not steps [s], chosen
   double stride_tolerance = 0.02;  // entrained: stride periods within this fraction [-]

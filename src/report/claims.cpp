@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cpg/analysis.hpp"
+#include "gait/criteria.hpp"
 #include "cpg/network.hpp"
 #include "io/output.hpp"
 
@@ -135,8 +136,7 @@ std::vector<Claim> evaluateClaims(const ClaimInputs& in) {
     const double t_end = need(t.back(), "walk end time");
     const bool completed = in.walk_completed;
     const GaitSummary g = calcGaitSummary(
-        calcGaitSamplesFromLog(w), p.ankle.contact_force, calcTotalMass(p.body), p.sim.gravity,
-        p.analysis.min_swing, p.analysis.min_stance, p.analysis.stride_tolerance);
+        calcGaitSamplesFromLog(w), calcTotalMass(p.body), p.sim.gravity, calcGaitOptions(p));
     const WalkVerdict wv = calcWalkVerdict(g, completed);
     const double drift_ratio = g.distance_m > 0 ? g.lateral_drift_m / g.distance_m : NAN;
     // cycles of the left hip NO output (C3, C7)
@@ -408,7 +408,7 @@ std::vector<Claim> evaluateClaims(const ClaimInputs& in) {
           "roll {:.1f} deg)",
           g.max_abs_roll_rad * 180 / M_PI, pct(drift_ratio), variantText(v),
           value(v, "max_abs_trunk_roll_deg"));
-      const bool small = wv.upright && wv.straight;
+      const bool small = wv.passes("roll") && wv.passes("drift");
       const bool needed =
           !walks(v) || value(v, "max_abs_trunk_roll_deg") > 2 * g.max_abs_roll_rad * 180 / M_PI;
       c.verdict = small && needed ? Verdict::kReproduced

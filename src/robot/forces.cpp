@@ -10,28 +10,58 @@ RobotForces::RobotForces(const RobotModel& model) : model_(model) {}
 namespace {
 
 // calls f(corner in foot frame, contact, corner velocity) for every sole corner below the
-// ground; the foot's
-// pose and velocity are read once (each Simbody call costs a lookup)
+// ground; the foot's pose and velocity are read once (each Simbody call costs a lookup).
+// anchors: the spring friction's anchors of this foot's corners (nullptr entries: none yet)
 template <class F>
-void forEachContact(const RobotModel& m, const SimTK::State& s, int side, F&& f) {
+void forEachContact(const RobotModel& m, const SimTK::State& s, int side,
+                    const std::array<const SimTK::Vec3*, 4>& anchors, F&& f) {
   const auto& foot = m.foot(side);
   const SimTK::Transform& X = foot.getBodyTransform(s);
   const SimTK::SpatialVec& V = foot.getBodyVelocity(s);
-  for (const auto& c : m.soleCorners()) {
-    const SimTK::Vec3 r = X.R() * c;
+  const auto& corners = m.soleCorners();
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const SimTK::Vec3 r = X.R() * corners[i];
     const SimTK::Vec3 p = X.p() + r;
     if (p[2] >= 0.0) continue;
     const SimTK::Vec3 v = V[1] + V[0] % r;
-    f(c, calcGroundContact(m.params().ground, p, v), v);
+    f(corners[i], calcGroundContact(m.params().ground, p, v, anchors[i]), v);
   }
 }
 
 }  // namespace
 
+std::array<const SimTK::Vec3*, 4> RobotForces::anchorsOf(int side) const {
+  std::array<const SimTK::Vec3*, 4> a{};
+  for (int i = 0; i < 4; ++i) a[i] = anchored_[side][i] ? &anchors_[side][i] : nullptr;
+  return a;
+}
+
+void RobotForces::updateAnchors(const SimTK::State& s) {
+  const GroundParams& g = model_.params().ground;
+  if (g.friction != FrictionModel::kSpring) return;
+  for (int side : {kLeft, kRight}) {
+    const SimTK::Transform& X = model_.foot(side).getBodyTransform(s);
+    const SimTK::SpatialVec& V = model_.foot(side).getBodyVelocity(s);
+    for (int i = 0; i < 4; ++i) {
+      const SimTK::Vec3 r = X.R() * model_.soleCorners()[i];
+      const SimTK::Vec3 p = X.p() + r;
+      if (p[2] >= 0.0) {
+        anchored_[side][i] = false;
+        continue;
+      }
+      const PointContact pc = calcGroundContact(g, p, V[1] + V[0] % r,
+                                                anchored_[side][i] ? &anchors_[side][i] : nullptr);
+      anchors_[side][i] =
+          calcAnchorUpdate(g, p, anchored_[side][i] ? anchors_[side][i] : p, pc.force[2]);
+      anchored_[side][i] = true;
+    }
+  }
+}
+
 FootContact RobotForces::calcFootContact(const SimTK::State& s, int side) const {
   FootContact fc;
   double weighted = 0.0;
-  forEachContact(model_, s, side,
+  forEachContact(model_, s, side, anchorsOf(side),
                  [&](const SimTK::Vec3&, const PointContact& pc, const SimTK::Vec3& v) {
                    fc.force += pc.force;
                    weighted += pc.force[2] * std::hypot(v[0], v[1]);
@@ -78,7 +108,7 @@ void RobotForces::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
   if (switches_.contact) {
     for (int side : {kLeft, kRight}) {
       const auto mbx = model_.foot(side).getMobilizedBodyIndex();
-      forEachContact(model_, s, side,
+      forEachContact(model_, s, side, anchorsOf(side),
                      [&](const SimTK::Vec3& c, const PointContact& pc, const SimTK::Vec3&) {
                        matter.addInStationForce(s, mbx, c, pc.force, body_forces);
                      });

@@ -42,6 +42,10 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   const ForceSwitches& switches() const { return switches_; }
   // joint torques applied until the next call [N m], order of Joint
   void setHeldTorques(const std::array<double, 10>& tau) { held_ = tau; }
+  // the spring friction's anchors after a sample (A12): set at touchdown, dragged while a point
+  // slides, cleared when it lifts off; needs Stage::Velocity. No-op for regularised friction.
+  void updateAnchors(const SimTK::State& s);
+  void clearAnchors() { anchored_ = {}; }
 
   // ground force under a foot; needs Stage::Velocity
   FootContact calcFootContact(const SimTK::State& s, int side) const;
@@ -56,9 +60,13 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
 
  private:
+  std::array<const SimTK::Vec3*, 4> anchorsOf(int side) const;
+
   const RobotModel& model_;
   ForceSwitches switches_;
   std::array<double, 10> held_{};
+  std::array<std::array<SimTK::Vec3, 4>, 2> anchors_{};  // per foot and sole corner [m]
+  std::array<std::array<bool, 4>, 2> anchored_{};
 };
 
 }  // namespace cpgwalk

@@ -183,6 +183,13 @@ std::vector<SimTK::Vec3> RobotModel::calcSkeleton(const SimTK::State& s) const {
   return out;
 }
 
+double RobotModel::calcSoleHeight(const SimTK::State& s, int side) const {
+  const SimTK::Transform& X = foot(side).getBodyTransform(s);
+  double z = kInf;
+  for (const auto& c : corners_) z = std::min(z, (X * c)[2]);
+  return z;
+}
+
 double RobotModel::calcTotalMass() const {
   return cpgwalk::calcTotalMass(p_.body);
 }

@@ -105,6 +105,9 @@ class RobotModel {
   // their positions in the ground frame [m]; needs Stage::Position
   std::vector<SimTK::Vec3> calcSkeleton(const SimTK::State& s) const;
 
+  // height of a foot's lowest sole corner above the ground [m]; needs Stage::Position
+  double calcSoleHeight(const SimTK::State& s, int side) const;
+
   double calcTotalMass() const;
   // the model as JSON: bodies (mass, centre of mass, inertia), total mass, joints
   std::string calcInfoJson() const;

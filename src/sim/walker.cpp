@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cpgwalk/version.hpp"
+#include "gait/criteria.hpp"
 
 namespace cpgwalk {
 
@@ -57,7 +58,8 @@ std::vector<std::string> walkLogColumns(const RobotModel& m) {
   for (const char* n : kOscNames) c.push_back(std::string("theta_hat_") + n);
   for (const char* n : kOscNames) c.push_back(std::string("theta_ref_") + n);
   for (const char* x :
-       {"ankle_ref_l", "ankle_ref_r", "fn_l", "fn_r", "slip_l", "slip_r", "support_l", "support_r"})
+       {"ankle_ref_l", "ankle_ref_r", "fn_l", "fn_r", "slip_l", "slip_r", "support_l", "support_r",
+        "sole_z_l", "sole_z_r"})
     c.push_back(x);
   for (const auto& n : m.skeletonNames())
     for (const char* a : {"_x", "_y", "_z"}) c.push_back("p_" + n + a);
@@ -93,6 +95,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
   const auto t_start = clock_type::now();
   RobotForces& forces = model_->forces();
   forces.setSwitches(opts.switches);
+  forces.clearAnchors();
   Controller ctrl(p_);
   ctrl.setFeedbackEnabled(opts.feedback);
   RobotIntegrator integ(*model_, p_.sim);
@@ -130,8 +133,13 @@ WalkResult Walker::run(const WalkOptions& opts) {
 
     double power = 0.0;
     for (int j = 0; j < kNumJoints; ++j) power += std::fabs(out.tau[j] * smp.qd[j]);
+    const std::array<double, 2> sole_z = {model_->calcSoleHeight(s, kLeft),
+                                          model_->calcSoleHeight(s, kRight)};
+    const SimTK::Vec3 al = model_->foot(kLeft).getBodyOriginLocation(s),
+                      ar = model_->foot(kRight).getBodyOriginLocation(s);
     res.samples.push_back({t, pose.p[0], pose.p[1], pose.p[2], pose.pitch, pose.roll, smp.fn,
-                           opts.switches.actuation ? power : 0.0, smp.slip});
+                           opts.switches.actuation ? power : 0.0, smp.slip, sole_z,
+                           {al[0], ar[0]}, {al[1], ar[1]}});
     if (k % log_stride == 0) {
       size_t c = 0;
       for (double v : {t, pose.p[0], pose.p[1], pose.p[2], pose.pitch, pose.roll, pose.yaw})
@@ -144,7 +152,8 @@ WalkResult Walker::run(const WalkOptions& opts) {
       for (double v : out.theta_hat) row[c++] = v;
       for (double v : out.theta_ref) row[c++] = v;
       for (double v : {out.ankle_ref[0], out.ankle_ref[1], smp.fn[0], smp.fn[1], smp.slip[0],
-                       smp.slip[1], double(out.support[0]), double(out.support[1])})
+                       smp.slip[1], double(out.support[0]), double(out.support[1]), sole_z[0],
+                       sole_z[1]})
         row[c++] = v;
       for (const auto& p : model_->calcSkeleton(s))
         for (int a = 0; a < 3; ++a) row[c++] = p[a];
@@ -177,18 +186,42 @@ WalkResult Walker::run(const WalkOptions& opts) {
     if (opts.progress && k > 0 && k % progress_stride == 0) opts.progress(t);
     // (3) hold the torques and integrate to the next sample
     integ.advance(s, (k + 1) * ts);
+    forces.updateAnchors(s);
     res.wall_dynamics_s += seconds(clock_type::now() - t1);
     ++res.samples_run;
   }
   res.gait =
-      calcGaitSummary(res.samples, p_.ankle.contact_force, model_->calcTotalMass(), p_.sim.gravity,
-                      p_.analysis.min_swing, p_.analysis.min_stance, p_.analysis.stride_tolerance);
+      calcGaitSummary(res.samples, model_->calcTotalMass(), p_.sim.gravity, calcGaitOptions(p_));
   res.wall_s = seconds(clock_type::now() - t_start);
   return res;
 }
 
+namespace {
+
+std::string num(double x) {
+  return std::isfinite(x) ? fmt::format("{:.6g}", x) : "null";
+}
+
+// the footfall measures of the second half (gait/footfall.hpp), SI units
+std::string footfallJson(const FootfallSummary& f) {
+  return fmt::format(
+      "{{\"stances\": {}, \"scuffs\": {}, \"max_contacts_per_stance\": {}, "
+      "\"mean_contacts_per_stance\": {}, \"in_stance_hops\": {}, \"longest_in_stance_gap_s\": {}, "
+      "\"stance_time_s\": {}, \"swing_time_s\": {}, \"duty_factor\": {}, "
+      "\"stride_length_m\": {}, \"step_length_m\": {}, \"slide_median_m\": {}, "
+      "\"slide_p90_m\": {}, \"slide_max_m\": {}, \"peak_slip_speed_mps\": {}, "
+      "\"clearance_min_m\": {}, \"clearance_p10_m\": {}, \"clearance_median_m\": {}}}",
+      f.stances, f.scuffs, f.max_contacts, num(f.mean_contacts), f.hops, num(f.longest_gap),
+      num(f.stance_time), num(f.swing_time), num(f.duty_factor), num(f.stride_length),
+      num(f.step_length), num(f.slide_median), num(f.slide_p90), num(f.slide_max),
+      num(f.peak_slip_speed), num(f.clearance_min), num(f.clearance_p10),
+      num(f.clearance_median));
+}
+
+}  // namespace
+
 std::string WalkResult::summaryJson() const {
-  auto num = [](double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x) : "null"; };
+  const WalkVerdict verdict = calcWalkVerdict(gait, outcome == Outcome::kCompleted);
   const double rtf = wall_s > 0 ? t_end / wall_s : 0.0;
   return fmt::format(
       "{{\n  \"version\": \"cpgwalk {}\",\n  \"outcome\": \"{}\",\n  \"reason\": \"{}\",\n  "
@@ -199,6 +232,7 @@ std::string WalkResult::summaryJson() const {
       "  \"max_abs_trunk_roll_deg\": {},\n  \"max_abs_trunk_pitch_deg\": {},\n"
       "  \"swing_fraction_l\": {},\n  \"swing_fraction_r\": {},\n  \"slip_distance_m\": {},\n"
       "  \"mechanical_work_j\": {},\n  \"cost_of_transport\": {},\n"
+      "  \"footfall\": {},\n  \"walks\": {},\n  \"failed_criteria\": \"{}\",\n"
       "  \"wall_s\": {},\n  \"realtime_factor\": {}\n}}\n",
       kVersion, outcomeName(outcome), reason, num(t_end), num(gait.distance_m),
       num(gait.lateral_drift_m), gait.steps, num(gait.stride_period_s), num(gait.speed_mps),
@@ -206,7 +240,8 @@ std::string WalkResult::summaryJson() const {
       gait.entrainment_step >= 0 ? std::to_string(gait.entrainment_step) : "null",
       num(gait.max_abs_roll_rad * 180 / M_PI), num(gait.max_abs_pitch_rad * 180 / M_PI),
       num(gait.swing_fraction[0]), num(gait.swing_fraction[1]), num(gait.slip_distance_m),
-      num(gait.mechanical_work_j), num(gait.cost_of_transport), num(wall_s), num(rtf));
+      num(gait.mechanical_work_j), num(gait.cost_of_transport), footfallJson(gait.footfall),
+      verdict.walks() ? "true" : "false", verdict.failed(), num(wall_s), num(rtf));
 }
 
 }  // namespace cpgwalk

@@ -1,0 +1,91 @@
+#include "gait/criteria.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace cpgwalk {
+
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+// NaN-safe: a measure that could not be taken fails its check
+CriterionCheck atLeast(std::string name, double x, double lo, const std::string& fmt_text) {
+  return {name, x, lo, std::isfinite(x) && x >= lo, fmt::format(fmt_text, x, lo)};
+}
+CriterionCheck below(std::string name, double x, double hi, const std::string& fmt_text) {
+  return {name, x, hi, std::isfinite(x) && x < hi, fmt::format(fmt_text, x, hi)};
+}
+
+}  // namespace
+
+bool WalkVerdict::walks() const {
+  return completed && std::all_of(checks.begin(), checks.end(),
+                                  [](const CriterionCheck& c) { return c.pass; });
+}
+
+bool WalkVerdict::passes(const std::string& name) const {
+  for (const auto& c : checks)
+    if (c.name == name) return c.pass;
+  return false;
+}
+
+std::string WalkVerdict::failed() const {
+  std::string out = completed ? "" : "completed";
+  for (const auto& c : checks)
+    if (!c.pass) out += (out.empty() ? "" : ", ") + c.name;
+  return out;
+}
+
+WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c) {
+  WalkVerdict v;
+  v.completed = completed;
+  const FootfallSummary& f = g.footfall;
+  const double drift =
+      g.half_distance_m > 0 ? g.half_drift_m / g.half_distance_m : std::nan("");
+  const double slide = f.stride_length > 0 ? f.slide_p90 / f.stride_length : std::nan("");
+  v.checks = {
+      atLeast("speed", g.speed_mps, c.min_speed_mps, "speed {:.3f} m/s >= {} m/s"),
+      below("flight", 100 * g.flight_fraction, 100 * c.max_flight_fraction,
+            "flight {:.2f} % < {} %"),
+      below("drift", 100 * drift, 100 * c.max_drift_ratio, "drift {:.1f} % of the distance < {} %"),
+      below("roll", g.max_abs_roll_rad * kDeg, c.max_roll_deg, "max roll {:.1f} deg < {} deg"),
+      atLeast("stances", f.stances, c.min_stances, "{:.0f} stances >= {}"),
+      {"planted", double(f.hops + f.scuffs), 0.0, f.stances > 0 && f.hops == 0 && f.scuffs == 0,
+       fmt::format("{} in-stance hops (gaps > 10 ms, longest {:.0f} ms), {} scuffs: none allowed",
+                   f.hops, 1000 * f.longest_gap, f.scuffs)},
+      below("slide", 100 * slide, 100 * c.max_slide_ratio + 1e-12,
+            "slide {:.1f} % of the stride (90th percentile) <= {} %"),
+      atLeast("clearance", 1000 * f.clearance_p10, 1000 * c.min_clearance_m,
+              "swing clearance {:.1f} mm (10th percentile) >= {} mm"),
+  };
+  return v;
+}
+
+double calcWalkScore(const GaitSummary& g, bool completed, double t_end, double duration,
+                     const WalkCriteria& c) {
+  if (!completed) return std::min(t_end / duration, 0.999);
+  const WalkVerdict v = calcWalkVerdict(g, completed, c);
+  // shortfall of each check relative to its threshold (checks against 0 count 1 per unit)
+  double pen = 0.0;
+  for (const auto& k : v.checks) {
+    if (k.pass) continue;
+    if (!std::isfinite(k.measured)) {
+      pen += 1.0;
+      continue;
+    }
+    const double scale = k.threshold != 0 ? std::fabs(k.threshold) : 1.0;
+    pen += std::min(5.0, std::fabs(k.measured - k.threshold) / scale);
+  }
+  if (pen > 0) return 1.0 + 1.0 / (1.0 + pen);
+  const FootfallSummary& f = g.footfall;
+  const double speed_margin = std::clamp(g.speed_mps / c.min_speed_mps - 1.0, 0.0, 1.0);
+  const double slide_margin =
+      std::clamp(1.0 - f.slide_p90 / f.stride_length / c.max_slide_ratio, 0.0, 1.0);
+  const double clear_margin = std::clamp(f.clearance_p10 / c.min_clearance_m - 1.0, 0.0, 1.0);
+  return 2.0 + 0.5 * speed_margin + 0.25 * slide_margin + 0.25 * clear_margin;
+}
+
+}  // namespace cpgwalk

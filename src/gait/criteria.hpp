@@ -1,0 +1,67 @@
+#pragma once
+// What "walks" means in cpgwalk (issue 8), and the search objective built on it.
+//
+// Over the second half of a run that completed:
+//   forward speed >= 0.1 m/s; both feet unloaded < 1 % of the samples (no hopping, running);
+//   lateral drift < 10 % of the distance; |trunk roll| < 10 deg;
+//   planted: no airborne gap over analysis.max_gap inside any stance and no scuff of a swing
+//     foot (one loaded contact per stance);
+//   slide: the 90th percentile of the per-stance loaded slide <= 5 % of the stride length;
+//   clearance: the 10th percentile of the swing clearance >= 10 mm;
+//   at least 6 stances (a robot that stands still has none).
+// Robustness (calcRobustVerdict): the same parameters meet these over 20 s at friction
+// mu = 0.6, 1.0, 1.5 and 2.0, with slide <= 10 % of the stride there. A gait that meets them at
+// one friction value only is not a walk.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "gait/gait.hpp"
+
+namespace cpgwalk {
+
+struct WalkCriteria {
+  double min_speed_mps = 0.1;
+  double max_flight_fraction = 0.01;
+  double max_drift_ratio = 0.1;
+  double max_roll_deg = 10.0;
+  double max_slide_ratio = 0.05;  // per-stance slide (90th percentile) / stride length
+  double min_clearance_m = 0.010;  // swing clearance, 10th percentile
+  int min_stances = 6;
+  // robustness
+  std::array<double, 4> robust_mu = {0.6, 1.0, 1.5, 2.0};
+  double robust_duration_s = 20.0;
+  double robust_slide_ratio = 0.10;
+};
+
+// one criterion: what was measured, against what, and whether it holds
+struct CriterionCheck {
+  std::string name;       // "speed", "flight", ...
+  double measured = 0.0;  // in the unit of `text`
+  double threshold = 0.0;
+  bool pass = false;
+  std::string text;  // "speed 0.21 m/s >= 0.1"
+};
+
+struct WalkVerdict {
+  bool completed = false;
+  std::vector<CriterionCheck> checks;  // in a fixed order
+  bool walks() const;
+  // whether the check of that name passes (false for an unknown name)
+  bool passes(const std::string& name) const;
+  // the names of the failed checks ("completed" first), comma-separated; "" when it walks
+  std::string failed() const;
+};
+
+WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c = {});
+
+// Search objective, higher is better: t_end / duration (< 1) for a walk that fell;
+// 1 + 1 / (1 + penalties) (in (1, 2)) for one that completed but misses a criterion, each
+// criterion adding its shortfall relative to its threshold; for a walk that meets them all
+// 2 + 0.5 (speed margin up to twice the threshold) + 0.25 (1 - slide ratio / its limit)
+// + 0.25 (clearance margin up to twice the threshold), in [2, 3].
+double calcWalkScore(const GaitSummary& g, bool completed, double t_end, double duration,
+                     const WalkCriteria& c = {});
+
+}  // namespace cpgwalk
