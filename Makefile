@@ -125,7 +125,7 @@ paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figur
 # the seeded search behind the chosen values of data/params/paper.toml (minutes; not part of
 # `make figures`: its result is already in the parameter file)
 search: build
-	$(EXP)/search_walk --params $(PARAMS) --data-dir data --fig-dir figures
+	$(EXP)/search_walk --params $(PARAMS) --data-dir data --fig-dir figures --write-params $(PARAMS)
 
 bench: build
 	$(BUILD)/tests/bench_cpg

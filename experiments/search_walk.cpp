@@ -1,23 +1,30 @@
-// The seeded search that chose the values the paper does not give (issue 3; ambiguities A6).
+// The seeded search that chose the values the paper does not give (issues 3 and 8; A6, A13).
 //
-// Searched: the stretch-reflex gains k_h, k_k (eqs. 4-5), the output scale of eqs. 8-9 (A7),
-// the ankle gains of eq. 10, the lateral PD gains, the trunk-roll feedback (A8) and the heel
-// length. Everything else stays as in the parameter file (Tables I-II and Sec. III-IV as
-// printed). Phase 1 draws candidates uniformly in the box below; phase 2 perturbs the best so
-// far (Gaussian, 7 % of each range) in batches. Each candidate walks `--eval-duration` s from
-// standing; calcWalkScore (gait/gait.hpp) ranks it: falls score below 1 by how long they
-// lasted, completed walks above 1, penalised for hopping (flight), slowness, drift and roll.
-// The ten best are then walked for 60 s and the first that meets every walking criterion is
-// chosen.
+// Searched: the stretch-reflex gains k_h, k_k (eqs. 4-5, from 0), the output scale of eqs. 8-9
+// (A7, up to 1 = as printed), a common scale of the printed torque-generator gains (A13, up to
+// 1 = as printed), the ankle gains of eq. 10, the lateral PD gains, the trunk-roll feedback
+// (A8), the heel length and the standing posture (knee bend and hip flexion, the ankle keeping
+// the sole flat). Everything else stays as in the parameter file (Tables I-II and Sec. III-IV
+// as printed). Phase 1 draws candidates uniformly in the box below (the gain scale
+// log-uniformly); phase 2 perturbs the best so far (Gaussian, 7 % of each range) in batches.
+// Each candidate walks `--eval-duration` s from standing; calcWalkScore (gait/criteria.hpp)
+// ranks it. The best `--finalists` are then walked at every friction of the robustness
+// criterion (WalkCriteria::robust_mu, 20 s each) and, if they meet the criteria at all of them,
+// for `--verify-duration` s at the file's friction; the first that passes both is chosen.
 //
 // data/search-walk.csv          every candidate: its values, score and gait measures
-// data/search-walk-best.toml    the best candidate's resolved parameters
+// data/search-walk-robust.csv   the finalists at every friction of the robustness criterion
+// data/search-walk-best.toml    the chosen (or, when none passes, the best) candidate
 // figures/search-walk.pdf|png   score against evaluation
-// The values in data/params/paper.toml came from `make search` (see the note there).
+// --write-params FILE writes the chosen values into FILE (make search: data/params/paper.toml)
+// with the note of the run; without a candidate that passes, FILE is left alone.
 
 #include <fmt/format.h>
 
 #include <atomic>
+#include <exception>
+#include <map>
+#include <mutex>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -25,6 +32,8 @@
 
 #include "gait/criteria.hpp"
 #include "harness.hpp"
+#include "io/output.hpp"
+#include "params/rewrite.hpp"
 #include "sim/walker.hpp"
 
 using namespace cpgwalk;
@@ -34,25 +43,33 @@ namespace {
 struct Dim {
   const char* key;
   double lo, hi;
+  bool log = false;  // drawn log-uniformly
+  const char* unit = "";
 };
 
-// the search box (file units)
+// the search box (file units); it holds the paper's literal readings (feedback from 0, output
+// and gain scales up to 1)
 const std::vector<Dim> kBox = {
-    {"feedback.k_h", 0.0, 6.0},
-    {"feedback.k_k", 0.0, 6.0},
-    {"torque.output_scale", 0.1, 0.5},
-    {"ankle.kp1", 2.0, 30.0},
-    {"ankle.kd", 0.2, 3.0},
-    {"ankle.kp2", 0.0, 20.0},
-    {"ankle.kd2", 0.0, 3.0},
-    {"lateral.kp_hip", 5.0, 60.0},
-    {"lateral.kd_hip", 0.1, 2.0},
-    {"lateral.kp_ankle", 2.0, 30.0},
-    {"lateral.kd_ankle", 0.05, 1.5},
-    {"lateral.kp_trunk_roll", 0.0, 20.0},
-    {"lateral.kd_trunk_roll", 0.0, 1.5},
-    {"body.heel_length", 0.01, 0.035},
+    {"feedback.k_h", 0.0, 10.0, false, "1/rad"},
+    {"feedback.k_k", 0.0, 10.0, false, "1/rad"},
+    {"torque.output_scale", 0.05, 1.0, false, "rad"},
+    {"torque.gain_scale", 0.02, 1.0, true, ""},
+    {"ankle.kp1", 2.0, 60.0, false, "N m/rad"},
+    {"ankle.kd", 0.1, 5.0, false, "N m s/rad"},
+    {"ankle.kp2", 0.0, 30.0, false, "N m/rad"},
+    {"ankle.kd2", 0.0, 3.0, false, "N m s/rad"},
+    {"lateral.kp_hip", 5.0, 60.0, false, "N m/rad"},
+    {"lateral.kd_hip", 0.1, 3.0, false, "N m s/rad"},
+    {"lateral.kp_ankle", 2.0, 30.0, false, "N m/rad"},
+    {"lateral.kd_ankle", 0.05, 2.0, false, "N m s/rad"},
+    {"lateral.kp_trunk_roll", 0.0, 20.0, false, "N m/rad"},
+    {"lateral.kd_trunk_roll", 0.0, 2.0, false, "N m s/rad"},
+    {"body.heel_length", 0.01, 0.04, false, "m"},
+    {"init.knee_deg", 0.0, 30.0, false, "deg"},
+    {"init.hip_pitch_deg", 0.0, 15.0, false, "deg"},
 };
+// the standing ankle keeps the sole flat under an upright trunk (eq. 11's reading, A4)
+constexpr const char* kAnkleKey = "init.ankle_pitch_deg";
 
 // platform-independent uniform and normal draws from a 64-bit Mersenne twister
 struct Rng {
@@ -72,41 +89,90 @@ struct Evaluation {
   WalkResult result;
 };
 
-Params applyCandidate(const Params& base, const std::vector<double>& x) {
-  Params p = base;
+// the candidate's values as `key=value` texts (file units), the derived ankle included
+std::vector<std::string> candidateSets(const std::vector<double>& x) {
   std::vector<std::string> sets;
-  for (size_t i = 0; i < kBox.size(); ++i)
+  double knee = 0, hip = 0;
+  for (size_t i = 0; i < kBox.size(); ++i) {
     sets.push_back(fmt::format("{}={:.6g}", kBox[i].key, x[i]));
-  applyOverrides(p, sets);
+    if (std::string(kBox[i].key) == "init.knee_deg") knee = x[i];
+    if (std::string(kBox[i].key) == "init.hip_pitch_deg") hip = x[i];
+  }
+  sets.push_back(fmt::format("{}={:.6g}", kAnkleKey, knee - hip));
+  return sets;
+}
+
+Params applyCandidate(const Params& base, const std::vector<double>& x, double mu = -1) {
+  Params p = base;
+  applyOverrides(p, candidateSets(x));
+  if (mu > 0) p.ground.mu = mu;
   return p;
 }
 
-void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double duration, int threads) {
+// runs job(i) for i < n on `threads` threads; the first exception is rethrown here
+template <class F>
+void runParallel(size_t n, int threads, F&& job) {
   std::atomic<size_t> next{0};
+  std::exception_ptr error;
+  std::mutex m;
   auto worker = [&] {
-    for (size_t i; (i = next++) < batch.size();) {
-      Evaluation& e = batch[i];
-      Walker w(applyCandidate(base, e.x));
-      WalkOptions o;
-      o.duration = duration;
-      o.log_every = duration;  // the log is not needed
-      e.result = w.run(o);
-      e.result.log = CsvTable({});
-      e.result.samples.clear();
-      e.score = calcWalkScore(e.result.gait, e.result.outcome == Outcome::kCompleted,
-                              e.result.t_end, duration);
+    for (size_t i; (i = next++) < n;) {
+      try {
+        job(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!error) error = std::current_exception();
+      }
     }
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
 }
+
+WalkResult walkCandidate(const Params& p, double duration) {
+  Walker w(p);
+  WalkOptions o;
+  o.duration = duration;
+  o.log_every = duration;  // the log is not needed
+  WalkResult r = w.run(o);
+  r.log = CsvTable({});
+  r.samples.clear();
+  for (auto& f : r.gait.feet) f = {};
+  return r;
+}
+
+void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double duration, int threads,
+                 const WalkCriteria& c = {}) {
+  runParallel(batch.size(), threads, [&](size_t i) {
+    Evaluation& e = batch[i];
+    e.result = walkCandidate(applyCandidate(base, e.x), duration);
+    e.score = calcWalkScore(e.result.gait, e.result.outcome == Outcome::kCompleted, e.result.t_end,
+                            duration, c);
+  });
+}
+
+// criteria of the robustness check: slide up to robust_slide_ratio
+WalkCriteria robustCriteria() {
+  WalkCriteria c;
+  c.max_slide_ratio = c.robust_slide_ratio;
+  return c;
+}
+
+struct RobustRun {
+  double mu;
+  WalkResult result;
+  double score;
+  bool walks;
+};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int evaluations = 480, seed = 1, threads = 2;
-  double eval_duration = 30.0, verify_duration = 60.0;
+  int evaluations = 480, seed = 1, threads = 2, n_finalists = 16;
+  double eval_duration = 20.0, verify_duration = 60.0;
+  std::string write_params;
   return runExperiment(
       argc, argv, "search_walk", "seeded search for the values the paper does not give",
       [&](CLI::App& app) {
@@ -117,25 +183,34 @@ int main(int argc, char** argv) {
         app.add_option("--threads", threads, "parallel walks")
             ->check(CLI::Range(1, 64))
             ->capture_default_str();
+        app.add_option("--finalists", n_finalists, "best candidates checked for robustness")
+            ->check(CLI::Range(1, 1000))
+            ->capture_default_str();
         app.add_option("--eval-duration", eval_duration, "walk per candidate [s]")
             ->check(kFinite & CLI::Range(0.5, 600.0))
             ->capture_default_str();
         app.add_option("--verify-duration", verify_duration, "walk of the best [s]")
             ->check(kFinite & CLI::Range(0.5, 3600.0))
             ->capture_default_str();
+        app.add_option("--write-params", write_params,
+                       "write the chosen values into this parameter file");
       },
       [&](Experiment& e) {
+        WalkCriteria crit;
         if (e.quick) {
           evaluations = 4;
           eval_duration = 1.0;
           verify_duration = 1.0;
+          n_finalists = 1;
+          crit.robust_duration_s = 1.0;
         }
         const auto t0 = std::chrono::steady_clock::now();
         Rng rng{static_cast<uint64_t>(seed)};
         std::vector<Evaluation> all, batch(1);
         // candidate 0 is the centre of the box (not the file's values, which this search
         // produced: the search must not depend on its own result)
-        for (const auto& d : kBox) batch[0].x.push_back(0.5 * (d.lo + d.hi));
+        for (const auto& d : kBox)
+          batch[0].x.push_back(d.log ? std::sqrt(d.lo * d.hi) : 0.5 * (d.lo + d.hi));
         const int n1 = std::max(1, evaluations / 3), batch_size = 8;
         while (int(all.size()) < evaluations) {
           const bool explore = int(all.size()) < n1;
@@ -146,93 +221,157 @@ int main(int argc, char** argv) {
             Evaluation c;
             c.phase = explore || !best ? 1 : 2;
             for (size_t i = 0; i < kBox.size(); ++i) {
-              const double lo = kBox[i].lo, hi = kBox[i].hi;
+              const Dim& d = kBox[i];
+              const double lo = d.log ? std::log(d.lo) : d.lo, hi = d.log ? std::log(d.hi) : d.hi;
+              const double b = d.log ? std::log(best ? best->x[i] : d.lo) : (best ? best->x[i] : 0);
               const double v = c.phase == 1 ? lo + (hi - lo) * rng.uniform()
-                                            : best->x[i] + 0.07 * (hi - lo) * rng.normal();
-              c.x.push_back(std::clamp(v, lo, hi));
+                                            : b + 0.07 * (hi - lo) * rng.normal();
+              const double w = std::clamp(v, lo, hi);
+              c.x.push_back(d.log ? std::exp(w) : w);
             }
             batch.push_back(std::move(c));
           }
-          evaluateAll(e.params, batch, eval_duration, threads);
+          evaluateAll(e.params, batch, eval_duration, threads, crit);
           for (auto& c : batch) all.push_back(std::move(c));
           batch.clear();
           double top = 0;
           for (const auto& a : all) top = std::max(top, a.score);
           e.say(fmt::format("{}/{} candidates, best score {:.4f}", all.size(), evaluations, top));
         }
-        const double search_s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
         std::vector<std::string> cols = {"evaluation", "phase"};
         for (const auto& d : kBox) cols.push_back(d.key);
-        for (const char* c :
-             {"score", "completed", "t_end", "speed_mps", "flight_fraction", "lateral_drift_m",
-              "distance_m", "max_abs_trunk_roll_deg", "stride_period_s"})
-          cols.push_back(c);
+        const std::vector<const char*> measures = {
+            "score",          "completed",     "t_end",       "speed_mps",
+            "flight_percent", "drift_percent", "hops",        "scuffs",
+            "slide_percent",  "clearance_mm",  "duty_factor", "stride_length_m"};
+        for (const char* c : measures) cols.push_back(c);
+        auto measureRow = [&](const WalkResult& r, double score) {
+          const auto& g = r.gait;
+          const auto& f = g.footfall;
+          return std::vector<double>{
+              score,
+              double(r.outcome == Outcome::kCompleted),
+              r.t_end,
+              g.speed_mps,
+              100 * g.flight_fraction,
+              g.half_distance_m > 0 ? 100 * g.half_drift_m / g.half_distance_m : NAN,
+              double(f.hops),
+              double(f.scuffs),
+              f.stride_length > 0 ? 100 * f.slide_p90 / f.stride_length : NAN,
+              1000 * f.clearance_p10,
+              f.duty_factor,
+              f.stride_length};
+        };
         CsvTable table(cols);
         for (size_t i = 0; i < all.size(); ++i) {
-          const auto& a = all[i];
-          std::vector<double> row = {double(i), double(a.phase)};
-          row.insert(row.end(), a.x.begin(), a.x.end());
-          const auto& g = a.result.gait;
-          for (double v : {a.score, double(a.result.outcome == Outcome::kCompleted), a.result.t_end,
-                           g.speed_mps, g.flight_fraction, g.lateral_drift_m, g.distance_m,
-                           g.max_abs_roll_rad * 180 / M_PI, g.stride_period_s})
-            row.push_back(v);
+          std::vector<double> row = {double(i), double(all[i].phase)};
+          row.insert(row.end(), all[i].x.begin(), all[i].x.end());
+          for (double v : measureRow(all[i].result, all[i].score)) row.push_back(v);
           table.addRow(row);
         }
         e.writeTable("search-walk.csv", table);
 
-        // the ten best, walked for the verification duration; the first that walks is chosen
+        // the finalists at every friction of the robustness criterion, then the verification
         std::vector<size_t> order(all.size());
         for (size_t i = 0; i < order.size(); ++i) order[i] = i;
         std::stable_sort(order.begin(), order.end(),
                          [&](size_t a, size_t b) { return all[a].score > all[b].score; });
-        std::vector<Evaluation> finalists;
-        for (size_t i = 0; i < std::min<size_t>(10, order.size()); ++i)
-          finalists.push_back(all[order[i]]);
-        evaluateAll(e.params, finalists, verify_duration, threads);
-        size_t pick = 0;
-        for (size_t i = 0; i < finalists.size(); ++i) {
-          const auto& r = finalists[i].result;
-          const bool ok = calcWalkVerdict(r.gait, r.outcome == Outcome::kCompleted).walks();
-          e.say(fmt::format(
-              "finalist {} (candidate {}, search score {:.4f}): {} s: {}, score "
-              "{:.4f} ({} at {:.1f} s)",
-              i, order[i], all[order[i]].score, verify_duration, ok ? "walks" : "does not walk",
-              finalists[i].score, outcomeName(r.outcome), r.t_end));
-          if (ok) {
-            pick = i;
-            break;
-          }
+        order.resize(std::min<size_t>(order.size(), n_finalists));
+        const size_t n_mu = crit.robust_mu.size();
+        std::vector<RobustRun> robust(order.size() * n_mu);
+        const WalkCriteria rc = robustCriteria();
+        runParallel(robust.size(), threads, [&](size_t k) {
+          RobustRun& rr = robust[k];
+          rr.mu = crit.robust_mu[k % n_mu];
+          rr.result = walkCandidate(applyCandidate(e.params, all[order[k / n_mu]].x, rr.mu),
+                                    crit.robust_duration_s);
+          const bool done = rr.result.outcome == Outcome::kCompleted;
+          rr.score = calcWalkScore(rr.result.gait, done, rr.result.t_end, crit.robust_duration_s, rc);
+          rr.walks = calcWalkVerdict(rr.result.gait, done, rc).walks();
+        });
+        std::vector<std::string> rcols = {"finalist", "evaluation", "mu"};
+        for (const char* c : measures) rcols.push_back(c);
+        rcols.push_back("walks");
+        CsvTable rtable(rcols);
+        std::vector<double> worst(order.size(), 1e9);  // the lowest score over the frictions
+        std::vector<bool> all_walk(order.size(), true);
+        for (size_t k = 0; k < robust.size(); ++k) {
+          const size_t f = k / n_mu;
+          std::vector<double> row = {double(f), double(order[f]), robust[k].mu};
+          for (double v : measureRow(robust[k].result, robust[k].score)) row.push_back(v);
+          row.push_back(robust[k].walks);
+          rtable.addRow(row);
+          worst[f] = std::min(worst[f], robust[k].score);
+          all_walk[f] = all_walk[f] && robust[k].walks;
+        }
+        e.writeTable("search-walk-robust.csv", rtable);
+
+        // the first robust finalist that also walks the verification; else the most robust
+        long pick = -1;
+        WalkResult verified;
+        for (size_t f = 0; f < order.size() && pick < 0; ++f) {
+          if (!all_walk[f]) continue;
+          verified = walkCandidate(applyCandidate(e.params, all[order[f]].x), verify_duration);
+          const bool ok =
+              calcWalkVerdict(verified.gait, verified.outcome == Outcome::kCompleted, crit).walks();
+          e.say(fmt::format("finalist {} (candidate {}): robust; {} s verification: {}", f,
+                            order[f], verify_duration, ok ? "walks" : "does not walk"));
+          if (ok) pick = long(f);
+        }
+        const bool found = pick >= 0;
+        if (!found) {
+          pick = 0;
+          for (size_t f = 1; f < order.size(); ++f)
+            if (worst[f] > worst[pick]) pick = long(f);
+          verified = walkCandidate(applyCandidate(e.params, all[order[pick]].x), verify_duration);
         }
         const size_t best = order[pick];
+        const double search_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const WalkVerdict v =
+            calcWalkVerdict(verified.gait, verified.outcome == Outcome::kCompleted, crit);
+        const std::string run = fmt::format(
+            "seed {}, {} candidates of {} s, {} finalists at mu = 0.6/1.0/1.5/2.0, {:.0f} s on "
+            "{} threads: candidate {} (score {:.4f}, lowest robust score {:.4f}) {}; {} s at "
+            "the file's friction: {}",
+            seed, all.size(), eval_duration, order.size(), search_s, threads, best,
+            all[best].score, worst[pick],
+            found ? "meets the criteria at every friction" : "is the most robust, NOT a walk",
+            verify_duration, v.walks() ? "walks" : "fails " + v.failed());
         const Params best_p = applyCandidate(e.params, all[best].x);
-        const WalkResult& r = finalists[pick].result;
-        const bool completed = r.outcome == Outcome::kCompleted;
-        const WalkVerdict v = calcWalkVerdict(r.gait, completed);
-        const std::string note = fmt::format(
-            "search_walk: seed {}, {} candidates of {} s, {:.0f} s on {} threads; chosen: "
-            "candidate {} (search score {:.4f}, {} s score {:.4f})\n{} s verification: {} at "
-            "{:.2f} s, speed "
-            "{:.3f} m/s, flight {:.2f} %, drift {:.1f} % of {:.2f} m, max roll {:.1f} deg: {}",
-            seed, all.size(), eval_duration, search_s, threads, best, all[best].score,
-            verify_duration, finalists[pick].score, verify_duration, outcomeName(r.outcome),
-            r.t_end, r.gait.speed_mps, 100 * r.gait.flight_fraction,
-            r.gait.distance_m > 0 ? 100 * r.gait.lateral_drift_m / r.gait.distance_m : 0.0,
-            r.gait.distance_m, r.gait.max_abs_roll_rad * 180 / M_PI,
-            v.walks() ? "walks" : "does not meet the walking criteria");
         writeTextFile(e.dataPath("search-walk-best.toml"),
-                      formatParams(best_p, e.provenance.header("search-walk-best.toml") + note));
-        e.say(note);
-        for (size_t i = 0; i < kBox.size(); ++i)
-          e.say(fmt::format("  {} = {:.6g}", kBox[i].key, all[best].x[i]));
+                      formatParams(best_p, e.provenance.header("search-walk-best.toml") + run));
+        e.say(run);
+        for (const auto& set : candidateSets(all[best].x)) e.say("  " + set);
+        if (!write_params.empty()) {
+          if (!found) {
+            e.say(write_params + " left alone: no candidate meets the criteria");
+          } else {
+            std::map<std::string, RewriteValue> values;
+            const auto sets = candidateSets(all[best].x);
+            for (size_t i = 0; i < sets.size(); ++i) {
+              const auto eq = sets[i].find('=');
+              const char* unit = i < kBox.size() ? kBox[i].unit : "deg";
+              values[sets[i].substr(0, eq)] = {
+                  sets[i].substr(eq + 1),
+                  fmt::format("{}chosen: search_walk (seed {})",
+                              *unit ? fmt::format("[{}] ", unit) : "", seed)};
+            }
+            writeTextFile(write_params,
+                          rewriteParamText(readTextFile(write_params), values, "# search_walk:",
+                                           run));
+            e.say("wrote the chosen values into " + write_params);
+          }
+        }
 
         const std::string file = gpQuote(e.dataPath("search-walk.csv"));
         e.render({"search-walk",
-                  fmt::format("set xlabel 'candidate'\nset ylabel 'score (< 1: fell at "
-                              "score x duration; > 1: completed; >= 2: meets every criterion)'\n"
-                              "set yrange [0:3.05]\nset key bottom right\n"
+                  fmt::format("set xlabel 'candidate'\nset ylabel 'score'\n"
+                              "set label 1 '< 1: fell (score x duration); 1-2: completed, misses "
+                              "a criterion; >= 2: meets every criterion' at graph 0.02, graph "
+                              "0.95 font ',9'\n"
+                              "set yrange [0:3.2]\nset key bottom right\n"
                               "plot {0} using \"evaluation\":(column(\"phase\") == 1 ? "
                               "column(\"score\") : 1/0) with points ls 1 pt 7 ps 0.5 title "
                               "'phase 1: uniform', {0} using \"evaluation\":(column(\"phase\") "

@@ -60,16 +60,17 @@ Controller::Output Controller::update(const RobotSample& s) {
   out.theta_hat = CpgNetwork::calcThetaHat(x_);
   out.theta_ref = calcJointReferences(p_.torque, p_.limits, out.theta_hat);
   const TorqueParams& tq = p_.torque;
+  const double g = tq.gain_scale;  // A13
   for (int i = 0; i < 4; ++i) {
     const int j = kOscJoint[i];
     const bool hip = i == kLeftHip || i == kRightHip;
     if (hip) {
-      out.tau[j] = calcPdTorque(tq.kp_h, tq.kd_h, out.theta_ref[i], s.q[j], s.qd[j]);  // eq. 6
+      out.tau[j] = calcPdTorque(g * tq.kp_h, g * tq.kd_h, out.theta_ref[i], s.q[j], s.qd[j]);  // eq. 6
     } else if (!tq.knee_from_hip) {
-      out.tau[j] = calcPdTorque(tq.kp_k, tq.kd_k, out.theta_ref[i], s.q[j], s.qd[j]);  // eq. 7
+      out.tau[j] = calcPdTorque(g * tq.kp_k, g * tq.kd_k, out.theta_ref[i], s.q[j], s.qd[j]);  // eq. 7
     } else {  // eq. 7 as printed: the hip's reference, angle and rate (A2)
       const int h = kOscJoint[i - 1];
-      out.tau[j] = calcPdTorque(tq.kp_k, tq.kd_k, out.theta_ref[i - 1], s.q[h], s.qd[h]);
+      out.tau[j] = calcPdTorque(g * tq.kp_k, g * tq.kd_k, out.theta_ref[i - 1], s.q[h], s.qd[h]);
     }
   }
   for (int side : {kLeft, kRight}) {

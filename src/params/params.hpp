@@ -71,6 +71,7 @@ struct TorqueParams {
   double output_scale =
       0.120373;  // rad of reference per unit of y_e - y_f [rad], 1 = eqs. 8-9; search_walk
   bool knee_from_hip = false;  // eq. 7 as printed: the hip's terms drive the knee (A2)
+  double gain_scale = 1.0;     // all four gains above times this [-], 1 = as printed (A13)
 };
 
 // which ankle joint the posture controller of eq. 10 acts on (A4)
@@ -143,9 +144,9 @@ enum class FrictionModel {
 struct GroundParams {
   double stiffness = 40000.0;   // normal spring [N/m], Sec. IV
   double damping = 100.0;       // normal damper [N s/m], Sec. IV
-  double mu = 0.8;              // friction coefficient [-], chosen
+  double mu = 1.0;              // friction coefficient [-], chosen
   double slip_velocity = 0.01;  // velocity at which friction saturates [m/s], chosen
-  FrictionModel friction = FrictionModel::kRegularised;  // A12, chosen
+  FrictionModel friction = FrictionModel::kSpring;  // A12, chosen
   double tangential_stiffness = 40000.0;  // spring to the touchdown point [N/m], A12
   double tangential_damping = 100.0;      // its damper [N s/m], A12
 };
