@@ -7,8 +7,9 @@
 // the sole flat). Everything else stays as in the parameter file (Tables I-II and Sec. III-IV
 // as printed). Phase 1 draws candidates uniformly in the box below (the gain scale
 // log-uniformly); phase 2 perturbs the best so far (Gaussian, 7 % of each range) in batches.
-// Each candidate walks `--eval-duration` s from standing; calcWalkScore (gait/criteria.hpp)
-// ranks it. The best `--finalists` are then walked at every friction of the robustness
+// Each candidate walks `--eval-duration` s from standing at each friction of `--eval-mu`
+// (default 0.6 and 1.0: where feet slide first, and the main walk's); calcWalkScore
+// (gait/criteria.hpp) ranks it by the lower of the two. The best `--finalists` are then walked at every friction of the robustness
 // criterion (WalkCriteria::robust_mu, 20 s each) and, if they meet the criteria at all of them,
 // for `--verify-duration` s at the file's friction; the first that passes both is chosen.
 //
@@ -20,6 +21,7 @@
 // with the note of the run; without a candidate that passes, FILE is left alone.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <atomic>
 #include <exception>
@@ -50,14 +52,15 @@ struct Dim {
 // the search box (file units); it holds the paper's literal readings (feedback from 0, output
 // and gain scales up to 1)
 const std::vector<Dim> kBox = {
-    {"feedback.k_h", 0.0, 10.0, false, "1/rad"},
-    {"feedback.k_k", 0.0, 10.0, false, "1/rad"},
+    {"feedback.k_h", 0.0, 20.0, false, "1/rad"},
+    {"feedback.k_k", 0.0, 20.0, false, "1/rad"},
     {"torque.output_scale", 0.05, 1.0, false, "rad"},
+    {"torque.knee_scale_ratio", 0.5, 4.0, false, ""},
     {"torque.gain_scale", 0.02, 1.0, true, ""},
-    {"ankle.kp1", 2.0, 60.0, false, "N m/rad"},
+    {"ankle.kp1", 2.0, 120.0, false, "N m/rad"},
     {"ankle.kd", 0.1, 5.0, false, "N m s/rad"},
     {"ankle.kp2", 0.0, 30.0, false, "N m/rad"},
-    {"ankle.kd2", 0.0, 3.0, false, "N m s/rad"},
+    {"ankle.kd2", 0.0, 4.0, false, "N m s/rad"},
     {"lateral.kp_hip", 5.0, 60.0, false, "N m/rad"},
     {"lateral.kd_hip", 0.1, 3.0, false, "N m s/rad"},
     {"lateral.kp_ankle", 2.0, 30.0, false, "N m/rad"},
@@ -143,13 +146,21 @@ WalkResult walkCandidate(const Params& p, double duration) {
   return r;
 }
 
+// each candidate walks at every friction of `mus`; its score is the lowest, its result that walk's
 void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double duration, int threads,
-                 const WalkCriteria& c = {}) {
+                 const WalkCriteria& c, const std::vector<double>& mus) {
   runParallel(batch.size(), threads, [&](size_t i) {
     Evaluation& e = batch[i];
-    e.result = walkCandidate(applyCandidate(base, e.x), duration);
-    e.score = calcWalkScore(e.result.gait, e.result.outcome == Outcome::kCompleted, e.result.t_end,
-                            duration, c);
+    e.score = 1e9;
+    for (double mu : mus) {
+      WalkResult r = walkCandidate(applyCandidate(base, e.x, mu), duration);
+      const double score =
+          calcWalkScore(r.gait, r.outcome == Outcome::kCompleted, r.t_end, duration, c);
+      if (score < e.score) {
+        e.score = score;
+        e.result = std::move(r);
+      }
+    }
   });
 }
 
@@ -173,6 +184,7 @@ int main(int argc, char** argv) {
   int evaluations = 480, seed = 1, threads = 2, n_finalists = 16;
   double eval_duration = 20.0, verify_duration = 60.0;
   std::string write_params;
+  std::vector<double> eval_mu = {0.6, 1.0};
   return runExperiment(
       argc, argv, "search_walk", "seeded search for the values the paper does not give",
       [&](CLI::App& app) {
@@ -191,6 +203,11 @@ int main(int argc, char** argv) {
             ->capture_default_str();
         app.add_option("--verify-duration", verify_duration, "walk of the best [s]")
             ->check(kFinite & CLI::Range(0.5, 3600.0))
+            ->capture_default_str();
+        app.add_option("--eval-mu", eval_mu,
+                       "frictions of each candidate's walks; its score is the lowest")
+            ->check(kFinite & CLI::Range(0.01, 10.0))
+            ->delimiter(',')
             ->capture_default_str();
         app.add_option("--write-params", write_params,
                        "write the chosen values into this parameter file");
@@ -231,7 +248,7 @@ int main(int argc, char** argv) {
             }
             batch.push_back(std::move(c));
           }
-          evaluateAll(e.params, batch, eval_duration, threads, crit);
+          evaluateAll(e.params, batch, eval_duration, threads, crit, eval_mu);
           for (auto& c : batch) all.push_back(std::move(c));
           batch.clear();
           double top = 0;
@@ -281,6 +298,7 @@ int main(int argc, char** argv) {
         const size_t n_mu = crit.robust_mu.size();
         std::vector<RobustRun> robust(order.size() * n_mu);
         const WalkCriteria rc = robustCriteria();
+        e.say(fmt::format("robustness: {} finalists at {} frictions", order.size(), n_mu));
         runParallel(robust.size(), threads, [&](size_t k) {
           RobustRun& rr = robust[k];
           rr.mu = crit.robust_mu[k % n_mu];
@@ -333,9 +351,10 @@ int main(int argc, char** argv) {
             calcWalkVerdict(verified.gait, verified.outcome == Outcome::kCompleted, crit);
         const std::string run = fmt::format(
             "seed {}, {} candidates of {} s, {} finalists at mu = 0.6/1.0/1.5/2.0, {:.0f} s on "
-            "{} threads: candidate {} (score {:.4f}, lowest robust score {:.4f}) {}; {} s at "
+            "{} threads, candidates at mu = {}: candidate {} (score {:.4f}, lowest robust score {:.4f}) {}; {} s at "
             "the file's friction: {}",
-            seed, all.size(), eval_duration, order.size(), search_s, threads, best,
+            seed, all.size(), eval_duration, order.size(), search_s, threads,
+            fmt::join(eval_mu, "/"), best,
             all[best].score, worst[pick],
             found ? "meets the criteria at every friction" : "is the most robust, NOT a walk",
             verify_duration, v.walks() ? "walks" : "fails " + v.failed());

@@ -67,3 +67,21 @@ TEST_CASE("the literal output scale falls, and the fall is a result with a compl
   // the log runs up to the fall, one row per sample
   CHECK(r.log.rows() == size_t(std::lround(r.t_end / p.sim.ts)) + 1);
 }
+
+TEST_CASE("the parameter file's walk meets the criteria at every friction of the robustness check") {
+  const WalkCriteria c;
+  WalkCriteria robust = c;
+  robust.max_slide_ratio = c.robust_slide_ratio;  // <= 10 % of the stride away from mu = 1
+  for (double mu : c.robust_mu) {
+    Params p;
+    p.ground.mu = mu;
+    const WalkResult r = walk(p, c.robust_duration_s, 1.0);
+    const WalkVerdict v = calcWalkVerdict(r.gait, r.outcome == Outcome::kCompleted, robust);
+    INFO("mu = " << mu << ": " << outcomeName(r.outcome) << " at " << r.t_end << " s");
+    CHECK(v.completed);
+    for (const auto& k : v.checks) {
+      INFO(k.text);
+      CHECK(k.pass);
+    }
+  }
+}

@@ -17,7 +17,8 @@ std::array<double, 4> calcJointReferences(const TorqueParams& t, const LimitPara
   const bool clip = lim.mode == LimitMode::kReference || lim.mode == LimitMode::kBoth;
   std::array<double, 4> ref;
   for (int i = 0; i < 4; ++i) {
-    ref[i] = t.output_scale * theta_hat[i];  // eqs. 8-9
+    const bool knee = i == kLeftKnee || i == kRightKnee;
+    ref[i] = t.output_scale * (knee ? t.knee_scale_ratio : 1.0) * theta_hat[i];  // eqs. 8-9
     if (!clip) continue;
     if (i == kLeftHip || i == kRightHip)
       ref[i] = std::clamp(ref[i], -lim.hip, lim.hip);

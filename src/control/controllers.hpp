@@ -2,7 +2,8 @@
 // The controllers of Sec. III, as pure functions of one sample, and the Controller that runs
 // them with the CPG in the loop of Sec. IV.
 //
-//   eqs. 8-9   theta_ref = s (y_e - y_f), s = torque.output_scale (1 as printed, A7), then
+//   eqs. 8-9   theta_ref = s (y_e - y_f), s = torque.output_scale (1 as printed, A7) at the
+//              hips and s torque.knee_scale_ratio at the knees (1: the same scale), then
 //              clipped to the Sec. III-E limits (hip +-limits.hip, knee 0..limits.knee) when
 //              limits.mode is reference or both
 //   eq. 6      tau_h = kp_h (theta_ref_h - theta_h) + kd_h (0 - dtheta_h)

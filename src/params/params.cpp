@@ -278,6 +278,8 @@ std::vector<ParamSpec> describeParams(Params& p) {
   l.real("torque.kd_k", t.kd_k, 0.0, 1e3, "N m s/rad", "eq. 7, Sec. III-B");
   l.positive("torque.output_scale", t.output_scale, 10.0, "rad",
              "eqs. 8-9: reference per unit NO output; 1 = as printed");
+  l.positive("torque.knee_scale_ratio", t.knee_scale_ratio, 10.0, "",
+             "A7: the knees' output scale over the hips'; 1 = one scale for all");
   l.positive("torque.gain_scale", t.gain_scale, 10.0, "",
              "A13: the printed kp_h, kd_h, kp_k, kd_k times this; 1 = as printed");
   l.boolean("torque.knee_from_hip", t.knee_from_hip,

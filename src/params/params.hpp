@@ -70,6 +70,7 @@ struct TorqueParams {
   double kd_k = 0.5;    // knee derivative gain [N m s/rad], Sec. III-B
   double output_scale =
       0.120373;  // rad of reference per unit of y_e - y_f [rad], 1 = eqs. 8-9; search_walk
+  double knee_scale_ratio = 1.0;  // knee's output scale / the hip's [-], 1 = one scale (A7)
   bool knee_from_hip = false;  // eq. 7 as printed: the hip's terms drive the knee (A2)
   double gain_scale = 1.0;     // all four gains above times this [-], 1 = as printed (A13)
 };
