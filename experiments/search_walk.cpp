@@ -8,8 +8,7 @@
 // as printed). Phase 1 draws candidates uniformly in the box below (the gain scale
 // log-uniformly); phase 2 perturbs the best so far (Gaussian, 7 % of each range) in batches.
 // Each candidate walks `--eval-duration` s from standing at each friction of `--eval-mu`
-// (default 0.6 and 1.0: where feet slide first, and the main walk's); calcWalkScore
-// (gait/criteria.hpp) ranks it by the lower of the two. The best `--finalists` are then walked at every friction of the robustness
+// (default 1.0, the main walk's); calcWalkScore (gait/criteria.hpp) ranks it by the lowest. The best `--finalists` are then walked at every friction of the robustness
 // criterion (WalkCriteria::robust_mu, 20 s each) and, if they meet the criteria at all of them,
 // for `--verify-duration` s at the file's friction; the first that passes both is chosen.
 //
@@ -18,7 +17,8 @@
 // data/search-walk-best.toml    the chosen (or, when none passes, the best) candidate
 // figures/search-walk.pdf|png   score against evaluation
 // --write-params FILE writes the chosen values into FILE (make search: data/params/paper.toml)
-// with the note of the run; without a candidate that passes, FILE is left alone.
+// with the note of the run, which says whether the candidate meets the criteria at every
+// friction; without such a candidate it is the one that meets them at the most frictions.
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -52,15 +52,14 @@ struct Dim {
 // the search box (file units); it holds the paper's literal readings (feedback from 0, output
 // and gain scales up to 1)
 const std::vector<Dim> kBox = {
-    {"feedback.k_h", 0.0, 20.0, false, "1/rad"},
-    {"feedback.k_k", 0.0, 20.0, false, "1/rad"},
+    {"feedback.k_h", 0.0, 10.0, false, "1/rad"},
+    {"feedback.k_k", 0.0, 10.0, false, "1/rad"},
     {"torque.output_scale", 0.05, 1.0, false, "rad"},
-    {"torque.knee_scale_ratio", 0.5, 4.0, false, ""},
     {"torque.gain_scale", 0.02, 1.0, true, ""},
-    {"ankle.kp1", 2.0, 120.0, false, "N m/rad"},
+    {"ankle.kp1", 2.0, 60.0, false, "N m/rad"},
     {"ankle.kd", 0.1, 5.0, false, "N m s/rad"},
     {"ankle.kp2", 0.0, 30.0, false, "N m/rad"},
-    {"ankle.kd2", 0.0, 4.0, false, "N m s/rad"},
+    {"ankle.kd2", 0.0, 3.0, false, "N m s/rad"},
     {"lateral.kp_hip", 5.0, 60.0, false, "N m/rad"},
     {"lateral.kd_hip", 0.1, 3.0, false, "N m s/rad"},
     {"lateral.kp_ankle", 2.0, 30.0, false, "N m/rad"},
@@ -184,7 +183,7 @@ int main(int argc, char** argv) {
   int evaluations = 480, seed = 1, threads = 2, n_finalists = 16;
   double eval_duration = 20.0, verify_duration = 60.0;
   std::string write_params;
-  std::vector<double> eval_mu = {0.6, 1.0};
+  std::vector<double> eval_mu = {1.0};
   return runExperiment(
       argc, argv, "search_walk", "seeded search for the values the paper does not give",
       [&](CLI::App& app) {
@@ -338,10 +337,15 @@ int main(int argc, char** argv) {
           if (ok) pick = long(f);
         }
         const bool found = pick >= 0;
+        // without a robust walk: the finalist that walks at the most frictions, then the one
+        // whose worst friction scores highest
+        std::vector<int> n_walk(order.size(), 0);
+        for (size_t k = 0; k < robust.size(); ++k) n_walk[k / n_mu] += robust[k].walks;
         if (!found) {
           pick = 0;
           for (size_t f = 1; f < order.size(); ++f)
-            if (worst[f] > worst[pick]) pick = long(f);
+            if (n_walk[f] > n_walk[pick] || (n_walk[f] == n_walk[pick] && worst[f] > worst[pick]))
+              pick = long(f);
           verified = walkCandidate(applyCandidate(e.params, all[order[pick]].x), verify_duration);
         }
         const size_t best = order[pick];
@@ -351,12 +355,14 @@ int main(int argc, char** argv) {
             calcWalkVerdict(verified.gait, verified.outcome == Outcome::kCompleted, crit);
         const std::string run = fmt::format(
             "seed {}, {} candidates of {} s, {} finalists at mu = 0.6/1.0/1.5/2.0, {:.0f} s on "
-            "{} threads, candidates at mu = {}: candidate {} (score {:.4f}, lowest robust score {:.4f}) {}; {} s at "
-            "the file's friction: {}",
+            "{} threads, candidates at mu = {}: candidate {} (score {:.4f}, lowest robust score "
+            "{:.4f}) {}; {} s at the file's friction: {}",
             seed, all.size(), eval_duration, order.size(), search_s, threads,
             fmt::join(eval_mu, "/"), best,
             all[best].score, worst[pick],
-            found ? "meets the criteria at every friction" : "is the most robust, NOT a walk",
+            found ? "meets the criteria at every friction"
+                  : fmt::format("meets the criteria at {} of {} frictions only (NOT robust)",
+                                n_walk[pick], n_mu),
             verify_duration, v.walks() ? "walks" : "fails " + v.failed());
         const Params best_p = applyCandidate(e.params, all[best].x);
         writeTextFile(e.dataPath("search-walk-best.toml"),
@@ -364,9 +370,7 @@ int main(int argc, char** argv) {
         e.say(run);
         for (const auto& set : candidateSets(all[best].x)) e.say("  " + set);
         if (!write_params.empty()) {
-          if (!found) {
-            e.say(write_params + " left alone: no candidate meets the criteria");
-          } else {
+          {  // written whether or not it is robust: the run line says which
             std::map<std::string, RewriteValue> values;
             const auto sets = candidateSets(all[best].x);
             for (size_t i = 0; i < sets.size(); ++i) {
