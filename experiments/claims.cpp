@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
                       "# Claims of the paper and their verdicts\n\n" + tally + ".\n\n" +
                           "**The rule.** " + kVerdictRule + "\n\n" +
                           "**Robustness.** Every verdict is recomputed with each analysis "
-                          "threshold it may depend on (ankle.contact_force, analysis.min_swing, "
+                          "threshold it may depend on (analysis.contact_force, analysis.max_gap, analysis.min_swing, "
                           "analysis.min_stance, analysis.stride_tolerance) moved by -25, -12.5, "
                           "+12.5 and +25 %: the main walk is re-analysed, the variant walks are "
                           "taken as run. The last column gives the nearest flip on each side.\n\n" +

@@ -23,6 +23,7 @@
 
 
 #include "gait/cadence.hpp"
+#include "gait/criteria.hpp"
 #include "gait/gait.hpp"
 #include "app/parallel.hpp"
 #include "harness.hpp"
@@ -54,7 +55,9 @@ const std::vector<Panel> kPanels = {
       "u0-12", "u0-12-paper-limits-off"}},
     {"ablations (C6, C8, C11)",
      {"no-feedback", "no-ankle-controller", "no-cross-inhibition", "no-lateral-pd"}},
-    {"friction (A11)", {"friction-1.5", "friction-3"}},
+    {"friction (A11, A12)",
+     {"friction-0.6", "friction-1.5", "friction-2", "friction-3", "friction-regularised"}},
+    {"readings of issue 8 (A13-A15)", {"gains-as-printed", "trunk-inertia-box", "standing-straight"}},
 };
 const std::string kReference = "paper-toml";
 

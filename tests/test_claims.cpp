@@ -37,6 +37,12 @@ double footForce(const LogShape& s, double t, double start) {
   return u < 0.46 * s.T / 0.6 && !bounce ? 10.0 : 0.0;
 }
 
+// marks one walking criterion as failed
+void failCheck(WalkVerdict& v, const std::string& name) {
+  for (auto& c : v.checks)
+    if (c.name == name) c.pass = false;
+}
+
 DataTable makeLog(const Params& p, const LogShape& s) {
   std::vector<std::string> cols = {"t"};
   const char* osc[] = {"lh", "lk", "rh", "rk"};
@@ -51,7 +57,8 @@ DataTable makeLog(const Params& p, const LogShape& s) {
     for (const char* j : rest)
       for (const char* v : {"qd_", "tau_"}) cols.push_back(v + std::string(j));
     for (const char* c : {"trunk_x", "trunk_y", "trunk_z", "trunk_pitch", "trunk_roll", "trunk_yaw",
-                          "fn_l", "fn_r", "slip_l", "slip_r"})
+                          "fn_l", "fn_r", "slip_l", "slip_r", "sole_z_l", "sole_z_r",
+                          "p_l_ankle_x", "p_r_ankle_x", "p_l_ankle_y", "p_r_ankle_y"})
       cols.push_back(c);
   }
   CsvTable log(cols);
@@ -89,7 +96,12 @@ DataTable makeLog(const Params& p, const LogShape& s) {
       for (int j = 0; j < 8; ++j) row.push_back(0.0);
       for (double v :
            {0.2 * t, 0.0, 0.5, 0.0, 0.0, 0.0, footForce(s, t, 0.0), footForce(s, t, s.T / 2), 0.0,
-            0.0})
+            0.0,
+            // a loaded sole is at the ground, a swinging one 20 mm above it; each foot moves on
+            // by one stride of 0.2 T m per cycle
+            footForce(s, t, 0.0) > 0 ? -1e-4 : 0.02, footForce(s, t, s.T / 2) > 0 ? -1e-4 : 0.02,
+            0.2 * s.T * std::floor(t / s.T), 0.2 * s.T * std::floor(t / s.T + 0.5), 0.03,
+            -0.03})
         row.push_back(v);
     }
     log.addRow(row);
@@ -135,12 +147,22 @@ ClaimContext baseContext(const DataTable& log) {
   for (int k = 0; 0.3 + k * T / 2 < 20.0; ++k)
     c.gait.touchdowns.push_back({0.3 + k * T / 2, k % 2, k >= 2 ? T : 0.0});
   c.gait.steps = int(c.gait.touchdowns.size());
+  c.gait.half_distance_m = 2.0;  // planted: one contact per stance, no slide, 15 mm clearance
+  c.gait.half_drift_m = 0.05;
+  c.gait.footfall.stances = 32;
+  c.gait.footfall.max_contacts = 1;
+  c.gait.footfall.stride_length = 0.12;
+  c.gait.footfall.slide_p90 = 0.002;
+  c.gait.footfall.clearance_p10 = 0.015;
+  c.gait.footfall.duty_factor = 0.55;
   c.criteria = calcWalkVerdict(c.gait, true);
   c.cpg_alone.periods = std::vector<double>(20, 0.878);
   for (const char* fell : {"no-ankle-controller", "no-feedback", "no-lateral-pd", "no-joint-limits",
                            "no-knee-stop", "paper-limits-off"})
     c.variants[fell] = outcome(fell, "fell", 2.0, false);
   c.variants["paper-toml"] = outcome("paper-toml", "completed", 30.0, true);
+  for (const char* f : {"friction-0.6", "friction-1.5", "friction-2"})
+    c.variants[f] = outcome(f, "completed", 30.0, true);
   // the limits engage and keep the robot up at the literal scale
   c.variants["literal-scale"] = outcome("literal-scale", "completed", 30.0, true, 5.0);
   c.variants["literal-scale-paper-limits-off"] =
@@ -210,7 +232,15 @@ TEST_CASE("C1: reproduced, partly (completes, misses a criterion), not (falls)")
   c.gait.speed_mps = -0.01;  // backwards
   c.criteria = calcWalkVerdict(c.gait, true);
   CHECK(verdictOf(c, "C1") == Verdict::kPartly);
-  CHECK_THAT(run(c, "C1").why, Catch::Contains("too slow or backwards"));
+  CHECK_THAT(run(c, "C1").why, Catch::Contains("speed -0.010 m/s >= 0.1 m/s"));
+  c = baseContext(baseLog());  // planted at mu = 1 but sliding at mu = 0.6: partly
+  c.variants["friction-0.6"] = outcome("friction-0.6", "completed", 30.0, false);
+  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
+  CHECK_THAT(run(c, "C1").why, Catch::Contains("friction-0.6"));
+  c = baseContext(baseLog());  // a skate: the loaded feet slide a fifth of the stride
+  c.gait.footfall.slide_p90 = 0.025;
+  c.criteria = calcWalkVerdict(c.gait, true);
+  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
   c.main = outcome("main", "fell", 3.2, false);
   c.criteria = calcWalkVerdict(c.gait, false);
   CHECK(verdictOf(c, "C1") == Verdict::kNotReproduced);
@@ -227,7 +257,7 @@ TEST_CASE("C2: entrained by step 4 reproduced, by 8 partly, later or never not")
   c.gait.entrainment_step = -1;
   CHECK(verdictOf(c, "C2") == Verdict::kNotReproduced);
   c.gait.entrainment_step = 3;  // entrained but not walking: partly
-  c.criteria.fast_enough = false;
+  failCheck(c.criteria, "speed");
   CHECK(verdictOf(c, "C2") == Verdict::kPartly);
 }
 
@@ -290,7 +320,7 @@ TEST_CASE("C6, C8: a part is needed when the walk without it fails while the mai
     c.variants[v] = outcome(v, "completed", 30.0, true);
     CHECK(verdictOf(c, id) == Verdict::kNotReproduced);
     c = baseContext(baseLog());
-    c.criteria.upright = false;  // the main walk does not walk either
+    failCheck(c.criteria, "roll");  // the main walk does not walk either
     CHECK(verdictOf(c, id) == Verdict::kNotReproduced);
   }
   ClaimContext c = baseContext(baseLog());
@@ -326,7 +356,7 @@ TEST_CASE("C11: small lateral motion that needs the lateral PD reproduced, not n
   CHECK(verdictOf(c, "C11") == Verdict::kReproduced);
   c.variants["no-lateral-pd"] = outcome("no-lateral-pd", "completed", 30.0, true);
   CHECK(verdictOf(c, "C11") == Verdict::kPartly);
-  c.criteria.upright = false;
+  failCheck(c.criteria, "roll");
   CHECK(verdictOf(c, "C11") == Verdict::kNotReproduced);
   c = baseContext(baseLog());
   c.variants["no-lateral-pd"] = outcome("no-lateral-pd", "diverged", 1.24, false);

@@ -7,6 +7,7 @@
 #include "gait/gait.hpp"
 #include "io/table.hpp"
 #include "io/output.hpp"
+#include "gait/criteria.hpp"
 #include "sim/walker.hpp"
 
 using namespace cpgwalk;
@@ -30,10 +31,10 @@ TEST_CASE("with the parameter file the robot walks for 60 s") {
   INFO(r.summaryJson());
   const WalkVerdict v = calcWalkVerdict(g, r.outcome == Outcome::kCompleted);
   CHECK(v.completed);
-  CHECK(v.fast_enough);  // >= 0.1 m/s
-  CHECK(v.no_flight);    // both feet off the ground < 1 % of the time
-  CHECK(v.straight);     // lateral drift < 10 % of the distance
-  CHECK(v.upright);      // trunk roll < 10 deg
+  for (const auto& c : v.checks) {  // every criterion of gait/criteria.hpp
+    INFO(c.text);
+    CHECK(c.pass);
+  }
   CHECK(g.steps > 20);   // a walk, not a lean: the CPG's rhythm gives about 3 steps per second
 }
 
@@ -102,10 +103,30 @@ TEST_CASE("the walk log reads back as the samples it was written from (one schem
     CHECK(back[k].roll == r.samples[k].roll);
     CHECK(back[k].fn == r.samples[k].fn);
     CHECK(back[k].slip == r.samples[k].slip);
+    CHECK(back[k].sole_z == r.samples[k].sole_z);
+    CHECK(back[k].foot_x == r.samples[k].foot_x);
     CHECK(back[k].power == Approx(r.samples[k].power).margin(1e-12));
   }
   // the summary from the log equals the summary from the samples
   const GaitSummary g = calcGaitSummary(back, calcGaitOptions(p));
   CHECK(g.steps == r.gait.steps);
   CHECK(g.distance_m == r.gait.distance_m);
+}
+
+TEST_CASE("the parameter file's walk meets the criteria at every friction of the robustness check") {
+  const WalkCriteria c;
+  WalkCriteria robust = c;
+  robust.max_slide_ratio = c.robust_slide_ratio;  // <= 10 % of the stride away from mu = 1
+  for (double mu : c.robust_mu) {
+    Params p = defaultParams();
+    p.ground.mu = mu;
+    const WalkResult r = walk(p, c.robust_duration_s, 1.0);
+    const WalkVerdict v = calcWalkVerdict(r.gait, r.outcome == Outcome::kCompleted, robust);
+    INFO("mu = " << mu << ": " << outcomeName(r.outcome) << " at " << r.t_end << " s");
+    CHECK(v.completed);
+    for (const auto& k : v.checks) {
+      INFO(k.text);
+      CHECK(k.pass);
+    }
+  }
 }

@@ -17,7 +17,8 @@ std::array<double, 4> calcJointReferences(const TorqueParams& t, const LimitPara
   const bool clip = lim.mode == LimitMode::kReference || lim.mode == LimitMode::kBoth;
   std::array<double, 4> ref;
   for (int i = 0; i < 4; ++i) {
-    ref[i] = t.output_scale * theta_hat[i];  // eqs. 8-9
+    const bool knee = i == kLeftKnee || i == kRightKnee;
+    ref[i] = t.output_scale * (knee ? t.knee_scale_ratio : 1.0) * theta_hat[i];  // eqs. 8-9
     if (!clip) continue;
     if (i == kLeftHip || i == kRightHip)
       ref[i] = std::clamp(ref[i], -lim.hip, lim.hip);
@@ -31,14 +32,15 @@ std::array<double, 4> calcCpgJointTorques(const TorqueParams& t, const std::arra
                                           const std::array<double, 4>& q,
                                           const std::array<double, 4>& qd) {
   std::array<double, 4> tau;
+  const double g = t.gain_scale;  // A13: 1 = the printed gains
   for (int i = 0; i < 4; ++i) {
     const bool hip = i == kLeftHip || i == kRightHip;
     if (hip)
-      tau[i] = calcPdTorque(t.kp_h, t.kd_h, ref[i], q[i], qd[i]);  // eq. 6
+      tau[i] = calcPdTorque(g * t.kp_h, g * t.kd_h, ref[i], q[i], qd[i]);  // eq. 6
     else if (!t.knee_from_hip)
-      tau[i] = calcPdTorque(t.kp_k, t.kd_k, ref[i], q[i], qd[i]);  // eq. 7
+      tau[i] = calcPdTorque(g * t.kp_k, g * t.kd_k, ref[i], q[i], qd[i]);  // eq. 7
     else  // eq. 7 as printed: the hip's reference, angle and rate (A2)
-      tau[i] = calcPdTorque(t.kp_k, t.kd_k, ref[i - 1], q[i - 1], qd[i - 1]);
+      tau[i] = calcPdTorque(g * t.kp_k, g * t.kd_k, ref[i - 1], q[i - 1], qd[i - 1]);
   }
   return tau;
 }

@@ -54,6 +54,10 @@ inline std::string slip(int side) {
 inline std::string support(int side) {
   return "support" + sideSuffix(side);
 }
+// height of the foot's lowest sole corner above the ground [m]
+inline std::string soleHeight(int side) {
+  return "sole_z" + sideSuffix(side);
+}
 // a skeleton point (RobotModel::skeletonNames) [m]; axis 0, 1, 2 = x, y, z
 inline std::string point(const std::string& name, int axis) {
   static const char* const axes[] = {"_x", "_y", "_z"};

@@ -64,7 +64,9 @@ struct TorqueParams {
   double kp_k;          // knee proportional gain [N m/rad], Sec. III-B
   double kd_k;          // knee derivative gain [N m s/rad], Sec. III-B
   double output_scale;  // reference per unit of y_e - y_f [rad], 1 = eqs. 8-9
+  double knee_scale_ratio;  // knees' output scale / the hips' [-], 1 = one scale (A16)
   bool knee_from_hip;   // eq. 7 as printed: the hip's terms drive the knee (A2)
+  double gain_scale;    // kp_h, kd_h, kp_k, kd_k times this [-], 1 = as printed (A13)
 };
 
 // which ankle joint the posture controller of eq. 10 acts on (A4)
@@ -128,11 +130,20 @@ inline double calcTotalMass(const BodyParams& b) {
 }
 
 // Spring-damper ground of Sec. IV and a regularised Coulomb friction (chosen).
+// how the ground resists tangential motion of a contact point (A12)
+enum class FrictionModel {
+  kRegularised,  // f_t = -mu f_n v_t / max(|v_t|, v_slip): every loaded point creeps
+  kSpring,       // a tangential spring-damper to the touchdown point, sliding at mu f_n
+};
+
 struct GroundParams {
   double stiffness;      // normal spring [N/m], Sec. IV
   double damping;        // normal damper [N s/m], Sec. IV
   double mu;             // friction coefficient [-], chosen
-  double slip_velocity;  // velocity at which friction saturates [m/s], chosen
+  double slip_velocity;  // velocity at which regularised friction saturates [m/s], chosen
+  FrictionModel friction;       // A12, chosen
+  double tangential_stiffness;  // spring to the touchdown point [N/m], A12
+  double tangential_damping;    // its damper [N s/m], A12
 };
 
 // how the robot's equations of motion are integrated between samples
@@ -171,6 +182,8 @@ struct InitParams {
 
 // Gait measures (gait/gait.hpp): what counts as a step, when a gait is entrained.
 struct AnalysisParams {
+  double contact_force;     // a foot is loaded above this normal force [N], chosen
+  double max_gap;           // longer airborne gaps inside a stance are hops [s], issue 8
   double min_swing;         // shorter lifts of a foot are bounces, not swings [s], chosen
   double min_stance;        // shorter contacts are scuffs, not steps [s], chosen
   double stride_tolerance;  // entrained: stride periods within this fraction [-]
@@ -278,7 +291,9 @@ void visitParams(P& p, F&& f) {
   detail::visitPd(f, "torque.kp_h", t.kp_h, "torque.kd_h", t.kd_h);
   detail::visitPd(f, "torque.kp_k", t.kp_k, "torque.kd_k", t.kd_k);
   f("torque.output_scale", positive(10.0), t.output_scale);
+  f("torque.knee_scale_ratio", positive(10.0), t.knee_scale_ratio);
   f("torque.knee_from_hip", anyBool(), t.knee_from_hip);
+  f("torque.gain_scale", positive(10.0), t.gain_scale);
   auto& a = p.ankle;
   detail::visitPd(f, "ankle.kp1", a.kp1, "ankle.kd", a.kd);
   detail::visitPd(f, "ankle.kp2", a.kp2, "ankle.kd2", a.kd2);
@@ -310,6 +325,9 @@ void visitParams(P& p, F&& f) {
   f("ground.damping", range(0.0, 1e6), g.damping);
   f("ground.mu", range(0.0, 10.0), g.mu);
   f("ground.slip_velocity", positive(1.0), g.slip_velocity);
+  f("ground.friction", oneOf("regularised", "spring"), g.friction);
+  f("ground.tangential_stiffness", range(0.0, 1e8), g.tangential_stiffness);
+  f("ground.tangential_damping", range(0.0, 1e6), g.tangential_damping);
   auto& s = p.sim;
   f("sim.ts", positive(0.1), s.ts);
   f("sim.cpg_dt", positive(0.1), s.cpg_dt);
@@ -330,6 +348,8 @@ void visitParams(P& p, F&& f) {
   f("init.hip_pitch_deg", degrees(-90.0, 90.0, false), in.hip_pitch);
   f("init.knee_deg", degrees(-90.0, 90.0, false), in.knee);
   f("init.ankle_pitch_deg", degrees(-90.0, 90.0, false), in.ankle_pitch);
+  f("analysis.contact_force", positive(1e3), p.analysis.contact_force);
+  f("analysis.max_gap", positive(10.0), p.analysis.max_gap);
   f("analysis.min_swing", positive(10.0), p.analysis.min_swing);
   f("analysis.min_stance", positive(10.0), p.analysis.min_stance);
   f("analysis.stride_tolerance", positive(1.0), p.analysis.stride_tolerance);

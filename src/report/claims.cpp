@@ -8,6 +8,7 @@
 
 #include "control/controllers.hpp"
 #include "cpg/analysis.hpp"
+#include "gait/criteria.hpp"
 #include "cpg/network.hpp"
 #include "gait/cadence.hpp"
 #include "io/output.hpp"
@@ -87,8 +88,12 @@ const std::vector<ClaimText>& getClaimTexts() {
   static const std::vector<ClaimText> texts = {
       {"C1", "Sec. IV", "With the Table II parameters the robot walks continuously.",
        "the main walk (from standing, the length `make figures` runs) completes and meets every "
-       "walking criterion (WalkCriteria, src/gait/gait.hpp: speed, no flight, straight, upright, "
-       "each foot swings): reproduced if both, partly if it completes only"},
+       "walking criterion (src/gait/criteria.hpp: speed, no flight, straight, upright, at least "
+       "6 stances, planted: no in-stance hop or scuff, slide <= 5 % of the stride, swing "
+       "clearance >= 10 mm), and so do the 30 s walks at friction mu = 0.6, 1.5 and 2 (variants "
+       "friction-*, judged by the same criteria, stricter than the issue's 10 % slide there): "
+       "reproduced if all, partly if the main walk completes but misses a criterion or a "
+       "friction"},
       {"C2", "Sec. IV",
        "The first steps are awkward; the CPG entrains with the robot within about three steps, "
        "after which a stable limit-cycle walk emerges.",
@@ -275,18 +280,43 @@ Claim checkC1(const ClaimContext& ctx) {
                {"slip_distance_m", g.slip_distance_m},
                {"stride_period_s", g.stride_period_s},
                {"hip_period_s", hip_period}};
-  std::vector<std::string> failed;
-  if (!v.fast_enough) failed.push_back("too slow or backwards");
-  if (!v.no_flight) failed.push_back("flight");
-  if (!v.straight) failed.push_back("drifts sideways or makes no progress");
-  if (!v.upright) failed.push_back("rolls");
-  if (!v.steps) failed.push_back("a foot does not swing");
-  c.verdict = v.walks()              ? Verdict::kReproduced
+  std::vector<std::string> failed, frictions;
+  for (const auto& k : v.checks)
+    if (!k.pass) failed.push_back(k.text);
+  for (const char* f : {"friction-0.6", "friction-1.5", "friction-2"}) {
+    const WalkOutcome& w = variant(ctx, f);
+    c.numbers.push_back({std::string(f) + "_walks", double(w.walks)});
+    if (!w.walks) frictions.push_back(std::string(f) + ": " + outcomeText(w));
+  }
+  const FootfallSummary& ff = g.footfall;
+  c.measured += fmt::format(
+      "; per stance {} loaded contacts at most, {} in-stance hops, {} scuffs, slide {} mm "
+      "(90th percentile) of a {} mm stride, swing clearance {} mm (10th percentile), duty factor "
+      "{}; {}",
+      ff.max_contacts, ff.hops, ff.scuffs, num(1000 * ff.slide_p90, "{:.1f}"),
+      num(1000 * ff.stride_length, "{:.0f}"), num(1000 * ff.clearance_p10, "{:.1f}"),
+      num(ff.duty_factor, "{:.2f}"),
+      frictions.empty() ? "walks at mu = 0.6, 1.5 and 2 too" : joined(frictions, "; "));
+  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
+           {"max_contacts_per_stance", ff.max_contacts},
+           {"in_stance_hops", ff.hops},
+           {"scuffs", ff.scuffs},
+           {"slide_p90_m", ff.slide_p90},
+           {"stride_length_m", ff.stride_length},
+           {"clearance_p10_m", ff.clearance_p10},
+           {"duty_factor", ff.duty_factor}})
+    c.numbers.push_back({name, value});
+  const bool robust = frictions.empty();
+  c.verdict = v.walks() && robust  ? Verdict::kReproduced
               : ctx.main.completed() ? Verdict::kPartly
                                      : Verdict::kNotReproduced;
-  c.why = v.walks() ? "The main walk completes and meets every walking criterion."
+  c.why = v.walks() && robust
+              ? "The main walk completes and meets every walking criterion, also at mu = 0.6, 1.5 "
+                "and 2."
+          : v.walks() ? "The main walk meets every walking criterion, but not at every friction: " +
+                            joined(frictions, "; ") + "."
           : ctx.main.completed()
-              ? "The main walk completes but misses walking criteria: " + joined(failed, ", ") + "."
+              ? "The main walk completes but misses walking criteria: " + joined(failed, "; ") + "."
               : "The main walk " + calcOutcomeText(ctx.main) + ".";
   return c;
 }
@@ -651,7 +681,8 @@ Claim checkC11(const ClaimContext& ctx) {
                {"drift_ratio", drift},
                {"variant_t_end_s", v.t_end},
                {"variant_max_abs_roll_deg", v_roll}};
-  const bool small = ctx.main.completed() && ctx.criteria.upright && ctx.criteria.straight;
+  const bool small =
+      ctx.main.completed() && ctx.criteria.passes("roll") && ctx.criteria.passes("drift");
   const bool needed = !v.completed() || v_roll > kRollFactor * roll;
   c.verdict = small && needed ? Verdict::kReproduced
               : small         ? Verdict::kPartly
@@ -715,7 +746,6 @@ std::vector<std::string> calcReadings(const Params& p) {
 ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis) {
   ClaimContext out = c;
   out.params.analysis = analysis.analysis;
-  out.params.ankle.contact_force = analysis.ankle.contact_force;
   const Params& p = out.params;
   try {
     out.gait = calcLogGait(*c.walk, p);
@@ -761,7 +791,8 @@ void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims) {
     double& (*get)(Params&);
   };
   static const Knob knobs[] = {
-      {"ankle.contact_force", "N", [](Params& p) -> double& { return p.ankle.contact_force; }},
+      {"analysis.contact_force", "N", [](Params& p) -> double& { return p.analysis.contact_force; }},
+      {"analysis.max_gap", "s", [](Params& p) -> double& { return p.analysis.max_gap; }},
       {"analysis.min_swing", "s", [](Params& p) -> double& { return p.analysis.min_swing; }},
       {"analysis.min_stance", "s", [](Params& p) -> double& { return p.analysis.min_stance; }},
       {"analysis.stride_tolerance", "",

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "gait/gait.hpp"
+#include "gait/criteria.hpp"
 #include "io/table.hpp"
 #include "params/params.hpp"
 #include "report/outcomes.hpp"
@@ -96,7 +96,7 @@ const std::vector<ClaimSpec>& getClaimTable();
 
 std::vector<Claim> evaluateClaims(const ClaimContext& ctx);
 
-// every verdict recomputed with each analysis threshold (ankle.contact_force, min_swing,
+// every verdict recomputed with each analysis threshold (analysis.contact_force, max_gap, min_swing,
 // min_stance, stride_tolerance) at -25, -12.5, +12.5, +25 % (the main walk re-analysed; the
 // variant walks as run); fills Claim::robustness: "holds" or where it flips
 void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims);

@@ -28,27 +28,54 @@ namespace {
 
 // calls f(r, contact, corner velocity) for every sole corner below the ground, r being the
 // corner's offset from the foot origin in the ground frame; the foot's pose and velocity are
-// read once
+// read once. anchors: the spring friction's anchor of each corner (nullptr: none yet, A12)
 template <class F>
 void forEachContact(const SimTK::MobilizedBody& foot, const std::array<SimTK::Vec3, 4>& corners,
-                    const GroundParams& ground, const SimTK::State& s, F&& f) {
+                    const GroundParams& ground, const std::array<const SimTK::Vec3*, 4>& anchors,
+                    const SimTK::State& s, F&& f) {
   const SimTK::Transform& X = foot.getBodyTransform(s);
   const SimTK::SpatialVec& V = foot.getBodyVelocity(s);
-  for (const auto& c : corners) {
-    const SimTK::Vec3 r = X.R() * c;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    const SimTK::Vec3 r = X.R() * corners[i];
     const SimTK::Vec3 p = X.p() + r;
     if (p[2] >= 0.0) continue;
     const SimTK::Vec3 v = V[1] + V[0] % r;
-    f(r, calcGroundContact(ground, p, v), v);
+    f(r, calcGroundContact(ground, p, v, anchors[i]), v);
   }
 }
 
 }  // namespace
 
+std::array<const SimTK::Vec3*, 4> RobotForces::anchorsOf(int side) const {
+  std::array<const SimTK::Vec3*, 4> a{};
+  for (int i = 0; i < 4; ++i) a[i] = anchored_[side][i] ? &anchors_[side][i] : nullptr;
+  return a;
+}
+
+void RobotForces::updateAnchors(const SimTK::State& s) {
+  if (ground_.friction != FrictionModel::kSpring) return;
+  for (int side : {kLeft, kRight}) {
+    const SimTK::Transform& X = feet_[side]->getBodyTransform(s);
+    const SimTK::SpatialVec& V = feet_[side]->getBodyVelocity(s);
+    for (int i = 0; i < 4; ++i) {
+      const SimTK::Vec3 r = X.R() * model_.soleCorners()[i];
+      const SimTK::Vec3 p = X.p() + r;
+      if (p[2] >= 0.0) {  // lifted off: the next touchdown sets a new anchor
+        anchored_[side][i] = false;
+        continue;
+      }
+      const SimTK::Vec3* a = anchored_[side][i] ? &anchors_[side][i] : nullptr;
+      const PointContact pc = calcGroundContact(ground_, p, V[1] + V[0] % r, a);
+      anchors_[side][i] = calcAnchorUpdate(ground_, p, a ? *a : p, pc.force[2]);
+      anchored_[side][i] = true;
+    }
+  }
+}
+
 FootContact RobotForces::calcFootContact(const SimTK::State& s, int side) const {
   FootContact fc;
   double weighted = 0.0;
-  forEachContact(*feet_[side], model_.soleCorners(), ground_, s,
+  forEachContact(*feet_[side], model_.soleCorners(), ground_, anchorsOf(side), s,
                  [&](const SimTK::Vec3&, const PointContact& pc, const SimTK::Vec3& v) {
                    fc.force += pc.force;
                    weighted += pc.force[2] * std::hypot(v[0], v[1]);
@@ -102,7 +129,7 @@ void RobotForces::addForces(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
   if (switches_.contact)
     for (int side : {kLeft, kRight}) {
       SimTK::SpatialVec& foot_force = body_forces[foot_index_[side]];
-      forEachContact(*feet_[side], model_.soleCorners(), ground_, s,
+      forEachContact(*feet_[side], model_.soleCorners(), ground_, anchorsOf(side), s,
                      [&](const SimTK::Vec3& r, const PointContact& pc, const SimTK::Vec3&) {
                        foot_force += SimTK::SpatialVec(r % pc.force, pc.force);
                      });

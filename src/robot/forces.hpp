@@ -44,6 +44,10 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   const ForceSwitches& switches() const { return switches_; }
   // joint torques applied until the next call [N m], order of Joint
   void setHeldTorques(const std::array<double, kNumJoints>& tau) { held_ = tau; }
+  // the spring friction's anchors after a sample (A12): set at touchdown, dragged while a point
+  // slides, cleared when it lifts off; needs Stage::Velocity. No-op for regularised friction.
+  void updateAnchors(const SimTK::State& s);
+  void clearAnchors() { anchored_ = {}; }
 
   // ground force under a foot; needs Stage::Velocity
   FootContact calcFootContact(const SimTK::State& s, int side) const;
@@ -89,6 +93,10 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   std::vector<LinkWeight> weights_;
   bool timing_ = false;
   mutable double force_s_ = 0.0;
+  // the spring friction's anchors (A12), per foot and sole corner [m]
+  std::array<std::array<SimTK::Vec3, 4>, 2> anchors_{};
+  std::array<std::array<bool, 4>, 2> anchored_{};
+  std::array<const SimTK::Vec3*, 4> anchorsOf(int side) const;
 };
 
 }  // namespace cpgwalk

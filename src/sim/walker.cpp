@@ -10,6 +10,7 @@
 #include "gait/cadence.hpp"
 #include "io/walk_log.hpp"
 #include "sim/fall.hpp"
+#include "gait/criteria.hpp"
 
 namespace cpgwalk {
 
@@ -89,6 +90,7 @@ struct LogInputs {
   const RobotSample& smp;
   const Controller::Output& out;
   const std::vector<SimTK::Vec3>& skeleton;
+  const std::array<double, 2>& sole_z;
 };
 
 // one column: its name and how its value is read from the inputs (index: joint, side, ...)
@@ -127,6 +129,8 @@ std::vector<LogColumn> walkLogSchema(const RobotModel& m) {
   for (int sd : {kLeft, kRight})
     c.push_back({wl::support(sd),
                  [](const LogInputs& in, int i) { return double(in.out.support[i]); }, sd});
+  for (int sd : {kLeft, kRight})
+    c.push_back({wl::soleHeight(sd), [](const LogInputs& in, int i) { return in.sole_z[i]; }, sd});
   const auto& names = m.skeletonNames();
   for (size_t n = 0; n < names.size(); ++n)
     for (int a = 0; a < 3; ++a)
@@ -174,6 +178,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
   const auto t_start = clock_type::now();
   RobotForces& forces = model_->forces();
   forces.setSwitches(opts.switches);
+  forces.clearAnchors();
   Controller ctrl(p_);
   ctrl.setFeedbackEnabled(opts.feedback);
   RobotIntegrator integ(*model_, p_.sim);
@@ -215,11 +220,16 @@ WalkResult Walker::run(const WalkOptions& opts) {
 
     double power = 0.0;
     for (int j = 0; j < kNumJoints; ++j) power += std::fabs(out.tau[j] * smp.qd[j]);
+    const std::array<double, 2> sole_z = {model_->calcSoleHeight(s, kLeft),
+                                          model_->calcSoleHeight(s, kRight)};
+    const SimTK::Vec3 al = model_->foot(kLeft).getBodyOriginLocation(s),
+                      ar = model_->foot(kRight).getBodyOriginLocation(s);
     res.samples.push_back({t, pose.p[0], pose.p[1], pose.p[2], pose.pitch, pose.roll, smp.fn,
-                           opts.switches.actuation ? power : 0.0, smp.slip});
+                           opts.switches.actuation ? power : 0.0, smp.slip, sole_z,
+                           {al[0], ar[0]}, {al[1], ar[1]}});
     if (k % log_stride == 0) {
       const std::vector<SimTK::Vec3> skeleton = model_->calcSkeleton(s);
-      const LogInputs in{t, pose, smp, out, skeleton};
+      const LogInputs in{t, pose, smp, out, skeleton, sole_z};
       for (size_t c = 0; c < schema.size(); ++c) row[c] = schema[c].get(in, schema[c].index);
       res.log.addRow(row);
     }
@@ -243,6 +253,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
     if (opts.progress && k > 0 && k % progress_stride == 0) opts.progress(t);
     // (3) hold the torques and integrate to the next sample
     integ.advance(s, (k + 1) * ts);
+    forces.updateAnchors(s);
     res.wall_dynamics_s += seconds(clock_type::now() - t1);
     ++res.samples_run;
   }
@@ -280,6 +291,34 @@ std::string WalkResult::summaryJson() const {
   j["slip_distance_m"] = num(gait.slip_distance_m);
   j["mechanical_work_j"] = num(gait.mechanical_work_j);
   j["cost_of_transport"] = num(gait.cost_of_transport);
+  // the footfalls of the second half (gait/footfall.hpp) and the walking criteria
+  const FootfallSummary& f = gait.footfall;
+  nlohmann::ordered_json ff;
+  ff["stances"] = f.stances;
+  ff["scuffs"] = f.scuffs;
+  ff["max_contacts_per_stance"] = f.max_contacts;
+  ff["mean_contacts_per_stance"] = num(f.mean_contacts);
+  ff["in_stance_hops"] = f.hops;
+  ff["longest_in_stance_gap_s"] = num(f.longest_gap);
+  ff["stance_time_s"] = num(f.stance_time);
+  ff["swing_time_s"] = num(f.swing_time);
+  ff["duty_factor"] = num(f.duty_factor);
+  ff["stride_length_m"] = num(f.stride_length);
+  ff["step_length_m"] = num(f.step_length);
+  ff["slide_median_m"] = num(f.slide_median);
+  ff["slide_p90_m"] = num(f.slide_p90);
+  ff["slide_max_m"] = num(f.slide_max);
+  ff["peak_slip_speed_mps"] = num(f.peak_slip_speed);
+  ff["clearance_min_m"] = num(f.clearance_min);
+  ff["clearance_p10_m"] = num(f.clearance_p10);
+  ff["clearance_median_m"] = num(f.clearance_median);
+  j["footfall"] = ff;
+  const WalkVerdict verdict = calcWalkVerdict(gait, outcome == Outcome::kCompleted);
+  j["walks"] = verdict.walks();
+  nlohmann::ordered_json checks = nlohmann::ordered_json::array();
+  for (const auto& c : verdict.checks)
+    checks.push_back({{"name", c.name}, {"pass", c.pass}, {"text", c.text}});
+  j["criteria"] = checks;
   j["wall_s"] = num(wall_s);
   j["realtime_factor"] = num(rtf);
   return j.dump(2) + "\n";
