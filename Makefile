@@ -45,7 +45,7 @@ PAPER_FIG = $(EXP)/paper_figures --params $(PARAMS) --walk $(WALK) --data-dir da
 PAPER_FIGURES := fig01-neural-oscillator fig02-single-joint fig03-robot-structure \
                  fig04-cpg-network fig05-snapshots fig06-neural-activity fig07-hip-torques \
                  fig08-knee-torques fig09-ankle-torques fig10-hip-angles fig11-knee-angles \
-                 fig12-ankle-angles fig13-hip-phase-portraits
+                 fig12-ankle-angles fig13-hip-phase-portraits walk-footfalls
 FIGURES := $(PAPER_FIGURES:%=figures/%.png) \
            figures/walk-animation.gif \
            figures/cpg-time-constants.png \
@@ -121,6 +121,7 @@ $(eval $(call paper_figure,10,fig10-hip-angles,10,$(WALK)))
 $(eval $(call paper_figure,11,fig11-knee-angles,11,$(WALK)))
 $(eval $(call paper_figure,12,fig12-ankle-angles,12,$(WALK)))
 $(eval $(call paper_figure,13,fig13-hip-phase-portraits,13,$(WALK)))
+$(eval $(call paper_figure,footfalls,walk-footfalls,19,$(WALK)))
 
 figures/walk-animation.gif: $(EXP)/paper_figures $(PARAMS) $(WALK)
 	@echo "==> [14/$(N)] walking animation"

@@ -282,34 +282,81 @@ void drawCpgNetwork(const FigureContext& ctx) {
 
 void plotSnapshots(const FigureContext& ctx) {
   auto& [e, p, log, stem, file, figure] = ctx;
-  // snapshots within the first two steps, evenly spaced in time
+  // snapshots within the first two steps, evenly spaced in time, each in the world frame on the
+  // ground (one panel per snapshot, its view centred on the trunk)
   const auto g = calcLogGait(log, p);
   const double t_end = g.touchdowns.size() >= 2 ? g.touchdowns[1].t : 2.0;
   const int n = 9;
   const auto& t = log.col(walklog::time());
-  std::string blocks;
-  CsvTable tab({"t", "offset_m"});
+  const auto& x = log.col(walklog::trunk(walklog::kX));
+  CsvTable tab({"t", "trunk_x"});
+  std::string panels;
   for (int i = 0; i < n; ++i) {
     const double ti = t_end * i / (n - 1);
-    const size_t k = std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin();
-    const double offset = 0.12 * i - log.col(walklog::trunk(walklog::kX))[k];
-    blocks += calcStickFigure(log, std::min(k, log.rows() - 1), true, offset) + "\n";
-    tab.addRow({t[k], offset});
+    const size_t k =
+        std::min<size_t>(std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin(), log.rows() - 1);
+    const std::string dat = fmt::format("{}-{}.dat", stem, i);
+    writeTextFile(e.dataPath(dat), calcStickFigure(log, k, true));
+    tab.addRow({t[k], x[k]});
+    panels += fmt::format(
+        "set title 't = {:.2f} s' font ',8'\nset xrange [{:.4f}:{:.4f}]\n{}plot {}\n", t[k],
+        x[k] - 0.1, x[k] + 0.1, i == 0 ? "" : "unset ylabel\nset format y ''\n",
+        getStickFigurePlot(gpQuote(e.dataPath(dat)), 0, false));
   }
   e.writeTable(stem + ".csv", tab);
-  writeTextFile(e.dataPath(stem + ".dat"), blocks);
-  std::string labels;
-  for (int i = 0; i < n; ++i)
-    labels += fmt::format("set label {} 't = {:.2f} s' at {},0.29 center font ',7'\n", i + 1,
-                          t_end * i / (n - 1), 0.12 * i);
   const std::string script = fmt::format(
-      "set title 'snapshots within the first two steps (side view; each figure shifted "
-      "to its own slot)'\nset size ratio -1\nunset key\n"
-      "set xlabel 'x relative to the trunk, slots 0.12 m apart [m]'\nset ylabel 'z [m]'\n"
-      "set xrange [-0.1:{}]\nset yrange [-0.01:0.31]\n{}"
-      "plot {} using 1:2 with lines ls 1 lw 2\n",
-      0.12 * (n - 1) + 0.1, labels, gpQuote(e.dataPath(stem + ".dat")));
-  e.render({stem, script, 10.0, 3.2});
+      "set multiplot layout 1,{} title 'snapshots within the first two steps (side view, world "
+      "frame; left leg blue, right orange, loaded sole points red)'\nset size ratio -1\nunset "
+      "key\nset xlabel 'x [m]' font ',8'\nset ylabel 'z [m]'\nset yrange [-0.03:0.31]\n"
+      "set ytics 0.1\n{}set xtics axis 0.1 format '%.1f' font ',7'\nset lmargin 1\nset rmargin "
+      "1\n{}unset multiplot\n",
+      n, getGroundCommands(), panels);
+  e.render({stem, script, 14.0, 3.6});
+}
+
+// the package's own: when each foot is loaded, where its heel and toe are while loaded, and the
+// normal forces, over the last strides of the main walk (sliding shows as a sloped thick line)
+void plotFootfalls(const FigureContext& ctx) {
+  auto& [e, p, log, stem, file, figure] = ctx;
+  const auto& t = log.col(walklog::time());
+  const double t1 = t.back(), t0 = std::max(0.0, t1 - 3.0);
+  namespace wl = walklog;
+  std::vector<std::string> cols = {wl::time(), wl::fn(kLeft), wl::fn(kRight)};
+  for (const char* sd : {"l_", "r_"})
+    for (const char* pt : {"heel", "toe"})
+      for (int a : {0, 2}) cols.push_back(wl::point(std::string(sd) + pt, a));
+  CsvTable tab(cols);
+  for (size_t k = 0; k < log.rows(); ++k) {
+    if (t[k] < t0) continue;
+    std::vector<double> row;
+    for (const auto& c : cols) row.push_back(log.col(c)[k]);
+    tab.addRow(row);
+  }
+  e.writeTable(stem + ".csv", tab);
+  const double thr = p.analysis.contact_force;
+  auto loaded = [&](int side, const std::string& pt) {  // x while the point is below the ground
+    const std::string n = std::string(side == kLeft ? "l_" : "r_") + pt;
+    return fmt::format("(column(\"{}\") < 0 ? column(\"{}\") : 1/0)", wl::point(n, 2),
+                       wl::point(n, 0));
+  };
+  const std::string script = fmt::format(
+      "set multiplot layout 3,1 title 'footfalls of the main walk, last 3 s (stance = normal "
+      "force above {0} N)'\nset xrange [{1}:{2}]\nset key outside right font ',8'\n"
+      "set ylabel 'foot'\nset ytics ('left' 1, 'right' 2)\nset yrange [0.5:2.5]\n"
+      "plot {3} using \"t\":(column(\"{4}\") > {0} ? 1 : 1/0) with points pt 5 ps 0.6 lc rgb "
+      "'#0072B2' title 'left stance', {3} using \"t\":(column(\"{5}\") > {0} ? 2 : 1/0) with "
+      "points pt 5 ps 0.6 lc rgb '#E69F00' title 'right stance'\n"
+      "set ytics auto\nset yrange [*:*]\nset ylabel 'x [m]'\n"
+      "plot {3} using \"t\":{6} with lines lw 3 lc rgb '#0072B2' title 'left heel (loaded)', "
+      "{3} using \"t\":{7} with lines lw 3 lc rgb '#56B4E9' title 'left toe (loaded)', "
+      "{3} using \"t\":{8} with lines lw 3 lc rgb '#E69F00' title 'right heel (loaded)', "
+      "{3} using \"t\":{9} with lines lw 3 lc rgb '#D55E00' title 'right toe (loaded)'\n"
+      "set xlabel 'time t [s]'\nset ylabel 'normal force [N]'\n"
+      "plot {3} using \"t\":\"{4}\" with lines lc rgb '#0072B2' title 'left', {3} using "
+      "\"t\":\"{5}\" with lines lc rgb '#E69F00' title 'right'\nunset multiplot\n",
+      num(thr), num(t0), num(t1), file, wl::fn(kLeft), wl::fn(kRight), loaded(kLeft, "heel"),
+      loaded(kLeft, "toe"), loaded(kRight, "heel"), loaded(kRight, "toe"));
+  e.render({stem, script, 10.0, 7.0});
 }
 
 void plotNeuralActivity(const FigureContext& ctx) {
@@ -430,6 +477,7 @@ const std::vector<PaperFigure>& paperFigures() {
       {"12", "fig12-ankle-angles", true, plotLeftRight},
       {"13", "fig13-hip-phase-portraits", true, plotHipPhasePortraits},
       {"animation", "walk-animation", true, drawWalkAnimation},
+      {"footfalls", "walk-footfalls", true, plotFootfalls},
   };
   return figures;
 }

@@ -1,9 +1,12 @@
 // The command line: outputs with their parameters, identical bytes twice, bad input rejected
 // with exit status 2 and nothing written.
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 
 #include "cli_runner.hpp"
+#include "params/params.hpp"
 
 using namespace std::string_literals;
 namespace fs = std::filesystem;
@@ -59,7 +62,7 @@ TEST_CASE("a walk's sidecar reproduces the walk byte for byte, --duration and --
   const std::string side = slurp(kTmp / "walk-a.params.toml");
   CHECK(side.find("duration = 0.3") != std::string::npos);
   CHECK(side.find("log_every = 0.002") != std::string::npos);
-  CHECK(side.find("k_h = 5.78766  # [1/rad] chosen: search_walk (seed 1)") != std::string::npos);
+  CHECK(side.find(fmt::format("k_h = {}  # [1/rad] chosen: search_walk (seed 1)", cpgwalk::defaultParams().feedback.k_h)) != std::string::npos);
   REQUIRE(run("walk --quiet --params " + (kTmp / "walk-a.params.toml").string() + " --out " +
               b.string()) == 0);
   const std::string first = slurp(a);

@@ -65,7 +65,7 @@ TEST_CASE("the controller feeds the joint angles back and outputs the torque of 
   CHECK(ye_with < ye_without);
   // eq. 6 on the updated output
   const double ref = a.theta_ref[kLeftHip];
-  CHECK(a.tau[kLHipPitch] == Approx(p.torque.kp_h * (ref - 0.3)));
+  CHECK(a.tau[kLHipPitch] == Approx(p.torque.gain_scale * p.torque.kp_h * (ref - 0.3)));  // A13
   CHECK(b.support[kLeft]);
   CHECK(a.ankle_ref[kLeft] == Approx(-0.3));  // eq. 11: knee - hip
 }

@@ -19,7 +19,7 @@ const auto& run = clitest::runCpgwalk;
 fs::path shortWalk() {
   const fs::path log = kTmp / "walk.csv";
   fs::create_directories(kTmp);
-  if (!fs::exists(log)) REQUIRE(run("walk --duration 3 --quiet --out " + log.string()) == 0);
+  REQUIRE(run("walk --duration 3 --quiet --out " + log.string()) == 0);
   return log;
 }
 

@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 #include <filesystem>
 #include <fstream>
 
@@ -87,7 +88,7 @@ TEST_CASE("a file missing a key cannot be the defaults") {
 
 TEST_CASE("the provenance notes of the file reach every sidecar") {
   const std::string text = formatParams(defaultParams(), "header");
-  CHECK(text.find("k_h = 5.78766  # [1/rad] chosen: search_walk (seed 1)") != std::string::npos);
+  CHECK(text.find(fmt::format("k_h = {}  # [1/rad] chosen: search_walk (seed 1)", defaultParams().feedback.k_h)) != std::string::npos);
   CHECK(text.find("kp_h = 300.0  # [N m/rad] eq. 6") != std::string::npos);
   CHECK(text.find("u0 = 5.0  # Table II: excitive tonic input") != std::string::npos);
 }

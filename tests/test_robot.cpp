@@ -45,7 +45,9 @@ TEST_CASE("the mass properties are Table I's") {
 }
 
 TEST_CASE("joint angle signs: hip and knee flexion, ankle dorsiflexion are positive") {
-  const RobotModel m(defaultParams());
+  Params p = defaultParams();
+  p.init.hip_pitch = p.init.knee = p.init.ankle_pitch = 0.0;  // from straight legs
+  const RobotModel m(p);
   SimTK::State s = m.makeInitialState();
   const auto& sys = m.system();
   const SimTK::Vec3 toe(0.05, 0, -0.01);
@@ -121,8 +123,9 @@ TEST_CASE("standing still settles at the penetration that k and the weight predi
 }
 
 TEST_CASE("the ground law of Sec. IV against hand-computed values") {
-  const GroundParams g =
-      defaultParams().ground;  // k = 40000 N/m, c = 100 N s/m, mu = 0.8, v_slip = 0.01 m/s
+  GroundParams g = defaultParams().ground;  // k = 40000 N/m, c = 100 N s/m, v_slip = 0.01 m/s
+  g.friction = FrictionModel::kRegularised;
+  g.mu = 0.8;
   auto c = calcGroundContact(g, SimTK::Vec3(0, 0, -0.001), SimTK::Vec3(0, 0, -0.1));
   CHECK(c.force[2] == Approx(40000 * 0.001 + 100 * 0.1));  // 50 N
   c = calcGroundContact(g, SimTK::Vec3(0, 0, -0.001), SimTK::Vec3(0, 0, 1.0));
@@ -133,6 +136,29 @@ TEST_CASE("the ground law of Sec. IV against hand-computed values") {
   CHECK(c.force[0] == Approx(-0.8 * 40));  // sliding: mu f_n
   c = calcGroundContact(g, SimTK::Vec3(0, 0, -0.001), SimTK::Vec3(0.005, 0, 0));
   CHECK(c.force[0] == Approx(-0.8 * 40 * 0.5));  // half the slip velocity: half of mu f_n
+}
+
+TEST_CASE("spring friction (A12): a loaded point sticks to its anchor until mu f_n, then slides") {
+  GroundParams g = defaultParams().ground;
+  g.friction = FrictionModel::kSpring;
+  g.mu = 0.8;
+  g.tangential_stiffness = 40000.0;
+  g.tangential_damping = 100.0;
+  const SimTK::Vec3 anchor(0, 0, 0);
+  // 0.5 mm from its anchor, at rest, 40 N normal: the spring pulls back 20 N < mu f_n = 32 N
+  auto c = calcGroundContact(g, SimTK::Vec3(0.0005, 0, -0.001), SimTK::Vec3(0), &anchor);
+  CHECK(c.force[2] == Approx(40.0));
+  CHECK(c.force[0] == Approx(-20.0));
+  CHECK(calcAnchorUpdate(g, SimTK::Vec3(0.0005, 0, -0.001), anchor, 40.0) == anchor);  // sticks
+  // 2 mm away: 80 N would exceed the cone; the force is capped at mu f_n and the anchor is
+  // dragged to where the spring pulls exactly mu f_n (0.8 mm behind the point)
+  c = calcGroundContact(g, SimTK::Vec3(0.002, 0, -0.001), SimTK::Vec3(0), &anchor);
+  CHECK(c.force[0] == Approx(-32.0));
+  const SimTK::Vec3 a = calcAnchorUpdate(g, SimTK::Vec3(0.002, 0, -0.001), anchor, 40.0);
+  CHECK(a[0] == Approx(0.002 - 32.0 / 40000.0));
+  // a point that touches down now has its anchor where it is: only the damper acts
+  c = calcGroundContact(g, SimTK::Vec3(0.3, 0, -0.001), SimTK::Vec3(0.1, 0, 0), nullptr);
+  CHECK(c.force[0] == Approx(-100 * 0.1));
 }
 
 TEST_CASE("the joint limits hold when the CPG asks for more") {

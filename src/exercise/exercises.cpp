@@ -228,7 +228,9 @@ Exercise singleJoint(const Params& p) {
 
 Exercise feedback(const Params& p) {
   Exercise e{5, "The walker: stretch-reflex feedback, entrainment and its gain", {}, {}};
-  const std::vector<std::string> off = {"feedback.k_h=0", "feedback.k_k=0"};
+  // without feedback, from straight legs: the parameter file's flexed-hip start falls then
+  const std::vector<std::string> off = {"feedback.k_h=0", "feedback.k_k=0", "init.hip_pitch_deg=0",
+                                        "init.knee_deg=0", "init.ankle_pitch_deg=0"};
   const std::vector<std::string> half = {fmt::format("feedback.k_h={}", 0.5 * p.feedback.k_h),
                                          fmt::format("feedback.k_k={}", 0.5 * p.feedback.k_k)};
   const auto base = walk(p, {}, kWalkSeconds), none = walk(p, off, kWalkSeconds),
@@ -252,7 +254,8 @@ Exercise feedback(const Params& p) {
       "The CPG alone oscillates at {:.4f} s. In the walk the hips swing at {:.4f} s (stride "
       "{:.4f} s, entrained from step {}): the feedback of the joint angles into the NOs "
       "(eqs. 4-5) pulls the CPG onto the rhythm of the body. Without it the hips follow the CPG "
-      "({:.4f} s) and the robot makes no headway ({:.3f} m/s; walk: {}). Do not read the "
+      "({:.4f} s; from straight legs, since the parameter file's flexed-hip start falls without "
+      "feedback) at {:.3f} m/s (walk: {}). Do not read the "
       "rhythm from the summary's stride period without feedback ({:.3f} s): the feet then "
       "scuff and bounce, and every extra touchdown shortens the median stride; the hip angle "
       "is the honest clock. Half the gains: {:.3f} m/s ({}). The sign: eq. 1 subtracts feed_e = +k "
