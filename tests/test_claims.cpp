@@ -58,7 +58,8 @@ DataTable makeLog(const Params& p, const LogShape& s) {
       for (const char* v : {"qd_", "tau_"}) cols.push_back(v + std::string(j));
     for (const char* c : {"trunk_x", "trunk_y", "trunk_z", "trunk_pitch", "trunk_roll", "trunk_yaw",
                           "fn_l", "fn_r", "slip_l", "slip_r", "sole_z_l", "sole_z_r",
-                          "p_l_ankle_x", "p_r_ankle_x", "p_l_ankle_y", "p_r_ankle_y"})
+                          "p_l_ankle_x", "p_r_ankle_x", "p_l_ankle_y", "p_r_ankle_y", "slide_l",
+                          "slide_r"})
       cols.push_back(c);
   }
   CsvTable log(cols);
@@ -101,7 +102,7 @@ DataTable makeLog(const Params& p, const LogShape& s) {
             // by one stride of 0.2 T m per cycle
             footForce(s, t, 0.0) > 0 ? -1e-4 : 0.02, footForce(s, t, s.T / 2) > 0 ? -1e-4 : 0.02,
             0.2 * s.T * std::floor(t / s.T), 0.2 * s.T * std::floor(t / s.T + 0.5), 0.03,
-            -0.03})
+            -0.03, 0.0, 0.0})
         row.push_back(v);
     }
     log.addRow(row);

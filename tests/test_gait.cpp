@@ -19,6 +19,7 @@ constexpr double kDt = 0.0005;  // the loop's sample time [s]
 template <class L, class H, class S>
 std::vector<GaitSample> makeTrace(double duration, L loaded, H height, S slip) {
   std::vector<GaitSample> out;
+  double slide = 0.0;
   for (long k = 0; k * kDt <= duration + 1e-12; ++k) {
     const double t = k * kDt;
     GaitSample s{};
@@ -28,6 +29,8 @@ std::vector<GaitSample> makeTrace(double duration, L loaded, H height, S slip) {
     s.slip = {loaded(t) ? slip(t) : 0.0, 0.0};
     s.sole_z = {loaded(t) ? -1e-4 : height(t), 0.05};
     s.foot_x = {0.1 * std::floor(t / 0.6), 0.0};  // one stride of 0.1 m per 0.6 s
+    if (k > 0) slide += s.slip[0] * kDt;  // the walker's running integral
+    s.slide = {slide, 0.0};
     out.push_back(s);
   }
   return out;

@@ -105,12 +105,28 @@ TEST_CASE("the walk log reads back as the samples it was written from (one schem
     CHECK(back[k].slip == r.samples[k].slip);
     CHECK(back[k].sole_z == r.samples[k].sole_z);
     CHECK(back[k].foot_x == r.samples[k].foot_x);
+    CHECK(back[k].slide == r.samples[k].slide);
     CHECK(back[k].power == Approx(r.samples[k].power).margin(1e-12));
   }
   // the summary from the log equals the summary from the samples
   const GaitSummary g = calcGaitSummary(back, calcGaitOptions(p));
   CHECK(g.steps == r.gait.steps);
   CHECK(g.distance_m == r.gait.distance_m);
+}
+
+TEST_CASE("the footfall measures from a log with 1 row in 10 equal those from every sample") {
+  Params p = defaultParams();
+  const WalkResult r = walk(p, 12.0, 10 * p.sim.ts);
+  const GaitSummary g = calcGaitSummary(
+      calcGaitSamplesFromLog(DataTable::parse(r.log.str(), "12 s walk")), calcGaitOptions(p));
+  const FootfallSummary &a = r.gait.footfall, &b = g.footfall;
+  CHECK(b.stances == a.stances);
+  CHECK(b.hops == a.hops);
+  // the slide is a difference of the running integral: exact at the stance ends; the stance
+  // ends move by up to one row (5 ms) at a slip speed of up to ~0.5 m/s
+  CHECK(b.slide_p90 == Approx(a.slide_p90).margin(0.001));
+  CHECK(b.clearance_p10 == Approx(a.clearance_p10).margin(0.001));  // 5 ms of a 0.3 s swing
+  CHECK(b.stride_length == Approx(a.stride_length).margin(0.002));
 }
 
 // Issue 8 asks for mu = 0.6 too; the searched walk misses it there (slide 13 % of the stride,

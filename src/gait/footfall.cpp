@@ -84,12 +84,12 @@ FootGait calcFootGait(const std::vector<GaitSample>& samples, int side,
     st.y_on = samples[sp.first].foot_y[side];
     st.cut = sp.first == 0 || sp.last + 1 == samples.size();
     st.scuff = !st.cut && st.t_off - st.t_on < o.min_stance;
-    for (size_t k = std::max<size_t>(sp.first, 1); k <= sp.last; ++k) {
-      if (!(samples[k].fn[side] > o.contact_force)) continue;
-      const double v = samples[k].slip[side];
-      st.slide += v * (samples[k].t - samples[k - 1].t);
-      st.peak_slip_speed = std::max(st.peak_slip_speed, v);
-    }
+    // the integral of the slip speed over the stance, from the running integral the walker
+    // keeps at every sample (so a log with fewer rows gives the same slide)
+    st.slide = samples[sp.last].slide[side] - samples[sp.first].slide[side];
+    for (size_t k = sp.first; k <= sp.last; ++k)
+      if (samples[k].fn[side] > o.contact_force)
+        st.peak_slip_speed = std::max(st.peak_slip_speed, samples[k].slip[side]);
     g.stances.push_back(st);
   }
   // swings between stances that are not scuffs

@@ -12,8 +12,10 @@
 //   scuff            a stance shorter than min_stance: a touch of the swing foot, not a step
 //   swing            the time between two stances that are not scuffs; its clearance is the
 //                    highest the lowest sole corner gets during it (a foot that drags has ~0)
-//   slide            the integral of the slip speed over a stance's loaded samples: how far
-//                    the loaded contact points travel along the ground [m]
+//   slide            the integral of the slip speed (the force-weighted speed of the loaded
+//                    sole corners, 0 for an unloaded foot) from the stance's first loaded sample
+//                    to its last: how far the loaded contact points travel [m]; taken from the
+//                    running integral GaitSample::slide, so a log's rows give the loop's value
 //   touchdown        the start of a stance that is not a scuff (the stance the feet start in
 //                    at t = 0 is not one)
 // Limits: the first and last stance of a foot are cut by the run's ends; swings and stances

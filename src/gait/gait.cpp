@@ -48,7 +48,8 @@ std::vector<GaitSample> calcGaitSamplesFromLog(const DataTable& log) {
                    {log.col(wl::slip(kLeft))[k], log.col(wl::slip(kRight))[k]},
                    {log.col(wl::soleHeight(kLeft))[k], log.col(wl::soleHeight(kRight))[k]},
                    {(*ankle_x[kLeft])[k], (*ankle_x[kRight])[k]},
-                   {(*ankle_y[kLeft])[k], (*ankle_y[kRight])[k]}});
+                   {(*ankle_y[kLeft])[k], (*ankle_y[kRight])[k]},
+                   {log.col(wl::slide(kLeft))[k], log.col(wl::slide(kRight))[k]}});
   }
   return out;
 }

@@ -38,6 +38,7 @@ struct GaitSample {
   std::array<double, 2> slip{};  // force-weighted slip speed under each foot [m/s]
   std::array<double, 2> sole_z{};  // height of each foot's lowest sole corner [m]
   std::array<double, 2> foot_x{}, foot_y{};  // each ankle's position [m]
+  std::array<double, 2> slide{};  // integral of slip since t = 0: the loaded sole's travel [m]
 };
 
 struct Touchdown {

@@ -54,6 +54,10 @@ inline std::string slip(int side) {
 inline std::string support(int side) {
   return "support" + sideSuffix(side);
 }
+// running integral of the slip speed since t = 0: the loaded sole's travel [m]
+inline std::string slide(int side) {
+  return "slide" + sideSuffix(side);
+}
 // height of the foot's lowest sole corner above the ground [m]
 inline std::string soleHeight(int side) {
   return "sole_z" + sideSuffix(side);

@@ -91,6 +91,7 @@ struct LogInputs {
   const Controller::Output& out;
   const std::vector<SimTK::Vec3>& skeleton;
   const std::array<double, 2>& sole_z;
+  const std::array<double, 2>& slide;
 };
 
 // one column: its name and how its value is read from the inputs (index: joint, side, ...)
@@ -131,6 +132,8 @@ std::vector<LogColumn> walkLogSchema(const RobotModel& m) {
                  [](const LogInputs& in, int i) { return double(in.out.support[i]); }, sd});
   for (int sd : {kLeft, kRight})
     c.push_back({wl::soleHeight(sd), [](const LogInputs& in, int i) { return in.sole_z[i]; }, sd});
+  for (int sd : {kLeft, kRight})
+    c.push_back({wl::slide(sd), [](const LogInputs& in, int i) { return in.slide[i]; }, sd});
   const auto& names = m.skeletonNames();
   for (size_t n = 0; n < names.size(); ++n)
     for (int a = 0; a < 3; ++a)
@@ -189,6 +192,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
 
   WalkResult res;
   const std::vector<LogColumn> schema = walkLogSchema(*model_);
+  std::array<double, 2> slide{};  // running integral of each foot's slip speed [m]
   res.log = CsvTable(walkLogColumns(*model_));
   const double ts = p_.sim.ts;
   const long n_samples = std::lround(opts.duration / ts);
@@ -224,12 +228,15 @@ WalkResult Walker::run(const WalkOptions& opts) {
                                           model_->calcSoleHeight(s, kRight)};
     const SimTK::Vec3 al = model_->foot(kLeft).getBodyOriginLocation(s),
                       ar = model_->foot(kRight).getBodyOriginLocation(s);
+    // the running slide integral (rectangle rule at the loop's sample time)
+    if (k > 0)
+      for (int side : {kLeft, kRight}) slide[side] += smp.slip[side] * ts;
     res.samples.push_back({t, pose.p[0], pose.p[1], pose.p[2], pose.pitch, pose.roll, smp.fn,
                            opts.switches.actuation ? power : 0.0, smp.slip, sole_z,
-                           {al[0], ar[0]}, {al[1], ar[1]}});
+                           {al[0], ar[0]}, {al[1], ar[1]}, slide});
     if (k % log_stride == 0) {
       const std::vector<SimTK::Vec3> skeleton = model_->calcSkeleton(s);
-      const LogInputs in{t, pose, smp, out, skeleton, sole_z};
+      const LogInputs in{t, pose, smp, out, skeleton, sole_z, slide};
       for (size_t c = 0; c < schema.size(); ++c) row[c] = schema[c].get(in, schema[c].index);
       res.log.addRow(row);
     }
