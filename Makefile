@@ -27,6 +27,8 @@ else
 $(error SIMBODY=$(SIMBODY): allowed values are package and release)
 endif
 JOBS    ?= 2
+# the build says nothing of the folders it enters
+MAKEFLAGS += --no-print-directory
 EXP     := $(BUILD)/experiments
 PARAMS  := data/params/paper.toml
 RUN_EXP  = $< --params $(PARAMS) --data-dir data --fig-dir figures
