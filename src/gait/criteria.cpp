@@ -56,8 +56,8 @@ WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCrit
       {"planted", double(f.hops + f.scuffs), 0.0, f.stances > 0 && f.hops == 0 && f.scuffs == 0,
        fmt::format("{} in-stance hops (gaps > 10 ms, longest {:.0f} ms), {} scuffs: none allowed",
                    f.hops, 1000 * f.longest_gap, f.scuffs)},
-      below("slide", 100 * slide, 100 * c.max_slide_ratio + 1e-12,
-            "slide {:.1f} % of the stride (90th percentile) <= {} %"),
+      below("slide", 100 * slide, 100 * c.max_slide_ratio * (1 + 1e-12),
+            "slide {:.1f} % of the stride (90th percentile) <= {:.3g} %"),
       atLeast("clearance", 1000 * f.clearance_p10, 1000 * c.min_clearance_m,
               "swing clearance {:.1f} mm (10th percentile) >= {} mm"),
   };

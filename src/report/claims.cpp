@@ -740,6 +740,11 @@ std::vector<std::string> calcReadings(const Params& p) {
   if (p.ankle.axis != PostureAxis::kRoll) r.push_back("A4");  // Sec. III-C says ankle roll
   if (p.torque.output_scale != 1.0) r.push_back("A7");        // eqs. 8-9: scale 1
   if (p.lateral.kp_trunk_roll != 0.0 || p.lateral.kd_trunk_roll != 0.0) r.push_back("A8");
+  if (p.ground.friction == FrictionModel::kSpring) r.push_back("A12");  // Sec. IV: no friction
+  if (p.torque.gain_scale != 1.0) r.push_back("A13");                   // Sec. III-B's gains
+  if (p.init.hip_pitch != 0.0 || p.init.knee != 0.0 || p.init.ankle_pitch != 0.0)
+    r.push_back("A15");  // Sec. IV: "upright"
+  if (p.torque.knee_scale_ratio != 1.0) r.push_back("A16");  // eqs. 8-9: one scale
   return r;
 }
 
