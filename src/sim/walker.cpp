@@ -301,24 +301,20 @@ std::string WalkResult::summaryJson() const {
   // the footfalls of the second half (gait/footfall.hpp) and the walking criteria
   const FootfallSummary& f = gait.footfall;
   nlohmann::ordered_json ff;
-  ff["stances"] = f.stances;
-  ff["scuffs"] = f.scuffs;
-  ff["max_contacts_per_stance"] = f.max_contacts;
-  ff["mean_contacts_per_stance"] = num(f.mean_contacts);
-  ff["in_stance_hops"] = f.hops;
-  ff["longest_in_stance_gap_s"] = num(f.longest_gap);
-  ff["stance_time_s"] = num(f.stance_time);
-  ff["swing_time_s"] = num(f.swing_time);
-  ff["duty_factor"] = num(f.duty_factor);
-  ff["stride_length_m"] = num(f.stride_length);
-  ff["step_length_m"] = num(f.step_length);
-  ff["slide_median_m"] = num(f.slide_median);
-  ff["slide_p90_m"] = num(f.slide_p90);
-  ff["slide_max_m"] = num(f.slide_max);
-  ff["peak_slip_speed_mps"] = num(f.peak_slip_speed);
-  ff["clearance_min_m"] = num(f.clearance_min);
-  ff["clearance_p10_m"] = num(f.clearance_p10);
-  ff["clearance_median_m"] = num(f.clearance_median);
+  for (const auto& [name, n] : {std::pair<const char*, int>{"stances", f.stances},
+                                {"scuffs", f.scuffs},
+                                {"max_contacts_per_stance", f.max_contacts},
+                                {"in_stance_hops", f.hops}})
+    ff[name] = n;
+  const std::pair<const char*, double> measures[] = {
+      {"mean_contacts_per_stance", f.mean_contacts}, {"longest_in_stance_gap_s", f.longest_gap},
+      {"stance_time_s", f.stance_time},              {"swing_time_s", f.swing_time},
+      {"duty_factor", f.duty_factor},                {"stride_length_m", f.stride_length},
+      {"step_length_m", f.step_length},              {"slide_median_m", f.slide_median},
+      {"slide_p90_m", f.slide_p90},                  {"slide_max_m", f.slide_max},
+      {"peak_slip_speed_mps", f.peak_slip_speed},    {"clearance_min_m", f.clearance_min},
+      {"clearance_p10_m", f.clearance_p10},          {"clearance_median_m", f.clearance_median}};
+  for (const auto& [name, x] : measures) ff[name] = num(x);
   j["footfall"] = ff;
   const WalkVerdict verdict = calcWalkVerdict(gait, outcome == Outcome::kCompleted);
   j["walks"] = verdict.walks();
