@@ -212,6 +212,10 @@ Params printedParams() {
   p.ankle.axis = PostureAxis::kRoll;
   p.torque.output_scale = 1.0;
   p.lateral.kp_trunk_roll = p.lateral.kd_trunk_roll = 0.0;
+  p.ground.friction = FrictionModel::kRegularised;  // Sec. IV's spring read as normal only
+  p.torque.gain_scale = 1.0;
+  p.torque.knee_scale_ratio = 1.0;
+  p.init.hip_pitch = p.init.knee = p.init.ankle_pitch = 0.0;
   return p;
 }
 
