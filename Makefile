@@ -93,8 +93,19 @@ build: deps $(BUILD)/Makefile
 test: build
 	cd $(BUILD) && ctest -j$(JOBS) --output-on-failure
 
+# what make figures made, with checksums: a later `make figures` regenerates any of these files
+# that was changed by hand (an exercise or an experiment run with the default output folders)
+OUTPUTS_STAMP := $(BUILD)/figures.sha256
+OUTPUTS = $(FIGURES) $(WALK) paper/claims.md paper/report.md paper/solutions.md
+
 figures: build
+	@if [ -f $(OUTPUTS_STAMP) ]; then \
+	  sha256sum -c $(OUTPUTS_STAMP) 2>/dev/null | sed -n 's/: FAILED.*$$//p' | while read -r f; do \
+	    echo "figures: $$f differs from what make figures made: regenerating it"; rm -f "$$f"; \
+	  done; \
+	fi
 	@$(MAKE) --no-print-directory figure-files paper/claims.md paper/solutions.md
+	@sha256sum $(OUTPUTS) > $(OUTPUTS_STAMP)
 	@echo "figures: $(words $(filter %.png,$(FIGURES))) figures (PDF + PNG) and $(words $(filter %.gif,$(FIGURES))) animation in figures/, their data in data/"
 
 figure-files: $(FIGURES)

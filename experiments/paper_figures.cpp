@@ -85,7 +85,7 @@ void drawOscillator(const FigureContext& ctx) {
   e.writeTable(stem + ".csv", t);
   const std::string script = fmt::format(
       R"gp({diagram}set xrange [0:12]
-set yrange [0:7]
+set yrange [0:7.6]
 set object 1 circle at 3.5,3.5 size 1.1 fc rgb '#0072B2' fs transparent solid 0.25 border lc rgb '#0072B2'
 set object 2 circle at 8.5,3.5 size 1.1 fc rgb '#D55E00' fs transparent solid 0.25 border lc rgb '#D55E00'
 set label 1 "extensor\nu_e, v_e" at 3.5,3.5 center
@@ -94,7 +94,7 @@ set arrow 1 from 4.6,3.9 to 7.4,3.9 nohead lw 1.5
 set object 3 circle at 7.4,3.9 size 0.12 fc rgb '#000000' fs solid
 set arrow 2 from 7.4,3.1 to 4.6,3.1 nohead lw 1.5
 set object 4 circle at 4.6,3.1 size 0.12 fc rgb '#000000' fs solid
-set label 3 "w_{{ef}} = {w_ef}  (mutual inhibition, y_f -| e, y_e -| f)" at 6,4.4 center
+set label 3 "w_{{ef}} = {w_ef}\n(mutual inhibition:\ny_f -| e, y_e -| f)" at 6,2.5 center
 set arrow 3 from 3.5,6.3 to 3.5,4.6 head filled lw 1.5
 set arrow 4 from 8.5,6.3 to 8.5,4.6 head filled lw 1.5
 set label 4 "tonic input u_0 = {u0}" at 6,6.6 center
@@ -111,7 +111,7 @@ set label 6 "self-adaptation\n{{/Symbol b}} = {beta}" at 10.8,1.8 center
 set arrow 11 from 3.5,0.6 to 3.5,2.4 head filled lw 1 dt 2
 set arrow 12 from 8.5,0.6 to 8.5,2.4 head filled lw 1 dt 2
 set label 7 "sensory feedback feed_e, feed_f (eqs. 4-5) and inhibition from other NOs" at 6,0.3 center
-set label 8 "{{/Symbol t}} = {tau} s (membrane), {{/Symbol t}}' = {tau_adapt} s (adaptation); output θ̂ = y_e - y_f, y = max(0, u)" at 6,5.6 center
+set label 8 "{{/Symbol t}} = {tau} s (membrane), {{/Symbol t}}' = {tau_adapt} s (adaptation); output θ̂ = y_e - y_f, y = max(0, u)" at 6,7.3 center
 plot NaN notitle
 )gp",
       fmt::arg("diagram", kDiagram), fmt::arg("w_ef", num(c.w_ef)), fmt::arg("u0", num(c.u0)),
@@ -212,7 +212,7 @@ void drawRobotStructure(const FigureContext& ctx) {
               : "no limit";
       const double dz = ji.name.find("roll") != std::string::npos ? -0.012 : 0.006;
       front_marks += fmt::format("set label {} '{} ({})' at {},{} font ',7' noenhanced front\n",
-                                 id++, ji.name, lim, o[1] + 0.045, o[2] + dz);
+                                 id++, ji.name.substr(2), lim, o[1] + 0.045, o[2] + dz);
     }
   }
   writeTextFile(e.dataPath(stem + "-side.dat"), segs_side);
@@ -221,7 +221,7 @@ void drawRobotStructure(const FigureContext& ctx) {
       "set multiplot layout 1,2 title 'the seven-link robot as built in Simbody (x "
       "forward, "
       "y left, z up): joint axes as arrows in the plane, rings out of it (pitch green, "
-      "roll orange)'\nunset key\nset size ratio -1\n"
+      "roll orange; labels for both legs)'\nunset key\nset size ratio -1\n"
       "set title 'side view (x-z)'\nset xlabel 'x [m]'\nset ylabel 'z [m]'\n"
       "set xrange [-0.1:0.1]\nset yrange [-0.01:0.3]\n{side_marks}"
       "plot {side} using 1:2 with linespoints ls 1 lw 3 pt 7 ps 0.5\n"
@@ -565,7 +565,13 @@ int main(int argc, char** argv) {
         const PaperFigure& f = findFigure(figure);
         const fs::path data = e.dataPath(f.stem + ".csv");
         DataTable log;
-        if (f.needs_walk) log = DataTable::read(walk_file);
+        if (f.needs_walk) {
+          log = DataTable::read(walk_file);
+          // a walk's figure is drawn with, and its sidecar records, the parameters of that walk
+          // (its own sidecar, when it has one) rather than this program's
+          const fs::path side = sidecarPath(walk_file);
+          if (fs::exists(side)) e.params = loadParams(side.string());
+        }
         f.make({e, e.params, log, f.stem, gpQuote(data), figure});
       });
 }
