@@ -33,8 +33,9 @@ inline constexpr const char* kVerdictRule =
     "A claim is **reproduced as printed** when its check passes on runs that use only the "
     "paper's printed values and equations (with values chosen where the paper is silent: A5, A6, "
     "A9, A10, A11); **reproduced with readings A..** when the check passes but the runs it rests "
-    "on depart from a printed value or pick one of two printed versions (A1, A2, A3, A4) or "
-    "deviate from the paper (A7, A8); **partly reproduced** when only part of the check passes; "
+    "on depart from a printed value, pick one of two printed versions or read an unclear "
+    "passage one way (A1, A2, A3, A4, A12, A15) or deviate from the paper (A7, A8, A13, A16); "
+    "**partly reproduced** when only part of the check passes; "
     "**not reproduced** when it fails. The readings in effect are named with every verdict and "
     "never change its level: a claim that needs a deviation to pass is reproduced with that "
     "deviation named, not partly.";
