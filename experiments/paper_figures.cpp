@@ -430,10 +430,10 @@ void plotHipPhasePortraits(const FigureContext& ctx) {
         "lines lc palette lw 1.2 title 'start', {1} using "
         "(column(\"{2}\")*57.29578):(column(\"{6}\") >= {4} ? "
         "column(\"{5}\")*57.29578 : 1/0) with lines ls 7 lw 2.5 title "
-        "'last two strides', '+' using (0):(0) every ::0::0 with points pt 7 ps 1.2 lc "
-        "rgb '#D55E00' title 'origin (standing)'\n",
+        "'last two strides', '+' using ({7}):(0) every ::0::0 with points pt 7 ps 1.2 lc "
+        "rgb '#D55E00' title 'standing posture (start)'\n",
         side == kLeft ? "left" : "right", file, walklog::q(j), num(4 * cycle),
-        num(t_last - 2 * cycle), walklog::qd(j), walklog::time());
+        num(t_last - 2 * cycle), walklog::qd(j), walklog::time(), num(p.init.hip_pitch * 57.29578));
   }
   script += "unset multiplot\n";
   e.render({stem, script, 10.0, 4.6});

@@ -346,10 +346,11 @@ int main(int argc, char** argv) {
         const WalkVerdict v =
             calcWalkVerdict(verified.gait, verified.outcome == Outcome::kCompleted, crit);
         const std::string run = fmt::format(
-            "seed {}, {} candidates of {} s, {} finalists at mu = 0.6/1.0/1.5/2.0, {:.0f} s on "
+            "seed {}, {} candidates of {} s, {} finalists at mu = {}, {:.0f} s on "
             "{} threads, candidates at mu = {}: candidate {} (score {:.4f}, lowest robust score "
             "{:.4f}) {}; {} s at the file's friction: {}",
-            seed, all.size(), eval_duration, order.size(), search_s, threads,
+            seed, all.size(), eval_duration, order.size(), fmt::join(crit.robust_mu, "/"),
+            search_s, threads,
             fmt::join(eval_mu, "/"), best,
             all[best].score, worst[pick],
             found ? "meets the criteria at every friction"

@@ -238,10 +238,14 @@ TEST_CASE("C1: reproduced, partly (completes, misses a criterion), not (falls)")
   c.criteria = calcWalkVerdict(c.gait, true);
   CHECK(verdictOf(c, "C1") == Verdict::kPartly);
   CHECK_THAT(run(c, "C1").why, Catch::Contains("speed -0.010 m/s >= 0.1 m/s"));
-  c = baseContext(baseLog());  // planted at mu = 1 but sliding at mu = 0.6: partly
-  c.variants["friction-0.6"] = outcome("friction-0.6", "completed", 30.0, false);
-  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
-  CHECK_THAT(run(c, "C1").why, Catch::Contains("friction-0.6"));
+  for (const char* f : {"friction-0.6", "friction-1.5", "friction-2"}) {
+    c = baseContext(baseLog());  // planted at mu = 1 but not at this friction: partly
+    c.variants[f] = outcome(f, "completed", 30.0, false);
+    CHECK(verdictOf(c, "C1") == Verdict::kPartly);
+    CHECK_THAT(run(c, "C1").why, Catch::Contains(f));
+    c.variants.erase(f);  // a missing variant is named, not silently skipped
+    CHECK_THROWS_WITH(run(c, "C1"), Catch::Contains(f));
+  }
   c = baseContext(baseLog());  // a skate: the loaded feet slide a fifth of the stride
   c.gait.footfall.slide_p90 = 0.025;
   c.criteria = calcWalkVerdict(c.gait, true);
@@ -263,6 +267,8 @@ TEST_CASE("C2: entrained by step 4 reproduced, by 8 partly, later or never not")
   CHECK(verdictOf(c, "C2") == Verdict::kNotReproduced);
   c.gait.entrainment_step = 3;  // entrained but not walking: partly
   failCheck(c.criteria, "speed");
+  CHECK(verdictOf(c, "C2") == Verdict::kPartly);
+  c.gait.entrainment_step = 12;  // entrained late and not walking: still partly, as its text says
   CHECK(verdictOf(c, "C2") == Verdict::kPartly);
 }
 

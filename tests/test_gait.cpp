@@ -6,6 +6,7 @@
 #include "gait/criteria.hpp"
 #include "gait/footfall.hpp"
 #include "gait/gait.hpp"
+#include "params/params.hpp"
 
 using namespace cpgwalk;
 using Catch::Matchers::WithinAbs;
@@ -50,8 +51,9 @@ double noSlip(double) {
   return 0.0;
 }
 
+// the parameter file's thresholds (contact 1 N, bounce 80 ms, scuff 50 ms, hop 10 ms)
 FootfallOptions options() {
-  return {1.0, 0.08, 0.05, 0.010};
+  return calcGaitOptions(defaultParams()).footfall;
 }
 
 }  // namespace
@@ -121,7 +123,8 @@ TEST_CASE("footfall summary: stride length, duty factor and percentiles") {
   const FootfallSummary s = calcFootfallSummary(feet, 0.0);
   CHECK(s.stances == 10);
   CHECK_THAT(s.stride_length, WithinAbs(0.1, 1e-12));
-  CHECK_THAT(s.duty_factor, WithinAbs(0.3 / 0.6, 0.01));
+  // stance 0.3 s less one sample, swing 0.3 s plus one: 0.5 within a sample's share
+  CHECK_THAT(s.duty_factor, WithinAbs(0.3 / 0.6, 2 * kDt / 0.6));
   CHECK_THAT(s.clearance_p10, WithinAbs(0.02, 1e-6));
 }
 
@@ -164,6 +167,7 @@ TEST_CASE("the walking criteria reject a skate, a shuffle and a hop") {
   standing.footfall = {};
   standing.footfall.stride_length = NAN;
   CHECK_FALSE(calcWalkVerdict(standing, true).walks());
+  CHECK_THAT(calcWalkVerdict(standing, true).failed(), Catch::Contains("stances"));
 }
 
 TEST_CASE("the search score orders falls, completed misses and walks") {

@@ -32,7 +32,11 @@ PointContact calcGroundContact(const GroundParams& g, const SimTK::Vec3& positio
                                const SimTK::Vec3& velocity, const SimTK::Vec3* anchor = nullptr);
 
 // the spring friction's anchor after a sample: unchanged while the spring's pull stays within
-// mu f_n (the point sticks), else moved towards the point until it equals mu f_n (it slides)
+// mu f_n (the point sticks), else moved towards the point until it equals mu f_n (it slides).
+// Limits: the test is on the spring alone, while the force cap applies to spring plus damper
+// (a damper-driven excess is capped without dragging the anchor); anchors are updated once per
+// sample, so with substeps or rkmerson a point touching down inside a sample has no spring
+// until the next sample.
 SimTK::Vec3 calcAnchorUpdate(const GroundParams& g, const SimTK::Vec3& position,
                              const SimTK::Vec3& anchor, double normal_force);
 

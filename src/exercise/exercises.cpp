@@ -312,9 +312,9 @@ Exercise friction(const Params& p) {
   };
   e.solution = fmt::format(
       "mu = {}: {}, slip {:.3f} m. mu = 1.5: {}, slip {:.3f} m. mu = 3: {}. The gait was "
-      "found with mu = {} (make search): its stance foot slides after each touchdown, and that "
-      "slide is part of how it moves. More grip stops the slide and the gait loses its "
-      "balance: a gain searched at one friction is not robust to another (A11).",
+      "found at mu = {} (make search, spring friction A12): compare the walks, their slip and "
+      "their speed; a gait searched at one friction need not hold at another (A11: at mu = 0.6 "
+      "its feet slide, and over longer walks on grippier ground it drifts).",
       p.ground.mu, walkLine(base), base.result.gait.slip_distance_m, walkLine(mid),
       mid.result.gait.slip_distance_m, walkLine(high), p.ground.mu);
   return e;

@@ -54,8 +54,10 @@ WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCrit
       below("roll", g.max_abs_roll_rad * kDeg, c.max_roll_deg, "max roll {:.1f} deg < {} deg"),
       atLeast("stances", f.stances, c.min_stances, "{:.0f} stances >= {}"),
       {"planted", double(f.hops + f.scuffs), 0.0, f.stances > 0 && f.hops == 0 && f.scuffs == 0,
-       fmt::format("{} in-stance hops (gaps > 10 ms, longest {:.0f} ms), {} scuffs: none allowed",
+       fmt::format("{} in-stance hops (gaps > analysis.max_gap, longest {:.0f} ms), {} scuffs: none "
+                   "allowed",
                    f.hops, 1000 * f.longest_gap, f.scuffs)},
+      // at most the limit: below() is strict, so the limit is widened by round-off only
       below("slide", 100 * slide, 100 * c.max_slide_ratio * (1 + 1e-12),
             "slide {:.1f} % of the stride (90th percentile) <= {:.3g} %"),
       atLeast("clearance", 1000 * f.clearance_p10, 1000 * c.min_clearance_m,

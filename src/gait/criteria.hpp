@@ -1,17 +1,19 @@
 #pragma once
 // What "walks" means in cpgwalk (issue 8), and the search objective built on it.
 //
-// Over the second half of a run that completed:
+// Over the second half of a run that completed (flight and roll: over the whole run):
 //   forward speed >= 0.1 m/s; both feet unloaded < 1 % of the samples (no hopping, running);
 //   lateral drift < 10 % of the distance; |trunk roll| < 10 deg;
 //   planted: no airborne gap over analysis.max_gap inside any stance and no scuff of a swing
-//     foot (one loaded contact per stance);
+//     foot (issue 8's "one loaded contact per stance": shorter flickers of the contact are
+//     counted as loaded contacts and reported, not judged);
 //   slide: the 90th percentile of the per-stance loaded slide <= 5 % of the stride length;
 //   clearance: the 10th percentile of the swing clearance >= 10 mm;
 //   at least 6 stances (a robot that stands still has none).
-// Robustness (calcRobustVerdict): the same parameters meet these over 20 s at friction
-// mu = 0.6, 1.0, 1.5 and 2.0, with slide <= 10 % of the stride there. A gait that meets them at
-// one friction value only is not a walk.
+// Robustness (issue 8): the same parameters meet these over robust_duration_s at each friction
+// of robust_mu, with slide <= robust_slide_ratio of the stride there (search_walk checks its
+// finalists so; tests/test_walk.cpp holds the frictions the chosen walk meets). A gait that
+// meets them at one friction value only is not a walk.
 
 #include <array>
 #include <string>

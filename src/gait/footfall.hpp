@@ -64,8 +64,8 @@ struct FootGait {
 FootGait calcFootGait(const std::vector<GaitSample>& samples, int side,
                       const FootfallOptions& o);
 
-// Footfall measures over the samples from t_from on, both feet (stances that start there,
-// swings that end there); NaN where there is nothing to measure.
+// Footfall measures over the samples from t_from on, both feet (stances and swings that start
+// there); NaN where there is nothing to measure.
 struct FootfallSummary {
   int stances = 0;             // not scuffs, not cut
   int scuffs = 0;              // scuffs of the swing feet

@@ -84,16 +84,32 @@ struct ClaimText {
   const char* paper;
   std::string check;
 };
+// the walk_variants runs at the frictions of the robustness check other than the parameter
+// file's mu = 1 (experiments/variants.hpp names them friction-<mu>)
+std::vector<std::string> getFrictionVariants() {
+  std::vector<std::string> out;
+  for (double mu : WalkCriteria{}.robust_mu)
+    if (mu != 1.0) out.push_back(fmt::format("friction-{:g}", mu));
+  return out;
+}
+
 const std::vector<ClaimText>& getClaimTexts() {
   static const std::vector<ClaimText> texts = {
       {"C1", "Sec. IV", "With the Table II parameters the robot walks continuously.",
-       "the main walk (from standing, the length `make figures` runs) completes and meets every "
-       "walking criterion (src/gait/criteria.hpp: speed, no flight, straight, upright, at least "
-       "6 stances, planted: no in-stance hop or scuff, slide <= 5 % of the stride, swing "
-       "clearance >= 10 mm), and so do the 30 s walks at friction mu = 0.6, 1.5 and 2 (variants "
-       "friction-*, judged by the same criteria, stricter than the issue's 10 % slide there): "
-       "reproduced if all, partly if the main walk completes but misses a criterion or a "
-       "friction"},
+       [] {
+         const WalkCriteria w;
+         return fmt::format(
+             "the main walk (from standing, the length `make figures` runs) completes and meets "
+             "every walking criterion (src/gait/criteria.hpp: speed >= {} m/s, flight < {} %, "
+             "drift < {} %, roll < {} deg, at least {} stances, planted: no in-stance hop or "
+             "scuff, slide <= {} % of the stride, swing clearance >= {} mm), and so do the walks "
+             "of the variants {} (walk_variants' length, judged by the same criteria: stricter "
+             "than issue 8's {} % slide there): reproduced if all, partly if the main walk "
+             "completes but misses a criterion or a friction",
+             w.min_speed_mps, 100 * w.max_flight_fraction, 100 * w.max_drift_ratio,
+             w.max_roll_deg, w.min_stances, 100 * w.max_slide_ratio, 1000 * w.min_clearance_m,
+             joined(getFrictionVariants(), ", "), 100 * w.robust_slide_ratio);
+       }()},
       {"C2", "Sec. IV",
        "The first steps are awkward; the CPG entrains with the robot within about three steps, "
        "after which a stable limit-cycle walk emerges.",
@@ -283,10 +299,10 @@ Claim checkC1(const ClaimContext& ctx) {
   std::vector<std::string> failed, frictions;
   for (const auto& k : v.checks)
     if (!k.pass) failed.push_back(k.text);
-  for (const char* f : {"friction-0.6", "friction-1.5", "friction-2"}) {
+  for (const std::string& f : getFrictionVariants()) {
     const WalkOutcome& w = variant(ctx, f);
-    c.numbers.push_back({std::string(f) + "_walks", double(w.walks)});
-    if (!w.walks) frictions.push_back(std::string(f) + ": " + outcomeText(w));
+    c.numbers.push_back({f + "_walks", double(w.walks)});
+    if (!w.walks) frictions.push_back(f + ": " + outcomeText(w));
   }
   const FootfallSummary& ff = g.footfall;
   c.measured += fmt::format(
@@ -296,7 +312,8 @@ Claim checkC1(const ClaimContext& ctx) {
       ff.max_contacts, ff.hops, ff.scuffs, num(1000 * ff.slide_p90, "{:.1f}"),
       num(1000 * ff.stride_length, "{:.0f}"), num(1000 * ff.clearance_p10, "{:.1f}"),
       num(ff.duty_factor, "{:.2f}"),
-      frictions.empty() ? "walks at mu = 0.6, 1.5 and 2 too" : joined(frictions, "; "));
+      frictions.empty() ? "walks as " + joined(getFrictionVariants(), ", ") + " too"
+                        : joined(frictions, "; "));
   for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
            {"max_contacts_per_stance", ff.max_contacts},
            {"in_stance_hops", ff.hops},
@@ -311,8 +328,8 @@ Claim checkC1(const ClaimContext& ctx) {
               : ctx.main.completed() ? Verdict::kPartly
                                      : Verdict::kNotReproduced;
   c.why = v.walks() && robust
-              ? "The main walk completes and meets every walking criterion, also at mu = 0.6, 1.5 "
-                "and 2."
+              ? "The main walk completes and meets every walking criterion, also as " +
+                    joined(getFrictionVariants(), ", ") + "."
           : v.walks() ? "The main walk meets every walking criterion, but not at every friction: " +
                             joined(frictions, "; ") + "."
           : ctx.main.completed()
@@ -347,9 +364,9 @@ Claim checkC2(const ClaimContext& ctx) {
       "entrained from step {} (t = {:.2f} s); final stride period {:.3f} s; strides before it "
       "deviate up to {}{}",
       e, g.touchdowns[e - 1].t, g.stride_period_s, pct(early), walks ? "" : "; does not walk");
-  c.verdict = walks && e <= kEntrainedBy ? Verdict::kReproduced
-              : e <= kEntrainedLate      ? Verdict::kPartly
-                                         : Verdict::kNotReproduced;
+  c.verdict = walks && e <= kEntrainedBy    ? Verdict::kReproduced
+              : !walks || e <= kEntrainedLate ? Verdict::kPartly
+                                              : Verdict::kNotReproduced;
   c.why = !walks ? fmt::format("The gait settles by step {}, but the robot does not walk.", e)
           : e <= kEntrainedBy
               ? fmt::format("The gait settles by step {}, within the paper's few steps.", e)
