@@ -8,9 +8,13 @@
 // as printed). Phase 1 draws candidates uniformly in the box below (the gain scale
 // log-uniformly); phase 2 perturbs the best so far (Gaussian, 7 % of each range) in batches.
 // Each candidate walks `--eval-duration` s from standing at each friction of `--eval-mu`
-// (default 1.0, the main walk's); calcWalkScore (gait/criteria.hpp) ranks it by the lowest. The best `--finalists` are then walked at every friction of the robustness
-// criterion (WalkCriteria::robust_mu, 20 s each) and, if they meet the criteria at all of them,
-// for `--verify-duration` s at the file's friction; the first that passes both is chosen.
+// (default: the robustness frictions criteria.robust_mu_*, lowest first), judged at the file's
+// friction by the criteria and elsewhere by the robustness criteria (criteria.robust_slide);
+// calcWalkScore (gait/criteria.hpp) ranks it by the lowest score, and a candidate that falls
+// is not walked at the frictions after that fall. The best `--finalists` are then walked at every
+// friction of the robustness criterion (criteria.robust_duration each) and, if they meet the
+// criteria at all of them, for `--verify-duration` s at the file's friction; the first that
+// passes both is chosen.
 //
 // data/search-walk.csv          every candidate: its values, score and gait measures
 // data/search-walk-robust.csv   the finalists at every friction of the robustness criterion
@@ -23,16 +27,16 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <sstream>
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <thread>
 
+#include "app/parallel.hpp"
 #include "gait/criteria.hpp"
 #include "harness.hpp"
 #include "io/output.hpp"
-#include "app/parallel.hpp"
 #include "sim/walker.hpp"
 
 using namespace cpgwalk;
@@ -56,8 +60,8 @@ const std::vector<Dim> kBox = {
     {"ankle.kp1", 2.0, 60.0, false, "N m/rad"},
     {"ankle.kd", 0.1, 5.0, false, "N m s/rad"},
     {"ankle.kp2", 0.0, 30.0, false, "N m/rad"},
-    {"ankle.kd2", 0.0, 3.0, false, "N m s/rad"},
-    {"lateral.kp_hip", 5.0, 60.0, false, "N m/rad"},
+    {"ankle.kd2", 0.0, 6.0, false, "N m s/rad"},
+    {"lateral.kp_hip", 5.0, 120.0, false, "N m/rad"},
     {"lateral.kd_hip", 0.1, 3.0, false, "N m s/rad"},
     {"lateral.kp_ankle", 2.0, 30.0, false, "N m/rad"},
     {"lateral.kd_ankle", 0.05, 2.0, false, "N m s/rad"},
@@ -120,29 +124,26 @@ WalkResult walkCandidate(const Params& p, double duration) {
   return r;
 }
 
-// each candidate walks at every friction of `mus`; its score is the lowest, its result that walk's
+// each candidate walks at every friction of `mus`; its score is the lowest, its result that
+// walk's. At the parameter file's friction it is judged by the criteria `c`, elsewhere by the
+// robustness criteria (slide up to c.robust_slide_ratio).
 void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double duration, int threads,
                  const WalkCriteria& c, const std::vector<double>& mus) {
+  const WalkCriteria rc = calcRobustCriteria(c);
   runParallel(batch.size(), threads, [&](size_t i) {
     Evaluation& e = batch[i];
     e.score = 1e9;
     for (double mu : mus) {
       WalkResult r = walkCandidate(applyCandidate(base, e.x, mu), duration);
-      const double score =
-          calcWalkScore(r.gait, r.outcome == Outcome::kCompleted, r.t_end, duration, c);
+      const double score = calcWalkScore(r.gait, r.outcome == Outcome::kCompleted, r.t_end,
+                                         duration, mu == base.ground.mu ? c : rc);
       if (score < e.score) {
         e.score = score;
         e.result = std::move(r);
       }
+      if (e.score < 1.0) break;  // fell: the other frictions cannot raise the lowest
     }
   });
-}
-
-// criteria of the robustness check: slide up to robust_slide_ratio
-WalkCriteria robustCriteria() {
-  WalkCriteria c;
-  c.max_slide_ratio = c.robust_slide_ratio;
-  return c;
 }
 
 // the parameter file's line "# search_walk: ..." says which run wrote its values
@@ -172,10 +173,11 @@ struct RobustRun {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int evaluations = 480, seed = 1, threads = 2, n_finalists = 16;
+  int evaluations = 640, seed = 1, threads = 2, n_finalists = 16;
   double eval_duration = 20.0, verify_duration = 60.0;
   std::string write_params;
-  std::vector<double> eval_mu = {1.0};
+  // by default the robustness frictions, the hardest (lowest) first
+  std::vector<double> eval_mu;
   return runExperiment(
       argc, argv, "search_walk", "seeded search for the values the paper does not give",
       [&](CLI::App& app) {
@@ -196,7 +198,8 @@ int main(int argc, char** argv) {
             ->check(kFinite & CLI::Range(0.5, 3600.0))
             ->capture_default_str();
         app.add_option("--eval-mu", eval_mu,
-                       "frictions of each candidate's walks; its score is the lowest")
+                       "frictions of each candidate's walks (default: criteria.robust_mu_*); its "
+                       "score is the lowest")
             ->check(kFinite & CLI::Range(0.01, 10.0))
             ->delimiter(',')
             ->capture_default_str();
@@ -204,7 +207,11 @@ int main(int argc, char** argv) {
                        "write the chosen values into this parameter file");
       },
       [&](Experiment& e) {
-        WalkCriteria crit;
+        WalkCriteria crit = e.params.criteria;
+        if (eval_mu.empty()) {
+          eval_mu.assign(crit.robust_mu.begin(), crit.robust_mu.end());
+          std::sort(eval_mu.begin(), eval_mu.end());
+        }
         if (e.quick) {
           evaluations = 4;
           eval_duration = 1.0;
@@ -288,7 +295,7 @@ int main(int argc, char** argv) {
         order.resize(std::min<size_t>(order.size(), n_finalists));
         const size_t n_mu = crit.robust_mu.size();
         std::vector<RobustRun> robust(order.size() * n_mu);
-        const WalkCriteria rc = robustCriteria();
+        const WalkCriteria rc = calcRobustCriteria(crit);
         e.say(fmt::format("robustness: {} finalists at {} frictions", order.size(), n_mu));
         runParallel(robust.size(), threads, [&](size_t k) {
           RobustRun& rr = robust[k];
@@ -296,7 +303,8 @@ int main(int argc, char** argv) {
           rr.result = walkCandidate(applyCandidate(e.params, all[order[k / n_mu]].x, rr.mu),
                                     crit.robust_duration_s);
           const bool done = rr.result.outcome == Outcome::kCompleted;
-          rr.score = calcWalkScore(rr.result.gait, done, rr.result.t_end, crit.robust_duration_s, rc);
+          rr.score =
+              calcWalkScore(rr.result.gait, done, rr.result.t_end, crit.robust_duration_s, rc);
           rr.walks = calcWalkVerdict(rr.result.gait, done, rc).walks();
         });
         std::vector<std::string> rcols = {"finalist", "evaluation", "mu"};
@@ -349,10 +357,8 @@ int main(int argc, char** argv) {
             "seed {}, {} candidates of {} s, {} finalists at mu = {}, {:.0f} s on "
             "{} threads, candidates at mu = {}: candidate {} (score {:.4f}, lowest robust score "
             "{:.4f}) {}; {} s at the file's friction: {}",
-            seed, all.size(), eval_duration, order.size(), fmt::join(crit.robust_mu, "/"),
-            search_s, threads,
-            fmt::join(eval_mu, "/"), best,
-            all[best].score, worst[pick],
+            seed, all.size(), eval_duration, order.size(), fmt::join(crit.robust_mu, "/"), search_s,
+            threads, fmt::join(eval_mu, "/"), best, all[best].score, worst[pick],
             found ? "meets the criteria at every friction"
                   : fmt::format("meets the criteria at {} of {} frictions only (NOT robust)",
                                 n_walk[pick], n_mu),
@@ -370,8 +376,9 @@ int main(int argc, char** argv) {
               updates.push_back({set.substr(0, eq), set.substr(eq + 1),
                                  fmt::format("chosen: search_walk (seed {})", seed)});
             }
-            writeTextFile(write_params,
-                          replaceRunLine(updateParamText(readTextFile(write_params), updates), run));
+            writeTextFile(
+                write_params,
+                replaceRunLine(updateParamText(readTextFile(write_params), updates), run));
             e.say("wrote the chosen values into " + write_params);
           }
         }

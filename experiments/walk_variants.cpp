@@ -107,7 +107,8 @@ int main(int argc, char** argv) {
           const auto& v = kVariants[i];
           WalkOutcome o{v.name,   v.label, v.sets, v.about, outcomeName(r.outcome),
                         r.reason, r.t_end, false,  {}};
-          o.walks = calcWalkVerdict(g, r.outcome == Outcome::kCompleted).walks();
+          o.walks =
+              calcWalkVerdict(g, r.outcome == Outcome::kCompleted, params[i].criteria).walks();
           // the limits measured against the parameter file's (the paper's 30/50 deg)
           const DataTable log = DataTable::parse(r.log.str(), v.name);
           const LimitUse lu = calcLimitUse(log, e.params.limits, params[i].torque.output_scale);

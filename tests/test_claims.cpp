@@ -57,9 +57,8 @@ DataTable makeLog(const Params& p, const LogShape& s) {
     for (const char* j : rest)
       for (const char* v : {"qd_", "tau_"}) cols.push_back(v + std::string(j));
     for (const char* c : {"trunk_x", "trunk_y", "trunk_z", "trunk_pitch", "trunk_roll", "trunk_yaw",
-                          "fn_l", "fn_r", "slip_l", "slip_r", "sole_z_l", "sole_z_r",
-                          "p_l_ankle_x", "p_r_ankle_x", "p_l_ankle_y", "p_r_ankle_y", "slide_l",
-                          "slide_r"})
+                          "fn_l", "fn_r", "slip_l", "slip_r", "sole_z_l", "sole_z_r", "p_l_ankle_x",
+                          "p_r_ankle_x", "p_l_ankle_y", "p_r_ankle_y", "slide_l", "slide_r"})
       cols.push_back(c);
   }
   CsvTable log(cols);
@@ -95,14 +94,13 @@ DataTable makeLog(const Params& p, const LogShape& s) {
     }
     if (s.gait_columns) {
       for (int j = 0; j < 8; ++j) row.push_back(0.0);
-      for (double v :
-           {0.2 * t, 0.0, 0.5, 0.0, 0.0, 0.0, footForce(s, t, 0.0), footForce(s, t, s.T / 2), 0.0,
-            0.0,
-            // a loaded sole is at the ground, a swinging one 20 mm above it; each foot moves on
-            // by one stride of 0.2 T m per cycle
-            footForce(s, t, 0.0) > 0 ? -1e-4 : 0.02, footForce(s, t, s.T / 2) > 0 ? -1e-4 : 0.02,
-            0.2 * s.T * std::floor(t / s.T), 0.2 * s.T * std::floor(t / s.T + 0.5), 0.03,
-            -0.03, 0.0, 0.0})
+      for (double v : {0.2 * t, 0.0, 0.5, 0.0, 0.0, 0.0, footForce(s, t, 0.0),
+                       footForce(s, t, s.T / 2), 0.0, 0.0,
+                       // a loaded sole is at the ground, a swinging one 20 mm above it; each foot
+                       // moves on by one stride of 0.2 T m per cycle
+                       footForce(s, t, 0.0) > 0 ? -1e-4 : 0.02,
+                       footForce(s, t, s.T / 2) > 0 ? -1e-4 : 0.02, 0.2 * s.T * std::floor(t / s.T),
+                       0.2 * s.T * std::floor(t / s.T + 0.5), 0.03, -0.03, 0.0, 0.0})
         row.push_back(v);
     }
     log.addRow(row);
@@ -156,7 +154,7 @@ ClaimContext baseContext(const DataTable& log) {
   c.gait.footfall.slide_p90 = 0.002;
   c.gait.footfall.clearance_p10 = 0.015;
   c.gait.footfall.duty_factor = 0.55;
-  c.criteria = calcWalkVerdict(c.gait, true);
+  c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
   c.cpg_alone.periods = std::vector<double>(20, 0.878);
   for (const char* fell : {"no-ankle-controller", "no-feedback", "no-lateral-pd", "no-joint-limits",
                            "no-knee-stop", "paper-limits-off"})
@@ -235,7 +233,7 @@ TEST_CASE("C1: reproduced, partly (completes, misses a criterion), not (falls)")
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C1") == Verdict::kReproduced);
   c.gait.speed_mps = -0.01;  // backwards
-  c.criteria = calcWalkVerdict(c.gait, true);
+  c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
   CHECK(verdictOf(c, "C1") == Verdict::kPartly);
   CHECK_THAT(run(c, "C1").why, Catch::Contains("speed -0.010 m/s >= 0.1 m/s"));
   for (const char* f : {"friction-0.6", "friction-1.5", "friction-2"}) {
@@ -248,10 +246,10 @@ TEST_CASE("C1: reproduced, partly (completes, misses a criterion), not (falls)")
   }
   c = baseContext(baseLog());  // a skate: the loaded feet slide a fifth of the stride
   c.gait.footfall.slide_p90 = 0.025;
-  c.criteria = calcWalkVerdict(c.gait, true);
+  c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
   CHECK(verdictOf(c, "C1") == Verdict::kPartly);
   c.main = outcome("main", "fell", 3.2, false);
-  c.criteria = calcWalkVerdict(c.gait, false);
+  c.criteria = calcWalkVerdict(c.gait, false, defaultParams().criteria);
   CHECK(verdictOf(c, "C1") == Verdict::kNotReproduced);
   CHECK_THAT(run(c, "C1").measured, Catch::Contains("fell at 3.20 s"));
 }

@@ -30,7 +30,7 @@ std::vector<GaitSample> makeTrace(double duration, L loaded, H height, S slip) {
     s.slip = {loaded(t) ? slip(t) : 0.0, 0.0};
     s.sole_z = {loaded(t) ? -1e-4 : height(t), 0.05};
     s.foot_x = {0.1 * std::floor(t / 0.6), 0.0};  // one stride of 0.1 m per 0.6 s
-    if (k > 0) slide += s.slip[0] * kDt;  // the walker's running integral
+    if (k > 0) slide += s.slip[0] * kDt;          // the walker's running integral
     s.slide = {slide, 0.0};
     out.push_back(s);
   }
@@ -147,35 +147,38 @@ GaitSummary goodGait() {
 
 }  // namespace
 
+// the parameter file's criteria
+const WalkCriteria kCrit = defaultParams().criteria;
+
 TEST_CASE("the walking criteria reject a skate, a shuffle and a hop") {
-  REQUIRE(calcWalkVerdict(goodGait(), true).walks());
+  REQUIRE(calcWalkVerdict(goodGait(), true, kCrit).walks());
   GaitSummary skate = goodGait();  // moves by sliding its loaded feet
   skate.footfall.slide_p90 = 0.03;
-  CHECK(calcWalkVerdict(skate, true).failed() == "slide");
+  CHECK(calcWalkVerdict(skate, true, kCrit).failed() == "slide");
   GaitSummary shuffle = goodGait();  // never lifts its feet
   shuffle.footfall.clearance_p10 = 0.004;
-  CHECK(calcWalkVerdict(shuffle, true).failed() == "clearance");
+  CHECK(calcWalkVerdict(shuffle, true, kCrit).failed() == "clearance");
   GaitSummary rock = goodGait();  // rocks heel-toe-heel, airborne inside each stance
   rock.footfall.hops = 60;
-  CHECK(calcWalkVerdict(rock, true).failed() == "planted");
+  CHECK(calcWalkVerdict(rock, true, kCrit).failed() == "planted");
   GaitSummary hop = goodGait();  // both feet off the ground
   hop.flight_fraction = 0.2;
-  CHECK(calcWalkVerdict(hop, true).failed() == "flight");
-  CHECK(calcWalkVerdict(goodGait(), false).failed() == "completed");
+  CHECK(calcWalkVerdict(hop, true, kCrit).failed() == "flight");
+  CHECK(calcWalkVerdict(goodGait(), false, kCrit).failed() == "completed");
   GaitSummary standing = goodGait();
   standing.speed_mps = 0.0;
   standing.footfall = {};
   standing.footfall.stride_length = NAN;
-  CHECK_FALSE(calcWalkVerdict(standing, true).walks());
-  CHECK_THAT(calcWalkVerdict(standing, true).failed(), Catch::Contains("stances"));
+  CHECK_FALSE(calcWalkVerdict(standing, true, kCrit).walks());
+  CHECK_THAT(calcWalkVerdict(standing, true, kCrit).failed(), Catch::Contains("stances"));
 }
 
 TEST_CASE("the search score orders falls, completed misses and walks") {
-  const double fell = calcWalkScore(goodGait(), false, 5.0, 20.0);
+  const double fell = calcWalkScore(goodGait(), false, 5.0, 20.0, kCrit);
   GaitSummary skate = goodGait();
   skate.footfall.slide_p90 = 0.03;
-  const double miss = calcWalkScore(skate, true, 20.0, 20.0);
-  const double walk = calcWalkScore(goodGait(), true, 20.0, 20.0);
+  const double miss = calcWalkScore(skate, true, 20.0, 20.0, kCrit);
+  const double walk = calcWalkScore(goodGait(), true, 20.0, 20.0, kCrit);
   CHECK_THAT(fell, WithinAbs(0.25, 1e-12));
   CHECK(miss > 1.0);
   CHECK(miss < 2.0);

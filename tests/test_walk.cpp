@@ -4,10 +4,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "gait/gait.hpp"
-#include "io/table.hpp"
-#include "io/output.hpp"
 #include "gait/criteria.hpp"
+#include "gait/gait.hpp"
+#include "io/output.hpp"
+#include "io/table.hpp"
 #include "sim/walker.hpp"
 
 using namespace cpgwalk;
@@ -29,13 +29,14 @@ TEST_CASE("with the parameter file the robot walks for 60 s") {
   const WalkResult r = walk(defaultParams(), 60.0, 1.0);
   const auto& g = r.gait;
   INFO(r.summaryJson());
-  const WalkVerdict v = calcWalkVerdict(g, r.outcome == Outcome::kCompleted);
+  const WalkVerdict v =
+      calcWalkVerdict(g, r.outcome == Outcome::kCompleted, defaultParams().criteria);
   CHECK(v.completed);
   for (const auto& c : v.checks) {  // every criterion of gait/criteria.hpp
     INFO(c.text);
     CHECK(c.pass);
   }
-  CHECK(g.steps > 20);   // a walk, not a lean: the CPG's rhythm gives about 3 steps per second
+  CHECK(g.steps > 20);  // a walk, not a lean: the CPG's rhythm gives about 3 steps per second
 }
 
 TEST_CASE("two walks give identical bytes") {
@@ -133,9 +134,8 @@ TEST_CASE("the footfall measures from a log with 1 row in 10 equal those from ev
 // clearance 9.9 mm: paper/report.md), so this test holds the three frictions it does meet, and
 // the report and C1 say that the fourth is not met.
 TEST_CASE("the parameter file's walk meets the criteria at mu = 1.0, 1.5 and 2.0") {
-  const WalkCriteria c;
-  WalkCriteria robust = c;
-  robust.max_slide_ratio = c.robust_slide_ratio;  // <= 10 % of the stride away from mu = 1
+  const WalkCriteria c = defaultParams().criteria;
+  const WalkCriteria robust = calcRobustCriteria(c);  // <= 10 % of the stride away from mu = 1
   for (double mu : {1.0, 1.5, 2.0}) {
     Params p = defaultParams();
     p.ground.mu = mu;

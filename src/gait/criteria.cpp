@@ -21,9 +21,15 @@ CriterionCheck below(std::string name, double x, double hi, const std::string& f
 
 }  // namespace
 
+WalkCriteria calcRobustCriteria(const WalkCriteria& c) {
+  WalkCriteria r = c;
+  r.max_slide_ratio = c.robust_slide_ratio;
+  return r;
+}
+
 bool WalkVerdict::walks() const {
-  return completed && std::all_of(checks.begin(), checks.end(),
-                                  [](const CriterionCheck& c) { return c.pass; });
+  return completed &&
+         std::all_of(checks.begin(), checks.end(), [](const CriterionCheck& c) { return c.pass; });
 }
 
 bool WalkVerdict::passes(const std::string& name) const {
@@ -43,8 +49,7 @@ WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCrit
   WalkVerdict v;
   v.completed = completed;
   const FootfallSummary& f = g.footfall;
-  const double drift =
-      g.half_distance_m > 0 ? g.half_drift_m / g.half_distance_m : std::nan("");
+  const double drift = g.half_distance_m > 0 ? g.half_drift_m / g.half_distance_m : std::nan("");
   const double slide = f.stride_length > 0 ? f.slide_p90 / f.stride_length : std::nan("");
   v.checks = {
       atLeast("speed", g.speed_mps, c.min_speed_mps, "speed {:.3f} m/s >= {} m/s"),
@@ -54,9 +59,10 @@ WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCrit
       below("roll", g.max_abs_roll_rad * kDeg, c.max_roll_deg, "max roll {:.1f} deg < {} deg"),
       atLeast("stances", f.stances, c.min_stances, "{:.0f} stances >= {}"),
       {"planted", double(f.hops + f.scuffs), 0.0, f.stances > 0 && f.hops == 0 && f.scuffs == 0,
-       fmt::format("{} in-stance hops (gaps > analysis.max_gap, longest {:.0f} ms), {} scuffs: none "
-                   "allowed",
-                   f.hops, 1000 * f.longest_gap, f.scuffs)},
+       fmt::format(
+           "{} in-stance hops (gaps > analysis.max_gap, longest {:.0f} ms), {} scuffs: none "
+           "allowed",
+           f.hops, 1000 * f.longest_gap, f.scuffs)},
       // at most the limit: below() is strict, so the limit is widened by round-off only
       below("slide", 100 * slide, 100 * c.max_slide_ratio * (1 + 1e-12),
             "slide {:.1f} % of the stride (90th percentile) <= {:.3g} %"),

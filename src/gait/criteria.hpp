@@ -13,29 +13,20 @@
 // Robustness (issue 8): the same parameters meet these over robust_duration_s at each friction
 // of robust_mu, with slide <= robust_slide_ratio of the stride there (search_walk checks its
 // finalists so; tests/test_walk.cpp holds the frictions the chosen walk meets). A gait that
-// meets them at one friction value only is not a walk.
+// meets them at one friction value only is not a walk. Every limit is a key of the parameter
+// file's [criteria] section (Params::criteria).
 
 #include <array>
 #include <string>
 #include <vector>
 
 #include "gait/gait.hpp"
+#include "params/params.hpp"
 
 namespace cpgwalk {
 
-struct WalkCriteria {
-  double min_speed_mps = 0.1;
-  double max_flight_fraction = 0.01;
-  double max_drift_ratio = 0.1;
-  double max_roll_deg = 10.0;
-  double max_slide_ratio = 0.05;  // per-stance slide (90th percentile) / stride length
-  double min_clearance_m = 0.010;  // swing clearance, 10th percentile
-  int min_stances = 6;
-  // robustness
-  std::array<double, 4> robust_mu = {0.6, 1.0, 1.5, 2.0};
-  double robust_duration_s = 20.0;
-  double robust_slide_ratio = 0.10;
-};
+// the criteria at a robustness friction: slide up to robust_slide_ratio
+WalkCriteria calcRobustCriteria(const WalkCriteria& c);
 
 // one criterion: what was measured, against what, and whether it holds
 struct CriterionCheck {
@@ -56,7 +47,7 @@ struct WalkVerdict {
   std::string failed() const;
 };
 
-WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c = {});
+WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c);
 
 // Search objective, higher is better: t_end / duration (< 1) for a walk that fell;
 // 1 + 1 / (1 + penalties) (in (1, 2)) for one that completed but misses a criterion, each
@@ -64,6 +55,6 @@ WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCrit
 // 2 + 0.5 (speed margin up to twice the threshold) + 0.25 (1 - slide ratio / its limit)
 // + 0.25 (clearance margin up to twice the threshold), in [2, 3].
 double calcWalkScore(const GaitSummary& g, bool completed, double t_end, double duration,
-                     const WalkCriteria& c = {});
+                     const WalkCriteria& c);
 
 }  // namespace cpgwalk

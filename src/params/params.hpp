@@ -59,14 +59,14 @@ struct FeedbackParams {
 
 // PD torque generators of the hip and knee pitch joints, eqs. 6-9.
 struct TorqueParams {
-  double kp_h;          // hip proportional gain [N m/rad], Sec. III-B
-  double kd_h;          // hip derivative gain [N m s/rad], Sec. III-B
-  double kp_k;          // knee proportional gain [N m/rad], Sec. III-B
-  double kd_k;          // knee derivative gain [N m s/rad], Sec. III-B
-  double output_scale;  // reference per unit of y_e - y_f [rad], 1 = eqs. 8-9
+  double kp_h;              // hip proportional gain [N m/rad], Sec. III-B
+  double kd_h;              // hip derivative gain [N m s/rad], Sec. III-B
+  double kp_k;              // knee proportional gain [N m/rad], Sec. III-B
+  double kd_k;              // knee derivative gain [N m s/rad], Sec. III-B
+  double output_scale;      // reference per unit of y_e - y_f [rad], 1 = eqs. 8-9
   double knee_scale_ratio;  // knees' output scale / the hips' [-], 1 = one scale (A16)
-  bool knee_from_hip;   // eq. 7 as printed: the hip's terms drive the knee (A2)
-  double gain_scale;    // kp_h, kd_h, kp_k, kd_k times this [-], 1 = as printed (A13)
+  bool knee_from_hip;       // eq. 7 as printed: the hip's terms drive the knee (A2)
+  double gain_scale;        // kp_h, kd_h, kp_k, kd_k times this [-], 1 = as printed (A13)
 };
 
 // which ankle joint the posture controller of eq. 10 acts on (A4)
@@ -137,10 +137,10 @@ enum class FrictionModel {
 };
 
 struct GroundParams {
-  double stiffness;      // normal spring [N/m], Sec. IV
-  double damping;        // normal damper [N s/m], Sec. IV
-  double mu;             // friction coefficient [-], chosen
-  double slip_velocity;  // velocity at which regularised friction saturates [m/s], chosen
+  double stiffness;             // normal spring [N/m], Sec. IV
+  double damping;               // normal damper [N s/m], Sec. IV
+  double mu;                    // friction coefficient [-], chosen
+  double slip_velocity;         // velocity at which regularised friction saturates [m/s], chosen
   FrictionModel friction;       // A12, chosen
   double tangential_stiffness;  // spring to the touchdown point [N/m], A12
   double tangential_damping;    // its damper [N s/m], A12
@@ -190,6 +190,20 @@ struct AnalysisParams {
   double stride_spread;     // steps cleanly: late strides within this fraction [-], chosen
 };
 
+// What "walks" means (issue 8; gait/criteria.hpp judges a walk by these).
+struct WalkCriteria {
+  double min_speed_mps;             // forward speed over the second half [m/s]
+  double max_flight_fraction;       // both feet unloaded, fraction of the samples [-]
+  double max_drift_ratio;           // lateral drift / distance over the second half [-]
+  double max_roll_deg;              // |trunk roll| [deg]
+  double max_slide_ratio;           // per-stance slide (90th percentile) / stride length [-]
+  double min_clearance_m;           // swing clearance, 10th percentile [m]
+  int min_stances;                  // stances over the second half [-]
+  std::array<double, 4> robust_mu;  // frictions of the robustness criterion [-]
+  double robust_duration_s;         // walk at each of them [s]
+  double robust_slide_ratio;        // slide limit there (instead of max_slide_ratio) [-]
+};
+
 struct Params {
   CpgParams cpg;
   FeedbackParams feedback;
@@ -202,6 +216,7 @@ struct Params {
   SimParams sim;
   InitParams init;
   AnalysisParams analysis;
+  WalkCriteria criteria;
 
   // throws ParamError naming the first bad key (its range, then the relations between keys)
   void validate() const;
@@ -354,6 +369,18 @@ void visitParams(P& p, F&& f) {
   f("analysis.min_stance", positive(10.0), p.analysis.min_stance);
   f("analysis.stride_tolerance", positive(1.0), p.analysis.stride_tolerance);
   f("analysis.stride_spread", positive(1.0), p.analysis.stride_spread);
+  auto& w = p.criteria;
+  f("criteria.min_speed", range(0.0, 10.0), w.min_speed_mps);
+  f("criteria.max_flight", positive(1.0), w.max_flight_fraction);
+  f("criteria.max_drift", positive(10.0), w.max_drift_ratio);
+  f("criteria.max_roll_deg", positive(90.0), w.max_roll_deg);
+  f("criteria.max_slide", positive(10.0), w.max_slide_ratio);
+  f("criteria.min_clearance", range(0.0, 1.0), w.min_clearance_m);
+  f("criteria.min_stances", range(0, 10000), w.min_stances);
+  for (int i = 0; i < 4; ++i)
+    f("criteria.robust_mu_" + std::to_string(i + 1), positive(10.0), w.robust_mu[i]);
+  f("criteria.robust_duration", positive(3600.0), w.robust_duration_s);
+  f("criteria.robust_slide", positive(10.0), w.robust_slide_ratio);
 }
 
 // the unit and note of a key, from the trailing comment of its line in

@@ -88,7 +88,7 @@ struct ClaimText {
 // file's mu = 1 (experiments/variants.hpp names them friction-<mu>)
 std::vector<std::string> getFrictionVariants() {
   std::vector<std::string> out;
-  for (double mu : WalkCriteria{}.robust_mu)
+  for (double mu : defaultParams().criteria.robust_mu)
     if (mu != 1.0) out.push_back(fmt::format("friction-{:g}", mu));
   return out;
 }
@@ -97,7 +97,7 @@ const std::vector<ClaimText>& getClaimTexts() {
   static const std::vector<ClaimText> texts = {
       {"C1", "Sec. IV", "With the Table II parameters the robot walks continuously.",
        [] {
-         const WalkCriteria w;
+         const WalkCriteria w = defaultParams().criteria;
          return fmt::format(
              "the main walk (from standing, the length `make figures` runs) completes and meets "
              "every walking criterion (src/gait/criteria.hpp: speed >= {} m/s, flight < {} %, "
@@ -774,7 +774,7 @@ ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis
   } catch (const OutputError& e) {
     throw ClaimError(std::string("claim check not computable: ") + e.what());
   }
-  out.criteria = calcWalkVerdict(out.gait, c.main.completed());
+  out.criteria = calcWalkVerdict(out.gait, c.main.completed(), p.criteria);
   return out;
 }
 

@@ -267,6 +267,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
   // no stride period for a gait that does not step cleanly (gait/cadence.hpp)
   res.gait = calcSteppingGait(calcGaitSummary(res.samples, calcGaitOptions(p_)),
                               p_.analysis.stride_spread);
+  res.verdict = calcWalkVerdict(res.gait, res.outcome == Outcome::kCompleted, p_.criteria);
   res.wall_stages = integ.getStageSeconds();
   res.wall_force_s = forces.getForceSeconds();
   res.wall_s = seconds(clock_type::now() - t_start);
@@ -316,7 +317,6 @@ std::string WalkResult::summaryJson() const {
       {"clearance_p10_m", f.clearance_p10},          {"clearance_median_m", f.clearance_median}};
   for (const auto& [name, x] : measures) ff[name] = num(x);
   j["footfall"] = ff;
-  const WalkVerdict verdict = calcWalkVerdict(gait, outcome == Outcome::kCompleted);
   j["walks"] = verdict.walks();
   nlohmann::ordered_json checks = nlohmann::ordered_json::array();
   for (const auto& c : verdict.checks)
