@@ -5,16 +5,18 @@
 // 1 = as printed), the ankle gains of eq. 10, the lateral PD gains, the trunk-roll feedback
 // (A8), the heel length and the standing posture (knee bend and hip flexion, the ankle keeping
 // the sole flat). Everything else stays as in the parameter file (Tables I-II and Sec. III-IV
-// as printed). Phase 1 draws candidates uniformly in the box below (the gain scale
-// log-uniformly); phase 2 perturbs the best so far (Gaussian, 7 % of each range) in batches.
-// Each candidate walks `--eval-duration` s from standing at each friction of `--eval-mu`
-// (default: the robustness frictions criteria.robust_mu_*, lowest first), judged at the file's
-// friction by the criteria and elsewhere by the robustness criteria (criteria.robust_slide);
-// calcWalkScore (gait/criteria.hpp) ranks it by the lowest score, and a candidate that falls
-// is not walked at the frictions after that fall. The best `--finalists` are then walked at every
-// friction of the robustness criterion (criteria.robust_duration each) and, if they meet the
-// criteria at all of them, for `--verify-duration` s at the file's friction; the first that
-// passes both is chosen.
+// as printed). Each candidate walks `--eval-duration` s from standing and is ranked by
+// calcWalkScore (gait/criteria.hpp). Phase 1 (a third of `--evaluations`) draws candidates
+// uniformly in the box below (the gain scale log-uniformly); phase 2 perturbs the best so far
+// (Gaussian, 7 % of each range) in batches; both walk at the file's friction. Phase 3
+// (`--robust-evaluations`) starts from the 8 best of phase 2 and perturbs its own best (4 %),
+// each candidate walking at every friction of `--eval-mu` (default: the robustness frictions
+// criteria.robust_mu_*, lowest first), judged at the file's friction by the criteria and
+// elsewhere by the robustness criteria (criteria.robust_slide); its score is the lowest, and a
+// candidate that falls is not walked at the frictions after that fall. The best `--finalists`
+// (phase 3 first) are then walked at every friction of the robustness criterion
+// (criteria.robust_duration each) and, if they meet the criteria at all of them, for
+// `--verify-duration` s at the file's friction; the first that passes both is chosen.
 //
 // data/search-walk.csv          every candidate: its values, score and gait measures
 // data/search-walk-robust.csv   the finalists at every friction of the robustness criterion
@@ -173,7 +175,7 @@ struct RobustRun {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int evaluations = 640, seed = 1, threads = 2, n_finalists = 16;
+  int evaluations = 640, robust_evaluations = 320, seed = 1, threads = 2, n_finalists = 16;
   double eval_duration = 20.0, verify_duration = 60.0;
   std::string write_params;
   // by default the robustness frictions, the hardest (lowest) first
@@ -183,6 +185,10 @@ int main(int argc, char** argv) {
       [&](CLI::App& app) {
         app.add_option("--evaluations", evaluations, "number of candidates")
             ->check(CLI::Range(2, 100000))
+            ->capture_default_str();
+        app.add_option("--robust-evaluations", robust_evaluations,
+                       "phase-3 candidates, each walked at every friction of --eval-mu")
+            ->check(CLI::Range(0, 100000))
             ->capture_default_str();
         app.add_option("--seed", seed, "random seed")->capture_default_str();
         app.add_option("--threads", threads, "parallel walks")
@@ -214,6 +220,7 @@ int main(int argc, char** argv) {
         }
         if (e.quick) {
           evaluations = 4;
+          robust_evaluations = 2;
           eval_duration = 1.0;
           verify_duration = 1.0;
           n_finalists = 1;
@@ -227,31 +234,54 @@ int main(int argc, char** argv) {
         for (const auto& d : kBox)
           batch[0].x.push_back(d.log ? std::sqrt(d.lo * d.hi) : 0.5 * (d.lo + d.hi));
         const int n1 = std::max(1, evaluations / 3), batch_size = 8;
-        while (int(all.size()) < evaluations) {
-          const bool explore = int(all.size()) < n1;
+        const int total = evaluations + robust_evaluations;
+        const std::vector<double> file_mu = {e.params.ground.mu};
+        while (int(all.size()) < total) {
+          const int phase = int(all.size()) < n1 ? 1 : int(all.size()) < evaluations ? 2 : 3;
+          if (phase == 3 && all.back().phase != 3) {
+            // phase 3 starts from the best of phase 2, walked at every friction of --eval-mu
+            std::vector<size_t> top(all.size());
+            for (size_t i = 0; i < top.size(); ++i) top[i] = i;
+            std::stable_sort(top.begin(), top.end(),
+                             [&](size_t a, size_t b) { return all[a].score > all[b].score; });
+            const size_t n_seed =
+                std::min<size_t>({size_t(batch_size), top.size(), total - all.size()});
+            for (size_t k = 0; k < n_seed; ++k) {
+              Evaluation c;
+              c.phase = 3;
+              c.x = all[top[k]].x;
+              batch.push_back(std::move(c));
+            }
+          }
+          // the best so far by this phase's objective
           const Evaluation* best = nullptr;
           for (const auto& a : all)
-            if (a.score > 0 && (!best || a.score > best->score)) best = &a;
-          while (int(batch.size()) < batch_size && int(all.size() + batch.size()) < evaluations) {
+            if ((a.phase == 3) == (phase == 3) && a.score > 0 && (!best || a.score > best->score))
+              best = &a;
+          while (int(batch.size()) < batch_size && int(all.size() + batch.size()) < total) {
             Evaluation c;
-            c.phase = explore || !best ? 1 : 2;
+            c.phase = phase == 2 && !best ? 1 : phase;
+            const double sigma = c.phase == 3 ? 0.04 : 0.07;  // of each range
             for (size_t i = 0; i < kBox.size(); ++i) {
               const Dim& d = kBox[i];
               const double lo = d.log ? std::log(d.lo) : d.lo, hi = d.log ? std::log(d.hi) : d.hi;
               const double b = d.log ? std::log(best ? best->x[i] : d.lo) : (best ? best->x[i] : 0);
               const double v = c.phase == 1 ? lo + (hi - lo) * rng.uniform()
-                                            : b + 0.07 * (hi - lo) * rng.normal();
+                                            : b + sigma * (hi - lo) * rng.normal();
               const double w = std::clamp(v, lo, hi);
               c.x.push_back(d.log ? std::exp(w) : w);
             }
             batch.push_back(std::move(c));
           }
-          evaluateAll(e.params, batch, eval_duration, threads, crit, eval_mu);
+          evaluateAll(e.params, batch, eval_duration, threads, crit,
+                      phase == 3 ? eval_mu : file_mu);
           for (auto& c : batch) all.push_back(std::move(c));
           batch.clear();
           double top = 0;
-          for (const auto& a : all) top = std::max(top, a.score);
-          e.say(fmt::format("{}/{} candidates, best score {:.4f}", all.size(), evaluations, top));
+          for (const auto& a : all)
+            if (a.phase == all.back().phase) top = std::max(top, a.score);
+          e.say(fmt::format("{}/{} candidates (phase {}), best score {:.4f}", all.size(), total,
+                            all.back().phase, top));
         }
 
         std::vector<std::string> cols = {"evaluation", "phase"};
@@ -290,8 +320,11 @@ int main(int argc, char** argv) {
         // the finalists at every friction of the robustness criterion, then the verification
         std::vector<size_t> order(all.size());
         for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-        std::stable_sort(order.begin(), order.end(),
-                         [&](size_t a, size_t b) { return all[a].score > all[b].score; });
+        // phase 3's candidates first (scored at every friction), each group by score
+        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+          const bool ra = all[a].phase == 3, rb = all[b].phase == 3;
+          return ra != rb ? ra : all[a].score > all[b].score;
+        });
         order.resize(std::min<size_t>(order.size(), n_finalists));
         const size_t n_mu = crit.robust_mu.size();
         std::vector<RobustRun> robust(order.size() * n_mu);
@@ -354,11 +387,12 @@ int main(int argc, char** argv) {
         const WalkVerdict v =
             calcWalkVerdict(verified.gait, verified.outcome == Outcome::kCompleted, crit);
         const std::string run = fmt::format(
-            "seed {}, {} candidates of {} s, {} finalists at mu = {}, {:.0f} s on "
-            "{} threads, candidates at mu = {}: candidate {} (score {:.4f}, lowest robust score "
+            "seed {}, {} candidates of {} s at mu = {} and {} at mu = {}, {} finalists at mu = "
+            "{}, {:.0f} s on {} threads: candidate {} (score {:.4f}, lowest robust score "
             "{:.4f}) {}; {} s at the file's friction: {}",
-            seed, all.size(), eval_duration, order.size(), fmt::join(crit.robust_mu, "/"), search_s,
-            threads, fmt::join(eval_mu, "/"), best, all[best].score, worst[pick],
+            seed, evaluations, eval_duration, e.params.ground.mu, robust_evaluations,
+            fmt::join(eval_mu, "/"), order.size(), fmt::join(crit.robust_mu, "/"), search_s,
+            threads, best, all[best].score, worst[pick],
             found ? "meets the criteria at every friction"
                   : fmt::format("meets the criteria at {} of {} frictions only (NOT robust)",
                                 n_walk[pick], n_mu),
@@ -394,7 +428,9 @@ int main(int argc, char** argv) {
                               "column(\"score\") : 1/0) with points ls 1 pt 7 ps 0.5 title "
                               "'phase 1: uniform', {0} using \"evaluation\":(column(\"phase\") "
                               "== 2 ? column(\"score\") : 1/0) with points ls 2 pt 7 ps 0.5 "
-                              "title 'phase 2: around the best'\n",
+                              "title 'phase 2: around the best', {0} using \"evaluation\":"
+                              "(column(\"phase\") == 3 ? column(\"score\") : 1/0) with points "
+                              "ls 3 pt 7 ps 0.5 title 'phase 3: lowest over the frictions'\n",
                               file),
                   7.0, 4.0});
       });

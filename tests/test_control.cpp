@@ -1,6 +1,7 @@
 // The control laws of Sec. III against hand-computed values.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <tuple>
 
 #include "control/controllers.hpp"
 #include "robot/model.hpp"
@@ -28,10 +29,7 @@ TEST_CASE("eqs. 8-9 with the output scale and the Sec. III-E limits") {
 
 TEST_CASE("eqs. 10-11: the ankle posture controller") {
   AnkleParams a = defaultParams().ankle;
-  a.kp1 = 10;
-  a.kd = 1;
-  a.kp2 = 5;
-  a.kd2 = 0.5;
+  std::tie(a.kp1, a.kd, a.kp2, a.kd2) = std::make_tuple(10.0, 1.0, 5.0, 0.5);
   CHECK(calcAnkleReference(0.3, 0.5) == Approx(0.2));  // knee - hip keeps the sole level
   // support: kp1 (ref - q) - kd qd - kp2 pitch - kd2 pitch_rate
   CHECK(calcPostureTorque(a, 0.2, 0.1, 0.3, 0.05, -0.4, true) ==
@@ -42,10 +40,8 @@ TEST_CASE("eqs. 10-11: the ankle posture controller") {
 
 TEST_CASE("lateral PD and the optional trunk-roll term") {
   LateralParams l = defaultParams().lateral;
-  l.kp_ankle = 10;
-  l.kd_ankle = 0.5;
-  l.kp_trunk_roll = 4;
-  l.kd_trunk_roll = 0.2;
+  std::tie(l.kp_ankle, l.kd_ankle, l.kp_trunk_roll, l.kd_trunk_roll) =
+      std::make_tuple(10.0, 0.5, 4.0, 0.2);
   CHECK(calcAnkleRollTorque(l, 0.1, 1.0, 0.05, 0.5, false) == Approx(-1.0 - 0.5));
   CHECK(calcAnkleRollTorque(l, 0.1, 1.0, 0.05, 0.5, true) == Approx(-1.5 + 0.2 + 0.1));
 }

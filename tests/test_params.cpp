@@ -1,11 +1,12 @@
 // The parameter file: it equals the built-in defaults, covers every key, and bad input is
 // rejected with one line naming the file, key, value and what is allowed.
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <catch2/catch.hpp>
-#include <fmt/format.h>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "io/output.hpp"
 #include "params/params.hpp"
@@ -88,7 +89,8 @@ TEST_CASE("a file missing a key cannot be the defaults") {
 
 TEST_CASE("the provenance notes of the file reach every sidecar") {
   const std::string text = formatParams(defaultParams(), "header");
-  CHECK(text.find(fmt::format("k_h = {}  # [1/rad] chosen: search_walk (seed 1)", defaultParams().feedback.k_h)) != std::string::npos);
+  CHECK(text.find(fmt::format("k_h = {}  # [1/rad] chosen: search_walk (seed 1)",
+                              defaultParams().feedback.k_h)) != std::string::npos);
   CHECK(text.find("kp_h = 300.0  # [N m/rad] eq. 6") != std::string::npos);
   CHECK(text.find("u0 = 5.0  # Table II: excitive tonic input") != std::string::npos);
 }
@@ -108,18 +110,18 @@ TEST_CASE("a search writes its values into the parameter file with their provena
 
 TEST_CASE("the defaults carry the printed numbers of Tables I and II and Sec. III-IV") {
   const Params p = defaultParams();
-  CHECK(p.cpg.u0 == 5.0);
-  CHECK(p.cpg.beta == 3.0);
-  CHECK(p.cpg.w_ef == 2.0);
-  CHECK(p.cpg.w_lr == 2.0);
-  CHECK(p.cpg.w_hk == 1.0);
-  CHECK(p.torque.kp_h == 300.0);
-  CHECK(p.torque.kd_h == 10.0);
-  CHECK(p.torque.kp_k == 20.0);
-  CHECK(p.torque.kd_k == 0.5);
-  CHECK(p.ground.stiffness == 40000.0);
-  CHECK(p.ground.damping == 100.0);
-  CHECK(p.sim.ts == 0.0005);
+  // (value, as printed, where)
+  const std::tuple<double, double, const char*> printed[] = {
+      {p.cpg.u0, 5.0, "Table II u0"},           {p.cpg.beta, 3.0, "Table II beta"},
+      {p.cpg.w_ef, 2.0, "Table II w_ef"},       {p.cpg.w_lr, 2.0, "Table II w_lr"},
+      {p.cpg.w_hk, 1.0, "Table II w_hk"},       {p.torque.kp_h, 300.0, "Sec. III-B kp_h"},
+      {p.torque.kd_h, 10.0, "Sec. III-B kd_h"}, {p.torque.kp_k, 20.0, "Sec. III-B kp_k"},
+      {p.torque.kd_k, 0.5, "Sec. III-B kd_k"},  {p.ground.stiffness, 40000.0, "Sec. IV k"},
+      {p.ground.damping, 100.0, "Sec. IV c"},   {p.sim.ts, 0.0005, "Sec. IV Ts"}};
+  for (const auto& [value, paper, where] : printed) {
+    INFO(where);
+    CHECK(value == paper);
+  }
   CHECK(p.limits.hip == Approx(30.0 * M_PI / 180));
   CHECK(p.limits.knee == Approx(50.0 * M_PI / 180));
   const double total =

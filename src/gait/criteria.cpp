@@ -56,7 +56,8 @@ WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCrit
       below("flight", 100 * g.flight_fraction, 100 * c.max_flight_fraction,
             "flight {:.2f} % < {} %"),
       below("drift", 100 * drift, 100 * c.max_drift_ratio, "drift {:.1f} % of the distance < {} %"),
-      below("roll", g.max_abs_roll_rad * kDeg, c.max_roll_deg, "max roll {:.1f} deg < {} deg"),
+      below("roll", g.max_abs_roll_rad * kDeg, c.max_roll * kDeg,
+            "max roll {:.1f} deg < {:.3g} deg"),
       atLeast("stances", f.stances, c.min_stances, "{:.0f} stances >= {}"),
       {"planted", double(f.hops + f.scuffs), 0.0, f.stances > 0 && f.hops == 0 && f.scuffs == 0,
        fmt::format(

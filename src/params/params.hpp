@@ -195,7 +195,7 @@ struct WalkCriteria {
   double min_speed_mps;             // forward speed over the second half [m/s]
   double max_flight_fraction;       // both feet unloaded, fraction of the samples [-]
   double max_drift_ratio;           // lateral drift / distance over the second half [-]
-  double max_roll_deg;              // |trunk roll| [deg]
+  double max_roll;                  // |trunk roll| [rad]
   double max_slide_ratio;           // per-stance slide (90th percentile) / stride length [-]
   double min_clearance_m;           // swing clearance, 10th percentile [m]
   int min_stances;                  // stances over the second half [-]
@@ -370,17 +370,20 @@ void visitParams(P& p, F&& f) {
   f("analysis.stride_tolerance", positive(1.0), p.analysis.stride_tolerance);
   f("analysis.stride_spread", positive(1.0), p.analysis.stride_spread);
   auto& w = p.criteria;
-  f("criteria.min_speed", range(0.0, 10.0), w.min_speed_mps);
-  f("criteria.max_flight", positive(1.0), w.max_flight_fraction);
-  f("criteria.max_drift", positive(10.0), w.max_drift_ratio);
-  f("criteria.max_roll_deg", positive(90.0), w.max_roll_deg);
-  f("criteria.max_slide", positive(10.0), w.max_slide_ratio);
-  f("criteria.min_clearance", range(0.0, 1.0), w.min_clearance_m);
-  f("criteria.min_stances", range(0, 10000), w.min_stances);
+  const auto crit = [&f](const std::string& key, Bounds b, auto& field) {
+    f("criteria." + key, b, field);
+  };
+  crit("min_speed", range(0.0, 10.0), w.min_speed_mps);
+  crit("max_flight", positive(1.0), w.max_flight_fraction);
+  crit("max_drift", positive(10.0), w.max_drift_ratio);
+  crit("max_roll_deg", degrees(0.0, 90.0, true), w.max_roll);
+  crit("max_slide", positive(10.0), w.max_slide_ratio);
+  crit("min_clearance", range(0.0, 1.0), w.min_clearance_m);
+  crit("min_stances", range(0, 10000), w.min_stances);
   for (int i = 0; i < 4; ++i)
-    f("criteria.robust_mu_" + std::to_string(i + 1), positive(10.0), w.robust_mu[i]);
-  f("criteria.robust_duration", positive(3600.0), w.robust_duration_s);
-  f("criteria.robust_slide", positive(10.0), w.robust_slide_ratio);
+    crit("robust_mu_" + std::to_string(i + 1), positive(10.0), w.robust_mu[i]);
+  crit("robust_duration", positive(3600.0), w.robust_duration_s);
+  crit("robust_slide", positive(10.0), w.robust_slide_ratio);
 }
 
 // the unit and note of a key, from the trailing comment of its line in

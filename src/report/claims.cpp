@@ -101,13 +101,14 @@ const std::vector<ClaimText>& getClaimTexts() {
          return fmt::format(
              "the main walk (from standing, the length `make figures` runs) completes and meets "
              "every walking criterion (src/gait/criteria.hpp: speed >= {} m/s, flight < {} %, "
-             "drift < {} %, roll < {} deg, at least {} stances, planted: no in-stance hop or "
+             "drift < {} %, roll < {:.3g} deg, at least {} stances, planted: no in-stance hop or "
              "scuff, slide <= {} % of the stride, swing clearance >= {} mm), and so do the walks "
              "of the variants {} (walk_variants' length, judged by the same criteria: stricter "
              "than issue 8's {} % slide there): reproduced if all, partly if the main walk "
              "completes but misses a criterion or a friction",
              w.min_speed_mps, 100 * w.max_flight_fraction, 100 * w.max_drift_ratio,
-             w.max_roll_deg, w.min_stances, 100 * w.max_slide_ratio, 1000 * w.min_clearance_m,
+             w.max_roll * 180 / M_PI, w.min_stances, 100 * w.max_slide_ratio,
+             1000 * w.min_clearance_m,
              joined(getFrictionVariants(), ", "), 100 * w.robust_slide_ratio);
        }()},
       {"C2", "Sec. IV",
