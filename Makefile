@@ -55,6 +55,8 @@ FIGURES := $(PAPER_FIGURES:%=figures/%.png) \
            figures/cpg-period-amplitude.png \
            figures/walk-variants.png
 N := $(words $(FIGURES))
+# a figure's place in FIGURES, for the progress lines: $(call place,figures/x.png)
+place = $(firstword $(foreach i,$(shell seq $(N)),$(if $(filter $(1),$(word $(i),$(FIGURES))),$(i))))
 
 .PHONY: all deps build test figures figure-files search bench simbody-release clean solutions
 
@@ -115,45 +117,45 @@ $(WALK): $(BUILD)/cpgwalk $(PARAMS)
 	@echo "==> the main walk (60 s from standing; figures 5-13 read it)"
 	$(BUILD)/cpgwalk walk --params $(PARAMS) --duration 60 --out $(WALK) --summary data/walk-summary.json
 
-# one rule per paper figure: $(1) number, $(2) name, $(3) position in the list, $(4) extra input
+# one rule per paper figure: $(1) number, $(2) name, $(3) extra input
 define paper_figure
-figures/$(2).png: $(EXP)/paper_figures $(PARAMS) $(4)
-	@echo "==> [$(3)/$(N)] figure $(1): $(2)"
+figures/$(2).png: $(EXP)/paper_figures $(PARAMS) $(3)
+	@echo "==> [$$(call place,$$@)/$(N)] figure $(1): $(2)"
 	@$(PAPER_FIG) --figure $(1)
 endef
-$(eval $(call paper_figure,1,fig01-neural-oscillator,1,))
-$(eval $(call paper_figure,2,fig02-single-joint,2,))
-$(eval $(call paper_figure,3,fig03-robot-structure,3,))
-$(eval $(call paper_figure,4,fig04-cpg-network,4,))
-$(eval $(call paper_figure,5,fig05-snapshots,5,$(WALK)))
-$(eval $(call paper_figure,6,fig06-neural-activity,6,$(WALK)))
-$(eval $(call paper_figure,7,fig07-hip-torques,7,$(WALK)))
-$(eval $(call paper_figure,8,fig08-knee-torques,8,$(WALK)))
-$(eval $(call paper_figure,9,fig09-ankle-torques,9,$(WALK)))
-$(eval $(call paper_figure,10,fig10-hip-angles,10,$(WALK)))
-$(eval $(call paper_figure,11,fig11-knee-angles,11,$(WALK)))
-$(eval $(call paper_figure,12,fig12-ankle-angles,12,$(WALK)))
-$(eval $(call paper_figure,13,fig13-hip-phase-portraits,13,$(WALK)))
-$(eval $(call paper_figure,footfalls,walk-footfalls,19,$(WALK)))
+$(eval $(call paper_figure,1,fig01-neural-oscillator,))
+$(eval $(call paper_figure,2,fig02-single-joint,))
+$(eval $(call paper_figure,3,fig03-robot-structure,))
+$(eval $(call paper_figure,4,fig04-cpg-network,))
+$(eval $(call paper_figure,5,fig05-snapshots,$(WALK)))
+$(eval $(call paper_figure,6,fig06-neural-activity,$(WALK)))
+$(eval $(call paper_figure,7,fig07-hip-torques,$(WALK)))
+$(eval $(call paper_figure,8,fig08-knee-torques,$(WALK)))
+$(eval $(call paper_figure,9,fig09-ankle-torques,$(WALK)))
+$(eval $(call paper_figure,10,fig10-hip-angles,$(WALK)))
+$(eval $(call paper_figure,11,fig11-knee-angles,$(WALK)))
+$(eval $(call paper_figure,12,fig12-ankle-angles,$(WALK)))
+$(eval $(call paper_figure,13,fig13-hip-phase-portraits,$(WALK)))
+$(eval $(call paper_figure,footfalls,walk-footfalls,$(WALK)))
 
 figures/walk-animation.gif: $(EXP)/paper_figures $(PARAMS) $(WALK)
-	@echo "==> [14/$(N)] walking animation"
+	@echo "==> [$(call place,$@)/$(N)] walking animation"
 	@$(PAPER_FIG) --figure animation
 
 figures/cpg-time-constants.png: $(EXP)/cpg_time_constants $(PARAMS)
-	@echo "==> [15/$(N)] CPG under both readings of the time constants"
+	@echo "==> [$(call place,$@)/$(N)] CPG under both readings of the time constants"
 	@$(RUN_EXP)
 
 figures/cpg-oscillation-region.png: $(EXP)/cpg_oscillation_region $(PARAMS)
-	@echo "==> [16/$(N)] oscillation region of one NO"
+	@echo "==> [$(call place,$@)/$(N)] oscillation region of one NO"
 	@$(RUN_EXP)
 
 figures/cpg-period-amplitude.png: $(EXP)/cpg_period_amplitude $(PARAMS)
-	@echo "==> [17/$(N)] period and amplitude sweeps"
+	@echo "==> [$(call place,$@)/$(N)] period and amplitude sweeps"
 	@$(RUN_EXP)
 
 figures/walk-variants.png: $(EXP)/walk_variants $(PARAMS)
-	@echo "==> [18/$(N)] the walk under other readings and ablations"
+	@echo "==> [$(call place,$@)/$(N)] the walk under other readings and ablations"
 	@$(RUN_EXP)
 
 # the verdicts: every claim checked against the data; rewrites README's verdict table

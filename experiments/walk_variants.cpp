@@ -32,7 +32,7 @@
 #include "report/log_access.hpp"
 #include "report/outcomes.hpp"
 #include "sim/walker.hpp"
-#include "variants.hpp"
+#include "report/variants.hpp"
 
 using namespace cpgwalk;
 
@@ -50,9 +50,12 @@ const std::vector<Panel> kPanels = {
     {"joint limits (A9, C9)",
      {"limits-reference-only", "limits-stops-only", "no-joint-limits", "paper-limits-off",
       "no-knee-stop"}},
-    {"where the paper's limits engage, with and without them (C9)",
-     {"literal-scale", "literal-scale-paper-limits-off", "scale-0.5", "scale-0.5-paper-limits-off",
-      "u0-12", "u0-12-paper-limits-off"}},
+    {"where the paper's limits engage, with and without them (C9)", [] {
+       std::vector<std::string> v;  // the C9 pairs other than the reference's
+       for (const auto& pair : kLimitPairs)
+         if (std::string(pair.with) != "paper-toml") v.insert(v.end(), {pair.with, pair.without});
+       return v;
+     }()},
     {"ablations (C6, C8, C11)",
      {"no-feedback", "no-ankle-controller", "no-cross-inhibition", "no-lateral-pd"}},
     {"friction (A11, A12)",

@@ -3,19 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gait/stats.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {
-
-namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-}  // namespace
 
 double calcCleanStridePeriod(const GaitSummary& g, double spread) {
   const auto& td = g.touchdowns;
@@ -26,7 +17,7 @@ double calcCleanStridePeriod(const GaitSummary& g, double spread) {
     if (td[k].stride_period > 0) periods.push_back(td[k].stride_period);
   }
   if (periods.size() < 2) return NAN;
-  const double m = median(periods);
+  const double m = calcMedian(periods);
   for (double p : periods)
     if (std::fabs(p / m - 1) > spread) return NAN;
   return g.stride_period_s;
@@ -48,7 +39,7 @@ double calcRhythmPeriod(const std::vector<double>& t, const std::vector<double>&
   if (up.size() < 3) return NAN;
   std::vector<double> periods;
   for (size_t i = 1; i < up.size(); ++i) periods.push_back(up[i] - up[i - 1]);
-  return median(periods);
+  return calcMedian(periods);
 }
 
 GaitSummary calcLogGait(const DataTable& log, const Params& p) {

@@ -5,34 +5,13 @@
 #include <limits>
 
 #include "gait/gait.hpp"
+#include "gait/stats.hpp"
 
 namespace cpgwalk {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// nearest-rank percentile, q in [0, 1]; NaN for no values
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const size_t k = size_t(std::ceil(q * double(v.size())));
-  return v[std::clamp<size_t>(k, 1, v.size()) - 1];
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  double s = 0;
-  for (double x : v) s += x;
-  return s / double(v.size());
-}
 
 // first and last sample index of each loaded contact
 std::vector<std::pair<size_t, size_t>> calcLoadedContacts(const std::vector<GaitSample>& samples,
@@ -154,18 +133,18 @@ FootfallSummary calcFootfallSummary(const std::array<FootGait, 2>& feet, double 
   std::vector<double> steps;
   for (size_t k = 1; k < touchdowns.size(); ++k)
     steps.push_back(std::fabs(touchdowns[k].second - touchdowns[k - 1].second));
-  s.mean_contacts = mean(contacts);
-  s.stance_time = mean(stance_t);
-  s.swing_time = mean(swing_t);
+  s.mean_contacts = calcMean(contacts);
+  s.stance_time = calcMean(stance_t);
+  s.swing_time = calcMean(swing_t);
   s.duty_factor = s.stance_time / (s.stance_time + s.swing_time);
-  s.stride_length = median(stride);
-  s.step_length = median(steps);
-  s.slide_median = median(slide);
-  s.slide_p90 = percentile(slide, 0.9);
+  s.stride_length = calcMedian(stride);
+  s.step_length = calcMedian(steps);
+  s.slide_median = calcMedian(slide);
+  s.slide_p90 = calcPercentile(slide, 0.9);
   s.slide_max = slide.empty() ? kNaN : *std::max_element(slide.begin(), slide.end());
   s.clearance_min = clear.empty() ? kNaN : *std::min_element(clear.begin(), clear.end());
-  s.clearance_p10 = percentile(clear, 0.1);
-  s.clearance_median = median(clear);
+  s.clearance_p10 = calcPercentile(clear, 0.1);
+  s.clearance_median = calcMedian(clear);
   if (s.stances == 0) s.peak_slip_speed = kNaN;
   return s;
 }

@@ -5,20 +5,10 @@
 
 #include "io/table.hpp"
 #include "io/walk_log.hpp"
+#include "gait/stats.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {
-
-namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-}  // namespace
 
 std::vector<GaitSample> calcGaitSamplesFromLog(const DataTable& log) {
   namespace wl = walklog;
@@ -125,7 +115,7 @@ GaitSummary calcGaitSummary(const std::vector<GaitSample>& samples, const GaitOp
   std::vector<double> late;
   for (const auto& td : g.touchdowns)
     if (td.t >= t_mid && td.stride_period > 0) late.push_back(td.stride_period);
-  g.stride_period_s = median(late);
+  g.stride_period_s = late.empty() ? 0.0 : calcMedian(late);
   if (g.stride_period_s > 0) {
     // the first step from which on every stride period is within 2 % of the final value
     int k_ok = -1;

@@ -15,6 +15,7 @@
 #include "report/limit_use.hpp"
 #include "io/walk_log.hpp"
 #include "report/log_access.hpp"
+#include "report/variants.hpp"
 
 namespace cpgwalk {
 
@@ -34,7 +35,7 @@ constexpr double kStart = 1e-9;          // C7: at the origin
 constexpr double kCycleMismatch = 0.02;  // C7: last cycle against the one before
 constexpr double kLongerUp = 1.25;       // C9: limits prolong standing by this factor
 constexpr double kRollFactor = 2.0;      // C11: without the lateral PD it rolls this much more
-constexpr double kRobustStep[] = {-0.125, -0.25, 0.125, 0.25};  // robustness: outward moves
+
 
 std::string num(double x, const char* f = "{:.3f}") {
   return std::isfinite(x) ? fmt::format(fmt::runtime(f), x) : std::string("n/a");
@@ -85,7 +86,7 @@ struct ClaimText {
   std::string check;
 };
 // the walk_variants runs at the frictions of the robustness check other than the parameter
-// file's mu = 1 (experiments/variants.hpp names them friction-<mu>)
+// file's mu = 1 (src/report/variants.hpp names them friction-<mu>)
 std::vector<std::string> getFrictionVariants() {
   std::vector<std::string> out;
   for (double mu : defaultParams().criteria.robust_mu)
@@ -165,7 +166,7 @@ const std::vector<ClaimText>& getClaimTexts() {
        fmt::format("pairs of walks with and without the paper's 30/50 deg limits (cpgwalk's knee "
                    "hyperextension stop kept in both; removed alone in `no-knee-stop`), in "
                    "conditions where the CPG asks for more (a larger output scale or u0: the C9 "
-                   "variants of experiments/variants.hpp) and in the main reading; a pair counts "
+                   "variants of src/report/variants.hpp) and in the main reading; a pair counts "
                    "where the limits engage (time at them > 0). The limits keep the robot up when "
                    "with them it completes and without them it falls or diverges; they help when "
                    "with them it stands {0}x as long, harm when without them it stands {0}x as "
@@ -588,17 +589,6 @@ Claim checkC8(const ClaimContext& ctx) {
   return c;
 }
 
-// C9: one with/without pair of walks in which the paper's limits may engage
-struct LimitPair {
-  const char* with;
-  const char* without;
-};
-constexpr LimitPair kLimitPairs[] = {
-    {"paper-toml", "paper-limits-off"},
-    {"literal-scale", "literal-scale-paper-limits-off"},
-    {"scale-0.5", "scale-0.5-paper-limits-off"},
-    {"u0-12", "u0-12-paper-limits-off"},
-};
 
 Claim checkC9(const ClaimContext& ctx) {
   Claim c = makeClaim("C9", ctx);
@@ -808,41 +798,36 @@ std::vector<Claim> evaluateClaims(const ClaimContext& ctx) {
 }
 
 void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims) {
-  struct Knob {
-    const char* key;
-    const char* unit;
-    double& (*get)(Params&);
-  };
-  static const Knob knobs[] = {
-      {"analysis.contact_force", "N", [](Params& p) -> double& { return p.analysis.contact_force; }},
-      {"analysis.max_gap", "s", [](Params& p) -> double& { return p.analysis.max_gap; }},
-      {"analysis.min_swing", "s", [](Params& p) -> double& { return p.analysis.min_swing; }},
-      {"analysis.min_stance", "s", [](Params& p) -> double& { return p.analysis.min_stance; }},
-      {"analysis.stride_tolerance", "",
-       [](Params& p) -> double& { return p.analysis.stride_tolerance; }},
-  };
   std::vector<std::vector<std::string>> flips(claims.size());
-  for (const auto& k : knobs)
+  for (const std::string& key : kRobustKeys)
     for (double sign : {-1.0, 1.0}) {
       std::vector<bool> flipped(claims.size(), false);  // the nearest flip on this side
-      for (double step : kRobustStep) {
+      for (double step : kRobustSteps) {
         if (step * sign < 0) continue;
         Params p = ctx.params;
-        k.get(p) *= 1 + step;
+        double* field = nullptr;  // the analysis threshold of that key
+        visitParams(p, [&](const std::string& k, const Bounds&, auto& f) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(f)>, double>)
+            if (k == key) field = &f;
+        });
+        *field *= 1 + step;
         const auto moved = evaluateClaims(calcReanalysedContext(ctx, p));
+        const std::string& unit = getKeyDoc(key).unit;
         for (size_t i = 0; i < claims.size(); ++i) {
           if (flipped[i] || moved[i].verdict == claims[i].verdict) continue;
           flipped[i] = true;
           flips[i].push_back(fmt::format("{} at {} = {:g}{}{} ({:+.1f} %)",
-                                         getVerdictWord(moved[i].verdict), k.key, k.get(p),
-                                         *k.unit ? " " : "", k.unit, 100 * step));
+                                         getVerdictWord(moved[i].verdict), key, *field,
+                                         unit.empty() ? "" : " ", unit, 100 * step));
         }
       }
     }
   for (size_t i = 0; i < claims.size(); ++i)
     claims[i].robustness = claims[i].verdict == Verdict::kReported ? "no verdict to move"
                            : flips[i].empty()
-                               ? "holds across -25..+25 % of every analysis threshold"
+                               ? fmt::format("holds across {:+g}..{:+g} % of every analysis "
+                                             "threshold",
+                                             -100 * kRobustSteps[3], 100 * kRobustSteps[3])
                                : "flips: " + joined(flips[i], "; ");
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's claims, each checked by its own function over one context: the main walk (its
 // log, outcome, gait summary and walking-criteria verdict), the CPG runs and the outcomes of the
-// walk variants (experiments/variants.hpp). Each check states its threshold in advance, reports
+// walk variants (src/report/variants.hpp). Each check states its threshold in advance, reports
 // the numbers it rests on and gives a verdict under one rule (kVerdictRule).
 //
 // A walk that falls or diverges is evidence, not an error: its claims are judged on it ("not
@@ -101,6 +101,11 @@ std::vector<Claim> evaluateClaims(const ClaimContext& ctx);
 // min_stance, stride_tolerance) at -25, -12.5, +12.5, +25 % (the main walk re-analysed; the
 // variant walks as run); fills Claim::robustness: "holds" or where it flips
 void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims);
+// what calcRobustness moves: these analysis thresholds, by these fractions (outward on each side)
+inline const std::vector<std::string> kRobustKeys = {"analysis.contact_force", "analysis.max_gap",
+                                                     "analysis.min_swing", "analysis.min_stance",
+                                                     "analysis.stride_tolerance"};
+inline constexpr double kRobustSteps[] = {-0.125, -0.25, 0.125, 0.25};
 
 // reads a numeric CSV into rows by column name
 std::vector<std::map<std::string, double>> readRows(const std::string& path);

@@ -88,4 +88,16 @@ inline const std::vector<Variant> kVariants = {
      "C11"},
 };
 
+// C9: the with/without pairs of walks in which the paper's limits may engage
+struct LimitPair {
+  const char* with;
+  const char* without;
+};
+inline constexpr LimitPair kLimitPairs[] = {
+    {"paper-toml", "paper-limits-off"},
+    {"literal-scale", "literal-scale-paper-limits-off"},
+    {"scale-0.5", "scale-0.5-paper-limits-off"},
+    {"u0-12", "u0-12-paper-limits-off"},
+};
+
 }  // namespace cpgwalk
