@@ -4,19 +4,20 @@
 // (A7, up to 1 = as printed), a common scale of the printed torque-generator gains (A13, up to
 // 1 = as printed), the ankle gains of eq. 10, the lateral PD gains, the trunk-roll feedback
 // (A8), the heel length and the standing posture (knee bend and hip flexion, the ankle keeping
-// the sole flat). Everything else stays as in the parameter file (Tables I-II and Sec. III-IV
-// as printed). Each candidate walks `--eval-duration` s from standing and is ranked by
-// calcWalkScore (gait/criteria.hpp). Phase 1 (a third of `--evaluations`) draws candidates
-// uniformly in the box below (the gain scale log-uniformly); phase 2 perturbs the best so far
-// (Gaussian, 7 % of each range) in batches; both walk at the file's friction. Phase 3
-// (`--robust-evaluations`) starts from the 8 best of phase 2 and perturbs its own best (4 %),
-// each candidate walking at every friction of `--eval-mu` (default: the robustness frictions
-// criteria.robust_mu_*, lowest first), judged at the file's friction by the criteria and
-// elsewhere by the robustness criteria (criteria.robust_slide); its score is the lowest, and a
-// candidate that falls is not walked at the frictions after that fall. The best `--finalists`
-// (phase 3 first) are then walked at every friction of the robustness criterion
-// (criteria.robust_duration each) and, if they meet the criteria at all of them, for
-// `--verify-duration` s at the file's friction; the first that passes both is chosen.
+// the sole flat), and in phase 3 the knees' output scale ratio (A16). Everything else stays as
+// in the parameter file (Tables I-II and Sec. III-IV as printed). Each candidate walks
+// `--eval-duration` s from standing and is ranked by calcWalkScore (gait/criteria.hpp).
+// Phase 1 (a third of `--evaluations`) draws candidates uniformly in the box below (the gain
+// scale log-uniformly); phase 2 perturbs the best so far (Gaussian, 7 % of each range) in
+// batches; both walk at the file's friction. Phase 3 (`--robust-evaluations`) starts from the
+// 8 best of phase 2 and perturbs its own best (4 %), each candidate walking at every friction
+// of `--eval-mu` (default: the robustness frictions criteria.robust_mu_*, lowest first),
+// judged at the file's friction by the criteria and elsewhere by the robustness criteria
+// (criteria.robust_slide); its score is the lowest, and a candidate that falls is not walked
+// at the frictions after that fall. The best `--finalists` (phase 3 first) are then walked at
+// every friction of the robustness criterion (criteria.robust_duration each) and, if they meet
+// the criteria at all of them, for `--verify-duration` s at the file's friction; the first
+// that passes both is chosen.
 //
 // data/search-walk.csv          every candidate: its values, score and gait measures
 // data/search-walk-robust.csv   the finalists at every friction of the robustness criterion
@@ -50,6 +51,7 @@ struct Dim {
   double lo, hi;
   bool log = false;  // drawn log-uniformly
   const char* unit = "";
+  double fixed = NAN;  // if set: held at this value in phases 1-2, searched in phase 3 only
 };
 
 // the search box (file units); it holds the paper's literal readings (feedback from 0, output
@@ -72,6 +74,8 @@ const std::vector<Dim> kBox = {
     {"body.heel_length", 0.01, 0.04, false, "m"},
     {"init.knee_deg", 0.0, 30.0, false, "deg"},
     {"init.hip_pitch_deg", 0.0, 15.0, false, "deg"},
+    // phase 3 only (A16): the knees' output scale over the hips', from 1 = one scale
+    {"torque.knee_scale_ratio", 0.5, 3.0, true, "", 1.0},
 };
 // the standing ankle keeps the sole flat under an upright trunk (eq. 11's reading, A4)
 constexpr const char* kAnkleKey = "init.ankle_pitch_deg";
@@ -175,7 +179,7 @@ struct RobustRun {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int evaluations = 640, robust_evaluations = 320, seed = 1, threads = 2, n_finalists = 16;
+  int evaluations = 640, robust_evaluations = 480, seed = 1, threads = 2, n_finalists = 16;
   double eval_duration = 20.0, verify_duration = 60.0;
   std::string write_params;
   // by default the robustness frictions, the hardest (lowest) first
@@ -232,7 +236,9 @@ int main(int argc, char** argv) {
         // candidate 0 is the centre of the box (not the file's values, which this search
         // produced: the search must not depend on its own result)
         for (const auto& d : kBox)
-          batch[0].x.push_back(d.log ? std::sqrt(d.lo * d.hi) : 0.5 * (d.lo + d.hi));
+          batch[0].x.push_back(!std::isnan(d.fixed) ? d.fixed
+                               : d.log              ? std::sqrt(d.lo * d.hi)
+                                                    : 0.5 * (d.lo + d.hi));
         const int n1 = std::max(1, evaluations / 3), batch_size = 8;
         const int total = evaluations + robust_evaluations;
         const std::vector<double> file_mu = {e.params.ground.mu};
@@ -264,6 +270,10 @@ int main(int argc, char** argv) {
             const double sigma = c.phase == 3 ? 0.04 : 0.07;  // of each range
             for (size_t i = 0; i < kBox.size(); ++i) {
               const Dim& d = kBox[i];
+              if (c.phase < 3 && !std::isnan(d.fixed)) {
+                c.x.push_back(d.fixed);
+                continue;
+              }
               const double lo = d.log ? std::log(d.lo) : d.lo, hi = d.log ? std::log(d.hi) : d.hi;
               const double b = d.log ? std::log(best ? best->x[i] : d.lo) : (best ? best->x[i] : 0);
               const double v = c.phase == 1 ? lo + (hi - lo) * rng.uniform()

@@ -130,13 +130,12 @@ TEST_CASE("the footfall measures from a log with 1 row in 10 equal those from ev
   CHECK(b.stride_length == Approx(a.stride_length).margin(0.002));
 }
 
-// Issue 8 asks for mu = 0.6 too; the searched walk misses it there (slide 13 % of the stride,
-// clearance 9.9 mm: paper/report.md), so this test holds the three frictions it does meet, and
-// the report and C1 say that the fourth is not met.
-TEST_CASE("the parameter file's walk meets the criteria at mu = 1.0, 1.5 and 2.0") {
+// Issue 8's robustness: the same parameters meet the criteria over criteria.robust_duration at
+// every friction of criteria.robust_mu_* (slide up to criteria.robust_slide of the stride).
+TEST_CASE("the parameter file's walk meets the criteria at every robustness friction") {
   const WalkCriteria c = defaultParams().criteria;
   const WalkCriteria robust = calcRobustCriteria(c);  // <= 10 % of the stride away from mu = 1
-  for (double mu : {1.0, 1.5, 2.0}) {
+  for (double mu : c.robust_mu) {
     Params p = defaultParams();
     p.ground.mu = mu;
     const WalkResult r = walk(p, c.robust_duration_s, 1.0);
