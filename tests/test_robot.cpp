@@ -78,8 +78,8 @@ TEST_CASE("without contact and actuation the passive robot conserves energy") {
   p.sim.accuracy = 1e-6;
   p.limits.mode = LimitMode::kReference;  // no stops
   const RobotModel m(p);
-  m.forces().setSwitches({true, false, false, false});
   SimTK::State s = m.makeInitialState();
+  m.forces().setSwitches(s, {true, false, false, false});
   // set the joints swinging and the trunk tumbling
   m.matter().getMobilizedBody(m.joint(kLHipPitch).body).setOneU(s, 1, 3.0);
   m.matter().getMobilizedBody(m.joint(kRKnee).body).setOneU(s, 0, -2.0);

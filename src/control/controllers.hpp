@@ -86,6 +86,7 @@ class Controller {
   Output update(const RobotSample& s);
 
   const CpgNetwork::State& cpgState() const { return x_; }
+  void setCpgState(const CpgNetwork::State& x) { x_ = x; }
   // switch the stretch reflex off (ablation) or on
   void setFeedbackEnabled(bool on) { feedback_on_ = on; }
 

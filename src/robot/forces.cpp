@@ -7,8 +7,9 @@
 
 namespace cpgwalk {
 
-RobotForces::RobotForces(const RobotModel& model)
+RobotForces::RobotForces(const RobotModel& model, const SimTK::GeneralForceSubsystem& forces)
     : model_(model),
+      subsystem_(forces),
       ground_(model.params().ground),
       limits_(model.params().limits),
       has_stops_(model.hasStops()) {
@@ -46,14 +47,67 @@ void forEachContact(const SimTK::MobilizedBody& foot, const std::array<SimTK::Ve
 
 }  // namespace
 
-std::array<const SimTK::Vec3*, 4> RobotForces::anchorsOf(int side) const {
-  std::array<const SimTK::Vec3*, 4> a{};
-  for (int i = 0; i < 4; ++i) a[i] = anchored_[side][i] ? &anchors_[side][i] : nullptr;
-  return a;
+void RobotForces::realizeTopology(SimTK::State& s) const {
+  FrictionAnchors none;
+  for (auto& foot : none.p) foot.fill(SimTK::Vec3(0));
+  switches_ix_ = subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Instance,
+                                                     new SimTK::Value<ForceSwitches>());
+  held_ix_ = subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics,
+                                                 new SimTK::Value<HeldTorques>(HeldTorques{}));
+  anchors_ix_ = subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics,
+                                                    new SimTK::Value<FrictionAnchors>(none));
 }
 
-void RobotForces::updateAnchors(const SimTK::State& s) {
+namespace {
+
+template <class T>
+const T& getVar(const SimTK::Subsystem& sub, const SimTK::State& s,
+                SimTK::DiscreteVariableIndex i) {
+  return SimTK::Value<T>::downcast(sub.getDiscreteVariable(s, i)).get();
+}
+
+template <class T>
+void setVar(const SimTK::Subsystem& sub, SimTK::State& s, SimTK::DiscreteVariableIndex i,
+            const T& x) {
+  SimTK::Value<T>::updDowncast(sub.updDiscreteVariable(s, i)).upd() = x;
+}
+
+}  // namespace
+
+const ForceSwitches& RobotForces::getSwitches(const SimTK::State& s) const {
+  return getVar<ForceSwitches>(subsystem_, s, switches_ix_);
+}
+void RobotForces::setSwitches(SimTK::State& s, const ForceSwitches& sw) const {
+  setVar(subsystem_, s, switches_ix_, sw);
+}
+const HeldTorques& RobotForces::getHeldTorques(const SimTK::State& s) const {
+  return getVar<HeldTorques>(subsystem_, s, held_ix_);
+}
+void RobotForces::setHeldTorques(SimTK::State& s, const HeldTorques& tau) const {
+  setVar(subsystem_, s, held_ix_, tau);
+}
+const FrictionAnchors& RobotForces::getAnchors(const SimTK::State& s) const {
+  return getVar<FrictionAnchors>(subsystem_, s, anchors_ix_);
+}
+void RobotForces::setAnchors(SimTK::State& s, const FrictionAnchors& a) const {
+  setVar(subsystem_, s, anchors_ix_, a);
+}
+
+void RobotForces::copyRunState(const SimTK::State& from, SimTK::State& to) const {
+  if (getSwitches(to) != getSwitches(from)) setSwitches(to, getSwitches(from));
+  setHeldTorques(to, getHeldTorques(from));
+  setAnchors(to, getAnchors(from));
+}
+
+std::array<const SimTK::Vec3*, 4> RobotForces::anchorsOf(const FrictionAnchors& a, int side) {
+  std::array<const SimTK::Vec3*, 4> out{};
+  for (int i = 0; i < 4; ++i) out[i] = a.on[side][i] ? &a.p[side][i] : nullptr;
+  return out;
+}
+
+void RobotForces::updateAnchors(SimTK::State& s) const {
   if (ground_.friction != FrictionModel::kSpring) return;
+  FrictionAnchors next = getAnchors(s);
   for (int side : {kLeft, kRight}) {
     const SimTK::Transform& X = feet_[side]->getBodyTransform(s);
     const SimTK::SpatialVec& V = feet_[side]->getBodyVelocity(s);
@@ -61,21 +115,22 @@ void RobotForces::updateAnchors(const SimTK::State& s) {
       const SimTK::Vec3 r = X.R() * model_.soleCorners()[i];
       const SimTK::Vec3 p = X.p() + r;
       if (p[2] >= 0.0) {  // lifted off: the next touchdown sets a new anchor
-        anchored_[side][i] = false;
+        next.on[side][i] = false;
         continue;
       }
-      const SimTK::Vec3* a = anchored_[side][i] ? &anchors_[side][i] : nullptr;
+      const SimTK::Vec3* a = next.on[side][i] ? &next.p[side][i] : nullptr;
       const PointContact pc = calcGroundContact(ground_, p, V[1] + V[0] % r, a);
-      anchors_[side][i] = calcAnchorUpdate(ground_, p, a ? *a : p, pc.force[2]);
-      anchored_[side][i] = true;
+      next.p[side][i] = calcAnchorUpdate(ground_, p, a ? *a : p, pc.force[2]);
+      next.on[side][i] = true;
     }
   }
+  setAnchors(s, next);
 }
 
 FootContact RobotForces::calcFootContact(const SimTK::State& s, int side) const {
   FootContact fc;
   double weighted = 0.0;
-  forEachContact(*feet_[side], model_.soleCorners(), ground_, anchorsOf(side), s,
+  forEachContact(*feet_[side], model_.soleCorners(), ground_, anchorsOf(getAnchors(s), side), s,
                  [&](const SimTK::Vec3&, const PointContact& pc, const SimTK::Vec3& v) {
                    fc.force += pc.force;
                    weighted += pc.force[2] * std::hypot(v[0], v[1]);
@@ -122,29 +177,33 @@ void RobotForces::addForces(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
                             SimTK::Vector& mobility_forces) const {
   // a force f at a point r from a body's origin (ground frame) adds (r x f, f) to the body
   // (what SimbodyMatterSubsystem::addInStationForce does)
-  if (switches_.gravity)
+  const ForceSwitches& sw = getSwitches(s);
+  if (sw.gravity)
     for (const LinkWeight& w : weights_)
       body_forces[w.body->getMobilizedBodyIndex()] +=
           SimTK::SpatialVec((w.body->getBodyRotation(s) * w.com) % w.weight, w.weight);
-  if (switches_.contact)
+  if (sw.contact) {
+    const FrictionAnchors& anchors = getAnchors(s);
     for (int side : {kLeft, kRight}) {
       SimTK::SpatialVec& foot_force = body_forces[foot_index_[side]];
-      forEachContact(*feet_[side], model_.soleCorners(), ground_, anchorsOf(side), s,
+      forEachContact(*feet_[side], model_.soleCorners(), ground_, anchorsOf(anchors, side), s,
                      [&](const SimTK::Vec3& r, const PointContact& pc, const SimTK::Vec3&) {
                        foot_force += SimTK::SpatialVec(r % pc.force, pc.force);
                      });
     }
+  }
   const SimTK::Vector &q = s.getQ(), &u = s.getU();
+  const HeldTorques& held = getHeldTorques(s);
   for (int j = 0; j < kNumJoints; ++j) {
-    double tau = switches_.actuation ? held_[j] : 0.0;
+    double tau = sw.actuation ? held[j] : 0.0;
     const SimTK::UIndex ux = model_.getJointUIndex(j);
-    if (switches_.stops) tau += calcStopTorque(j, q[model_.getJointQIndex(j)], u[ux]);
+    if (sw.stops) tau += calcStopTorque(j, q[model_.getJointQIndex(j)], u[ux]);
     if (tau != 0.0) mobility_forces[ux] += tau;
   }
 }
 
 SimTK::Real RobotForces::calcPotentialEnergy(const SimTK::State& s) const {
-  return switches_.gravity ? calcGravityPotential(s) : 0.0;
+  return getSwitches(s).gravity ? calcGravityPotential(s) : 0.0;
 }
 
 }  // namespace cpgwalk

@@ -7,6 +7,13 @@
 //   tau = -k_s (q - q_lim) - c_s qdot   while q is beyond q_lim (hip pitch +-limits.hip, knee
 // 0 .. limits.knee), never pulling (the damper acts only while it pushes back).
 // Each group can be switched off (tests run the passive robot without contact or actuation).
+//
+// The force is part of the constant model; what changes during a run lives in the State, as
+// discrete state variables this force allocates in realizeTopology (Simbody's way): the
+// switches (invalidate Stage::Instance), the held torques and the spring friction's anchors
+// with their anchored flags (both invalidate Stage::Dynamics). A SimTK::State plus the CPG's
+// state (control/controllers.hpp) is therefore the whole run state of a walk (sim/walk_run.hpp).
+// The one mutable member is make bench's force timer, a diagnostic and not part of any run.
 
 #include <SimTKsimbody.h>
 
@@ -25,6 +32,11 @@ struct ForceSwitches {
   bool contact = true;
   bool actuation = true;
   bool stops = true;  // only if limits.mode asks for them
+  bool operator==(const ForceSwitches& o) const {
+    return gravity == o.gravity && contact == o.contact && actuation == o.actuation &&
+           stops == o.stops;
+  }
+  bool operator!=(const ForceSwitches& o) const { return !(*this == o); }
 };
 
 // sum of the contact forces under one foot
@@ -36,18 +48,33 @@ struct FootContact {
   double slip_speed = 0.0;  // tangential speed of the corners, weighted by their normal force [m/s]
 };
 
+// joint torques held over a sample [N m], order of Joint
+using HeldTorques = std::array<double, kNumJoints>;
+
+// the spring friction's anchors (A12), per foot and sole corner
+struct FrictionAnchors {
+  std::array<std::array<SimTK::Vec3, 4>, 2> p{};  // anchor in the ground frame [m]
+  std::array<std::array<bool, 4>, 2> on{};        // the corner is anchored
+};
+
 class RobotForces : public SimTK::Force::Custom::Implementation {
  public:
-  explicit RobotForces(const RobotModel& model);
+  // forces: the subsystem this force is added to (it holds the discrete variables)
+  RobotForces(const RobotModel& model, const SimTK::GeneralForceSubsystem& forces);
 
-  void setSwitches(const ForceSwitches& s) { switches_ = s; }
-  const ForceSwitches& switches() const { return switches_; }
-  // joint torques applied until the next call [N m], order of Joint
-  void setHeldTorques(const std::array<double, kNumJoints>& tau) { held_ = tau; }
-  // the spring friction's anchors after a sample (A12): set at touchdown, dragged while a point
-  // slides, cleared when it lifts off; needs Stage::Velocity. No-op for regularised friction.
-  void updateAnchors(const SimTK::State& s);
-  void clearAnchors() { anchored_ = {}; }
+  // the run state in s (the State of a system built with this force)
+  const ForceSwitches& getSwitches(const SimTK::State& s) const;
+  void setSwitches(SimTK::State& s, const ForceSwitches& sw) const;
+  // joint torques applied from now until the next call
+  const HeldTorques& getHeldTorques(const SimTK::State& s) const;
+  void setHeldTorques(SimTK::State& s, const HeldTorques& tau) const;
+  const FrictionAnchors& getAnchors(const SimTK::State& s) const;
+  void setAnchors(SimTK::State& s, const FrictionAnchors& a) const;
+  // the anchors after a sample (A12): set at touchdown, dragged while a point slides, cleared
+  // when it lifts off; needs Stage::Velocity. No-op for regularised friction.
+  void updateAnchors(SimTK::State& s) const;
+  // copies switches, held torques and anchors from one State to another of the same system
+  void copyRunState(const SimTK::State& from, SimTK::State& to) const;
 
   // ground force under a foot; needs Stage::Velocity
   FootContact calcFootContact(const SimTK::State& s, int side) const;
@@ -56,8 +83,8 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   // potential energy of gravity alone [J]; needs Stage::Position
   double calcGravityPotential(const SimTK::State& s) const;
 
-  // times calcForce from now on (make bench)
-  void setTiming(bool on) {
+  // times calcForce from now on (make bench; a diagnostic, hence const)
+  void setTiming(bool on) const {
     timing_ = on;
     force_s_ = 0.0;
   }
@@ -67,6 +94,7 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector_<SimTK::Vec3>& particle_forces,
                  SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+  void realizeTopology(SimTK::State& s) const override;
 
  private:
   // a link's weight at its centre of mass (constant: cached at construction)
@@ -80,10 +108,13 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   // calcForce's work: gravity, contact, held torques and stops
   void addForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector& mobility_forces) const;
+  // the anchors of one foot's corners (nullptr: none yet, A12)
+  static std::array<const SimTK::Vec3*, 4> anchorsOf(const FrictionAnchors& a, int side);
 
   const RobotModel& model_;
-  ForceSwitches switches_;
-  std::array<double, kNumJoints> held_{};
+  const SimTK::GeneralForceSubsystem& subsystem_;
+  // the discrete variables, allocated in realizeTopology
+  mutable SimTK::DiscreteVariableIndex switches_ix_, held_ix_, anchors_ix_;
   // constants and body handles read once (calcForce runs at every evaluation)
   GroundParams ground_;
   LimitParams limits_;
@@ -91,12 +122,8 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   std::array<const SimTK::MobilizedBody*, 2> feet_;
   std::array<SimTK::MobilizedBodyIndex, 2> foot_index_;
   std::vector<LinkWeight> weights_;
-  bool timing_ = false;
+  mutable bool timing_ = false;
   mutable double force_s_ = 0.0;
-  // the spring friction's anchors (A12), per foot and sole corner [m]
-  std::array<std::array<SimTK::Vec3, 4>, 2> anchors_{};
-  std::array<std::array<bool, 4>, 2> anchored_{};
-  std::array<const SimTK::Vec3*, 4> anchorsOf(int side) const;
 };
 
 }  // namespace cpgwalk

@@ -123,7 +123,7 @@ RobotModel::RobotModel(const Params& p) : p_(p), matter_(system_), force_subsyst
               Vec3(toe, b.foot_width / 2, -b.ankle_height),
               Vec3(toe, -b.foot_width / 2, -b.ankle_height)};
 
-  forces_ = new RobotForces(*this);
+  forces_ = new RobotForces(*this, force_subsystem_);
   SimTK::Force::Custom(force_subsystem_, forces_);  // the subsystem owns forces_
   system_.realizeTopology();
   SimTK::State layout = system_.getDefaultState();

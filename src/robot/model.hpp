@@ -17,7 +17,8 @@
 // about the vertical, as printed). Contact points: the four corners of each sole.
 //
 // RobotModel holds the constant model (the System and the indices into it); the changing data
-// is a SimTK::State made by makeInitialState().
+// is a SimTK::State made by makeInitialState(), which also holds the forces' run state (the
+// switches, held torques and friction anchors of robot/forces.hpp) as discrete variables.
 
 #include <SimTKsimbody.h>
 
@@ -52,7 +53,7 @@ class RobotModel {
   const Params& params() const { return p_; }
   const SimTK::MultibodySystem& system() const { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
-  RobotForces& forces() const { return *forces_; }
+  const RobotForces& forces() const { return *forces_; }
 
   const SimTK::MobilizedBody& trunk() const { return matter_.getMobilizedBody(trunk_); }
   const SimTK::MobilizedBody& foot(int side) const { return matter_.getMobilizedBody(foot_[side]); }

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "robot/forces.hpp"
+
 namespace cpgwalk {
 
 using SimTK::Stage;
@@ -22,16 +24,15 @@ void RobotIntegrator::initialize(const SimTK::State& s) {
 void RobotIntegrator::advance(SimTK::State& s, double t_next) {
   const auto& sys = model_.system();
   if (sim_.integrator == Integrator::kRkMerson) {
-    // the held torques are not part of the State: tell the integrator its forces changed
-    merson_->updAdvancedState().invalidateAllCacheAtOrAbove(Stage::Dynamics);
+    // the held torques and anchors set in s: into the integrator's own State
+    model_.forces().copyRunState(s, merson_->updAdvancedState());
     merson_->reinitialize(Stage::Dynamics, false);
     while (merson_->getTime() < t_next - 1e-12) merson_->stepTo(t_next, t_next);
     s = merson_->getState();
     sys.realize(s, Stage::Velocity);
     return;
   }
-  // the held torques may have changed (below Stage::Dynamics nothing of it is cached)
-  if (s.getSystemStage() >= Stage::Dynamics) s.invalidateAllCacheAtOrAbove(Stage::Dynamics);
+  // setting the held torques (a discrete variable) has invalidated Stage::Dynamics already
   const int n = sim_.substeps, nq = s.getNQ(), nu = s.getNU();
   const double t0 = s.getTime(), h = (t_next - t0) / n;
   for (int k = 0; k < n; ++k) {

@@ -8,9 +8,9 @@
 
 #include "cpgwalk/version.hpp"
 #include "gait/cadence.hpp"
+#include "gait/criteria.hpp"
 #include "io/walk_log.hpp"
 #include "sim/fall.hpp"
-#include "gait/criteria.hpp"
 
 namespace cpgwalk {
 
@@ -22,49 +22,9 @@ double seconds(clock_type::duration d) {
   return std::chrono::duration<double>(d).count();
 }
 
-struct TrunkPose {
-  SimTK::Vec3 p;
-  double yaw, pitch, roll;
-  // in the order of walklog::TrunkCoord
-  double coord(int c) const {
-    switch (c) {
-      case walklog::kX:
-      case walklog::kY:
-      case walklog::kZ:
-        return p[c];
-      case walklog::kPitch:
-        return pitch;
-      case walklog::kRoll:
-        return roll;
-      default:
-        return yaw;
-    }
-  }
-};
-
-TrunkPose calcTrunkPose(const RobotModel& m, const SimTK::State& s) {
-  const auto& R = m.trunk().getBodyRotation(s);
-  const SimTK::Vec3 a = R.convertThreeAxesRotationToThreeAngles(
-      SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
-  return {m.trunk().getBodyOriginLocation(s), a[0], a[1], a[2]};
-}
-
 // height of a joint: the origin of its child body [m]
 double jointHeight(const RobotModel& m, const SimTK::State& s, int joint) {
   return m.matter().getMobilizedBody(m.joint(joint).body).getBodyOriginLocation(s)[2];
-}
-
-bool isFinite(const SimTK::Vector& v) {
-  for (int i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i])) return false;
-  return true;
-}
-
-// max |v_i| without a temporary vector
-double calcMaxAbs(const SimTK::Vector& v) {
-  double m = 0.0;
-  for (int i = 0; i < v.size(); ++i) m = std::max(m, std::fabs(v[i]));
-  return m;
 }
 
 }  // namespace
@@ -143,29 +103,6 @@ std::vector<LogColumn> walkLogSchema(const RobotModel& m) {
   return c;
 }
 
-// what the controllers see in a state realized to Stage::Velocity, with the trunk pose of
-// that state (computed once per sample)
-RobotSample calcSample(const RobotModel& m, const SimTK::State& s, const TrunkPose& pose) {
-  RobotSample r;
-  for (int j = 0; j < kNumJoints; ++j) {
-    r.q[j] = m.getJointAngle(s, j);
-    r.qd[j] = m.getJointRate(s, j);
-  }
-  r.trunk_pitch = pose.pitch;
-  r.trunk_roll = pose.roll;
-  // angular velocity in the heading frame: x forward (roll rate), y left (pitch rate)
-  const SimTK::Vec3 w = m.trunk().getBodyAngularVelocity(s);
-  const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
-  r.trunk_roll_rate = c * w[0] + sn * w[1];
-  r.trunk_pitch_rate = -sn * w[0] + c * w[1];
-  for (int side : {kLeft, kRight}) {
-    const FootContact fc = m.forces().calcFootContact(s, side);
-    r.fn[side] = fc.normal;
-    r.slip[side] = fc.slip_speed;
-  }
-  return r;
-}
-
 }  // namespace
 
 std::vector<std::string> walkLogColumns(const RobotModel& m) {
@@ -179,16 +116,7 @@ Walker::~Walker() = default;
 
 WalkResult Walker::run(const WalkOptions& opts) {
   const auto t_start = clock_type::now();
-  RobotForces& forces = model_->forces();
-  forces.setSwitches(opts.switches);
-  forces.clearAnchors();
-  Controller ctrl(p_);
-  ctrl.setFeedbackEnabled(opts.feedback);
-  RobotIntegrator integ(*model_, p_.sim);
-  integ.setTiming(opts.timing);
-  forces.setTiming(opts.timing);
-  SimTK::State s = model_->makeInitialState();
-  integ.initialize(s);
+  WalkRun run(*model_, {opts.switches, opts.feedback, opts.timing});
 
   WalkResult res;
   const std::vector<LogColumn> schema = walkLogSchema(*model_);
@@ -204,21 +132,20 @@ WalkResult Walker::run(const WalkOptions& opts) {
   std::vector<double> row(res.log.columns().size());
 
   for (long k = 0;; ++k) {
-    // sample time, rounded to 1 ns so that it prints without float noise
-    const double t = std::round(k * ts * 1e9) / 1e9;
-    // (1) sample
+    const SimTK::State& s = run.state();
+    // (1) sample, (2) update the CPG and the controllers, hold the torques
     const auto t0 = clock_type::now();
-    const TrunkPose pose = calcTrunkPose(*model_, s);
-    if (!isFinite(s.getQ()) || !isFinite(s.getU()) || calcMaxAbs(s.getU()) > p_.sim.max_rate) {
+    const WalkSample& ws = run.sample();
+    const double t = ws.t;
+    if (ws.diverged) {
       res.outcome = Outcome::kDiverged;
       res.reason = fmt::format("non-finite or runaway state at t = {:.4f} s", t);
       res.t_end = t;
       break;
     }
-    const RobotSample smp = calcSample(*model_, s, pose);
-    // (2) update the CPG and the controllers
-    const Controller::Output out = ctrl.update(smp);
-    forces.setHeldTorques(out.tau);
+    const TrunkPose& pose = ws.pose;
+    const RobotSample& smp = ws.robot;
+    const Controller::Output& out = ws.out;
     const auto t1 = clock_type::now();
     res.wall_control_s += seconds(t1 - t0);
 
@@ -231,9 +158,19 @@ WalkResult Walker::run(const WalkOptions& opts) {
     // the running slide integral (rectangle rule at the loop's sample time)
     if (k > 0)
       for (int side : {kLeft, kRight}) slide[side] += smp.slip[side] * ts;
-    res.samples.push_back({t, pose.p[0], pose.p[1], pose.p[2], pose.pitch, pose.roll, smp.fn,
-                           opts.switches.actuation ? power : 0.0, smp.slip, sole_z,
-                           {al[0], ar[0]}, {al[1], ar[1]}, slide});
+    res.samples.push_back({t,
+                           pose.p[0],
+                           pose.p[1],
+                           pose.p[2],
+                           pose.pitch,
+                           pose.roll,
+                           smp.fn,
+                           opts.switches.actuation ? power : 0.0,
+                           smp.slip,
+                           sole_z,
+                           {al[0], ar[0]},
+                           {al[1], ar[1]},
+                           slide});
     if (k % log_stride == 0) {
       const std::vector<SimTK::Vec3> skeleton = model_->calcSkeleton(s);
       const LogInputs in{t, pose, smp, out, skeleton, sole_z, slide};
@@ -258,17 +195,16 @@ WalkResult Walker::run(const WalkOptions& opts) {
       break;
     }
     if (opts.progress && k > 0 && k % progress_stride == 0) opts.progress(t);
-    // (3) hold the torques and integrate to the next sample
-    integ.advance(s, (k + 1) * ts);
-    forces.updateAnchors(s);
+    // (3) integrate to the next sample under the held torques
+    run.advance();
     res.wall_dynamics_s += seconds(clock_type::now() - t1);
     ++res.samples_run;
   }
   // no stride period for a gait that does not step cleanly (gait/cadence.hpp)
   res.gait = calcSteppingGait(calcGaitSummary(res.samples, calcGaitOptions(p_)),
                               p_.analysis.stride_spread);
-  res.wall_stages = integ.getStageSeconds();
-  res.wall_force_s = forces.getForceSeconds();
+  res.wall_stages = run.integrator().getStageSeconds();
+  res.wall_force_s = model_->forces().getForceSeconds();
   res.wall_s = seconds(clock_type::now() - t_start);
   return res;
 }
@@ -306,14 +242,20 @@ std::string WalkResult::summaryJson() const {
                                 {"max_contacts_per_stance", f.max_contacts},
                                 {"in_stance_hops", f.hops}})
     ff[name] = n;
-  const std::pair<const char*, double> measures[] = {
-      {"mean_contacts_per_stance", f.mean_contacts}, {"longest_in_stance_gap_s", f.longest_gap},
-      {"stance_time_s", f.stance_time},              {"swing_time_s", f.swing_time},
-      {"duty_factor", f.duty_factor},                {"stride_length_m", f.stride_length},
-      {"step_length_m", f.step_length},              {"slide_median_m", f.slide_median},
-      {"slide_p90_m", f.slide_p90},                  {"slide_max_m", f.slide_max},
-      {"peak_slip_speed_mps", f.peak_slip_speed},    {"clearance_min_m", f.clearance_min},
-      {"clearance_p10_m", f.clearance_p10},          {"clearance_median_m", f.clearance_median}};
+  const std::pair<const char*, double> measures[] = {{"mean_contacts_per_stance", f.mean_contacts},
+                                                     {"longest_in_stance_gap_s", f.longest_gap},
+                                                     {"stance_time_s", f.stance_time},
+                                                     {"swing_time_s", f.swing_time},
+                                                     {"duty_factor", f.duty_factor},
+                                                     {"stride_length_m", f.stride_length},
+                                                     {"step_length_m", f.step_length},
+                                                     {"slide_median_m", f.slide_median},
+                                                     {"slide_p90_m", f.slide_p90},
+                                                     {"slide_max_m", f.slide_max},
+                                                     {"peak_slip_speed_mps", f.peak_slip_speed},
+                                                     {"clearance_min_m", f.clearance_min},
+                                                     {"clearance_p10_m", f.clearance_p10},
+                                                     {"clearance_median_m", f.clearance_median}};
   for (const auto& [name, x] : measures) ff[name] = num(x);
   j["footfall"] = ff;
   const WalkVerdict verdict = calcWalkVerdict(gait, outcome == Outcome::kCompleted);

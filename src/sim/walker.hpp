@@ -3,10 +3,11 @@
 //
 // Every Ts: (1) sample the joints, the trunk and the foot forces; (2) feed the CPG and update
 // it (Controller::update); (3) hold the new torques while the robot is integrated to the next
-// sample (RobotIntegrator). Every sample goes into the gait summary; every log_every seconds
-// a row goes into the log. A fall (trunk too low or tilted, a knee on the ground) or a
-// divergence (a non-finite or runaway state) ends the walk as an outcome, not an error: the
-// log is complete up to that time.
+// sample (RobotIntegrator). The loop and its run state are sim/walk_run.hpp's WalkRun; the
+// Walker adds the log, the gait samples and the fall detector. Every sample goes into the gait
+// summary; every log_every seconds a row goes into the log. A fall (trunk too low or tilted, a knee
+// on the ground) or a divergence (a non-finite or runaway state) ends the walk as an outcome, not
+// an error: the log is complete up to that time.
 
 #include <functional>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "robot/forces.hpp"
 #include "robot/model.hpp"
 #include "sim/integrator.hpp"
+#include "sim/walk_run.hpp"
 
 namespace cpgwalk {
 

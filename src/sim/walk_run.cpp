@@ -1,0 +1,199 @@
+#include "sim/walk_run.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "io/walk_log.hpp"
+
+namespace cpgwalk {
+
+double TrunkPose::coord(int c) const {
+  switch (c) {
+    case walklog::kX:
+    case walklog::kY:
+    case walklog::kZ:
+      return p[c];
+    case walklog::kPitch:
+      return pitch;
+    case walklog::kRoll:
+      return roll;
+    default:
+      return yaw;
+  }
+}
+
+TrunkPose calcTrunkPose(const RobotModel& m, const SimTK::State& s) {
+  const auto& R = m.trunk().getBodyRotation(s);
+  const SimTK::Vec3 a = R.convertThreeAxesRotationToThreeAngles(
+      SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
+  return {m.trunk().getBodyOriginLocation(s), a[0], a[1], a[2]};
+}
+
+namespace {
+
+bool isFinite(const SimTK::Vector& v) {
+  for (int i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// max |v_i| without a temporary vector
+double calcMaxAbs(const SimTK::Vector& v) {
+  double m = 0.0;
+  for (int i = 0; i < v.size(); ++i) m = std::max(m, std::fabs(v[i]));
+  return m;
+}
+
+// what the controllers see in a state realized to Stage::Velocity, with the trunk pose of
+// that state
+RobotSample calcSample(const RobotModel& m, const SimTK::State& s, const TrunkPose& pose) {
+  RobotSample r;
+  for (int j = 0; j < kNumJoints; ++j) {
+    r.q[j] = m.getJointAngle(s, j);
+    r.qd[j] = m.getJointRate(s, j);
+  }
+  r.trunk_pitch = pose.pitch;
+  r.trunk_roll = pose.roll;
+  // angular velocity in the heading frame: x forward (roll rate), y left (pitch rate)
+  const SimTK::Vec3 w = m.trunk().getBodyAngularVelocity(s);
+  const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
+  r.trunk_roll_rate = c * w[0] + sn * w[1];
+  r.trunk_pitch_rate = -sn * w[0] + c * w[1];
+  for (int side : {kLeft, kRight}) {
+    const FootContact fc = m.forces().calcFootContact(s, side);
+    r.fn[side] = fc.normal;
+    r.slip[side] = fc.slip_speed;
+  }
+  return r;
+}
+
+constexpr int kCpgSize = std::tuple_size<CpgNetwork::State>::value;
+
+}  // namespace
+
+WalkRun::WalkRun(const RobotModel& m, const RunSwitches& sw)
+    : m_(m), p_(m.params()), ctrl_(m.params()), integ_(m, m.params().sim) {
+  ctrl_.setFeedbackEnabled(sw.feedback);
+  integ_.setTiming(sw.timing);
+  m.forces().setTiming(sw.timing);
+  s_ = m.makeInitialState();
+  m.forces().setSwitches(s_, sw.forces);
+  m.system().realize(s_, SimTK::Stage::Acceleration);
+  integ_.initialize(s_);
+}
+
+double WalkRun::getTime() const {
+  // rounded to 1 ns so that it prints without float noise
+  return std::round(k_ * p_.sim.ts * 1e9) / 1e9;
+}
+
+const WalkSample& WalkRun::sample() {
+  last_.t = getTime();
+  last_.pose = calcTrunkPose(m_, s_);
+  last_.diverged =
+      !isFinite(s_.getQ()) || !isFinite(s_.getU()) || calcMaxAbs(s_.getU()) > p_.sim.max_rate;
+  if (last_.diverged) return last_;
+  last_.robot = calcSample(m_, s_, last_.pose);
+  last_.out = ctrl_.update(last_.robot);
+  m_.forces().setHeldTorques(s_, last_.out.tau);
+  return last_;
+}
+
+void WalkRun::advance() {
+  integ_.advance(s_, (k_ + 1) * p_.sim.ts);
+  m_.forces().updateAnchors(s_);
+  ++k_;
+}
+
+bool WalkRun::step() {
+  if (sample().diverged) return false;
+  advance();
+  return true;
+}
+
+std::vector<double> WalkRun::calcStateVector() const {
+  std::vector<double> x;
+  const SimTK::Vector &q = s_.getQ(), &u = s_.getU();
+  for (int i = 0; i < q.size(); ++i) x.push_back(q[i]);
+  for (int i = 0; i < u.size(); ++i) x.push_back(u[i]);
+  for (double v : ctrl_.cpgState()) x.push_back(v);
+  for (double tau : m_.forces().getHeldTorques(s_)) x.push_back(tau);
+  const FrictionAnchors& a = m_.forces().getAnchors(s_);
+  for (int side : {kLeft, kRight})
+    for (int i = 0; i < 4; ++i)
+      for (int c = 0; c < 3; ++c) x.push_back(a.p[side][i][c]);
+  for (int side : {kLeft, kRight})
+    for (int i = 0; i < 4; ++i) x.push_back(a.on[side][i] ? 1.0 : 0.0);
+  return x;
+}
+
+void WalkRun::setStateVector(const std::vector<double>& x) {
+  const int nq = s_.getNQ(), nu = s_.getNU();
+  const size_t n = nq + nu + kCpgSize + kNumJoints + 2 * 4 * 4;
+  if (x.size() != n)
+    throw std::invalid_argument(fmt::format("run state of {} numbers, expected {}", x.size(), n));
+  size_t at = 0;
+  SimTK::Vector& y = s_.updY();
+  for (int i = 0; i < nq + nu; ++i) y[i] = x[at++];
+  CpgNetwork::State cpg;
+  for (double& v : cpg) v = x[at++];
+  ctrl_.setCpgState(cpg);
+  HeldTorques tau;
+  for (double& t : tau) t = x[at++];
+  m_.forces().setHeldTorques(s_, tau);
+  FrictionAnchors a;
+  for (int side : {kLeft, kRight})
+    for (int i = 0; i < 4; ++i)
+      for (int c = 0; c < 3; ++c) a.p[side][i][c] = x[at++];
+  for (int side : {kLeft, kRight})
+    for (int i = 0; i < 4; ++i) a.on[side][i] = x[at++] != 0.0;
+  m_.forces().setAnchors(s_, a);
+  realizeForSample();
+}
+
+void WalkRun::setSampleIndex(long k) {
+  k_ = k;
+  s_.updTime() = k * p_.sim.ts;
+  realizeForSample();
+}
+
+void WalkRun::realizeForSample() {
+  m_.system().realize(s_, SimTK::Stage::Velocity);
+  integ_.initialize(s_);  // rkmerson restarts from the new state
+}
+
+std::vector<std::string> WalkRun::getStateNames() const {
+  const int nq = s_.getNQ(), nu = s_.getNU();
+  std::vector<std::string> qn(nq), un(nu);
+  // the trunk's Free mobilizer: three Euler angles then the position; angular then linear
+  // velocity, in the ground frame
+  const int q0 = m_.trunk().getFirstQIndex(s_), u0 = m_.trunk().getFirstUIndex(s_);
+  const char* const tq[] = {"rx", "ry", "rz", "x", "y", "z"};
+  const char* const tu[] = {"wx", "wy", "wz", "vx", "vy", "vz"};
+  for (int i = 0; i < 6; ++i) {
+    qn[q0 + i] = std::string("q_trunk_") + tq[i];
+    un[u0 + i] = std::string("u_trunk_") + tu[i];
+  }
+  for (int j = 0; j < kNumJoints; ++j) {
+    qn[m_.getJointQIndex(j)] = std::string("q_") + kJointNames[j];
+    un[m_.getJointUIndex(j)] = std::string("u_") + kJointNames[j];
+  }
+  std::vector<std::string> names = qn;
+  names.insert(names.end(), un.begin(), un.end());
+  const char* const var[] = {"ue", "uf", "ve", "vf"};
+  for (int o = 0; o < 4; ++o)
+    for (int v = 0; v < kVarsPerOsc; ++v)
+      names.push_back(fmt::format("cpg_{}_{}", kOscNames[o], var[v]));
+  for (int j = 0; j < kNumJoints; ++j) names.push_back(std::string("tau_") + kJointNames[j]);
+  for (const char* sd : {"l", "r"})
+    for (int i = 0; i < 4; ++i)
+      for (const char* c : {"x", "y", "z"})
+        names.push_back(fmt::format("anchor_{}{}_{}", sd, i, c));
+  for (const char* sd : {"l", "r"})
+    for (int i = 0; i < 4; ++i) names.push_back(fmt::format("anchored_{}{}", sd, i));
+  return names;
+}
+
+}  // namespace cpgwalk
