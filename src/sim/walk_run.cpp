@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "io/walk_log.hpp"
+#include "sim/fall.hpp"
 
 namespace cpgwalk {
 
@@ -111,6 +112,20 @@ bool WalkRun::step() {
   if (sample().diverged) return false;
   advance();
   return true;
+}
+
+std::string WalkRun::calcFallReason() const {
+  const TrunkPose& pose = last_.pose;
+  FallPose fp{pose.p[2], m_.standingTrunkHeight(), pose.pitch, pose.roll, last_.robot.q, {}, {}};
+  // height of a joint: the origin of its child body [m]
+  auto height = [&](int joint) {
+    return m_.matter().getMobilizedBody(m_.joint(joint).body).getBodyOriginLocation(s_)[2];
+  };
+  for (int side : {kLeft, kRight}) {
+    fp.hip_z[side] = height(legJoint(side, kHipPitch));
+    fp.knee_z[side] = height(legJoint(side, kKnee));
+  }
+  return cpgwalk::calcFallReason(fp, p_.sim);
 }
 
 std::vector<double> WalkRun::calcStateVector() const {

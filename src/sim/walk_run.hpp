@@ -70,6 +70,8 @@ class WalkRun {
   void advance();
   // sample() then, unless the state diverged, advance(); false when it diverged
   bool step();
+  // why the robot is down at the last sample ("" while it stands; sim/fall.hpp)
+  std::string calcFallReason() const;
 
   // the run state: robot q, u; CPG u, v; held torques; anchors (x, y, z) and anchored flags
   // (1 or 0) per foot and corner. Names as in getStateNames().

@@ -10,7 +10,6 @@
 #include "gait/cadence.hpp"
 #include "gait/criteria.hpp"
 #include "io/walk_log.hpp"
-#include "sim/fall.hpp"
 
 namespace cpgwalk {
 
@@ -20,11 +19,6 @@ using clock_type = std::chrono::steady_clock;
 
 double seconds(clock_type::duration d) {
   return std::chrono::duration<double>(d).count();
-}
-
-// height of a joint: the origin of its child body [m]
-double jointHeight(const RobotModel& m, const SimTK::State& s, int joint) {
-  return m.matter().getMobilizedBody(m.joint(joint).body).getBodyOriginLocation(s)[2];
 }
 
 }  // namespace
@@ -126,7 +120,6 @@ WalkResult Walker::run(const WalkOptions& opts) {
   const long n_samples = std::lround(opts.duration / ts);
   const long log_stride = std::max(1L, std::lround(opts.log_every / ts));
   const long progress_stride = std::lround(1.0 / ts);
-  const double height0 = model_->standingTrunkHeight();
   res.samples.reserve(n_samples + 1);
   res.log.reserveRows(n_samples / log_stride + 1);
   std::vector<double> row(res.log.columns().size());
@@ -178,12 +171,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
       res.log.addRow(row);
     }
     // falls end the walk after their sample is logged (sim/fall.hpp)
-    FallPose fp{pose.p[2], height0, pose.pitch, pose.roll, smp.q, {}, {}};
-    for (int side : {kLeft, kRight}) {
-      fp.hip_z[side] = jointHeight(*model_, s, legJoint(side, 0));
-      fp.knee_z[side] = jointHeight(*model_, s, legJoint(side, 2));
-    }
-    const std::string fall = calcFallReason(fp, p_.sim);
+    const std::string fall = run.calcFallReason();
     if (!fall.empty()) {
       res.outcome = Outcome::kFell;
       res.reason = fall;
