@@ -7,12 +7,13 @@
 // data/analysis/stability.md    the report's fragment (### Limit-cycle stability)
 // figures/analysis-floquet.pdf|png  the multipliers in the complex plane, with the unit circle
 
+#include "analysis/stability.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/stability.hpp"
 #include "harness.hpp"
 
 using namespace cpgwalk;
@@ -65,11 +66,14 @@ int main(int argc, char** argv) {
             "(eps " +
             fmt::format("{:g}", o.eps.front());
         for (size_t i = 1; i < o.eps.size(); ++i) table += fmt::format(", {:g}", o.eps[i]);
-        table += ") | spread | its eigenvector (main components) | decay of its component per stride: "
-                 "simulated (|multiplier|) | of the norm: simulated (J^n) |\n"
-                 "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        table +=
+            ") | spread | its eigenvector (main components) | decay of its component per stride: "
+            "simulated (|multiplier|) | of the norm: simulated (J^n) |\n"
+            "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
         std::string main_text;
-        for (double g : gains) {
+        std::vector<std::string> fell(gains.size());  // why a gain scale has no cycle
+        for (size_t gi = 0; gi < gains.size(); ++gi) {
+          const double g = gains[gi];
           Params p = e.params;
           p.feedback.k_h *= g;
           p.feedback.k_k *= g;
@@ -78,6 +82,7 @@ int main(int argc, char** argv) {
           if (!r.walks) {
             e.say(fmt::format("gains x {}: {}", g, r.reason));
             table += fmt::format("| {:g} | - | - | {} | - | - | - | - |\n", g, r.reason);
+            fell[gi] = r.t_fell >= 0 ? fmt::format("fell at {:.2f} s", r.t_fell) : "none found";
             continue;
           }
           std::vector<double> largest;
@@ -94,17 +99,16 @@ int main(int argc, char** argv) {
           const std::string comps = mainComponents(r.names, r.multipliers[mid].vectors.col(0), 4);
           std::string sizes;
           for (size_t k = 0; k < largest.size(); ++k)
-            sizes += fmt::format("{}{:.4f}", k ? ", " : "", largest[k]);
+            sizes += fmt::format("{}{:.5f}", k ? ", " : "", largest[k]);
           e.say(fmt::format(
               "gains x {}: largest |multiplier| {} (eps {}), {:.4f}{:+.4f}i; eigenvector: {}; "
               "over {} strides its component shrinks by {:.4f} per stride (|multiplier| {:.4f}), "
               "the norm by {:.4f} (J^n {:.4f})",
-              g, sizes, fmt::join(r.eps, ", "), lead.real(), lead.imag(), comps,
-              r.decay_strides, r.measured_ratio, r.predicted_ratio, r.norm_simulated,
-              r.norm_linear));
+              g, sizes, fmt::join(r.eps, ", "), lead.real(), lead.imag(), comps, r.decay_strides,
+              r.measured_ratio, r.predicted_ratio, r.norm_simulated, r.norm_linear));
           table += fmt::format(
-              "| {:g} | {:.4f} | {:.1e} | {} | {:.1e} ({:.2f} %) | {} | {:.4f} ({:.4f}) | {:.4f} "
-              "({:.4f}) |\n",
+              "| {:g} | {:.4f} | {:.1e} | {} | {:.1e} ({:.2f} %) | {} | {:.5f} ({:.5f}) | {:.5f} "
+              "({:.5f}) |\n",
               g, r.period, r.residual, sizes, *hi - *lo, 100 * (*hi - *lo) / *hi, comps,
               r.measured_ratio, r.predicted_ratio, r.norm_simulated, r.norm_linear);
           if (g == 1.0)
@@ -113,12 +117,13 @@ int main(int argc, char** argv) {
                 "({:.4f}{:+.4f}i, of {} multipliers); its eigenvector lies mostly along {} "
                 "(components in units of each one's range over the stride; anchors in mm). The "
                 "three perturbation sizes give {} for it. A perturbation along it, simulated {} "
-                "strides, keeps a component along it that shrinks by {:.4f} per stride, against "
-                "{:.4f} predicted.",
+                "strides, keeps a component along it that shrinks by {:.5f} per stride, against "
+                "{:.5f} predicted.",
                 std::abs(lead), lead.real(), lead.imag(), r.multipliers[mid].values.size(), comps,
                 sizes, r.decay_strides, r.measured_ratio, r.predicted_ratio);
         }
         e.writeTable("stability.csv", csv);
+        const std::string sidecar = sidecarPath(e.dataPath("stability.csv")).filename().string();
         const std::string md = fmt::format(
             "### Limit-cycle stability\n\n"
             "The stride map is taken at the downward zero crossing of the left hip's NO output "
@@ -127,36 +132,67 @@ int main(int argc, char** argv) {
             "heading; its Jacobian by central differences at the fixed point, with steps of eps "
             "times each component's range over the stride; its eigenvalues are the Floquet "
             "multipliers (one is near 0: the direction along the cycle). {}\n\n{}\n"
-            "Produced by `stability` ({}); multipliers in `data/analysis/stability.csv`, figure "
-            "`figures/analysis-floquet.png`.\n",
-            main_text, table, e.quick ? "--quick" : "full run");
+            "Multipliers in `data/analysis/stability.csv` (parameters and program version in "
+            "`{}`), figure `figures/analysis-floquet.png`; made by `stability`{}.\n",
+            main_text, table, sidecar, e.quick ? " --quick" : "");
         writeTextFile(e.dataPath("stability.md"), md);
         e.say(fmt::format("wrote {}", e.dataPath("stability.md").string()));
 
-        // the multipliers of the middle size, one colour per gain scale
+        // left: the multipliers of the middle size, one colour per gain scale; right: the
+        // largest |multiplier| against the gain scale at every size (C8), falls marked
         const double eps_mid = o.eps[o.eps.size() / 2];
-        std::string plots = "plot cos(t), sin(t) with lines lc rgb '#888888' dt 2 title 'unit circle'";
-        const int styles[] = {6, 2, 1, 3};
+        const std::string file = gpQuote(e.dataPath("stability.csv"));
+        const int styles[] = {4, 2, 1, 3};
+        std::string plane = "plot cos(t), sin(t) with lines ls 8 title 'unit circle'";
         for (size_t i = 0; i < gains.size(); ++i)
-          plots += fmt::format(
-              ", \\\n     {file} using (column('gain_scale') == {g} && abs(column('eps') / {eps} - 1) "
-              "< 1e-6 ? column('re') : NaN):\"im\" with points ls {ls} pt 7 ps 1.1 title 'feedback "
-              "gains x {g}'",
-              fmt::arg("file", gpQuote(e.dataPath("stability.csv"))), fmt::arg("g", gains[i]),
-              fmt::arg("eps", eps_mid), fmt::arg("ls", styles[i % 4]));
+          plane += fmt::format(
+              ", \\\n     {file} using (column('gain_scale') == {g} && abs(column('eps') / {eps} - "
+              "1) < 1e-6 ? column('re') : NaN):\"im\" with points ls {ls} pt 7 ps 1.1 title "
+              "'feedback gains x {g}{none}'",
+              fmt::arg("file", file), fmt::arg("g", gains[i]), fmt::arg("eps", eps_mid),
+              fmt::arg("ls", styles[i % 4]),
+              fmt::arg("none", fell[i].empty() ? "" : " (no cycle)"));
+        std::string labels;
+        for (size_t i = 0; i < gains.size(); ++i)
+          if (!fell[i].empty())
+            labels += fmt::format(
+                "set label {} \"no limit cycle: {}\" at {}, 0.05 left rotate by 90 front\n", i + 1,
+                fell[i], gains[i]);
+        std::string largest = "plot 1 with lines ls 8 title '|{/Symbol l}| = 1'";
+        const int points[] = {7, 5, 9, 11};
+        for (size_t k = 0; k < o.eps.size(); ++k)
+          largest += fmt::format(
+              ", \\\n     {file} using (column('rank') == 0 && abs(column('eps') / {eps} - 1) < "
+              "1e-6 ? column('gain_scale') : NaN):\"abs\" with points ls {ls} pt {pt} "
+              "ps 1.4 title 'eps = {eps:g}'",
+              fmt::arg("file", file), fmt::arg("eps", o.eps[k]), fmt::arg("ls", k + 1),
+              fmt::arg("pt", points[k % 4]));
         const std::string script = fmt::format(
-            R"gp(set parametric
+            R"gp(set multiplot layout 1,2 title "Floquet multipliers of the walk's stride map"
+set parametric
 set trange [0:2*pi]
 set size ratio -1
 set xrange [-1.2:1.2]
 set yrange [-1.2:1.2]
 set xlabel 'Re {{/Symbol l}}'
 set ylabel 'Im {{/Symbol l}}'
-set title "Floquet multipliers of the walk's stride map (eps = {eps:g}; gain scales without a limit cycle have none)"
-set key outside right top
-{plots}
+set title 'in the complex plane (eps = {eps:g})'
+set key below font ',9' maxrows 3
+{plane}
+unset parametric
+set size noratio
+set xrange [-0.25:2.25]
+set yrange [0:1.2]
+set xlabel 'feedback gains k_h, k_k x [-]'
+set ylabel 'largest |{{/Symbol l}}| [-]'
+set title 'largest |multiplier| against the feedback gains (C8)'
+set key below font ',9' maxrows 3
+set xtics (0, 0.5, 1, 2)
+{labels}{largest}
+unset multiplot
 )gp",
-            fmt::arg("eps", eps_mid), fmt::arg("plots", plots));
-        e.render({"analysis-floquet", script, 8.0, 5.6});
+            fmt::arg("eps", eps_mid), fmt::arg("plane", plane), fmt::arg("labels", labels),
+            fmt::arg("largest", largest));
+        e.render({"analysis-floquet", script, 11.0, 6.0});
       });
 }

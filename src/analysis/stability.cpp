@@ -98,7 +98,7 @@ struct StrideMap::Impl {
     corners.clear();
     for (int i = 0; i < 8; ++i)
       if (full[flag_at + i] != 0.0) corners.push_back(i);
-    names = {"trunk_pitch", "trunk_roll", "trunk_z",     "trunk_w_fwd", "trunk_w_left",
+    names = {"trunk_pitch", "trunk_roll",  "trunk_z",      "trunk_w_fwd", "trunk_w_left",
              "trunk_w_up",  "trunk_v_fwd", "trunk_v_left", "trunk_v_up"};
     for (int j = 0; j < kNumJoints; ++j) names.push_back(std::string("q_") + kJointNames[j]);
     for (int j = 0; j < kNumJoints; ++j) names.push_back(std::string("u_") + kJointNames[j]);
@@ -147,9 +147,8 @@ struct StrideMap::Impl {
     for (int j = 0; j < kNumJoints; ++j) scratch.updQ()[model->getJointQIndex(j)] = x[at++];
     for (int j = 0; j < kNumJoints; ++j) scratch.updU()[model->getJointUIndex(j)] = x[at++];
     const auto& trunk = model->trunk();
-    trunk.setQToFitRotation(scratch, SimTK::Rotation(SimTK::BodyRotationSequence, 0.0,
-                                                     SimTK::ZAxis, x[0], SimTK::YAxis, x[1],
-                                                     SimTK::XAxis));
+    trunk.setQToFitRotation(scratch, SimTK::Rotation(SimTK::BodyRotationSequence, 0.0, SimTK::ZAxis,
+                                                     x[0], SimTK::YAxis, x[1], SimTK::XAxis));
     trunk.setQToFitTranslation(scratch, SimTK::Vec3(0, 0, x[2]));
     model->system().realize(scratch, SimTK::Stage::Position);
     trunk.setUToFitAngularVelocity(scratch, SimTK::Vec3(x[3], x[4], x[5]));
@@ -237,7 +236,8 @@ std::vector<Eigen::VectorXd> StrideMap::walkFromStanding(double duration, double
     xs.push_back(std::move(c));
   }
   if (t_fell) *t_fell = why.rfind("fell", 0) == 0 || why.rfind("div", 0) == 0 ? done * ts : -1.0;
-  if (xs.size() < 2) throw std::runtime_error("the walk crossed the section less than twice: " + why);
+  if (xs.size() < 2)
+    throw std::runtime_error("the walk crossed the section less than twice: " + why);
   m.setTemplate(xs.back().before);
   m.period_guess = (xs.back().k - xs[xs.size() - 2].k) * ts;
   std::vector<Eigen::VectorXd> out;
@@ -314,14 +314,13 @@ StabilityResult calcStability(const Params& p, const StabilityOptions& o,
   StrideMap map(p, so);
   std::vector<Eigen::VectorXd> walk;
   try {
-    double t_fell = -1;
-    walk = map.walkFromStanding(o.settle_s, &t_fell);
-    if (t_fell >= 0) {
-      res.reason = fmt::format("no limit cycle: the walk from standing fell at {:.2f} s", t_fell);
-      return res;
-    }
+    walk = map.walkFromStanding(o.settle_s, &res.t_fell);
   } catch (const std::runtime_error& e) {
     res.reason = fmt::format("no limit cycle: {}", e.what());
+    return res;
+  }
+  if (res.t_fell >= 0) {
+    res.reason = fmt::format("no limit cycle: the walk from standing fell at {:.2f} s", res.t_fell);
     return res;
   }
   if (walk.empty()) {

@@ -65,17 +65,17 @@ Multipliers calcMultipliers(const Eigen::MatrixXd& j);
 // ----- the walk's stride map -----
 
 struct StrideOptions {
-  bool feedback = true;         // the stretch reflex of eqs. 4-5
-  double max_stride_s = 3.0;    // no crossing within this: the stride failed [s]
-  double min_stride_frac = 0.5; // crossings before this fraction of the period are ignored
+  bool feedback = true;          // the stretch reflex of eqs. 4-5
+  double max_stride_s = 3.0;     // no crossing within this: the stride failed [s]
+  double min_stride_frac = 0.5;  // crossings before this fraction of the period are ignored
 };
 
 // one stride's outcome
 struct StrideResult {
   bool ok = false;
-  std::string reason;  // why not (fell, diverged, no crossing, other contact set)
-  Eigen::VectorXd x;   // the reduced state at the next crossing
-  double period = 0.0; // time to it [s], interpolated
+  std::string reason;   // why not (fell, diverged, no crossing, other contact set)
+  Eigen::VectorXd x;    // the reduced state at the next crossing
+  double period = 0.0;  // time to it [s], interpolated
 };
 
 class StrideMap {
@@ -104,11 +104,12 @@ class StrideMap {
 
 // the stability analysis of one parameter set
 struct StabilityResult {
-  bool walks = false;          // a limit cycle was found
-  std::string reason;          // why not
-  Eigen::VectorXd fixed_point; // reduced state
-  double residual = 0.0;       // |P(x*) - x*| in scaled units (max norm)
-  double period = 0.0;         // stride period at the fixed point [s]
+  bool walks = false;           // a limit cycle was found
+  std::string reason;           // why not
+  double t_fell = -1.0;         // when the walk from standing fell or diverged (-1: it did not) [s]
+  Eigen::VectorXd fixed_point;  // reduced state
+  double residual = 0.0;        // |P(x*) - x*| in scaled units (max norm)
+  double period = 0.0;          // stride period at the fixed point [s]
   std::vector<std::string> names;
   Eigen::VectorXd scales;
   std::vector<double> eps;               // relative perturbation sizes
@@ -124,10 +125,10 @@ struct StabilityResult {
 
 struct StabilityOptions {
   std::vector<double> eps = {1e-4, 1e-5, 1e-6};
-  double settle_s = 30.0;  // walk from standing this long for the first fixed-point guess
-  int iterate = 100;       // then iterate the stride map this often (stops when converged)
-  double tol = 1e-10;      // convergence: max scaled change per stride
-  int decay_strides = 8;   // strides of the decay validation
+  double settle_s = 30.0;    // walk from standing this long for the first fixed-point guess
+  int iterate = 100;         // then iterate the stride map this often (stops when converged)
+  double tol = 1e-10;        // convergence: max scaled change per stride
+  int decay_strides = 8;     // strides of the decay validation
   double decay_size = 1e-4;  // its perturbation (scaled units)
   int threads = 2;
 };

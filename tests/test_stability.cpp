@@ -1,0 +1,100 @@
+// The stability analysis: the Jacobian and multiplier code on maps whose multipliers are known,
+// and the walk's stride map at its fixed point.
+#include <Eigen/LU>
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "analysis/stability.hpp"
+#include "cpg/network.hpp"
+
+using namespace cpgwalk;
+
+TEST_CASE("the multipliers of a linear map come out sorted and exact") {
+  // a rotation by 0.7 rad scaled by 0.5 (multipliers 0.5 e^{+-0.7i}), 0.9 and -0.2
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(4, 4);
+  a << 0.5 * std::cos(0.7), -0.5 * std::sin(0.7), 0, 0, 0.5 * std::sin(0.7), 0.5 * std::cos(0.7), 0,
+      0, 0, 0, 0.9, 0, 0, 0, 0, -0.2;
+  // in another basis, so that the eigenvectors are not the axes
+  Eigen::MatrixXd t(4, 4);
+  t << 1, 0.3, 0, 0.1, 0, 1, 0.2, 0, 0.4, 0, 1, 0, 0, 0.5, 0, 1;
+  const Eigen::MatrixXd j = t * a * t.inverse();
+  // the Jacobian of x -> J x + (x . x) e_0 at 0 is J (central differences: exactly)
+  const VectorMap f = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd y = j * x;
+    y[0] += x.squaredNorm();
+    return y;
+  };
+  const Eigen::MatrixXd jn =
+      calcCentralJacobian(f, Eigen::VectorXd::Zero(4), Eigen::VectorXd::Constant(4, 1e-3), 2);
+  CHECK((jn - j).cwiseAbs().maxCoeff() < 1e-12);
+  const Multipliers m = calcMultipliers(jn);
+  REQUIRE(m.values.size() == 4);
+  CHECK(m.values[0].real() == Approx(0.9).margin(1e-12));
+  CHECK(std::abs(m.values[1]) == Approx(0.5).margin(1e-12));
+  CHECK(m.values[1].imag() == Approx(0.5 * std::sin(0.7)).margin(1e-12));  // +i first
+  CHECK(m.values[2] == std::conj(m.values[1]));
+  CHECK(m.values[3].real() == Approx(-0.2).margin(1e-12));
+  // each eigenvector: J v = lambda v, largest component 1
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::VectorXcd v = m.vectors.col(i);
+    CHECK((jn.cast<std::complex<double>>() * v - m.values[i] * v).norm() < 1e-10);
+    CHECK(v.cwiseAbs().maxCoeff() == Approx(1.0));
+  }
+}
+
+TEST_CASE("a damped oscillator's period map has the multipliers exp(-zeta omega T)") {
+  // x'' + 2 zeta omega x' + omega^2 x = 0 over one damped period T, by RK4
+  const double omega = 2.0 * M_PI, zeta = 0.05;
+  const double omega_d = omega * std::sqrt(1 - zeta * zeta), period = 2 * M_PI / omega_d;
+  const VectorMap stride = [&](const Eigen::VectorXd& x0) {
+    Eigen::Vector2d x = x0;
+    auto rate = [&](const Eigen::Vector2d& y) {
+      return Eigen::Vector2d(y[1], -2 * zeta * omega * y[1] - omega * omega * y[0]);
+    };
+    const int n = 4000;
+    const double h = period / n;
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d k1 = rate(x), k2 = rate(x + h / 2 * k1), k3 = rate(x + h / 2 * k2),
+                            k4 = rate(x + h * k3);
+      x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    return Eigen::VectorXd(x);
+  };
+  const Eigen::VectorXd x0 = Eigen::Vector2d(0.3, -0.1);
+  const Eigen::MatrixXd j1 = calcCentralJacobian(stride, x0, Eigen::Vector2d(1e-4, 1e-4), 1);
+  const Eigen::MatrixXd j2 = calcCentralJacobian(stride, x0, Eigen::Vector2d(1e-4, 1e-4), 2);
+  CHECK(j1 == j2);  // the thread count does not change a bit
+  const Multipliers m = calcMultipliers(j1);
+  const double expected = std::exp(-zeta * omega * period);  // 0.73
+  for (int i = 0; i < 2; ++i) CHECK(std::abs(m.values[i]) == Approx(expected).epsilon(1e-6));
+}
+
+TEST_CASE("the walk's stride map returns to its section and contracts towards a fixed point") {
+  const Params p = defaultParams();
+  StrideMap map(p, StrideOptions{});
+  const std::vector<Eigen::VectorXd> walk = map.walkFromStanding(8.0);
+  REQUIRE(walk.size() > 5);
+  const auto& names = map.names();
+  const auto at = [&](const std::string& n) {
+    return int(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  // the section: theta_hat_lh = 0 (linear interpolation of the CPG state between two samples)
+  auto thetaHat = [&](const Eigen::VectorXd& x) {
+    CpgNetwork::State c;
+    for (int i = 0; i < 16; ++i) c[i] = x[at("cpg_lh_ue") + i];
+    return CpgNetwork::calcThetaHat(c)[kLeftHip];
+  };
+  StrideResult r1 = map.calcStride(walk.back());
+  REQUIRE(r1.ok);
+  CHECK(std::fabs(thetaHat(r1.x)) < 1e-3);
+  CHECK(r1.period == Approx(0.608).epsilon(0.01));  // the walk's stride period
+  const StrideResult r2 = map.calcStride(r1.x);
+  REQUIRE(r2.ok);
+  const double d1 = (r1.x - walk.back()).norm(), d2 = (r2.x - r1.x).norm();
+  INFO("stride changes " << d1 << ", " << d2);
+  CHECK(d2 < d1);
+  // the symmetries are gone: the section state has no forward or lateral position or heading
+  CHECK(at("trunk_x") == int(names.size()));
+  CHECK(names[0] == "trunk_pitch");
+}
