@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
         for (size_t i = 1; i < o.eps.size(); ++i) table += fmt::format(", {:g}", o.eps[i]);
         table +=
             ") | spread | its eigenvector (main components) | decay of its component per stride: "
-            "simulated (|multiplier|) | of the norm: simulated (J^n) |\n"
+            "simulated (\\|multiplier\\|) | of the norm: simulated (J^n) |\n"
             "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
         std::string main_text;
         std::vector<std::string> fell(gains.size());  // why a gain scale has no cycle
