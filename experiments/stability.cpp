@@ -20,15 +20,17 @@ using namespace cpgwalk;
 
 namespace {
 
-// the main components of an eigenvector (scaled units): "name (value)", largest first
+// the main components of an eigenvector (scaled units): "name (value)", largest first; with
+// anchors = false without the friction anchors
 std::string mainComponents(const std::vector<std::string>& names, const Eigen::VectorXcd& v,
-                           int count) {
-  std::vector<int> order(v.size());
-  for (int i = 0; i < int(v.size()); ++i) order[i] = i;
+                           int count, bool anchors = true) {
+  std::vector<int> order;
+  for (int i = 0; i < int(v.size()); ++i)
+    if (anchors || names[i].rfind("anchor_", 0) != 0) order.push_back(i);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return std::abs(v[a]) > std::abs(v[b]); });
   std::string out;
-  for (int i = 0; i < std::min(count, int(v.size())); ++i)
+  for (int i = 0; i < std::min(count, int(order.size())); ++i)
     out += fmt::format("{}{} ({:.2f})", i ? ", " : "", names[order[i]], std::abs(v[order[i]]));
   return out;
 }
@@ -45,7 +47,8 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(1, 64))
             ->capture_default_str();
         app.add_option("--eps", eps, "relative perturbation sizes of the Jacobian")
-            ->check(CLI::Range(1e-9, 0.1))
+            ->check(CLI::PositiveNumber)
+            ->check(CLI::Range(0.0, 0.1))
             ->capture_default_str();
       },
       [&](Experiment& e) {
@@ -97,6 +100,8 @@ int main(int argc, char** argv) {
           const size_t mid = r.eps.size() / 2;
           const std::complex<double> lead = r.multipliers[mid].values[0];
           const std::string comps = mainComponents(r.names, r.multipliers[mid].vectors.col(0), 4);
+          const std::string body =
+              mainComponents(r.names, r.multipliers[mid].vectors.col(0), 4, false);
           std::string sizes;
           for (size_t k = 0; k < largest.size(); ++k)
             sizes += fmt::format("{}{:.5f}", k ? ", " : "", largest[k]);
@@ -115,12 +120,13 @@ int main(int argc, char** argv) {
             main_text = fmt::format(
                 "For the parameter file's walk the largest |multiplier| is {:.4f} "
                 "({:.4f}{:+.4f}i, of {} multipliers); its eigenvector lies mostly along {} "
-                "(components in units of each one's range over the stride; anchors in mm). The "
-                "three perturbation sizes give {} for it. A perturbation along it, simulated {} "
+                "(components in units of each one's range over the stride; anchors in mm); of the "
+                "robot's and the CPG's own states, along {}. The three perturbation sizes give {} "
+                "for it. A perturbation along it, simulated {} "
                 "strides, keeps a component along it that shrinks by {:.5f} per stride, against "
                 "{:.5f} predicted.",
                 std::abs(lead), lead.real(), lead.imag(), r.multipliers[mid].values.size(), comps,
-                sizes, r.decay_strides, r.measured_ratio, r.predicted_ratio);
+                body, sizes, r.decay_strides, r.measured_ratio, r.predicted_ratio);
         }
         e.writeTable("stability.csv", csv);
         const std::string sidecar = sidecarPath(e.dataPath("stability.csv")).filename().string();
