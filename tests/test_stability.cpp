@@ -7,6 +7,8 @@
 
 #include "analysis/stability.hpp"
 #include "cpg/network.hpp"
+#include "robot/model.hpp"
+#include "sim/walk_run.hpp"
 
 using namespace cpgwalk;
 
@@ -97,4 +99,61 @@ TEST_CASE("the walk's stride map returns to its section and contracts towards a 
   // the symmetries are gone: the section state has no forward or lateral position or heading
   CHECK(at("trunk_x") == int(names.size()));
   CHECK(names[0] == "trunk_pitch");
+}
+
+TEST_CASE("the reduced state is the same for a walk turned and moved on the ground") {
+  // rk4 with 4 substeps: the parameter file's symplectic Euler on the trunk's Euler angles has
+  // a discretization error that depends on the heading (turned by 0.6 rad, 3e-4 apart after
+  // 0.3 s), so the symmetry holds there only to that; the stride map starts at heading 0
+  Params p = defaultParams();
+  p.sim.integrator = Integrator::kRk4;
+  p.sim.substeps = 4;
+  StrideMap map(p, StrideOptions{});
+  const Eigen::VectorXd x = map.walkFromStanding(6.0).back();
+  const std::vector<double> full = map.calcRunState(x);
+  CHECK((map.calcReduced(full) - x).cwiseAbs().maxCoeff() < 1e-12);
+
+  // the same run state turned by 0.6 rad about the vertical and moved by (1.5, -0.4) m
+  const RobotModel m(p);
+  WalkRun a(m, {}), b(m, {});
+  a.setStateVector(full);
+  b.setStateVector(full);
+  const SimTK::Rotation turn(0.6, SimTK::ZAxis);
+  const SimTK::Vec3 shift(1.5, -0.4, 0.0);
+  {
+    SimTK::State s = a.state();
+    s.invalidateAll(SimTK::Stage::Position);  // a copied State's cache is not to be trusted
+    m.system().realize(s, SimTK::Stage::Velocity);
+    const auto& trunk = m.trunk();
+    const SimTK::Vec3 w = turn * trunk.getBodyAngularVelocity(s),
+                      v = turn * trunk.getBodyOriginVelocity(s),
+                      at = turn * trunk.getBodyOriginLocation(s) + shift;
+    const SimTK::Rotation r = turn * trunk.getBodyRotation(s);
+    trunk.setQToFitRotation(s, r);
+    trunk.setQToFitTranslation(s, at);
+    m.system().realize(s, SimTK::Stage::Position);
+    trunk.setUToFitAngularVelocity(s, w);
+    trunk.setUToFitLinearVelocity(s, v);
+    std::vector<double> moved = full;
+    for (int i = 0; i < s.getNY(); ++i) moved[i] = s.getY()[i];
+    const std::vector<std::string> names = a.getStateNames();
+    for (size_t i = 0; i < names.size(); ++i)
+      if (names[i].rfind("anchor_", 0) == 0 && names[i].back() == 'x') {
+        const SimTK::Vec3 r = turn * SimTK::Vec3(full[i], full[i + 1], full[i + 2]) + shift;
+        for (int c = 0; c < 3; ++c) moved[i + c] = r[c];
+      }
+    b.setStateVector(moved);
+    CHECK((map.calcReduced(moved) - x).cwiseAbs().maxCoeff() < 1e-12);
+  }
+  // and it walks on the same: 0.3 s later the reduced states agree (flat ground, vertical
+  // gravity: position and heading are symmetries of the dynamics)
+  for (int k = 0; k < 600; ++k) {
+    REQUIRE(a.step());
+    REQUIRE(b.step());
+  }
+  const Eigen::VectorXd ra = map.calcReduced(a.calcStateVector()),
+                        rb = map.calcReduced(b.calcStateVector());
+  INFO("largest difference " << (ra - rb).cwiseAbs().maxCoeff());
+  CHECK((ra - rb).cwiseAbs().maxCoeff() < 1e-8);
+  CHECK((ra - x).cwiseAbs().maxCoeff() > 1e-3);  // and the state did move
 }

@@ -207,6 +207,14 @@ std::unique_ptr<StrideMap> StrideMap::clone() const {
   return c;
 }
 
+Eigen::VectorXd StrideMap::calcReduced(const std::vector<double>& full) const {
+  return impl_->reduce(full);
+}
+
+std::vector<double> StrideMap::calcRunState(const Eigen::VectorXd& x) const {
+  return impl_->expand(x);
+}
+
 const std::vector<std::string>& StrideMap::names() const {
   return impl_->names;
 }

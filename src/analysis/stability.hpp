@@ -23,7 +23,10 @@
 // friction anchors of the corners anchored at the fixed point (relative to the trunk, in the
 // heading frame). The held torques are not in it: the sample at the section replaces them
 // before they act. The anchored flags are held at the fixed point's (a stride whose section
-// has another contact set is reported as a failure, not mapped).
+// has another contact set is reported as a failure, not mapped). A stride always starts at
+// x = y = 0 and heading 0: position is an exact symmetry of the numerical walk, heading only
+// to the integrator's error (symplectic Euler on the trunk's Euler angles: a state turned by
+// 0.6 rad is 3e-4 away 0.3 s later; rk4 with 4 substeps: below 1e-8; tests/test_stability).
 //
 // Jacobian: central differences, column i = (P(x + h_i e_i) - P(x - h_i e_i)) / (2 h_i), with
 // h_i = eps * scale_i (scale_i: component i's range over the limit cycle's stride; 1 mm for
@@ -88,6 +91,11 @@ class StrideMap {
   std::vector<Eigen::VectorXd> walkFromStanding(double duration, double* t_fell = nullptr);
   // one stride from reduced state x (placed at sample 0)
   StrideResult calcStride(const Eigen::VectorXd& x) const;
+
+  // the reduced state of a run state (sim/walk_run.hpp's vector), and the run state of a
+  // reduced state (trunk at x = y = 0, heading 0; held torques and flags of the fixed point's)
+  Eigen::VectorXd calcReduced(const std::vector<double>& full) const;
+  std::vector<double> calcRunState(const Eigen::VectorXd& x) const;
 
   // the reduced state's component names and scales
   const std::vector<std::string>& names() const;
