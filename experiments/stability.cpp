@@ -65,14 +65,15 @@ int main(int argc, char** argv) {
         }
         CsvTable csv({"gain_scale", "eps", "rank", "re", "im", "abs"});
         std::string table =
-            "| feedback gains x | stride [s] | fixed-point residual | largest \\|multiplier\\| "
+            "| feedback gains x | stride [s] | section to a contact change [ms] | fixed-point "
+            "residual | largest \\|multiplier\\| "
             "(eps " +
             fmt::format("{:g}", o.eps.front());
         for (size_t i = 1; i < o.eps.size(); ++i) table += fmt::format(", {:g}", o.eps[i]);
         table +=
             ") | spread | its eigenvector (main components) | decay of its component per stride: "
             "simulated (\\|multiplier\\|) | of the norm: simulated (J^n) |\n"
-            "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
         std::string main_text;
         std::vector<std::string> fell(gains.size());  // why a gain scale has no cycle
         for (size_t gi = 0; gi < gains.size(); ++gi) {
@@ -84,7 +85,7 @@ int main(int argc, char** argv) {
               p, o, [&](const std::string& m) { e.say(fmt::format("gains x {}: {}", g, m)); });
           if (!r.walks) {
             e.say(fmt::format("gains x {}: {}", g, r.reason));
-            table += fmt::format("| {:g} | - | - | {} | - | - | - | - |\n", g, r.reason);
+            table += fmt::format("| {:g} | - | - | - | {} | - | - | - | - |\n", g, r.reason);
             fell[gi] = r.t_fell >= 0 ? fmt::format("fell at {:.2f} s", r.t_fell) : "none found";
             continue;
           }
@@ -112,10 +113,12 @@ int main(int argc, char** argv) {
               g, sizes, fmt::join(r.eps, ", "), lead.real(), lead.imag(), comps, r.decay_strides,
               r.measured_ratio, r.predicted_ratio, r.norm_simulated, r.norm_linear));
           table += fmt::format(
-              "| {:g} | {:.4f} | {:.1e} | {} | {:.1e} ({:.2f} %) | {} | {:.5f} ({:.5f}) | {:.5f} "
+              "| {:g} | {:.4f} | {:.0f} | {:.1e} | {} | {:.1e} ({:.2f} %) | {} | {:.5f} ({:.5f}) | "
+              "{:.5f} "
               "({:.5f}) |\n",
-              g, r.period, r.residual, sizes, *hi - *lo, 100 * (*hi - *lo) / *hi, comps,
-              r.measured_ratio, r.predicted_ratio, r.norm_simulated, r.norm_linear);
+              g, r.period, 1e3 * r.section_clearance, r.residual, sizes, *hi - *lo,
+              100 * (*hi - *lo) / *hi, comps, r.measured_ratio, r.predicted_ratio, r.norm_simulated,
+              r.norm_linear);
           if (g == 1.0)
             main_text = fmt::format(
                 "For the parameter file's walk the largest |multiplier| is {:.4f} "
@@ -133,7 +136,10 @@ int main(int argc, char** argv) {
         const std::string md = fmt::format(
             "### Limit-cycle stability\n\n"
             "The stride map is taken at the downward zero crossing of the left hip's NO output "
-            "(65-70 ms from any touchdown or lift-off), interpolated between the two samples "
+            "(of the eight zero crossings of the four NO outputs the farthest from a sole corner "
+            "touching down or lifting off, where the contact set and the friction anchors make "
+            "the map non-smooth; the table gives the shortest time between them), interpolated "
+            "between the two samples "
             "around it, on the full state without the forward and lateral position and the "
             "heading; its Jacobian by central differences at the fixed point, with steps of eps "
             "times each component's range over the stride; its eigenvalues are the Floquet "

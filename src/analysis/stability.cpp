@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -56,11 +57,11 @@ namespace {
 
 constexpr int kCpgSize = std::tuple_size<CpgNetwork::State>::value;
 
-// the section function: theta_hat of the left hip from a run-state vector
-double calcSection(const std::vector<double>& full, int cpg_at) {
+// the section function: theta_hat of one oscillator from a run-state vector
+double calcSection(const std::vector<double>& full, int cpg_at, int osc) {
   CpgNetwork::State x;
   std::copy(full.begin() + cpg_at, full.begin() + cpg_at + kCpgSize, x.begin());
-  return CpgNetwork::calcThetaHat(x)[kLeftHip];
+  return CpgNetwork::calcThetaHat(x)[osc];
 }
 
 }  // namespace
@@ -74,7 +75,8 @@ struct StrideMap::Impl {
   std::vector<double> full_template;
   std::vector<int> corners;  // anchored corners, 4 side + corner
   std::vector<std::string> names;
-  double period_guess = 0.6;  // [s]
+  double period_guess = 0.6;       // [s]
+  double section_clearance = 0.0;  // from the section to the nearest contact change [s]
   mutable SimTK::State scratch;
 
   Impl(const Params& params, const StrideOptions& opts)
@@ -182,7 +184,10 @@ struct StrideMap::Impl {
       }
       run.advance();
       std::vector<double> next = run.calcStateVector();
-      const double g0 = calcSection(full, cpg_at), g1 = calcSection(next, cpg_at);
+      // the section as a downward crossing of g
+      const double sign = o.section_rising ? -1.0 : 1.0;
+      const double g0 = sign * calcSection(full, cpg_at, o.section_osc),
+                   g1 = sign * calcSection(next, cpg_at, o.section_osc);
       if (k + 1 >= min_samples && g0 >= 0.0 && g1 < 0.0) {
         alpha = g0 / (g0 - g1);
         before = std::move(full);
@@ -215,6 +220,10 @@ std::vector<double> StrideMap::calcRunState(const Eigen::VectorXd& x) const {
   return impl_->expand(x);
 }
 
+double StrideMap::getSectionClearance() const {
+  return impl_->section_clearance;
+}
+
 const std::vector<std::string>& StrideMap::names() const {
   return impl_->names;
 }
@@ -230,18 +239,34 @@ std::vector<Eigen::VectorXd> StrideMap::walkFromStanding(double duration, double
     long k;
   };
   std::vector<Crossing> xs;
-  long done = 0;
+  long done = 0, sample = 0;
   std::string why;
+  // the contact set's changes: a corner touching down or lifting off [s]
+  std::vector<double> changes;
+  std::vector<double> flags;
+  auto watch = [&](const std::vector<double>& full) {
+    const std::vector<double> now(full.begin() + m.flag_at, full.begin() + m.flag_at + 8);
+    if (sample > 0 && now != flags) changes.push_back(sample * ts);
+    flags = now;
+    ++sample;
+  };
   while (done < max_samples) {
     Crossing c;
     long k = 0;
     // at least 0.2 s between crossings (a fifth of the CPG's own period of Table II)
     const bool ok = m.runToSection(run, std::lround(0.2 / ts), max_samples - done, c.before,
-                                   c.after, c.alpha, k, why, [](const std::vector<double>&) {});
+                                   c.after, c.alpha, k, why, watch);
     done += k + 1;
     if (!ok) break;
     c.k = done;
     xs.push_back(std::move(c));
+  }
+  // how far the section stays from them over the second half of the walk
+  m.section_clearance = std::numeric_limits<double>::infinity();
+  for (const Crossing& c : xs) {
+    const double t = (c.k - 1 + c.alpha) * ts;
+    if (t < duration / 2) continue;
+    for (double e : changes) m.section_clearance = std::min(m.section_clearance, std::fabs(t - e));
   }
   if (t_fell) *t_fell = why.rfind("fell", 0) == 0 || why.rfind("div", 0) == 0 ? done * ts : -1.0;
   if (xs.size() < 2)
@@ -336,6 +361,7 @@ StabilityResult calcStability(const Params& p, const StabilityOptions& o,
     return res;
   }
   res.names = map.names();
+  res.section_clearance = map.getSectionClearance();
   // scales from the last stride of the walk, then the fixed point by iterating the map
   res.scales = map.calcScales(map.calcStrideSamples(walk.back()));
   const Eigen::ArrayXd scale = res.scales.array();

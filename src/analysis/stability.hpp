@@ -4,10 +4,13 @@
 //
 // Poincare section: the downward zero crossing of the left hip NO output theta_hat_lh
 // (eqs. 8-9; the left hip's reference turning from flexion to extension). It comes once per
-// stride whatever the robot does, it is a function of the CPG state alone, and in the walk of
-// the parameter file it falls 65-70 ms from the nearest foot touchdown or lift-off (the left
-// hip's upward crossing falls 10 ms from one): the contact set and the friction anchors, which
-// make the map non-smooth where they change, are constant near it.
+// stride whatever the robot does and it is a function of the CPG state alone. Of the eight
+// zero crossings of the four NO outputs it is the farthest from a change of the contact set
+// (a sole corner touching down or lifting off): in the parameter file's walk when this was
+// written 20 ms (40 samples), against 3-18 ms for the other seven, and 65-70 ms from a whole
+// foot's touchdown or lift-off (getSectionClearance measures it for every walk analysed). The
+// contact set and the friction anchors, which make the map non-smooth where they change, are
+// therefore constant near the section.
 //
 // Sampling: the loop holds its torques over Ts, so the state exists at samples only. A stride
 // starts from a state x at a sample (t = 0), runs the loop (sim/walk_run.hpp) until theta_hat
@@ -68,6 +71,8 @@ Multipliers calcMultipliers(const Eigen::MatrixXd& j);
 // ----- the walk's stride map -----
 
 struct StrideOptions {
+  int section_osc = kLeftHip;    // the section's oscillator (its theta_hat crosses zero)
+  bool section_rising = false;   // upward crossing (false: downward, the default above)
   bool feedback = true;          // the stretch reflex of eqs. 4-5
   double max_stride_s = 3.0;     // no crossing within this: the stride failed [s]
   double min_stride_frac = 0.5;  // crossings before this fraction of the period are ignored
@@ -89,6 +94,9 @@ class StrideMap {
   // walks from standing for up to `duration` s and returns the reduced states at every
   // section crossing (the first defines the anchored corners); throws if there are none
   std::vector<Eigen::VectorXd> walkFromStanding(double duration, double* t_fell = nullptr);
+  // after walkFromStanding: the shortest time from a section crossing to a change of the contact
+  // set (a sole corner touching down or lifting off) over the walk's second half [s]
+  double getSectionClearance() const;
   // one stride from reduced state x (placed at sample 0)
   StrideResult calcStride(const Eigen::VectorXd& x) const;
 
@@ -118,6 +126,7 @@ struct StabilityResult {
   Eigen::VectorXd fixed_point;  // reduced state
   double residual = 0.0;        // |P(x*) - x*| in scaled units (max norm)
   double period = 0.0;          // stride period at the fixed point [s]
+  double section_clearance = 0.0;  // StrideMap::getSectionClearance [s]
   std::vector<std::string> names;
   Eigen::VectorXd scales;
   std::vector<double> eps;               // relative perturbation sizes
