@@ -143,7 +143,8 @@ int main(int argc, char** argv) {
             "around it, on the full state without the forward and lateral position and the "
             "heading; its Jacobian by central differences at the fixed point, with steps of eps "
             "times each component's range over the stride; its eigenvalues are the Floquet "
-            "multipliers (one is near 0: the direction along the cycle). {}\n\n{}\n"
+            "multipliers (most are near 0: the fast modes of the contacts and the CPG, and the "
+            "direction along the cycle, which the section projects out). {}\n\n{}\n"
             "Multipliers in `data/analysis/stability.csv` (parameters and program version in "
             "`{}`), figure `figures/analysis-floquet.png`; made by `stability`{}.\n",
             main_text, table, sidecar, e.quick ? " --quick" : "");

@@ -157,3 +157,21 @@ TEST_CASE("the reduced state is the same for a walk turned and moved on the grou
   CHECK((ra - rb).cwiseAbs().maxCoeff() < 1e-8);
   CHECK((ra - x).cwiseAbs().maxCoeff() > 1e-3);  // and the state did move
 }
+
+TEST_CASE("the parameter file's walk is a stable limit cycle, whatever the perturbation size") {
+  StabilityOptions o;  // eps 1e-4, 1e-5, 1e-6
+  const StabilityResult r = calcStability(defaultParams(), o, [](const std::string&) {});
+  REQUIRE(r.walks);
+  CHECK(r.residual < 1e-8);  // a fixed point
+  std::vector<double> largest;
+  for (const Multipliers& m : r.multipliers) largest.push_back(std::abs(m.values[0]));
+  INFO("largest |multiplier| " << largest[0] << ", " << largest[1] << ", " << largest[2]);
+  for (double l : largest) {
+    CHECK(l < 1.0);                                // stable
+    CHECK(l == Approx(largest[1]).epsilon(0.01));  // sizes a decade apart agree within 1 %
+  }
+  // a perturbation along the dominant eigenvector decays as its multiplier says
+  INFO("decay " << r.measured_ratio << " per stride, predicted " << r.predicted_ratio);
+  CHECK(r.measured_ratio == Approx(r.predicted_ratio).epsilon(0.02));
+  CHECK(r.norm_simulated == Approx(r.norm_linear).epsilon(0.02));
+}

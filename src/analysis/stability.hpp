@@ -34,8 +34,8 @@
 // Jacobian: central differences, column i = (P(x + h_i e_i) - P(x - h_i e_i)) / (2 h_i), with
 // h_i = eps * scale_i (scale_i: component i's range over the limit cycle's stride; 1 mm for
 // anchors), computed in scaled coordinates x_i / scale_i so that the eigenvectors' components
-// are comparable. Its eigenvalues (Eigen) are the Floquet multipliers; one is near 0 (the
-// direction along the cycle, projected back onto the section).
+// are comparable. Its eigenvalues (Eigen) are the Floquet multipliers; most are near 0 (fast
+// contact and CPG modes, and the direction along the cycle, which the section projects out).
 
 #include <Eigen/Core>
 #include <complex>
