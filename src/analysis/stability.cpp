@@ -104,13 +104,10 @@ struct StrideMap::Impl {
              "trunk_w_up",  "trunk_v_fwd", "trunk_v_left", "trunk_v_up"};
     for (int j = 0; j < kNumJoints; ++j) names.push_back(std::string("q_") + kJointNames[j]);
     for (int j = 0; j < kNumJoints; ++j) names.push_back(std::string("u_") + kJointNames[j]);
-    const char* const var[] = {"ue", "uf", "ve", "vf"};
-    for (int osc = 0; osc < 4; ++osc)
-      for (int v = 0; v < kVarsPerOsc; ++v)
-        names.push_back(fmt::format("cpg_{}_{}", kOscNames[osc], var[v]));
+    for (int i = 0; i < kCpgSize; ++i) names.push_back(CpgNetwork::getStateName(i));
     for (int c : corners)
       for (const char* a : {"fwd", "left", "up"})
-        names.push_back(fmt::format("anchor_{}{}_{}", c < 4 ? "l" : "r", c % 4, a));
+        names.push_back(fmt::format("anchor_{}_{}", RobotModel::getCornerName(c / 4, c % 4), a));
   }
 
   void loadScratch(const std::vector<double>& full) const {

@@ -67,6 +67,11 @@ void CpgNetwork::step(State& x, const Feed& feed, double dt) const {
   rk4.do_step(sys, x, 0.0, dt);
 }
 
+std::string CpgNetwork::getStateName(int i) {
+  static const char* const var[] = {"ue", "uf", "ve", "vf"};
+  return std::string("cpg_") + kOscNames[i / kVarsPerOsc] + "_" + var[i % kVarsPerOsc];
+}
+
 std::array<double, 4> CpgNetwork::calcThetaHat(const State& x) {
   std::array<double, 4> th;
   for (int i = 0; i < 4; ++i)

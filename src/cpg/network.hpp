@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "cpg/analysis.hpp"
@@ -58,6 +59,8 @@ class CpgNetwork {
 
   // eqs. 8-9: theta_hat_i = y_e,i - y_f,i, per oscillator [-]
   static std::array<double, 4> calcThetaHat(const State& x);
+  // the name of state variable i ("cpg_lh_ue": oscillator, then u_e, u_f, v_e or v_f)
+  static std::string getStateName(int i);
 
  private:
   CpgParams p_;

@@ -139,6 +139,12 @@ RobotModel::RobotModel(const Params& p) : p_(p), matter_(system_), force_subsyst
 
 RobotModel::~RobotModel() = default;
 
+std::string RobotModel::getCornerName(int side, int corner) {
+  const bool left_edge = corner % 2 == 0;  // y > 0: the left foot's outer edge
+  return std::string(side == kLeft ? "l_" : "r_") + (corner < 2 ? "heel_" : "toe_") +
+         (left_edge == (side == kLeft) ? "out" : "in");
+}
+
 void RobotModel::setJointAngle(SimTK::State& s, int j, double q) const {
   matter_.getMobilizedBody(joints_[j].body).setOneQ(s, joints_[j].q_index, q);
 }

@@ -60,8 +60,11 @@ class RobotModel {
   const std::vector<SimTK::MobilizedBodyIndex>& links() const { return links_; }
   const std::vector<std::string>& linkNames() const { return link_names_; }
   const JointInfo& joint(int j) const { return joints_[j]; }
-  // the four sole corners of a foot, in its body frame [m]
+  // the four sole corners of a foot, in its body frame [m]: heel and toe, each at y > 0 then
+  // y < 0
   const std::array<SimTK::Vec3, 4>& soleCorners() const { return corners_; }
+  // a corner's name: side, heel or toe, inner or outer edge ("l_toe_out")
+  static std::string getCornerName(int side, int corner);
 
   // joint angle and rate [rad, rad/s], read by index from a state of makeInitialState()'s
   // layout (Euler angles at the trunk)

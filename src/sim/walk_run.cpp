@@ -197,17 +197,14 @@ std::vector<std::string> WalkRun::getStateNames() const {
   }
   std::vector<std::string> names = qn;
   names.insert(names.end(), un.begin(), un.end());
-  const char* const var[] = {"ue", "uf", "ve", "vf"};
-  for (int o = 0; o < 4; ++o)
-    for (int v = 0; v < kVarsPerOsc; ++v)
-      names.push_back(fmt::format("cpg_{}_{}", kOscNames[o], var[v]));
+  for (int i = 0; i < kCpgSize; ++i) names.push_back(CpgNetwork::getStateName(i));
   for (int j = 0; j < kNumJoints; ++j) names.push_back(std::string("tau_") + kJointNames[j]);
-  for (const char* sd : {"l", "r"})
+  for (int side : {kLeft, kRight})
     for (int i = 0; i < 4; ++i)
       for (const char* c : {"x", "y", "z"})
-        names.push_back(fmt::format("anchor_{}{}_{}", sd, i, c));
-  for (const char* sd : {"l", "r"})
-    for (int i = 0; i < 4; ++i) names.push_back(fmt::format("anchored_{}{}", sd, i));
+        names.push_back(fmt::format("anchor_{}_{}", RobotModel::getCornerName(side, i), c));
+  for (int side : {kLeft, kRight})
+    for (int i = 0; i < 4; ++i) names.push_back("anchored_" + RobotModel::getCornerName(side, i));
   return names;
 }
 

@@ -11,7 +11,8 @@
 //              friction anchors updated
 // step() is the two. calcStateVector() / setStateVector() read and write everything that
 // carries over from one sample to the next, so a walk can be stopped, copied, perturbed and
-// resumed (setStateVector(calcStateVector()) resumes bit-identically at the same sample index).
+// resumed (setStateVector(calcStateVector()) resumes bit-identically at the same sample index
+// with the fixed-step integrators; rkmerson restarts its step-size control there).
 
 #include <SimTKsimbody.h>
 
