@@ -123,7 +123,7 @@ RobotModel::RobotModel(const Params& p) : p_(p), matter_(system_), force_subsyst
               Vec3(toe, b.foot_width / 2, -b.ankle_height),
               Vec3(toe, -b.foot_width / 2, -b.ankle_height)};
 
-  forces_ = new RobotForces(*this);
+  forces_ = new RobotForces(*this, force_subsystem_);
   SimTK::Force::Custom(force_subsystem_, forces_);  // the subsystem owns forces_
   system_.realizeTopology();
   SimTK::State layout = system_.getDefaultState();
@@ -138,6 +138,12 @@ RobotModel::RobotModel(const Params& p) : p_(p), matter_(system_), force_subsyst
 }
 
 RobotModel::~RobotModel() = default;
+
+std::string RobotModel::getCornerName(int side, int corner) {
+  const bool left_edge = corner % 2 == 0;  // y > 0: the left foot's outer edge
+  return std::string(side == kLeft ? "l_" : "r_") + (corner < 2 ? "heel_" : "toe_") +
+         (left_edge == (side == kLeft) ? "out" : "in");
+}
 
 void RobotModel::setJointAngle(SimTK::State& s, int j, double q) const {
   matter_.getMobilizedBody(joints_[j].body).setOneQ(s, joints_[j].q_index, q);

@@ -17,7 +17,8 @@
 // about the vertical, as printed). Contact points: the four corners of each sole.
 //
 // RobotModel holds the constant model (the System and the indices into it); the changing data
-// is a SimTK::State made by makeInitialState().
+// is a SimTK::State made by makeInitialState(), which also holds the forces' run state (the
+// switches, held torques and friction anchors of robot/forces.hpp) as discrete variables.
 
 #include <SimTKsimbody.h>
 
@@ -52,15 +53,18 @@ class RobotModel {
   const Params& params() const { return p_; }
   const SimTK::MultibodySystem& system() const { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
-  RobotForces& forces() const { return *forces_; }
+  const RobotForces& forces() const { return *forces_; }
 
   const SimTK::MobilizedBody& trunk() const { return matter_.getMobilizedBody(trunk_); }
   const SimTK::MobilizedBody& foot(int side) const { return matter_.getMobilizedBody(foot_[side]); }
   const std::vector<SimTK::MobilizedBodyIndex>& links() const { return links_; }
   const std::vector<std::string>& linkNames() const { return link_names_; }
   const JointInfo& joint(int j) const { return joints_[j]; }
-  // the four sole corners of a foot, in its body frame [m]
+  // the four sole corners of a foot, in its body frame [m]: heel and toe, each at y > 0 then
+  // y < 0
   const std::array<SimTK::Vec3, 4>& soleCorners() const { return corners_; }
+  // a corner's name: side, heel or toe, inner or outer edge ("l_toe_out")
+  static std::string getCornerName(int side, int corner);
 
   // joint angle and rate [rad, rad/s], read by index from a state of makeInitialState()'s
   // layout (Euler angles at the trunk)
