@@ -39,4 +39,8 @@ SimTK::Vec3 calcAnchorUpdate(const GroundParams& g, const SimTK::Vec3& position,
   return {position[0] - keep * sx, position[1] - keep * sy, 0.0};
 }
 
+SimTK::Vec3 calcGravityVector(const GroundParams& g, double gravity) {
+  return gravity * SimTK::Vec3(-std::sin(g.slope), 0.0, -std::cos(g.slope));
+}
+
 }  // namespace cpgwalk

@@ -14,6 +14,11 @@
 //     (calcAnchorUpdate), so a loaded point that is not pushed beyond mu f_n stays put.
 // Each contact point carries the full k and c (as ground contact points do in Yobotics, the
 // paper's simulator); four points per sole share the load.
+//
+// Slope (ground.slope_deg, an analysis knob; 0 is the paper's level ground): the ground frame
+// stays along the ground (z normal to it, x up the slope) and gravity is tilted about the
+// lateral axis, g = g (-sin a, 0, -cos a). A rigid inclined plane with the robot started
+// standing on it is the same mechanics, so this is a change of frame, not a reading.
 
 #include <SimTKcommon.h>
 
@@ -39,5 +44,8 @@ PointContact calcGroundContact(const GroundParams& g, const SimTK::Vec3& positio
 // until the next sample.
 SimTK::Vec3 calcAnchorUpdate(const GroundParams& g, const SimTK::Vec3& position,
                              const SimTK::Vec3& anchor, double normal_force);
+
+// gravity's acceleration in the ground frame on a slope g.slope (> 0 uphill) [m/s^2]
+SimTK::Vec3 calcGravityVector(const GroundParams& g, double gravity);
 
 }  // namespace cpgwalk

@@ -144,6 +144,7 @@ struct GroundParams {
   FrictionModel friction;       // A12, chosen
   double tangential_stiffness;  // spring to the touchdown point [N/m], A12
   double tangential_damping;    // its damper [N s/m], A12
+  double slope;  // inclination about the lateral axis, > 0 uphill [rad], analysis knob (0: level)
 };
 
 // how the robot's equations of motion are integrated between samples
@@ -328,6 +329,7 @@ void visitParams(P& p, F&& f) {
   f("ground.friction", oneOf("regularised", "spring"), g.friction);
   f("ground.tangential_stiffness", range(0.0, 1e8), g.tangential_stiffness);
   f("ground.tangential_damping", range(0.0, 1e6), g.tangential_damping);
+  f("ground.slope_deg", degrees(-30.0, 30.0, false), g.slope);
   auto& s = p.sim;
   f("sim.ts", positive(0.1), s.ts);
   f("sim.cpg_dt", positive(0.1), s.cpg_dt);

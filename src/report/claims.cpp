@@ -364,7 +364,7 @@ Claim checkC2(const ClaimContext& ctx) {
       "entrained from step {} (t = {:.2f} s); final stride period {:.3f} s; strides before it "
       "deviate up to {}{}",
       e, g.touchdowns[e - 1].t, g.stride_period_s, pct(early), walks ? "" : "; does not walk");
-  c.verdict = walks && e <= kEntrainedBy    ? Verdict::kReproduced
+  c.verdict = walks && isEntrainedAsPaper(g) ? Verdict::kReproduced
               : !walks || e <= kEntrainedLate ? Verdict::kPartly
                                               : Verdict::kNotReproduced;
   c.why = !walks ? fmt::format("The gait settles by step {}, but the robot does not walk.", e)
@@ -712,7 +712,7 @@ Claim checkC11(const ClaimContext& ctx) {
 Claim checkC12(const ClaimContext& ctx) {
   Claim c = makeClaim("C12", ctx);
   const GaitSummary& g = ctx.gait;
-  const double cot = g.distance_m > 0 ? g.cost_of_transport : NAN;
+  const double cot = calcClaimCostOfTransport(g);
   c.measured = fmt::format(
       "{} J of positive and negative joint work over {} m ({}): cost of transport {}",
       num(g.mechanical_work_j, "{:.1f}"), num(g.distance_m, "{:.2f}"), calcOutcomeText(ctx.main),
@@ -728,6 +728,14 @@ Claim checkC12(const ClaimContext& ctx) {
 }
 
 }  // namespace
+
+bool isEntrainedAsPaper(const GaitSummary& g) {
+  return g.entrainment_step > 0 && g.entrainment_step <= kEntrainedBy;
+}
+
+double calcClaimCostOfTransport(const GaitSummary& g) {
+  return g.distance_m > 0 ? g.cost_of_transport : NAN;
+}
 
 std::string calcVerdictText(const Claim& c) {
   const std::string r = joined(c.readings, ", ");

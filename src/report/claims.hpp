@@ -85,6 +85,12 @@ ClaimContext makeClaimContext(const Params& p, const DataTable& walk, const Walk
 // the context re-analysed with other analysis thresholds (gait summary and criteria only)
 ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis);
 
+// C2's measure: whether a gait is entrained (GaitSummary::entrainment_step) by the step the
+// paper's "within about three steps" allows (reproduced when it also walks)
+bool isEntrainedAsPaper(const GaitSummary& g);
+// C12's measure: the cost of transport, NaN without forward progress
+double calcClaimCostOfTransport(const GaitSummary& g);
+
 // the entries of ambiguities.md in effect for a run with these parameters (kVerdictRule)
 std::vector<std::string> calcReadings(const Params& p);
 

@@ -16,12 +16,13 @@ RobotForces::RobotForces(const RobotModel& model)
     feet_[side] = &model.foot(side);
     foot_index_[side] = model.foot(side).getMobilizedBodyIndex();
   }
-  const double g = model.params().sim.gravity;
+  const SimTK::Vec3 g = calcGravityVector(ground_, model.params().sim.gravity);
   for (auto mbx : model.links()) {
     const auto& mb = model.matter().getMobilizedBody(mbx);
     const auto& mp = mb.getBody().getDefaultRigidBodyMassProperties();
-    weights_.push_back({&mb, mp.getMassCenter(), SimTK::Vec3(0, 0, -mp.getMass() * g)});
+    weights_.push_back({&mb, mp.getMassCenter(), mp.getMass() * g});
   }
+  trunk_com_ = model.trunk().getBody().getDefaultRigidBodyMassProperties().getMassCenter();
 }
 
 namespace {
@@ -100,12 +101,13 @@ double RobotForces::calcStopTorque(int j, double q, double qd) const {
 }
 
 double RobotForces::calcGravityPotential(const SimTK::State& s) const {
+  // -m g . p, with g tilted on a slope
+  const SimTK::Vec3 g = calcGravityVector(ground_, model_.params().sim.gravity);
   double pe = 0.0;
   for (auto mbx : model_.links()) {
     const auto& mb = model_.matter().getMobilizedBody(mbx);
     const auto& mp = mb.getBodyMassProperties(s);
-    pe += mp.getMass() * model_.params().sim.gravity *
-          mb.findStationLocationInGround(s, mp.getMassCenter())[2];
+    pe -= mp.getMass() * ~g * mb.findStationLocationInGround(s, mp.getMassCenter());
   }
   return pe;
 }
@@ -134,6 +136,11 @@ void RobotForces::addForces(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
                        foot_force += SimTK::SpatialVec(r % pc.force, pc.force);
                      });
     }
+  if (trunk_force_ != SimTK::Vec3(0.0)) {  // a push, at the trunk's centre of mass
+    const auto& trunk = model_.trunk();
+    body_forces[trunk.getMobilizedBodyIndex()] += SimTK::SpatialVec(
+        (trunk.getBodyRotation(s) * trunk_com_) % trunk_force_, trunk_force_);
+  }
   const SimTK::Vector &q = s.getQ(), &u = s.getU();
   for (int j = 0; j < kNumJoints; ++j) {
     double tau = switches_.actuation ? held_[j] : 0.0;

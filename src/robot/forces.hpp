@@ -44,6 +44,8 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   const ForceSwitches& switches() const { return switches_; }
   // joint torques applied until the next call [N m], order of Joint
   void setHeldTorques(const std::array<double, kNumJoints>& tau) { held_ = tau; }
+  // a force on the trunk's centre of mass, ground frame, held until the next call [N] (pushes)
+  void setTrunkForce(const SimTK::Vec3& f) { trunk_force_ = f; }
   // the spring friction's anchors after a sample (A12): set at touchdown, dragged while a point
   // slides, cleared when it lifts off; needs Stage::Velocity. No-op for regularised friction.
   void updateAnchors(const SimTK::State& s);
@@ -73,7 +75,7 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   struct LinkWeight {
     const SimTK::MobilizedBody* body;
     SimTK::Vec3 com;     // in the body frame [m]
-    SimTK::Vec3 weight;  // (0, 0, -m g) in the ground frame [N]
+    SimTK::Vec3 weight;  // m g in the ground frame, tilted on a slope (ground.hpp) [N]
   };
   // the stop torque for angle q and rate qd at joint j [N m]
   double calcStopTorque(int j, double q, double qd) const;
@@ -84,6 +86,8 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   const RobotModel& model_;
   ForceSwitches switches_;
   std::array<double, kNumJoints> held_{};
+  SimTK::Vec3 trunk_force_{0.0};
+  SimTK::Vec3 trunk_com_{0.0};  // in the trunk frame [m]
   // constants and body handles read once (calcForce runs at every evaluation)
   GroundParams ground_;
   LimitParams limits_;

@@ -198,6 +198,9 @@ WalkResult Walker::run(const WalkOptions& opts) {
   const long n_samples = std::lround(opts.duration / ts);
   const long log_stride = std::max(1L, std::lround(opts.log_every / ts));
   const long progress_stride = std::lround(1.0 / ts);
+  // the push's samples [push_from, push_to)
+  const long push_from = std::lround(opts.push.t_start / ts),
+             push_to = push_from + std::lround(opts.push.duration / ts);
   const double height0 = model_->standingTrunkHeight();
   res.samples.reserve(n_samples + 1);
   res.log.reserveRows(n_samples / log_stride + 1);
@@ -219,6 +222,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
     // (2) update the CPG and the controllers
     const Controller::Output out = ctrl.update(smp);
     forces.setHeldTorques(out.tau);
+    forces.setTrunkForce(k >= push_from && k < push_to ? opts.push.force : SimTK::Vec3(0.0));
     const auto t1 = clock_type::now();
     res.wall_control_s += seconds(t1 - t0);
 

@@ -24,6 +24,14 @@ namespace cpgwalk {
 enum class Outcome { kCompleted, kFell, kDiverged };
 const char* outcomeName(Outcome o);
 
+// a force pulse on the trunk's centre of mass (issue 12's push recovery), held over the
+// samples from t_start on for duration, like the torques (both rounded to whole samples)
+struct TrunkPush {
+  double t_start = 0.0;    // [s]
+  double duration = 0.0;   // [s]; 0: no push
+  SimTK::Vec3 force{0.0};  // ground frame [N]
+};
+
 struct WalkOptions {
   // the walk of the parameters: sim.duration and sim.log_every
   explicit WalkOptions(const Params& p) : duration(p.sim.duration), log_every(p.sim.log_every) {}
@@ -32,6 +40,7 @@ struct WalkOptions {
   ForceSwitches switches;                  // for ablations and tests
   bool feedback = true;                    // the stretch reflex of eqs. 4-5
   bool timing = false;                     // time the Simbody stages and the force (make bench)
+  TrunkPush push;                          // none by default
   std::function<void(double t)> progress;  // called about every simulated second
 };
 
