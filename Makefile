@@ -5,6 +5,7 @@
 #   make build     configure and build into build/ (main program: build/cpgwalk)
 #   make test      the Catch2 tests and a short run of every experiment (ctest)
 #   make figures   run the experiments: data/ (CSV + .params.toml) and figures/ (PDF + PNG)
+#   make analysis  beyond the paper: stability and robustness maps (data/analysis/, < 10 min)
 #   make bench     speed benchmarks (with both Simbodies once the source build exists)
 #   make simbody-release   optional: Simbody from Debian's source with -DNDEBUG, and the
 #                  project built against it in build/release-simbody (6-11 min on 2 idle cores)
@@ -56,7 +57,8 @@ FIGURES := $(PAPER_FIGURES:%=figures/%.png) \
            figures/walk-variants.png
 N := $(words $(FIGURES))
 
-.PHONY: all deps build test figures figure-files search bench simbody-release clean solutions
+.PHONY: all deps build test figures figure-files search bench simbody-release clean solutions \
+        analysis
 
 all: build
 
@@ -173,6 +175,36 @@ solutions: build paper/solutions.md
 # `cpgwalk exercise 3 --template run/exercise-3.toml` writes the file to fill in
 exercise-%: build
 	$(BUILD)/cpgwalk exercise $* --params $(PARAMS) --check $(or $(ANSWERS),run/exercise-$*.toml)
+
+# beyond the paper (issue 12): the limit cycle's stability and the basin and robustness maps,
+# sized for this 2-core machine (under 10 minutes); not part of `make figures`. Writes
+# data/analysis/ (CSV + .params.toml + a markdown fragment per map), figures/analysis-*, and
+# the analysis section of paper/report.md, then updates make figures' checksum of the report.
+ANALYSIS_DIR := data/analysis
+MAPS = $(EXP)/analysis_maps --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures
+analysis: build
+	@if [ -x $(EXP)/stability ]; then \
+	  echo "==> stability of the limit cycle"; \
+	  $(EXP)/stability --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures; \
+	else echo "analysis: no $(EXP)/stability (not merged yet): no stability analysis"; fi
+	@echo "==> map: push recovery"
+	@$(MAPS) --map push --converge 6
+	@echo "==> map: slopes"
+	@$(MAPS) --map slope
+	@echo "==> map: friction"
+	@$(MAPS) --map friction
+	@echo "==> map: u0 x k_h"
+	@$(MAPS) --map u0-kh --duration 15
+	@echo "==> map: tau x beta"
+	@$(MAPS) --map tau-beta --duration 15
+	@echo "==> map: k_h x k_k (entrainment)"
+	@$(MAPS) --map kh-kk --duration 15
+	@$(MAPS) --report paper/report.md
+	@if [ -f $(OUTPUTS_STAMP) ]; then \
+	  grep -v '  paper/report.md$$' $(OUTPUTS_STAMP) > $(OUTPUTS_STAMP).tmp; \
+	  sha256sum paper/report.md >> $(OUTPUTS_STAMP).tmp; mv $(OUTPUTS_STAMP).tmp $(OUTPUTS_STAMP); \
+	fi
+	@echo "analysis: data in $(ANALYSIS_DIR)/, figures/analysis-*, section of paper/report.md"
 
 # the seeded search behind the chosen values of data/params/paper.toml (minutes; not part of
 # `make figures`: its result is already in the parameter file)

@@ -11,6 +11,7 @@
 // is judged, not an error. The text names its inputs by a hash of their contents (not by the
 // program version), so regenerating it from the same data changes no byte.
 
+#include "report/analysis_section.hpp"
 #include "report/claims.hpp"
 
 #include <fmt/format.h>
@@ -198,8 +199,11 @@ int main(int argc, char** argv) {
         for (const auto& c : claims)
           r += fmt::format("- **{}** ({}): {} Robustness: {}.\n", c.id, calcVerdictText(c), c.why,
                            c.robustness);
+        // the section of make analysis, kept as it is (report/analysis_section.hpp)
+        const fs::path report_file = fs::path(report_dir) / "report.md";
+        r += "\n" + getAnalysisSection(fs::exists(report_file) ? readTextFile(report_file) : "");
         r += "\n" + provenance + "\n";
-        writeTextFile(fs::path(report_dir) / "report.md", r);
+        writeTextFile(report_file, r);
         e.say(
             fmt::format("wrote {}/claims.md and {}/report.md: {}", report_dir, report_dir, tally));
 

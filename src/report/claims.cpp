@@ -733,6 +733,10 @@ bool isEntrainedAsPaper(const GaitSummary& g) {
   return g.entrainment_step > 0 && g.entrainment_step <= kEntrainedBy;
 }
 
+int getEntrainedByStep() {
+  return kEntrainedBy;
+}
+
 double calcClaimCostOfTransport(const GaitSummary& g) {
   return g.distance_m > 0 ? g.cost_of_transport : NAN;
 }

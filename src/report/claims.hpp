@@ -88,6 +88,8 @@ ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis
 // C2's measure: whether a gait is entrained (GaitSummary::entrainment_step) by the step the
 // paper's "within about three steps" allows (reproduced when it also walks)
 bool isEntrainedAsPaper(const GaitSummary& g);
+// ... that step
+int getEntrainedByStep();
 // C12's measure: the cost of transport, NaN without forward progress
 double calcClaimCostOfTransport(const GaitSummary& g);
 
