@@ -7,7 +7,8 @@ foreach(src ${EXPERIMENT_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE cpgwalk_experiment)
-  if(NOT name STREQUAL "paper_figures" AND NOT name STREQUAL "claims")
+  if(NOT name STREQUAL "paper_figures" AND NOT name STREQUAL "claims"
+     AND NOT name STREQUAL "analysis_maps")
     set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/${name})
     add_test(NAME experiment.${name}
              COMMAND ${name} --quick --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
@@ -80,3 +81,32 @@ foreach(kind fall back)
                        FIXTURES_REQUIRED "claim_inputs;claims_${kind}"
                        PASS_REGULAR_EXPRESSION "${claims_${kind}_expect}")
 endforeach()
+
+# the maps of issue 12: each map short; a map in 3 shards merged gives the single run's bytes
+set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/analysis_maps)
+foreach(map push slope friction u0-kh tau-beta kh-kk)
+  add_test(NAME experiment.analysis_maps.${map}
+           COMMAND analysis_maps --quick --map ${map} --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
+endforeach()
+set_tests_properties(experiment.analysis_maps.kh-kk PROPERTIES FIXTURES_SETUP map_single)
+foreach(i 0 1 2)
+  add_test(NAME experiment.analysis_maps.shard.${i}
+           COMMAND analysis_maps --quick --map kh-kk --shard ${i}/3 --jobs 1
+                   --data-dir ${tmp}/shards --fig-dir ${tmp}/shards)
+  set_tests_properties(experiment.analysis_maps.shard.${i} PROPERTIES FIXTURES_SETUP map_shards)
+  list(APPEND map_parts ${tmp}/shards/kh-kk.part-${i}-of-3.csv)
+endforeach()
+add_test(NAME experiment.analysis_maps.merge
+         COMMAND analysis_maps --quick --map kh-kk --merge ${map_parts}
+                 --data-dir ${tmp}/merged --fig-dir ${tmp}/merged)
+set_tests_properties(experiment.analysis_maps.merge PROPERTIES FIXTURES_REQUIRED map_shards
+                     FIXTURES_SETUP map_merged)
+add_test(NAME experiment.analysis_maps.merge_equals_single
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${tmp}/merged/kh-kk.csv ${tmp}/data/kh-kk.csv)
+set_tests_properties(experiment.analysis_maps.merge_equals_single PROPERTIES
+                     FIXTURES_REQUIRED "map_single;map_merged")
+add_test(NAME experiment.analysis_maps.report
+         COMMAND analysis_maps --quick --report ${tmp}/report.md --data-dir ${tmp}/data
+                 --fig-dir ${tmp}/figures)
+set_tests_properties(experiment.analysis_maps.report PROPERTIES FIXTURES_REQUIRED map_single
+                     PASS_REGULAR_EXPRESSION "from [1-9][0-9]* fragments")

@@ -372,7 +372,7 @@ constexpr int kConfirmStrides = 5;          // strides walked after that window
 
 struct PushMap {
   int phases = 12, magnitudes = 10;
-  double max_impulse = 1.0;  // [N s]
+  double max_impulse = 1.5;  // [N s]
   double converge = 10.0;    // [s] before the first push
 };
 
@@ -464,7 +464,8 @@ Figure pushFigure(const Experiment& e, const PushMap& pm) {
   std::string script = fmt::format(
       "set multiplot layout 1,3 title {}\nset xlabel 'phase of the push [stride from left "
       "touchdown]'\nset ylabel 'impulse [N s]'\nset xrange [{}:{}]\nset yrange [{}:{}]\nset "
-      "cbrange [0:2]\nset palette defined (0 '#d55e00', 1 '#f0e442', 2 '#009e73')\nset cbtics "
+      "cbrange [0:2]\nunset key\nset palette defined (0 '#d55e00', 1 '#f0e442', 2 '#009e73')\nset "
+      "cbtics "
       "('falls' 0, 'walks on' 1, 'recovers' 2)\nunset colorbox\n",
       gpQuote(fmt::format("push recovery: a {:.0f} ms force on the trunk after {} s of walking "
                           "(green: recovers within {} strides to 1 % of the stride period; "
@@ -525,8 +526,9 @@ std::string pushFragment(const MapTable& t, const PushMap& pm) {
   md += fmt::format(
       "Of {} pushes {} recover, {} walk on and {} fall. The largest impulse up to "
       "which no push falls / all recover, at each phase [N s] (0: the smallest "
-      "already fails):\n\n| phase [stride] |",
-      t.cells.size(), counts[kRecovers], counts[kWalksOn], counts[kFalls]);
+      "already fails; {} N s, the largest pushed: the limit lies beyond the map):\n\n"
+      "| phase [stride] |",
+      t.cells.size(), counts[kRecovers], counts[kWalksOn], counts[kFalls], pm.max_impulse);
   for (const auto& dir : kDirections) md += fmt::format(" {} |", dir.name);
   md += "\n| --- | --- | --- | --- |\n";
   for (int ph = 0; ph < pm.phases; ++ph) {

@@ -11,12 +11,12 @@
 // is judged, not an error. The text names its inputs by a hash of their contents (not by the
 // program version), so regenerating it from the same data changes no byte.
 
-#include "report/analysis_section.hpp"
 #include "report/claims.hpp"
 
 #include <fmt/format.h>
 
 #include "harness.hpp"
+#include "report/analysis_section.hpp"
 #include "report/outcomes.hpp"
 #include "variants.hpp"
 

@@ -364,7 +364,7 @@ Claim checkC2(const ClaimContext& ctx) {
       "entrained from step {} (t = {:.2f} s); final stride period {:.3f} s; strides before it "
       "deviate up to {}{}",
       e, g.touchdowns[e - 1].t, g.stride_period_s, pct(early), walks ? "" : "; does not walk");
-  c.verdict = walks && isEntrainedAsPaper(g) ? Verdict::kReproduced
+  c.verdict = walks && isEntrainedAsPaper(g)  ? Verdict::kReproduced
               : !walks || e <= kEntrainedLate ? Verdict::kPartly
                                               : Verdict::kNotReproduced;
   c.why = !walks ? fmt::format("The gait settles by step {}, but the robot does not walk.", e)

@@ -138,8 +138,8 @@ void RobotForces::addForces(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
     }
   if (trunk_force_ != SimTK::Vec3(0.0)) {  // a push, at the trunk's centre of mass
     const auto& trunk = model_.trunk();
-    body_forces[trunk.getMobilizedBodyIndex()] += SimTK::SpatialVec(
-        (trunk.getBodyRotation(s) * trunk_com_) % trunk_force_, trunk_force_);
+    body_forces[trunk.getMobilizedBodyIndex()] +=
+        SimTK::SpatialVec((trunk.getBodyRotation(s) * trunk_com_) % trunk_force_, trunk_force_);
   }
   const SimTK::Vector &q = s.getQ(), &u = s.getU();
   for (int j = 0; j < kNumJoints; ++j) {
