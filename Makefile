@@ -199,7 +199,7 @@ analysis: build
 	@$(MAPS) --map tau-beta --duration 15
 	@echo "==> map: k_h x k_k (entrainment)"
 	@$(MAPS) --map kh-kk --duration 15
-	@$(MAPS) --report paper/report.md
+	@$(MAPS) --report paper/report.md --readme README.md
 	@if [ -f $(OUTPUTS_STAMP) ]; then \
 	  grep -v '  paper/report.md$$' $(OUTPUTS_STAMP) > $(OUTPUTS_STAMP).tmp; \
 	  sha256sum paper/report.md >> $(OUTPUTS_STAMP).tmp; mv $(OUTPUTS_STAMP).tmp $(OUTPUTS_STAMP); \

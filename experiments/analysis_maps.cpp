@@ -33,6 +33,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <sstream>
 
 #include "analysis/map.hpp"
 #include "gait/criteria.hpp"
@@ -548,7 +549,7 @@ const std::vector<std::string> kMapNames = {"push",  "slope",    "friction",
 
 // the analysis section of `report` from the fragments in the data dir: the stability
 // analysis's first (stability*.md), then the maps', then any other, by name
-void writeReportSection(const Experiment& e, const std::string& report) {
+void writeReportSection(const Experiment& e, const std::string& report, const std::string& readme) {
   std::vector<std::string> names;
   for (const auto& f : fs::directory_iterator(e.data_dir))
     if (f.path().extension() == ".md") names.push_back(f.path().stem().string());
@@ -574,12 +575,22 @@ void writeReportSection(const Experiment& e, const std::string& report) {
   const std::string old = fs::exists(report) ? readTextFile(report) : "";
   writeTextFile(report, calcReportWithAnalysis(old, body));
   e.say(fmt::format("wrote the analysis section of {} from {} fragments", report, names.size()));
+  if (readme.empty() || !fs::exists(e.dataPath("push.md"))) return;
+  // README's copy of the push map's table: its lines of push.md
+  std::string table, line;
+  std::istringstream in(readTextFile(e.dataPath("push.md")));
+  while (std::getline(in, line))
+    if (line.rfind("|", 0) == 0) table += line + "\n";
+  const auto text = calcTextWithBlock(readTextFile(readme), kPushTableBegin, kPushTableEnd, table);
+  if (!text) throw OutputError(readme + ": no push-table markers");
+  writeTextFile(readme, *text);
+  e.say("updated the push table of " + readme);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string map_name, shard_text = "0/1", report;
+  std::string map_name, shard_text = "0/1", report, readme;
   std::vector<std::string> merge;
   int jobs = 0;
   double duration = 20.0;
@@ -592,6 +603,7 @@ int main(int argc, char** argv) {
         app.add_option("--report", report,
                        "instead of a map: write the data dir's fragments (*.md) into this "
                        "report's analysis section");
+        app.add_option("--readme", readme, "with --report: update this README's push table");
         app.add_option("--jobs", jobs, "parallel cells (0: every core)")
             ->check(CLI::Range(0, 256))
             ->capture_default_str();
@@ -616,7 +628,7 @@ int main(int argc, char** argv) {
             ->capture_default_str();
       },
       [&](Experiment& e) {
-        if (!report.empty()) return writeReportSection(e, report);
+        if (!report.empty()) return writeReportSection(e, report, readme);
         if (map_name.empty()) throw ParamError("--map: missing (or give --report FILE)");
         const MapShard shard = parseMapShard(shard_text);
         if (!merge.empty() && !shard.whole())

@@ -21,13 +21,16 @@ std::string getAnalysisSection(const std::string& report) {
   return report.substr(a, b + std::strlen(kAnalysisEnd) - a) + "\n";
 }
 
+std::optional<std::string> calcTextWithBlock(const std::string& text, const char* begin,
+                                             const char* end, const std::string& body) {
+  const auto a = text.find(begin), b = text.find(end);
+  if (a == std::string::npos || b == std::string::npos || b < a) return std::nullopt;
+  return text.substr(0, a) + begin + "\n" + body + text.substr(b);
+}
+
 std::string calcReportWithAnalysis(const std::string& report, const std::string& body) {
-  const auto a = report.find(kAnalysisBegin), b = report.find(kAnalysisEnd);
-  if (a == std::string::npos || b == std::string::npos || b < a)
-    return report + "\n" + makeBlock(body);
-  std::string tail = report.substr(b + std::strlen(kAnalysisEnd));
-  if (!tail.empty() && tail[0] == '\n') tail.erase(0, 1);
-  return report.substr(0, a) + makeBlock(body) + tail;
+  const auto r = calcTextWithBlock(report, kAnalysisBegin, kAnalysisEnd, kHeading + body);
+  return r ? *r : report + "\n" + makeBlock(body);
 }
 
 }  // namespace cpgwalk
