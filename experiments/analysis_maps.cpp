@@ -299,7 +299,9 @@ std::string walkMapFragment(const WalkMap& m, const MapTable& t, const Params& p
     walks += code == kWalks;
     falls += code == kFalls;
     if (code == kWalks) {
-      walking.push_back(cellText(m, t, c));
+      walking.push_back(fmt::format("{} ({:.3f} m/s, stride {:.3f} m)", cellText(m, t, c),
+                                    t.getNumber(c, "speed_mps"),
+                                    t.getNumber(c, "stride_length_m")));
       const double cot = t.getNumber(c, "cost_of_transport");
       cot_lo = std::min(cot_lo, cot);
       cot_hi = std::max(cot_hi, cot);
