@@ -227,10 +227,16 @@ Figure walkMapFigure(const Experiment& e, const WalkMap& m, double duration) {
       "{} ({} s walks from standing; the parameter file's walk otherwise)", m.title, duration);
   if (!m.b) {
     const std::string x = axisColumn(m.a);
+    // the same range in both panels, half a step beyond the ends
+    const auto& v = m.a.values;
+    const double margin = v.size() > 1 ? 0.5 * (v[1] - v[0]) : 0.5;
+    const double x0 = v.front() - margin, x1 = v.back() + margin;
     const std::string script = fmt::format(
         R"gp(set multiplot layout 1,2 title {title}
 set xlabel {xl}
-set key top left opaque font ',9'
+set xrange [{x0}:{x1}]
+set key below font ',9'
+set bmargin 7
 set ylabel 'forward speed, second half [m/s]'
 set yrange [*:*]
 plot {f} using (column("outcome_code")==2 ? column("{x}") : NaN):"speed_mps" with linespoints ls 1 pt 7 title 'walks (issue 8 criteria)', \
@@ -242,7 +248,7 @@ plot {f} using (column("outcome_code")==2 ? column("{x}") : NaN):"cost_of_transp
 unset multiplot
 )gp",
         fmt::arg("title", gpQuote(title)), fmt::arg("xl", gpQuote(m.a.label)), fmt::arg("f", file),
-        fmt::arg("x", x));
+        fmt::arg("x", x), fmt::arg("x0", x0), fmt::arg("x1", x1));
     return {"analysis-" + m.name, script, 12.0, 4.6};
   }
   const bool entrain = m.colour == Colour::kEntrainment;
