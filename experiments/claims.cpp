@@ -19,6 +19,7 @@
 #include <algorithm>
 
 #include "harness.hpp"
+#include "report/analysis_section.hpp"
 #include "report/outcomes.hpp"
 #include "report/variants.hpp"
 
@@ -211,8 +212,11 @@ int main(int argc, char** argv) {
         for (const auto& c : claims)
           r += fmt::format("- **{}** ({}): {} Robustness: {}.\n", c.id, calcVerdictText(c), c.why,
                            c.robustness);
+        // the section of make analysis, kept as it is (report/analysis_section.hpp)
+        const fs::path report_file = fs::path(report_dir) / "report.md";
+        r += "\n" + getAnalysisSection(fs::exists(report_file) ? readTextFile(report_file) : "");
         r += "\n" + provenance + "\n";
-        writeTextFile(fs::path(report_dir) / "report.md", r);
+        writeTextFile(report_file, r);
         e.say(
             fmt::format("wrote {}/claims.md and {}/report.md: {}", report_dir, report_dir, tally));
 

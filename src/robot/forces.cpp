@@ -17,12 +17,13 @@ RobotForces::RobotForces(const RobotModel& model, const SimTK::GeneralForceSubsy
     feet_[side] = &model.foot(side);
     foot_index_[side] = model.foot(side).getMobilizedBodyIndex();
   }
-  const double g = model.params().sim.gravity;
+  const SimTK::Vec3 g = calcGravityVector(ground_, model.params().sim.gravity);
   for (auto mbx : model.links()) {
     const auto& mb = model.matter().getMobilizedBody(mbx);
     const auto& mp = mb.getBody().getDefaultRigidBodyMassProperties();
-    weights_.push_back({&mb, mp.getMassCenter(), SimTK::Vec3(0, 0, -mp.getMass() * g)});
+    weights_.push_back({&mb, mp.getMassCenter(), mp.getMass() * g});
   }
+  trunk_com_ = model.trunk().getBody().getDefaultRigidBodyMassProperties().getMassCenter();
 }
 
 namespace {
@@ -56,6 +57,8 @@ void RobotForces::realizeTopology(SimTK::State& s) const {
                                                  new SimTK::Value<HeldTorques>(HeldTorques{}));
   anchors_ix_ = subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics,
                                                     new SimTK::Value<FrictionAnchors>(none));
+  trunk_force_ix_ = subsystem_.allocateDiscreteVariable(
+      s, SimTK::Stage::Dynamics, new SimTK::Value<SimTK::Vec3>(SimTK::Vec3(0.0)));
 }
 
 namespace {
@@ -86,6 +89,12 @@ const HeldTorques& RobotForces::getHeldTorques(const SimTK::State& s) const {
 void RobotForces::setHeldTorques(SimTK::State& s, const HeldTorques& tau) const {
   setVar(subsystem_, s, held_ix_, tau);
 }
+const SimTK::Vec3& RobotForces::getTrunkForce(const SimTK::State& s) const {
+  return getVar<SimTK::Vec3>(subsystem_, s, trunk_force_ix_);
+}
+void RobotForces::setTrunkForce(SimTK::State& s, const SimTK::Vec3& f) const {
+  setVar(subsystem_, s, trunk_force_ix_, f);
+}
 const FrictionAnchors& RobotForces::getAnchors(const SimTK::State& s) const {
   return getVar<FrictionAnchors>(subsystem_, s, anchors_ix_);
 }
@@ -96,6 +105,7 @@ void RobotForces::setAnchors(SimTK::State& s, const FrictionAnchors& a) const {
 void RobotForces::copyRunState(const SimTK::State& from, SimTK::State& to) const {
   if (getSwitches(to) != getSwitches(from)) setSwitches(to, getSwitches(from));
   setHeldTorques(to, getHeldTorques(from));
+  setTrunkForce(to, getTrunkForce(from));
   setAnchors(to, getAnchors(from));
 }
 
@@ -155,12 +165,13 @@ double RobotForces::calcStopTorque(int j, double q, double qd) const {
 }
 
 double RobotForces::calcGravityPotential(const SimTK::State& s) const {
+  // -m g . p, with g tilted on a slope
+  const SimTK::Vec3 g = calcGravityVector(ground_, model_.params().sim.gravity);
   double pe = 0.0;
   for (auto mbx : model_.links()) {
     const auto& mb = model_.matter().getMobilizedBody(mbx);
     const auto& mp = mb.getBodyMassProperties(s);
-    pe += mp.getMass() * model_.params().sim.gravity *
-          mb.findStationLocationInGround(s, mp.getMassCenter())[2];
+    pe -= mp.getMass() * ~g * mb.findStationLocationInGround(s, mp.getMassCenter());
   }
   return pe;
 }
@@ -191,6 +202,12 @@ void RobotForces::addForces(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
                        foot_force += SimTK::SpatialVec(r % pc.force, pc.force);
                      });
     }
+  }
+  if (const SimTK::Vec3& push = getTrunkForce(s); push != SimTK::Vec3(0.0)) {
+    // a push, at the trunk's centre of mass
+    const auto& trunk = model_.trunk();
+    body_forces[trunk.getMobilizedBodyIndex()] +=
+        SimTK::SpatialVec((trunk.getBodyRotation(s) * trunk_com_) % push, push);
   }
   const SimTK::Vector &q = s.getQ(), &u = s.getU();
   const HeldTorques& held = getHeldTorques(s);

@@ -75,6 +75,9 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   void updateAnchors(SimTK::State& s) const;
   // copies switches, held torques and anchors from one State to another of the same system
   void copyRunState(const SimTK::State& from, SimTK::State& to) const;
+  // a force on the trunk's centre of mass, ground frame, held like the torques [N] (pushes)
+  const SimTK::Vec3& getTrunkForce(const SimTK::State& s) const;
+  void setTrunkForce(SimTK::State& s, const SimTK::Vec3& f) const;
 
   // ground force under a foot; needs Stage::Velocity
   FootContact calcFootContact(const SimTK::State& s, int side) const;
@@ -101,7 +104,7 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   struct LinkWeight {
     const SimTK::MobilizedBody* body;
     SimTK::Vec3 com;     // in the body frame [m]
-    SimTK::Vec3 weight;  // (0, 0, -m g) in the ground frame [N]
+    SimTK::Vec3 weight;  // m g in the ground frame, tilted on a slope (ground.hpp) [N]
   };
   // the stop torque for angle q and rate qd at joint j [N m]
   double calcStopTorque(int j, double q, double qd) const;
@@ -114,7 +117,8 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   const RobotModel& model_;
   const SimTK::GeneralForceSubsystem& subsystem_;
   // the discrete variables, allocated in realizeTopology
-  mutable SimTK::DiscreteVariableIndex switches_ix_, held_ix_, anchors_ix_;
+  mutable SimTK::DiscreteVariableIndex switches_ix_, held_ix_, anchors_ix_, trunk_force_ix_;
+  SimTK::Vec3 trunk_com_{0.0};  // in the trunk frame [m]
   // constants and body handles read once (calcForce runs at every evaluation)
   GroundParams ground_;
   LimitParams limits_;

@@ -208,4 +208,8 @@ std::vector<std::string> WalkRun::getStateNames() const {
   return names;
 }
 
+void WalkRun::setTrunkForce(const SimTK::Vec3& f) {
+  m_.forces().setTrunkForce(s_, f);
+}
+
 }  // namespace cpgwalk

@@ -83,6 +83,8 @@ class WalkRun {
   void setSampleIndex(long k);
   // the components' names (q_*, u_* for the robot's mobilities, cpg_*, tau_*, anchor_*)
   std::vector<std::string> getStateNames() const;
+  // a force on the trunk's centre of mass [N], ground frame, held from now until changed (pushes)
+  void setTrunkForce(const SimTK::Vec3& f);
 
  private:
   void realizeForSample();

@@ -120,6 +120,9 @@ WalkResult Walker::run(const WalkOptions& opts) {
   const long n_samples = std::lround(opts.duration / ts);
   const long log_stride = std::max(1L, std::lround(opts.log_every / ts));
   const long progress_stride = std::lround(1.0 / ts);
+  // the push's samples [push_from, push_to)
+  const long push_from = std::lround(opts.push.t_start / ts),
+             push_to = push_from + std::lround(opts.push.duration / ts);
   res.samples.reserve(n_samples + 1);
   res.log.reserveRows(n_samples / log_stride + 1);
   std::vector<double> row(res.log.columns().size());
@@ -139,6 +142,8 @@ WalkResult Walker::run(const WalkOptions& opts) {
     const TrunkPose& pose = ws.pose;
     const RobotSample& smp = ws.robot;
     const Controller::Output& out = ws.out;
+    if (push_to > push_from && (k == push_from || k == push_to))  // the push starts or ends
+      run.setTrunkForce(k == push_from ? opts.push.force : SimTK::Vec3(0.0));
     const auto t1 = clock_type::now();
     res.wall_control_s += seconds(t1 - t0);
 
