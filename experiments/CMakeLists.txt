@@ -61,7 +61,7 @@ set_tests_properties(experiment.claims PROPERTIES FIXTURES_REQUIRED claim_inputs
 # the claims judged (not aborted) on a main walk that falls (the literal output scale) and on one
 # that goes backwards (started leaning back): the same variants and CPG inputs
 set(claims_fall_sets --set torque.output_scale=1)
-set(claims_back_sets --set init.hip_pitch_deg=-10 --set init.ankle_pitch_deg=10)
+set(claims_back_sets --set init.hip_pitch_deg=-9.5 --set init.ankle_pitch_deg=9.5)
 set(claims_fall_expect "C1: not reproduced[^;]*[(]fell at")
 set(claims_back_expect "C1: partly reproduced")
 foreach(kind fall back)

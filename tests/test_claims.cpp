@@ -431,8 +431,8 @@ TEST_CASE("claims are judged on a walk that falls and on one that goes backwards
   Params fall = defaultParams();
   fall.torque.output_scale = 1.0;  // the literal scale falls within 2 s
   Params back = defaultParams();
-  back.init.hip_pitch = -10 * M_PI / 180;  // started with the hips extended it walks backwards
-  back.init.ankle_pitch = 10 * M_PI / 180;
+  back.init.hip_pitch = -9.5 * M_PI / 180;  // started with the hips extended it walks backwards
+  back.init.ankle_pitch = 9.5 * M_PI / 180;
   for (const Params* p : {&fall, &back}) {
     Walker w(*p);
     WalkOptions o(*p);

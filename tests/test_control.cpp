@@ -17,6 +17,7 @@ TEST_CASE("eqs. 6-7: PD torque generators") {
 TEST_CASE("eqs. 8-9 with the output scale and the Sec. III-E limits") {
   TorqueParams t = defaultParams().torque;
   t.output_scale = 0.5;
+  t.knee_scale_ratio = 1.0;  // one scale (A16)
   LimitParams lim = defaultParams().limits;  // hip 30 deg, knee 50 deg, mode both
   const auto ref = calcJointReferences(t, lim, {0.4, 2.0, -2.0, -0.3});
   CHECK(ref[kLeftHip] == Approx(0.2));
@@ -25,6 +26,10 @@ TEST_CASE("eqs. 8-9 with the output scale and the Sec. III-E limits") {
   CHECK(ref[kRightKnee] == Approx(0.0));              // the knee does not hyperextend
   lim.mode = LimitMode::kStop;                        // stops only: the reference is not clipped
   CHECK(calcJointReferences(t, lim, {0.4, 2.0, -2.0, -0.3})[kLeftKnee] == Approx(1.0));
+  t.knee_scale_ratio = 0.5;  // A16: the knees' scale is half the hips'
+  const auto half = calcJointReferences(t, lim, {0.4, 2.0, -2.0, -0.3});
+  CHECK(half[kLeftKnee] == Approx(0.5));
+  CHECK(half[kLeftHip] == Approx(0.2));
 }
 
 TEST_CASE("eqs. 10-11: the ankle posture controller") {
