@@ -110,8 +110,11 @@ int main(int argc, char** argv) {
           const auto& v = kVariants[i];
           WalkOutcome o{v.name,   v.label, v.sets, v.about, outcomeName(r.outcome),
                         r.reason, r.t_end, false,  {}};
-          o.walks =
-              calcWalkVerdict(g, r.outcome == Outcome::kCompleted, params[i].criteria).walks();
+          // at a robustness friction by the robustness criteria (issue 8)
+          const WalkCriteria crit = isFrictionVariant(v.name)
+                                        ? calcRobustCriteria(params[i].criteria)
+                                        : params[i].criteria;
+          o.walks = calcWalkVerdict(g, r.outcome == Outcome::kCompleted, crit).walks();
           // the limits measured against the parameter file's (the paper's 30/50 deg)
           const DataTable log = DataTable::parse(r.log.str(), v.name);
           const LimitUse lu = calcLimitUse(log, e.params.limits, params[i].torque.output_scale);

@@ -6,6 +6,7 @@
 #include "control/controllers.hpp"
 #include "gait/cadence.hpp"
 #include "report/claims.hpp"
+#include "report/variants.hpp"
 #include "report/limit_use.hpp"
 #include "sim/fall.hpp"
 #include "sim/walker.hpp"
@@ -521,4 +522,18 @@ TEST_CASE("a check that cannot be computed is an error, not a verdict") {
   c = baseContext(baseLog());
   c.walk = nullptr;
   CHECK_THROWS_AS(evaluateClaims(c), ClaimError);
+}
+
+TEST_CASE("every robustness friction other than the file's has its walk variant") {
+  const auto names = getFrictionVariants();
+  CHECK(names.size() == 3);  // mu = 0.6, 1.5, 2 of criteria.robust_mu_* (1 is the file's)
+  for (const std::string& name : names) {
+    const auto v = std::find_if(kVariants.begin(), kVariants.end(),
+                                [&](const Variant& x) { return x.name == name; });
+    REQUIRE(v != kVariants.end());
+    Params p = defaultParams();
+    applyOverrides(p, v->sets);
+    CHECK(fmt::format("friction-{:g}", p.ground.mu) == name);  // it sets that friction only
+    CHECK(v->sets.size() == 1);
+  }
 }

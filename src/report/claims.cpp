@@ -85,14 +85,6 @@ struct ClaimText {
   const char* paper;
   std::string check;
 };
-// the walk_variants runs at the frictions of the robustness check other than the parameter
-// file's mu = 1 (src/report/variants.hpp names them friction-<mu>)
-std::vector<std::string> getFrictionVariants() {
-  std::vector<std::string> out;
-  for (double mu : defaultParams().criteria.robust_mu)
-    if (mu != 1.0) out.push_back(fmt::format("friction-{:g}", mu));
-  return out;
-}
 
 const std::vector<ClaimText>& getClaimTexts() {
   static const std::vector<ClaimText> texts = {
@@ -104,8 +96,8 @@ const std::vector<ClaimText>& getClaimTexts() {
              "every walking criterion (src/gait/criteria.hpp: speed >= {} m/s, flight < {} %, "
              "drift < {} %, roll < {:.3g} deg, at least {} stances, planted: no in-stance hop or "
              "scuff, slide <= {} % of the stride, swing clearance >= {} mm), and so do the walks "
-             "of the variants {} (walk_variants' length, judged by the same criteria: stricter "
-             "than issue 8's {} % slide there): reproduced if all, partly if the main walk "
+             "of the variants {} (walk_variants' length, judged by the robustness criteria: slide "
+             "up to {} % of the stride there): reproduced if all, partly if the main walk "
              "completes but misses a criterion or a friction",
              w.min_speed_mps, 100 * w.max_flight_fraction, 100 * w.max_drift_ratio,
              w.max_roll * 180 / M_PI, w.min_stances, 100 * w.max_slide_ratio,

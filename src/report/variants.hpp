@@ -2,8 +2,13 @@
 // The variants of the walk run by walk_variants and judged by claims: the parameter file plus a
 // few overrides each (paper/ambiguities.md for the readings, issue 5 for the ablations).
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <string>
 #include <vector>
+
+#include "params/params.hpp"
 
 namespace cpgwalk {
 
@@ -99,5 +104,20 @@ inline constexpr LimitPair kLimitPairs[] = {
     {"scale-0.5", "scale-0.5-paper-limits-off"},
     {"u0-12", "u0-12-paper-limits-off"},
 };
+
+// the variants at the robustness frictions (criteria.robust_mu_*) other than the parameter
+// file's: friction-<mu>, each also in kVariants. walk_variants judges them by the robustness
+// criteria (slide up to criteria.robust_slide of the stride), C1 needs them all to walk.
+inline std::vector<std::string> getFrictionVariants() {
+  const Params p = defaultParams();
+  std::vector<std::string> out;
+  for (double mu : p.criteria.robust_mu)
+    if (mu != p.ground.mu) out.push_back(fmt::format("friction-{:g}", mu));
+  return out;
+}
+inline bool isFrictionVariant(const std::string& name) {
+  const auto f = getFrictionVariants();
+  return std::find(f.begin(), f.end(), name) != f.end();
+}
 
 }  // namespace cpgwalk
