@@ -185,10 +185,8 @@ exercise-%: build
 ANALYSIS_DIR := data/analysis
 MAPS = $(EXP)/analysis_maps --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures
 analysis: build
-	@if [ -x $(EXP)/stability ]; then \
-	  echo "==> stability of the limit cycle"; \
-	  $(EXP)/stability --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures; \
-	else echo "analysis: no $(EXP)/stability (not merged yet): no stability analysis"; fi
+	@echo "==> stability of the limit cycle (Poincare map, Floquet multipliers)"
+	@$(EXP)/stability --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures
 	@echo "==> map: push recovery"
 	@$(MAPS) --map push --converge 6
 	@echo "==> map: slopes"

@@ -328,8 +328,9 @@ std::string walkMapFragment(const WalkMap& m, const MapTable& t, const Params& p
       "`figures/analysis-{}.png`).\n\n",
       m.title, m.about, duration, m.name, m.name);
   md += fmt::format(
-      "Of {} cells, {} walk (the issue-8 criteria), {} complete without walking "
-      "and {} fall.",
+      "Of {} cells, {} walk (the walking criteria of the parameter file, criteria.*, in every "
+      "cell: slide up to 5 % of the stride, where C1's robustness check allows 10 % away from "
+      "the file's friction), {} complete without walking and {} fall.",
       t.cells.size(), walks, t.cells.size() - walks - falls, falls);
   if (walks > 0)
     md += fmt::format(

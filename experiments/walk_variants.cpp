@@ -60,7 +60,8 @@ const std::vector<Panel> kPanels = {
      {"no-feedback", "no-ankle-controller", "no-cross-inhibition", "no-lateral-pd"}},
     {"friction (A11, A12)",
      {"friction-0.6", "friction-1.5", "friction-2", "friction-3", "friction-regularised"}},
-    {"readings of issue 8 (A13-A15)", {"gains-as-printed", "trunk-inertia-box", "standing-straight"}},
+    {"readings of issue 8 (A13-A16)",
+     {"gains-as-printed", "trunk-inertia-box", "standing-straight", "one-output-scale"}},
 };
 const std::string kReference = "paper-toml";
 

@@ -312,9 +312,10 @@ Exercise friction(const Params& p) {
   };
   e.solution = fmt::format(
       "mu = {}: {}, slip {:.3f} m. mu = 1.5: {}, slip {:.3f} m. mu = 3: {}. The gait was "
-      "found at mu = {} (make search, spring friction A12): compare the walks, their slip and "
-      "their speed; a gait searched at one friction need not hold at another (A11: at mu = 0.6 "
-      "its feet slide, and over longer walks on grippier ground it drifts).",
+      "searched to walk at every mu of criteria.robust_mu_* (make search, spring friction A12; "
+      "the file's is mu = {}): compare the walks, their slip and their speed; with the spring "
+      "friction a planted foot barely slips once mu exceeds what the gait asks of it, so the "
+      "walks above that are alike (A11; `make analysis`'s friction map goes from 0.3 to 3).",
       p.ground.mu, walkLine(base), base.result.gait.slip_distance_m, walkLine(mid),
       mid.result.gait.slip_distance_m, walkLine(high), p.ground.mu);
   return e;

@@ -86,6 +86,8 @@ inline const std::vector<Variant> kVariants = {
      "start from straight legs (A15)",
      {"init.knee_deg=0", "init.hip_pitch_deg=0", "init.ankle_pitch_deg=0"},
      "A15"},
+    {"one-output-scale", "one output scale for hips and knees (A16)",
+     {"torque.knee_scale_ratio=1"}, "A16"},
     {"no-lateral-pd",
      "ablation: no lateral PD",
      {"lateral.kp_hip=0", "lateral.kd_hip=0", "lateral.kp_ankle=0", "lateral.kd_ankle=0",
