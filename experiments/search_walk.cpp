@@ -187,26 +187,16 @@ int main(int argc, char** argv) {
   return runExperiment(
       argc, argv, "search_walk", "seeded search for the values the paper does not give",
       [&](CLI::App& app) {
-        app.add_option("--evaluations", evaluations, "number of candidates")
-            ->check(CLI::Range(2, 100000))
-            ->capture_default_str();
-        app.add_option("--robust-evaluations", robust_evaluations,
-                       "phase-3 candidates, each walked at every friction of --eval-mu")
-            ->check(CLI::Range(0, 100000))
-            ->capture_default_str();
+        addRangeOption(app, "--evaluations", evaluations, "number of candidates", 2, 100000);
+        addRangeOption(app, "--robust-evaluations", robust_evaluations,
+                       "phase-3 candidates, each walked at every friction of --eval-mu", 0, 100000);
         app.add_option("--seed", seed, "random seed")->capture_default_str();
-        app.add_option("--threads", threads, "parallel walks")
-            ->check(CLI::Range(1, 64))
-            ->capture_default_str();
-        app.add_option("--finalists", n_finalists, "best candidates checked for robustness")
-            ->check(CLI::Range(1, 1000))
-            ->capture_default_str();
-        app.add_option("--eval-duration", eval_duration, "walk per candidate [s]")
-            ->check(kFinite & CLI::Range(0.5, 600.0))
-            ->capture_default_str();
-        app.add_option("--verify-duration", verify_duration, "walk of the best [s]")
-            ->check(kFinite & CLI::Range(0.5, 3600.0))
-            ->capture_default_str();
+        addRangeOption(app, "--threads", threads, "parallel walks", 1, 64);
+        addRangeOption(app, "--finalists", n_finalists, "best candidates checked for robustness", 1,
+                       1000);
+        addRangeOption(app, "--eval-duration", eval_duration, "walk per candidate [s]", 0.5, 600.0);
+        addRangeOption(app, "--verify-duration", verify_duration, "walk of the best [s]", 0.5,
+                       3600.0);
         app.add_option("--eval-mu", eval_mu,
                        "frictions of each candidate's walks (default: criteria.robust_mu_*); its "
                        "score is the lowest")

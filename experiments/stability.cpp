@@ -43,9 +43,7 @@ int main(int argc, char** argv) {
   return runExperiment(
       argc, argv, "stability", "Floquet multipliers of the walk's limit cycle",
       [&](CLI::App& app) {
-        app.add_option("--threads", threads, "threads for the Jacobian's columns")
-            ->check(CLI::Range(1, 64))
-            ->capture_default_str();
+        addRangeOption(app, "--threads", threads, "threads for the Jacobian's columns", 1, 64);
         app.add_option("--eps", eps, "relative perturbation sizes of the Jacobian")
             ->check(CLI::PositiveNumber)
             ->check(CLI::Range(0.0, 0.1))

@@ -33,6 +33,15 @@ void setRunLength(Params& p, double duration, double log_every);
 // CLI11 validator: a finite number (CLI11's ranges let NaN through)
 extern const CLI::Validator kFinite;
 
+// a number flag within [lo, hi] (finite), its default shown in --help
+template <class T>
+CLI::Option* addRangeOption(CLI::App& app, const std::string& name, T& value,
+                            const std::string& help, T lo, T hi) {
+  return app.add_option(name, value, help)
+      ->check(kFinite & CLI::Range(lo, hi))
+      ->capture_default_str();
+}
+
 // Runs fn, printing "<program>: <message>" for errors; returns the exit status.
 int runGuarded(const std::string& program, const std::function<int()>& fn);
 
