@@ -14,54 +14,31 @@ namespace cpgwalk::walklog {
 // trunk centre position and orientation (Z-Y-X body angles)
 enum TrunkCoord : int { kX, kY, kZ, kPitch, kRoll, kYaw, kNumTrunkCoords };
 
-inline std::string time() {
-  return "t";
-}
+// one line per column name: a table
+// clang-format off
+inline std::string time() { return "t"; }
 inline std::string trunk(TrunkCoord c) {
   static const char* const names[] = {"x", "y", "z", "pitch", "roll", "yaw"};
   return std::string("trunk_") + names[c];
 }
 // joint angle [rad], rate [rad/s] and held torque [N m]
-inline std::string q(int joint) {
-  return std::string("q_") + kJointNames[joint];
-}
-inline std::string qd(int joint) {
-  return std::string("qd_") + kJointNames[joint];
-}
-inline std::string tau(int joint) {
-  return std::string("tau_") + kJointNames[joint];
-}
+inline std::string q(int joint) { return std::string("q_") + kJointNames[joint]; }
+inline std::string qd(int joint) { return std::string("qd_") + kJointNames[joint]; }
+inline std::string tau(int joint) { return std::string("tau_") + kJointNames[joint]; }
 // NO output y_e - y_f and the reference angle of eqs. 6-7 of an oscillator [rad]
-inline std::string thetaHat(int osc) {
-  return std::string("theta_hat_") + kOscNames[osc];
-}
-inline std::string thetaRef(int osc) {
-  return std::string("theta_ref_") + kOscNames[osc];
-}
+inline std::string thetaHat(int osc) { return std::string("theta_hat_") + kOscNames[osc]; }
+inline std::string thetaRef(int osc) { return std::string("theta_ref_") + kOscNames[osc]; }
 // per foot: eq. 11's reference [rad], normal force [N], slip speed [m/s], support flag [0/1]
-inline std::string sideSuffix(int side) {
-  return side == kLeft ? "_l" : "_r";
-}
-inline std::string ankleRef(int side) {
-  return "ankle_ref" + sideSuffix(side);
-}
-inline std::string fn(int side) {
-  return "fn" + sideSuffix(side);
-}
-inline std::string slip(int side) {
-  return "slip" + sideSuffix(side);
-}
-inline std::string support(int side) {
-  return "support" + sideSuffix(side);
-}
+inline std::string sideSuffix(int side) { return side == kLeft ? "_l" : "_r"; }
+inline std::string ankleRef(int side) { return "ankle_ref" + sideSuffix(side); }
+inline std::string fn(int side) { return "fn" + sideSuffix(side); }
+inline std::string slip(int side) { return "slip" + sideSuffix(side); }
+inline std::string support(int side) { return "support" + sideSuffix(side); }
 // running integral of the slip speed since t = 0: the loaded sole's travel [m]
-inline std::string slide(int side) {
-  return "slide" + sideSuffix(side);
-}
+inline std::string slide(int side) { return "slide" + sideSuffix(side); }
 // height of the foot's lowest sole corner above the ground [m]
-inline std::string soleHeight(int side) {
-  return "sole_z" + sideSuffix(side);
-}
+inline std::string soleHeight(int side) { return "sole_z" + sideSuffix(side); }
+// clang-format on
 // a skeleton point (RobotModel::skeletonNames) [m]; axis 0, 1, 2 = x, y, z
 inline std::string point(const std::string& name, int axis) {
   static const char* const axes[] = {"_x", "_y", "_z"};
