@@ -288,7 +288,7 @@ unset multiplot
   return {"analysis-" + m.name, script, 13.0, 5.6};
 }
 
-// "0.158 m/s at u0 = 5, k_h = 7.12"
+// a cell named by its axes: "u0 = 5, k_h = 7.43"
 std::string cellText(const WalkMap& m, const MapTable& t, size_t c) {
   std::string s = fmt::format("{} = {:.3g}", axisColumn(m.a), t.getNumber(c, axisColumn(m.a)));
   if (m.b) s += fmt::format(", {} = {:.3g}", axisColumn(*m.b), t.getNumber(c, axisColumn(*m.b)));
