@@ -38,6 +38,8 @@ TEST_CASE("a push changes the airborne robot's momentum by its impulse") {
   }
   const SimTK::Vec3 dp = calcMomentum(m, s) - p0, impulse = 0.05 * force;
   INFO("momentum change " << dp << " N s, impulse " << impulse << " N s");
+  // 0.1 %: rkmerson's error at accuracy 1e-7 over the 0.1 s, far below it; a push one sample
+  // too long or too short would be off by 1 %
   CHECK(dp[0] == Approx(impulse[0]).epsilon(1e-3));
   CHECK(dp[1] == Approx(impulse[1]).epsilon(1e-3));
   // vertically only gravity: -M g t
@@ -67,7 +69,8 @@ TEST_CASE("on a 5 deg slope the standing robot's ground force leans by 5 deg") {
   for (int side : {kLeft, kRight}) f += m.forces().calcFootContact(s, side).force;
   const double weight = m.calcTotalMass() * p.sim.gravity;
   INFO("ground force " << f << " N, weight " << weight << " N");
-  // the tangential force holds the robot up the slope: f_x / f_n = tan(5 deg)
+  // the tangential force holds the robot up the slope: f_x / f_n = tan(5 deg); 1 % for the
+  // rocking left after 8 s (a 4 or 6 deg slope would be off by 20 %), 0.5 % on the weight
   CHECK(f[0] / f[2] == Approx(std::tan(p.ground.slope)).epsilon(0.01));
   CHECK(f.norm() == Approx(weight).epsilon(0.005));
   CHECK(std::fabs(f[1]) < 1e-3 * weight);
@@ -88,8 +91,10 @@ TEST_CASE("the walk applies its push over the samples of its window, and only th
   size_t first = quiet.size();  // the first sample that differs
   for (size_t k = 0; k < quiet.size() && first == quiet.size(); ++k)
     if (pushed[k].y != quiet[k].y || pushed[k].x != quiet[k].x) first = k;
+  REQUIRE(first < quiet.size());  // the push moved the robot at all
   // the force acts from the sample at 0.5 s on, so the state differs from the next sample
   CHECK(quiet[first].t == Approx(0.5 + p.sim.ts).margin(1e-9));
-  // 2 N s to the left moves the 2.8 kg robot left
+  // 2 N s to the left gives the 2.8 kg robot 0.7 m/s; the feet hold it back, but after 0.45 s
+  // it stands more than 1 cm further left
   CHECK(pushed.back().y - quiet.back().y > 0.01);
 }

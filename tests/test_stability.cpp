@@ -97,6 +97,8 @@ TEST_CASE("the walk's stride map returns to its section and contracts towards a 
   o.duration = 20.0;
   const WalkResult w = walker.run(o);
   REQUIRE(w.gait.stride_period_s > 0);
+  // 1 %: the median touchdown-to-touchdown time over the second half includes the strides'
+  // spread (up to 0.5 %) and rounds each touchdown to a 0.5 ms sample
   CHECK(r1.period == Approx(w.gait.stride_period_s).epsilon(0.01));
   const StrideResult r2 = map.calcStride(r1.x);
   REQUIRE(r2.ok);
@@ -179,6 +181,8 @@ TEST_CASE("the parameter file's walk is a stable limit cycle, whatever the pertu
   }
   // a perturbation along the dominant eigenvector decays as its multiplier says
   INFO("decay " << r.measured_ratio << " per stride, predicted " << r.predicted_ratio);
+  // 2 %: the simulation is nonlinear, the prediction linear; over 8 strides of a small
+  // perturbation the second-order terms stay below that (measured: agreement to 5 digits)
   CHECK(r.measured_ratio == Approx(r.predicted_ratio).epsilon(0.02));
   CHECK(r.norm_simulated == Approx(r.norm_linear).epsilon(0.02));
 }
