@@ -63,6 +63,12 @@ add_custom_command(OUTPUT ${CPGWALK_PAPER_TOML_HEADER}
 
 file(GLOB CPGWALK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
 list(FILTER CPGWALK_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+# the code that runs at every sample of a walk at -O3: without -ffast-math or -march it keeps
+# every floating-point result of -O2 (the outputs are byte-identical) and the walk takes 2.4 %
+# fewer instructions (issue 11); elsewhere -O3 only brings GCC's false -Wstringop-overflow
+set(CPGWALK_HOT_SOURCES ${CPGWALK_CORE_SOURCES})
+list(FILTER CPGWALK_HOT_SOURCES INCLUDE REGEX "/src/(contact|control|cpg|io|robot|sim)/")
+set_source_files_properties(${CPGWALK_HOT_SOURCES} PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 add_library(cpgwalk_core STATIC ${CPGWALK_CORE_SOURCES} ${CPGWALK_PAPER_TOML_HEADER})
 add_dependencies(cpgwalk_core cpgwalk_version)
 target_include_directories(cpgwalk_core PUBLIC ${CMAKE_SOURCE_DIR}/src

@@ -26,9 +26,11 @@ if(CPGWALK_SIMBODY_DIR)
 else()
   set(simbody_source 0)
 endif()
+set(project_flags "${CMAKE_CXX_FLAGS_RELEASE}, the per-sample code -O3")
 target_compile_definitions(bench_walk PRIVATE
   CPGWALK_BINARY="$<TARGET_FILE:cpgwalk>"
   CPGWALK_BENCH_TMP="${CMAKE_BINARY_DIR}/bench-tmp"
   CPGWALK_SIMBODY_VERSION="${Simbody_VERSION}"
   CPGWALK_SIMBODY_BUILD="${CPGWALK_SIMBODY_BUILD}"
-  CPGWALK_SIMBODY_SOURCE=${simbody_source})
+  CPGWALK_SIMBODY_SOURCE=${simbody_source}
+  CPGWALK_PROJECT_FLAGS="${project_flags}")

@@ -3,13 +3,16 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <future>
 #include <sstream>
 #include <system_error>
 
 #include "cpgwalk/version.hpp"
+#include "io/memory.hpp"
 
 namespace cpgwalk {
 
@@ -122,6 +125,11 @@ std::string formatNumber(double x) {
 
 CsvTable::CsvTable(std::vector<std::string> columns) : columns_(std::move(columns)) {}
 
+void CsvTable::reserveRows(size_t rows) {
+  values_.reserve(rows * columns_.size());
+  prepareLargeBuffer(values_);
+}
+
 void CsvTable::addRow(const std::vector<double>& row) {
   if (row.size() != columns_.size())
     throw std::logic_error(
@@ -129,21 +137,42 @@ void CsvTable::addRow(const std::vector<double>& row) {
   values_.insert(values_.end(), row.begin(), row.end());
 }
 
-void CsvTable::writeTo(std::ostream& out) const {
-  std::string text;
-  for (size_t i = 0; i < columns_.size(); ++i) text += (i ? "," : "") + columns_[i];
-  text += '\n';
-  // formatted in chunks of about 64 kB, so the whole text never sits in memory
+void CsvTable::appendRows(std::string& text, size_t r0, size_t r1) const {
   const size_t n = columns_.size();
-  for (size_t k = 0; k < values_.size(); ++k) {
+  for (size_t k = r0 * n; k < r1 * n; ++k) {
     appendNumber(text, values_[k]);
     text += (k + 1) % n ? ',' : '\n';
-    if (text.size() > 65536 && (k + 1) % n == 0) {
-      out << text;
-      text.clear();
+  }
+}
+
+void CsvTable::writeTo(std::ostream& out) const {
+  std::string header;
+  for (size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
+  out << header << '\n';
+  // blocks of about 1 MB of text, two at a time: this thread formats one while a second thread
+  // formats the next (a long walk's log is formatting-bound); written in order, so the bytes
+  // do not depend on the threads. The two buffers are reused: at most 2 MB sit in memory.
+  const size_t n_rows = rows(), block = std::max<size_t>(1, (1 << 20) / (20 * columns_.size() + 1));
+  std::string first, second;
+  for (std::string* text : {&first, &second}) {
+    text->reserve(std::min(n_rows, block) * columns_.size() * 25 +
+                  64);  // a number and its comma: <= 25 chars
+    prepareLargeBuffer(*text);
+  }
+  for (size_t r = 0; r < n_rows; r += 2 * block) {
+    const size_t mid = std::min(r + block, n_rows), end = std::min(r + 2 * block, n_rows);
+    first.clear();
+    second.clear();
+    std::future<void> other;
+    if (mid < end)
+      other = std::async(std::launch::async, [&, mid, end] { appendRows(second, mid, end); });
+    appendRows(first, r, mid);
+    out << first;
+    if (other.valid()) {
+      other.get();
+      out << second;
     }
   }
-  out << text;
 }
 
 std::string CsvTable::str() const {

@@ -71,7 +71,8 @@ class CsvTable {
  public:
   explicit CsvTable(std::vector<std::string> columns);
   void addRow(const std::vector<double>& row);  // must match the number of columns
-  void reserveRows(size_t rows) { values_.reserve(rows * columns_.size()); }
+  // room for this many rows (its pages prepared, io/memory.hpp)
+  void reserveRows(size_t rows);
   size_t rows() const { return columns_.empty() ? 0 : values_.size() / columns_.size(); }
   const std::vector<std::string>& columns() const { return columns_; }
   std::string str() const;
@@ -79,6 +80,7 @@ class CsvTable {
 
  private:
   void writeTo(std::ostream& out) const;  // the header row, then every row
+  void appendRows(std::string& text, size_t r0, size_t r1) const;  // rows [r0, r1) as CSV lines
 
   std::vector<std::string> columns_;
   std::vector<double> values_;  // row-major

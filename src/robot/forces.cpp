@@ -1,6 +1,7 @@
 #include "robot/forces.hpp"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "contact/ground.hpp"
 #include "robot/model.hpp"
@@ -21,7 +22,7 @@ RobotForces::RobotForces(const RobotModel& model, const SimTK::GeneralForceSubsy
   for (auto mbx : model.links()) {
     const auto& mb = model.matter().getMobilizedBody(mbx);
     const auto& mp = mb.getBody().getDefaultRigidBodyMassProperties();
-    weights_.push_back({&mb, mp.getMassCenter(), mp.getMass() * g});
+    weights_.push_back({&mb, mbx, mp.getMassCenter(), mp.getMass() * g});
   }
   trunk_com_ = model.trunk().getBody().getDefaultRigidBodyMassProperties().getMassCenter();
 }
@@ -29,14 +30,12 @@ RobotForces::RobotForces(const RobotModel& model, const SimTK::GeneralForceSubsy
 namespace {
 
 // calls f(r, contact, corner velocity) for every sole corner below the ground, r being the
-// corner's offset from the foot origin in the ground frame; the foot's pose and velocity are
-// read once. anchors: the spring friction's anchor of each corner (nullptr: none yet, A12)
+// corner's offset from the foot origin in the ground frame; X, V: the foot's pose and spatial
+// velocity. anchors: the spring friction's anchor of each corner (nullptr: none yet, A12)
 template <class F>
-void forEachContact(const SimTK::MobilizedBody& foot, const std::array<SimTK::Vec3, 4>& corners,
-                    const GroundParams& ground, const std::array<const SimTK::Vec3*, 4>& anchors,
-                    const SimTK::State& s, F&& f) {
-  const SimTK::Transform& X = foot.getBodyTransform(s);
-  const SimTK::SpatialVec& V = foot.getBodyVelocity(s);
+void forEachContact(const SimTK::Transform& X, const SimTK::SpatialVec& V,
+                    const std::array<SimTK::Vec3, 4>& corners, const GroundParams& ground,
+                    const std::array<const SimTK::Vec3*, 4>& anchors, F&& f) {
   for (size_t i = 0; i < corners.size(); ++i) {
     const SimTK::Vec3 r = X.R() * corners[i];
     const SimTK::Vec3 p = X.p() + r;
@@ -46,67 +45,61 @@ void forEachContact(const SimTK::MobilizedBody& foot, const std::array<SimTK::Ve
   }
 }
 
+// the elements of a force vector Simbody passes to calcForce (it owns them: contiguous)
+template <class T>
+T* updElements(SimTK::Vector_<T>& v) {
+  if (!v.hasContiguousData()) throw std::logic_error("RobotForces: a non-contiguous force vector");
+  return reinterpret_cast<T*>(v.updContiguousScalarData());
+}
+
 }  // namespace
 
 void RobotForces::realizeTopology(SimTK::State& s) const {
-  FrictionAnchors none;
-  for (auto& foot : none.p) foot.fill(SimTK::Vec3(0));
+  Held none;
+  for (auto& foot : none.anchors.p) foot.fill(SimTK::Vec3(0));
   switches_ix_ = subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Instance,
                                                      new SimTK::Value<ForceSwitches>());
-  held_ix_ = subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics,
-                                                 new SimTK::Value<HeldTorques>(HeldTorques{}));
-  anchors_ix_ = subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics,
-                                                    new SimTK::Value<FrictionAnchors>(none));
-  trunk_force_ix_ = subsystem_.allocateDiscreteVariable(
-      s, SimTK::Stage::Dynamics, new SimTK::Value<SimTK::Vec3>(SimTK::Vec3(0.0)));
+  held_ix_ =
+      subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<Held>(none));
 }
-
-namespace {
-
-template <class T>
-const T& getVar(const SimTK::Subsystem& sub, const SimTK::State& s,
-                SimTK::DiscreteVariableIndex i) {
-  return SimTK::Value<T>::downcast(sub.getDiscreteVariable(s, i)).get();
-}
-
-template <class T>
-void setVar(const SimTK::Subsystem& sub, SimTK::State& s, SimTK::DiscreteVariableIndex i,
-            const T& x) {
-  SimTK::Value<T>::updDowncast(sub.updDiscreteVariable(s, i)).upd() = x;
-}
-
-}  // namespace
 
 const ForceSwitches& RobotForces::getSwitches(const SimTK::State& s) const {
-  return getVar<ForceSwitches>(subsystem_, s, switches_ix_);
+  return SimTK::Value<ForceSwitches>::downcast(subsystem_.getDiscreteVariable(s, switches_ix_))
+      .get();
 }
 void RobotForces::setSwitches(SimTK::State& s, const ForceSwitches& sw) const {
-  setVar(subsystem_, s, switches_ix_, sw);
+  SimTK::Value<ForceSwitches>::updDowncast(subsystem_.updDiscreteVariable(s, switches_ix_)).upd() =
+      sw;
 }
+const RobotForces::Held& RobotForces::getHeld(const SimTK::State& s) const {
+  return SimTK::Value<Held>::downcast(subsystem_.getDiscreteVariable(s, held_ix_)).get();
+}
+RobotForces::Held& RobotForces::updHeld(SimTK::State& s) const {
+  return SimTK::Value<Held>::updDowncast(subsystem_.updDiscreteVariable(s, held_ix_)).upd();
+}
+
 const HeldTorques& RobotForces::getHeldTorques(const SimTK::State& s) const {
-  return getVar<HeldTorques>(subsystem_, s, held_ix_);
+  return getHeld(s).tau;
 }
 void RobotForces::setHeldTorques(SimTK::State& s, const HeldTorques& tau) const {
-  setVar(subsystem_, s, held_ix_, tau);
+  updHeld(s).tau = tau;
 }
 const SimTK::Vec3& RobotForces::getTrunkForce(const SimTK::State& s) const {
-  return getVar<SimTK::Vec3>(subsystem_, s, trunk_force_ix_);
+  return getHeld(s).push;
 }
 void RobotForces::setTrunkForce(SimTK::State& s, const SimTK::Vec3& f) const {
-  setVar(subsystem_, s, trunk_force_ix_, f);
+  updHeld(s).push = f;
 }
 const FrictionAnchors& RobotForces::getAnchors(const SimTK::State& s) const {
-  return getVar<FrictionAnchors>(subsystem_, s, anchors_ix_);
+  return getHeld(s).anchors;
 }
 void RobotForces::setAnchors(SimTK::State& s, const FrictionAnchors& a) const {
-  setVar(subsystem_, s, anchors_ix_, a);
+  updHeld(s).anchors = a;
 }
 
 void RobotForces::copyRunState(const SimTK::State& from, SimTK::State& to) const {
   if (getSwitches(to) != getSwitches(from)) setSwitches(to, getSwitches(from));
-  setHeldTorques(to, getHeldTorques(from));
-  setTrunkForce(to, getTrunkForce(from));
-  setAnchors(to, getAnchors(from));
+  updHeld(to) = getHeld(from);
 }
 
 std::array<const SimTK::Vec3*, 4> RobotForces::anchorsOf(const FrictionAnchors& a, int side) {
@@ -117,30 +110,41 @@ std::array<const SimTK::Vec3*, 4> RobotForces::anchorsOf(const FrictionAnchors& 
 
 void RobotForces::updateAnchors(SimTK::State& s) const {
   if (ground_.friction != FrictionModel::kSpring) return;
-  FrictionAnchors next = getAnchors(s);
+  // the feet's kinematics before the update invalidates Stage::Dynamics (they stay valid)
+  std::array<const SimTK::Transform*, 2> X;
+  std::array<const SimTK::SpatialVec*, 2> V;
   for (int side : {kLeft, kRight}) {
-    const SimTK::Transform& X = feet_[side]->getBodyTransform(s);
-    const SimTK::SpatialVec& V = feet_[side]->getBodyVelocity(s);
+    X[side] = &feet_[side]->getBodyTransform(s);
+    V[side] = &feet_[side]->getBodyVelocity(s);
+  }
+  // each corner's update reads only its own anchor: in place
+  FrictionAnchors& next = updHeld(s).anchors;
+  for (int side : {kLeft, kRight}) {
     for (int i = 0; i < 4; ++i) {
-      const SimTK::Vec3 r = X.R() * model_.soleCorners()[i];
-      const SimTK::Vec3 p = X.p() + r;
+      const SimTK::Vec3 r = X[side]->R() * model_.soleCorners()[i];
+      const SimTK::Vec3 p = X[side]->p() + r;
       if (p[2] >= 0.0) {  // lifted off: the next touchdown sets a new anchor
         next.on[side][i] = false;
         continue;
       }
       const SimTK::Vec3* a = next.on[side][i] ? &next.p[side][i] : nullptr;
-      const PointContact pc = calcGroundContact(ground_, p, V[1] + V[0] % r, a);
+      const PointContact pc = calcGroundContact(ground_, p, (*V[side])[1] + (*V[side])[0] % r, a);
       next.p[side][i] = calcAnchorUpdate(ground_, p, a ? *a : p, pc.force[2]);
       next.on[side][i] = true;
     }
   }
-  setAnchors(s, next);
 }
 
 FootContact RobotForces::calcFootContact(const SimTK::State& s, int side) const {
+  return calcFootContact(feet_[side]->getBodyTransform(s), feet_[side]->getBodyVelocity(s),
+                         getAnchors(s), side);
+}
+
+FootContact RobotForces::calcFootContact(const SimTK::Transform& X, const SimTK::SpatialVec& V,
+                                         const FrictionAnchors& a, int side) const {
   FootContact fc;
   double weighted = 0.0;
-  forEachContact(*feet_[side], model_.soleCorners(), ground_, anchorsOf(getAnchors(s), side), s,
+  forEachContact(X, V, model_.soleCorners(), ground_, anchorsOf(a, side),
                  [&](const SimTK::Vec3&, const PointContact& pc, const SimTK::Vec3& v) {
                    fc.force += pc.force;
                    weighted += pc.force[2] * std::hypot(v[0], v[1]);
@@ -188,34 +192,35 @@ void RobotForces::addForces(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
                             SimTK::Vector& mobility_forces) const {
   // a force f at a point r from a body's origin (ground frame) adds (r x f, f) to the body
   // (what SimbodyMatterSubsystem::addInStationForce does)
+  SimTK::SpatialVec* F = updElements(body_forces);
   const ForceSwitches& sw = getSwitches(s);
   if (sw.gravity)
     for (const LinkWeight& w : weights_)
-      body_forces[w.body->getMobilizedBodyIndex()] +=
-          SimTK::SpatialVec((w.body->getBodyRotation(s) * w.com) % w.weight, w.weight);
+      F[w.index] += SimTK::SpatialVec((w.body->getBodyRotation(s) * w.com) % w.weight, w.weight);
+  const Held& held = getHeld(s);
   if (sw.contact) {
-    const FrictionAnchors& anchors = getAnchors(s);
     for (int side : {kLeft, kRight}) {
-      SimTK::SpatialVec& foot_force = body_forces[foot_index_[side]];
-      forEachContact(*feet_[side], model_.soleCorners(), ground_, anchorsOf(anchors, side), s,
+      SimTK::SpatialVec& foot_force = F[foot_index_[side]];
+      forEachContact(feet_[side]->getBodyTransform(s), feet_[side]->getBodyVelocity(s),
+                     model_.soleCorners(), ground_, anchorsOf(held.anchors, side),
                      [&](const SimTK::Vec3& r, const PointContact& pc, const SimTK::Vec3&) {
                        foot_force += SimTK::SpatialVec(r % pc.force, pc.force);
                      });
     }
   }
-  if (const SimTK::Vec3& push = getTrunkForce(s); push != SimTK::Vec3(0.0)) {
+  if (held.push != SimTK::Vec3(0.0)) {
     // a push, at the trunk's centre of mass
     const auto& trunk = model_.trunk();
-    body_forces[trunk.getMobilizedBodyIndex()] +=
-        SimTK::SpatialVec((trunk.getBodyRotation(s) * trunk_com_) % push, push);
+    F[trunk.getMobilizedBodyIndex()] +=
+        SimTK::SpatialVec((trunk.getBodyRotation(s) * trunk_com_) % held.push, held.push);
   }
-  const SimTK::Vector &q = s.getQ(), &u = s.getU();
-  const HeldTorques& held = getHeldTorques(s);
+  const double *q = getData(s.getQ()), *u = getData(s.getU());
+  double* tau_out = updElements(mobility_forces);
   for (int j = 0; j < kNumJoints; ++j) {
-    double tau = sw.actuation ? held[j] : 0.0;
+    double tau = sw.actuation ? held.tau[j] : 0.0;
     const SimTK::UIndex ux = model_.getJointUIndex(j);
     if (sw.stops) tau += calcStopTorque(j, q[model_.getJointQIndex(j)], u[ux]);
-    if (tau != 0.0) mobility_forces[ux] += tau;
+    if (tau != 0.0) tau_out[ux] += tau;
   }
 }
 

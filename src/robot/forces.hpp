@@ -10,8 +10,9 @@
 //
 // The force is part of the constant model; what changes during a run lives in the State, as
 // discrete state variables this force allocates in realizeTopology (Simbody's way): the
-// switches (invalidate Stage::Instance), the held torques and the spring friction's anchors
-// with their anchored flags (both invalidate Stage::Dynamics). A SimTK::State plus the CPG's
+// switches (invalidate Stage::Instance), and the held torques, the spring friction's anchors
+// with their anchored flags and the push, together in one variable (it invalidates
+// Stage::Dynamics; one look-up per force evaluation). A SimTK::State plus the CPG's
 // state (control/controllers.hpp) is therefore the whole run state of a walk (sim/walk_run.hpp).
 // The one mutable member is make bench's force timer, a diagnostic and not part of any run.
 
@@ -81,6 +82,9 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
 
   // ground force under a foot; needs Stage::Velocity
   FootContact calcFootContact(const SimTK::State& s, int side) const;
+  // the same for a foot at pose X with spatial velocity V (ground frame), anchors a
+  FootContact calcFootContact(const SimTK::Transform& X, const SimTK::SpatialVec& V,
+                              const FrictionAnchors& a, int side) const;
   // torque of the joint stops at joint j [N m]; needs Stage::Velocity
   double calcStopTorque(const SimTK::State& s, int j) const;
   // potential energy of gravity alone [J]; needs Stage::Position
@@ -100,9 +104,18 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   void realizeTopology(SimTK::State& s) const override;
 
  private:
+  // what is held over a sample: one discrete variable
+  struct Held {
+    HeldTorques tau{};
+    FrictionAnchors anchors;
+    SimTK::Vec3 push{0.0};  // [N]
+  };
+  const Held& getHeld(const SimTK::State& s) const;
+  Held& updHeld(SimTK::State& s) const;  // invalidates Stage::Dynamics
   // a link's weight at its centre of mass (constant: cached at construction)
   struct LinkWeight {
     const SimTK::MobilizedBody* body;
+    SimTK::MobilizedBodyIndex index;
     SimTK::Vec3 com;     // in the body frame [m]
     SimTK::Vec3 weight;  // m g in the ground frame, tilted on a slope (ground.hpp) [N]
   };
@@ -117,7 +130,7 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   const RobotModel& model_;
   const SimTK::GeneralForceSubsystem& subsystem_;
   // the discrete variables, allocated in realizeTopology
-  mutable SimTK::DiscreteVariableIndex switches_ix_, held_ix_, anchors_ix_, trunk_force_ix_;
+  mutable SimTK::DiscreteVariableIndex switches_ix_, held_ix_;
   SimTK::Vec3 trunk_com_{0.0};  // in the trunk frame [m]
   // constants and body handles read once (calcForce runs at every evaluation)
   GroundParams ground_;

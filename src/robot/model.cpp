@@ -123,6 +123,9 @@ RobotModel::RobotModel(const Params& p) : p_(p), matter_(system_), force_subsyst
               Vec3(toe, b.foot_width / 2, -b.ankle_height),
               Vec3(toe, -b.foot_width / 2, -b.ankle_height)};
 
+  trunk_body_ = &matter_.getMobilizedBody(trunk_);
+  for (int side : {kLeft, kRight}) foot_body_[side] = &matter_.getMobilizedBody(foot_[side]);
+  for (int j = 0; j < kNumJoints; ++j) joint_body_[j] = &matter_.getMobilizedBody(joints_[j].body);
   forces_ = new RobotForces(*this, force_subsystem_);
   SimTK::Force::Custom(force_subsystem_, forces_);  // the subsystem owns forces_
   system_.realizeTopology();
@@ -190,7 +193,10 @@ std::vector<SimTK::Vec3> RobotModel::calcSkeleton(const SimTK::State& s) const {
 }
 
 double RobotModel::calcSoleHeight(const SimTK::State& s, int side) const {
-  const SimTK::Transform& X = foot(side).getBodyTransform(s);
+  return calcSoleHeight(foot(side).getBodyTransform(s));
+}
+
+double RobotModel::calcSoleHeight(const SimTK::Transform& X) const {
   double z = kInf;
   for (const auto& c : corners_) z = std::min(z, (X * c)[2]);
   return z;

@@ -43,6 +43,12 @@ struct JointInfo {
 
 class RobotForces;  // the Force::Custom of robot/forces.hpp
 
+// the elements of a State's q, u, udot, ... (contiguous slices of its y) without an indexed
+// call per element
+inline const double* getData(const SimTK::Vector& v) {
+  return v.getContiguousScalarData();
+}
+
 class RobotModel {
  public:
   explicit RobotModel(const Params& p);
@@ -55,8 +61,11 @@ class RobotModel {
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   const RobotForces& forces() const { return *forces_; }
 
-  const SimTK::MobilizedBody& trunk() const { return matter_.getMobilizedBody(trunk_); }
-  const SimTK::MobilizedBody& foot(int side) const { return matter_.getMobilizedBody(foot_[side]); }
+  // the bodies' handles, looked up once (they are read at every sample)
+  const SimTK::MobilizedBody& trunk() const { return *trunk_body_; }
+  const SimTK::MobilizedBody& foot(int side) const { return *foot_body_[side]; }
+  // the child body of joint j's mobilizer
+  const SimTK::MobilizedBody& jointBody(int j) const { return *joint_body_[j]; }
   const std::vector<SimTK::MobilizedBodyIndex>& links() const { return links_; }
   const std::vector<std::string>& linkNames() const { return link_names_; }
   const JointInfo& joint(int j) const { return joints_[j]; }
@@ -68,8 +77,10 @@ class RobotModel {
 
   // joint angle and rate [rad, rad/s], read by index from a state of makeInitialState()'s
   // layout (Euler angles at the trunk)
-  double getJointAngle(const SimTK::State& s, int j) const { return s.getQ()[q_index_[j]]; }
-  double getJointRate(const SimTK::State& s, int j) const { return s.getU()[u_index_[j]]; }
+  double getJointAngle(const SimTK::State& s, int j) const {
+    return getData(s.getQ())[q_index_[j]];
+  }
+  double getJointRate(const SimTK::State& s, int j) const { return getData(s.getU())[u_index_[j]]; }
   // where joint j sits in the State's q and u (and in a vector of mobility forces)
   SimTK::QIndex getJointQIndex(int j) const { return q_index_[j]; }
   SimTK::UIndex getJointUIndex(int j) const { return u_index_[j]; }
@@ -92,6 +103,8 @@ class RobotModel {
 
   // height of a foot's lowest sole corner above the ground [m]; needs Stage::Position
   double calcSoleHeight(const SimTK::State& s, int side) const;
+  // the same for a foot at pose X (its body transform)
+  double calcSoleHeight(const SimTK::Transform& X) const;
 
   double calcTotalMass() const;
   // the model as JSON: bodies (mass, centre of mass, inertia), total mass, joints
@@ -112,6 +125,9 @@ class RobotModel {
   std::array<JointInfo, kNumJoints> joints_;
   std::array<SimTK::QIndex, kNumJoints> q_index_;
   std::array<SimTK::UIndex, kNumJoints> u_index_;
+  const SimTK::MobilizedBody* trunk_body_ = nullptr;
+  std::array<const SimTK::MobilizedBody*, 2> foot_body_{};
+  std::array<const SimTK::MobilizedBody*, kNumJoints> joint_body_{};
   std::array<SimTK::Vec3, 4> corners_;
   std::vector<std::string> skeleton_names_;
   std::vector<std::pair<SimTK::MobilizedBodyIndex, SimTK::Vec3>> skeleton_;

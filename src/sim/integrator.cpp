@@ -40,14 +40,18 @@ void RobotIntegrator::advance(SimTK::State& s, double t_next) {
     if (sim_.integrator == Integrator::kSymplecticEuler) {
       realize(s, Stage::Acceleration);
       // u_new = u + h udot, and qdot = N(q) u_new while the cache still holds q
-      const SimTK::Vector &u = s.getU(), &udot = s.getUDot();
+      const double *u = getData(s.getU()), *udot = getData(s.getUDot());
       u_new_.resize(nu);
-      for (int i = 0; i < nu; ++i) u_new_[i] = u[i] + h * udot[i];
+      double* u_new = u_new_.updContiguousScalarData();
+      for (int i = 0; i < nu; ++i) u_new[i] = u[i] + h * udot[i];
       model_.matter().multiplyByN(s, false, u_new_, qdot_);
-      // one in-place update of y = (q, u): one invalidation per step
-      SimTK::Vector& y = s.updY();
-      for (int i = 0; i < nq; ++i) y[i] += h * qdot_[i];
-      for (int i = 0; i < nu; ++i) y[nq + i] = u_new_[i];
+      // the step's end time, then one in-place update of y = (q, u); in this order the second
+      // invalidation finds the stages below Stage::Time gone already and has nothing to undo
+      s.updTime() = k + 1 < n ? t + h : t_next;
+      double* y = s.updY().updContiguousScalarData();
+      const double* qdot = getData(qdot_);
+      for (int i = 0; i < nq; ++i) y[i] += h * qdot[i];
+      for (int i = 0; i < nu; ++i) y[nq + i] = u_new[i];
     } else {  // rk4
       q0_ = s.getQ();
       u0_ = s.getU();
@@ -67,11 +71,10 @@ void RobotIntegrator::advance(SimTK::State& s, double t_next) {
         for (int i = 0; i < nq; ++i) dq_[i] += kB[stage] * kq_[i];
         for (int i = 0; i < nu; ++i) du_[i] += kB[stage] * ku_[i];
       }
+      s.updTime() = k + 1 < n ? t + h : t_next;  // the last step ends exactly at t_next
       setY(s, h / 6, dq_, du_);
     }
-    if (k + 1 < n) s.updTime() = t + h;  // the last step ends exactly at t_next
   }
-  s.updTime() = t_next;
   realize(s, Stage::Velocity);
 }
 

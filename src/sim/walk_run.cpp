@@ -26,48 +26,55 @@ double TrunkPose::coord(int c) const {
 }
 
 TrunkPose calcTrunkPose(const RobotModel& m, const SimTK::State& s) {
-  const auto& R = m.trunk().getBodyRotation(s);
-  const SimTK::Vec3 a = R.convertThreeAxesRotationToThreeAngles(
+  const SimTK::Transform& X = m.trunk().getBodyTransform(s);
+  const SimTK::Vec3 a = X.R().convertThreeAxesRotationToThreeAngles(
       SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
-  return {m.trunk().getBodyOriginLocation(s), a[0], a[1], a[2]};
+  return {X.p(), a[0], a[1], a[2]};
 }
 
 namespace {
 
 bool isFinite(const SimTK::Vector& v) {
-  for (int i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i])) return false;
+  const double* x = getData(v);
+  for (int i = 0, n = v.size(); i < n; ++i)
+    if (!std::isfinite(x[i])) return false;
   return true;
 }
 
 // max |v_i| without a temporary vector
 double calcMaxAbs(const SimTK::Vector& v) {
+  const double* x = getData(v);
   double m = 0.0;
-  for (int i = 0; i < v.size(); ++i) m = std::max(m, std::fabs(v[i]));
+  for (int i = 0, n = v.size(); i < n; ++i) m = std::max(m, std::fabs(x[i]));
   return m;
 }
 
 // what the controllers see in a state realized to Stage::Velocity, with the trunk pose of
-// that state
-RobotSample calcSample(const RobotModel& m, const SimTK::State& s, const TrunkPose& pose) {
-  RobotSample r;
+// that state; each foot's pose and velocity read once for its contact, sole and origin
+void calcSample(const RobotModel& m, const SimTK::State& s, WalkSample& ws) {
+  RobotSample& r = ws.robot;
+  const double *q = getData(s.getQ()), *u = getData(s.getU());
   for (int j = 0; j < kNumJoints; ++j) {
-    r.q[j] = m.getJointAngle(s, j);
-    r.qd[j] = m.getJointRate(s, j);
+    r.q[j] = q[m.getJointQIndex(j)];
+    r.qd[j] = u[m.getJointUIndex(j)];
   }
-  r.trunk_pitch = pose.pitch;
-  r.trunk_roll = pose.roll;
+  r.trunk_pitch = ws.pose.pitch;
+  r.trunk_roll = ws.pose.roll;
   // angular velocity in the heading frame: x forward (roll rate), y left (pitch rate)
   const SimTK::Vec3 w = m.trunk().getBodyAngularVelocity(s);
-  const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
+  const double c = std::cos(ws.pose.yaw), sn = std::sin(ws.pose.yaw);
   r.trunk_roll_rate = c * w[0] + sn * w[1];
   r.trunk_pitch_rate = -sn * w[0] + c * w[1];
+  const FrictionAnchors& anchors = m.forces().getAnchors(s);
   for (int side : {kLeft, kRight}) {
-    const FootContact fc = m.forces().calcFootContact(s, side);
+    const SimTK::MobilizedBody& foot = m.foot(side);
+    const SimTK::Transform& X = foot.getBodyTransform(s);
+    const FootContact fc = m.forces().calcFootContact(X, foot.getBodyVelocity(s), anchors, side);
     r.fn[side] = fc.normal;
     r.slip[side] = fc.slip_speed;
+    ws.sole_z[side] = m.calcSoleHeight(X);
+    ws.foot_p[side] = X.p();
   }
-  return r;
 }
 
 constexpr int kCpgSize = std::tuple_size<CpgNetwork::State>::value;
@@ -96,7 +103,7 @@ const WalkSample& WalkRun::sample() {
   last_.diverged =
       !isFinite(s_.getQ()) || !isFinite(s_.getU()) || calcMaxAbs(s_.getU()) > p_.sim.max_rate;
   if (last_.diverged) return last_;
-  last_.robot = calcSample(m_, s_, last_.pose);
+  calcSample(m_, s_, last_);
   last_.out = ctrl_.update(last_.robot);
   m_.forces().setHeldTorques(s_, last_.out.tau);
   return last_;
@@ -118,9 +125,7 @@ std::string WalkRun::calcFallReason() const {
   const TrunkPose& pose = last_.pose;
   FallPose fp{pose.p[2], m_.standingTrunkHeight(), pose.pitch, pose.roll, last_.robot.q, {}, {}};
   // height of a joint: the origin of its child body [m]
-  auto height = [&](int joint) {
-    return m_.matter().getMobilizedBody(m_.joint(joint).body).getBodyOriginLocation(s_)[2];
-  };
+  auto height = [&](int joint) { return m_.jointBody(joint).getBodyOriginLocation(s_)[2]; };
   for (int side : {kLeft, kRight}) {
     fp.hip_z[side] = height(legJoint(side, kHipPitch));
     fp.knee_z[side] = height(legJoint(side, kKnee));

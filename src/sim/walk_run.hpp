@@ -39,11 +39,13 @@ TrunkPose calcTrunkPose(const RobotModel& m, const SimTK::State& s);
 
 // what one sample saw and decided
 struct WalkSample {
-  double t = 0.0;          // sample time [s], rounded to 1 ns
-  bool diverged = false;   // a non-finite or runaway state: nothing below is computed
-  TrunkPose pose{};        // at the sample
-  RobotSample robot;       // what the controllers read
-  Controller::Output out;  // what they decided (held until the next sample)
+  double t = 0.0;                       // sample time [s], rounded to 1 ns
+  bool diverged = false;                // a non-finite or runaway state: nothing below is computed
+  TrunkPose pose{};                     // at the sample
+  RobotSample robot;                    // what the controllers read
+  Controller::Output out;               // what they decided (held until the next sample)
+  std::array<double, 2> sole_z{};       // height of each foot's lowest sole corner [m]
+  std::array<SimTK::Vec3, 2> foot_p{};  // each foot's origin (ankle), ground frame [m]
 };
 
 // the flags of a run that are not parameters

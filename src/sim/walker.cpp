@@ -9,6 +9,7 @@
 #include "cpgwalk/version.hpp"
 #include "gait/cadence.hpp"
 #include "gait/criteria.hpp"
+#include "io/memory.hpp"
 #include "io/walk_log.hpp"
 
 namespace cpgwalk {
@@ -124,13 +125,13 @@ WalkResult Walker::run(const WalkOptions& opts) {
   const long push_from = std::lround(opts.push.t_start / ts),
              push_to = push_from + std::lround(opts.push.duration / ts);
   res.samples.reserve(n_samples + 1);
+  prepareLargeBuffer(res.samples);
   res.log.reserveRows(n_samples / log_stride + 1);
   std::vector<double> row(res.log.columns().size());
 
   for (long k = 0;; ++k) {
     const SimTK::State& s = run.state();
     // (1) sample, (2) update the CPG and the controllers, hold the torques
-    const auto t0 = clock_type::now();
     const WalkSample& ws = run.sample();
     const double t = ws.t;
     if (ws.diverged) {
@@ -144,15 +145,11 @@ WalkResult Walker::run(const WalkOptions& opts) {
     const Controller::Output& out = ws.out;
     if (push_to > push_from && (k == push_from || k == push_to))  // the push starts or ends
       run.setTrunkForce(k == push_from ? opts.push.force : SimTK::Vec3(0.0));
-    const auto t1 = clock_type::now();
-    res.wall_control_s += seconds(t1 - t0);
 
     double power = 0.0;
     for (int j = 0; j < kNumJoints; ++j) power += std::fabs(out.tau[j] * smp.qd[j]);
-    const std::array<double, 2> sole_z = {model_->calcSoleHeight(s, kLeft),
-                                          model_->calcSoleHeight(s, kRight)};
-    const SimTK::Vec3 al = model_->foot(kLeft).getBodyOriginLocation(s),
-                      ar = model_->foot(kRight).getBodyOriginLocation(s);
+    const std::array<double, 2>& sole_z = ws.sole_z;
+    const SimTK::Vec3 &al = ws.foot_p[kLeft], &ar = ws.foot_p[kRight];
     // the running slide integral (rectangle rule at the loop's sample time)
     if (k > 0)
       for (int side : {kLeft, kRight}) slide[side] += smp.slip[side] * ts;
@@ -190,7 +187,6 @@ WalkResult Walker::run(const WalkOptions& opts) {
     if (opts.progress && k > 0 && k % progress_stride == 0) opts.progress(t);
     // (3) integrate to the next sample under the held torques
     run.advance();
-    res.wall_dynamics_s += seconds(clock_type::now() - t1);
     ++res.samples_run;
   }
   // no stride period for a gait that does not step cleanly (gait/cadence.hpp)
@@ -236,14 +232,20 @@ std::string WalkResult::summaryJson() const {
                                 {"max_contacts_per_stance", f.max_contacts},
                                 {"in_stance_hops", f.hops}})
     ff[name] = n;
-  const std::pair<const char*, double> measures[] = {
-      {"mean_contacts_per_stance", f.mean_contacts}, {"longest_in_stance_gap_s", f.longest_gap},
-      {"stance_time_s", f.stance_time},              {"swing_time_s", f.swing_time},
-      {"duty_factor", f.duty_factor},                {"stride_length_m", f.stride_length},
-      {"step_length_m", f.step_length},              {"slide_median_m", f.slide_median},
-      {"slide_p90_m", f.slide_p90},                  {"slide_max_m", f.slide_max},
-      {"peak_slip_speed_mps", f.peak_slip_speed},    {"clearance_min_m", f.clearance_min},
-      {"clearance_p10_m", f.clearance_p10},          {"clearance_median_m", f.clearance_median}};
+  const std::pair<const char*, double> measures[] = {{"mean_contacts_per_stance", f.mean_contacts},
+                                                     {"longest_in_stance_gap_s", f.longest_gap},
+                                                     {"stance_time_s", f.stance_time},
+                                                     {"swing_time_s", f.swing_time},
+                                                     {"duty_factor", f.duty_factor},
+                                                     {"stride_length_m", f.stride_length},
+                                                     {"step_length_m", f.step_length},
+                                                     {"slide_median_m", f.slide_median},
+                                                     {"slide_p90_m", f.slide_p90},
+                                                     {"slide_max_m", f.slide_max},
+                                                     {"peak_slip_speed_mps", f.peak_slip_speed},
+                                                     {"clearance_min_m", f.clearance_min},
+                                                     {"clearance_p10_m", f.clearance_p10},
+                                                     {"clearance_median_m", f.clearance_median}};
   for (const auto& [name, x] : measures) ff[name] = num(x);
   j["footfall"] = ff;
   j["walks"] = verdict.walks();

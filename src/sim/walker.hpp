@@ -54,8 +54,8 @@ struct WalkResult {
   CsvTable log{{}};
   std::vector<GaitSample> samples;  // every sample
   GaitSummary gait;
-  WalkVerdict verdict;  // gait judged by the parameters' criteria
-  double wall_s = 0.0, wall_dynamics_s = 0.0, wall_control_s = 0.0;  // [s]
+  WalkVerdict verdict;        // gait judged by the parameters' criteria
+  double wall_s = 0.0;        // [s]
   StageSeconds wall_stages;   // with WalkOptions::timing: each Simbody stage [s]
   double wall_force_s = 0.0;  // with WalkOptions::timing: the robot's Force::Custom [s]
   long samples_run = 0;

@@ -43,8 +43,8 @@ int main() {
 #else
   const char* client = "without NDEBUG";
 #endif
-  fmt::print("bench walk: Simbody {} ({}); the project -O2 {}\n", CPGWALK_SIMBODY_VERSION,
-             CPGWALK_SIMBODY_BUILD, client);
+  fmt::print("bench walk: Simbody {} ({}); the project {} {}\n", CPGWALK_SIMBODY_VERSION,
+             CPGWALK_SIMBODY_BUILD, CPGWALK_PROJECT_FLAGS, client);
 
   // the whole process, log and summary written; best of three against the machine's load
   const std::filesystem::path dir = CPGWALK_BENCH_TMP;
