@@ -53,17 +53,24 @@ add_custom_target(cpgwalk_version
           -DOUTPUT=${CPGWALK_VERSION_HEADER} -P ${CMAKE_SOURCE_DIR}/src/version.cmake
   BYPRODUCTS ${CPGWALK_VERSION_HEADER})
 
-# the parameter file, embedded: defaultParams() parses it (src/params/embed.cmake)
-set(CPGWALK_PAPER_TOML_HEADER ${CMAKE_BINARY_DIR}/generated/cpgwalk/paper_toml.hpp)
-add_custom_command(OUTPUT ${CPGWALK_PAPER_TOML_HEADER}
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_SOURCE_DIR}/data/params/paper.toml
-          -DOUTPUT=${CPGWALK_PAPER_TOML_HEADER} -P ${CMAKE_SOURCE_DIR}/src/params/embed.cmake
-  DEPENDS ${CMAKE_SOURCE_DIR}/data/params/paper.toml ${CMAKE_SOURCE_DIR}/src/params/embed.cmake
-          ${CMAKE_SOURCE_DIR}/src/write_if_changed.cmake)
+# data files embedded as strings (src/params/embed.cmake): the parameter file, parsed by
+# defaultParams(), and the walk variants, parsed by getVariants()
+function(cpgwalk_embed file name header)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/generated/cpgwalk/${header}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_SOURCE_DIR}/${file} -DSOURCE=${file} -DNAME=${name}
+            -DOUTPUT=${CMAKE_BINARY_DIR}/generated/cpgwalk/${header}
+            -P ${CMAKE_SOURCE_DIR}/src/params/embed.cmake
+    DEPENDS ${CMAKE_SOURCE_DIR}/${file} ${CMAKE_SOURCE_DIR}/src/params/embed.cmake
+            ${CMAKE_SOURCE_DIR}/src/write_if_changed.cmake)
+  set(CPGWALK_EMBEDDED ${CPGWALK_EMBEDDED} ${CMAKE_BINARY_DIR}/generated/cpgwalk/${header}
+      PARENT_SCOPE)
+endfunction()
+cpgwalk_embed(data/params/paper.toml kPaperTomlText paper_toml.hpp)
+cpgwalk_embed(data/params/variants.toml kVariantsTomlText variants_toml.hpp)
 
 file(GLOB CPGWALK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
 list(FILTER CPGWALK_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(cpgwalk_core STATIC ${CPGWALK_CORE_SOURCES} ${CPGWALK_PAPER_TOML_HEADER})
+add_library(cpgwalk_core STATIC ${CPGWALK_CORE_SOURCES} ${CPGWALK_EMBEDDED})
 add_dependencies(cpgwalk_core cpgwalk_version)
 target_include_directories(cpgwalk_core PUBLIC ${CMAKE_SOURCE_DIR}/src
                                               ${CMAKE_BINARY_DIR}/generated)

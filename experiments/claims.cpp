@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
              "\n\n| variant | overrides | outcome | distance | speed | walks | max abs hip | max "
              "knee | time at the limits | bears on |\n| --- | --- | --- | --- | --- | --- | --- "
              "| --- | --- | --- |\n";
-        for (const auto& v : kVariants) {
+        for (const auto& v : getVariants()) {
           const auto it = ctx.variants.find(v.name);
           if (it == ctx.variants.end()) throw ClaimError("no variant " + v.name);
           const WalkOutcome& o = it->second;

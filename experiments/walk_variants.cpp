@@ -21,54 +21,55 @@
 
 #include <fmt/format.h>
 
-
+#include "app/parallel.hpp"
 #include "gait/cadence.hpp"
 #include "gait/criteria.hpp"
 #include "gait/gait.hpp"
-#include "app/parallel.hpp"
 #include "harness.hpp"
 #include "io/walk_log.hpp"
 #include "report/limit_use.hpp"
 #include "report/log_access.hpp"
 #include "report/outcomes.hpp"
-#include "sim/walker.hpp"
 #include "report/variants.hpp"
+#include "sim/walker.hpp"
 
 using namespace cpgwalk;
 
 namespace {
 
-// the panels of the figure: a title and the variants it shows (names of kVariants)
+// the panels of the figure: a title and the variants it shows (names of getVariants())
 struct Panel {
   const char* title;
   std::vector<std::string> variants;
 };
-const std::vector<Panel> kPanels = {
-    {"readings of the paper (paper/ambiguities.md)",
-     {"literal-scale", "literal-scale-no-feedback", "time-constants-swapped", "adaptation-by-u",
-      "eq7-as-printed", "posture-on-roll"}},
-    {"joint limits (A9, C9)",
-     {"limits-reference-only", "limits-stops-only", "no-joint-limits", "paper-limits-off",
-      "no-knee-stop"}},
-    {"where the paper's limits engage, with and without them (C9)", [] {
-       std::vector<std::string> v;  // the C9 pairs other than the reference's
-       for (const auto& pair : kLimitPairs)
-         if (std::string(pair.with) != "paper-toml") v.insert(v.end(), {pair.with, pair.without});
-       return v;
-     }()},
-    {"ablations (C6, C8, C11)",
-     {"no-feedback", "no-ankle-controller", "no-cross-inhibition", "no-lateral-pd"}},
-    {"friction (A11, A12)",
-     {"friction-0.6", "friction-1.5", "friction-2", "friction-3", "friction-regularised"}},
-    {"readings of issue 8 (A13-A16)",
-     {"gains-as-printed", "trunk-inertia-box", "standing-straight", "one-output-scale"}},
-};
+// (built at run time: a bad data/params/variants.toml is a one-line error, not a crash)
+std::vector<Panel> makePanels() {
+  return {
+      {"readings of the paper (paper/ambiguities.md)",
+       {"literal-scale", "literal-scale-no-feedback", "time-constants-swapped", "adaptation-by-u",
+        "eq7-as-printed", "posture-on-roll"}},
+      {"joint limits (A9, C9)",
+       {"limits-reference-only", "limits-stops-only", "no-joint-limits", "paper-limits-off",
+        "no-knee-stop"}},
+      {"where the paper's limits engage, with and without them (C9)",
+       [] {
+         std::vector<std::string> v;  // the C9 pairs other than the reference's
+         for (const auto& pair : getLimitPairs())
+           if (pair.with != "paper-toml") v.insert(v.end(), {pair.with, pair.without});
+         return v;
+       }()},
+      {"ablations (C6, C8, C11)",
+       {"no-feedback", "no-ankle-controller", "no-cross-inhibition", "no-lateral-pd"}},
+      {"friction (A11, A12)",
+       {"friction-0.6", "friction-1.5", "friction-2", "friction-3", "friction-regularised"}},
+      {"readings of issue 8 (A13-A16)",
+       {"gains-as-printed", "trunk-inertia-box", "standing-straight", "one-output-scale"}},
+  };
+}
 const std::string kReference = "paper-toml";
 
 size_t variantIndex(const std::string& name) {
-  for (size_t i = 0; i < kVariants.size(); ++i)
-    if (kVariants[i].name == name) return i;
-  throw std::logic_error("walk_variants: no variant " + name);
+  return size_t(&getVariant(name) - getVariants().data());
 }
 
 }  // namespace
@@ -88,14 +89,16 @@ int main(int argc, char** argv) {
       },
       [&](Experiment& e) {
         if (e.quick) duration = 1.0;
+        const auto& variants = getVariants();
+        const std::vector<Panel> panels = makePanels();
         std::vector<Params> params;
-        for (const auto& v : kVariants) {
+        for (const auto& v : variants) {
           Params p = e.params;
           applyOverrides(p, v.sets);
           params.push_back(p);
         }
-        std::vector<WalkResult> results(kVariants.size());
-        runParallel(kVariants.size(), threads, [&](size_t i) {
+        std::vector<WalkResult> results(variants.size());
+        runParallel(variants.size(), threads, [&](size_t i) {
           Walker w(params[i]);
           WalkOptions o(params[i]);
           o.duration = duration;
@@ -105,10 +108,10 @@ int main(int argc, char** argv) {
 
         std::vector<WalkOutcome> outcomes;
         std::vector<std::string> files;
-        for (size_t i = 0; i < kVariants.size(); ++i) {
+        for (size_t i = 0; i < variants.size(); ++i) {
           const auto& r = results[i];
           const auto& g = r.gait;
-          const auto& v = kVariants[i];
+          const auto& v = variants[i];
           WalkOutcome o{v.name,   v.label, v.sets, v.about, outcomeName(r.outcome),
                         r.reason, r.t_end, false,  {}};
           // at a robustness friction by the robustness criteria (issue 8)
@@ -119,21 +122,22 @@ int main(int argc, char** argv) {
           // the limits measured against the parameter file's (the paper's 30/50 deg)
           const DataTable log = DataTable::parse(r.log.str(), v.name);
           const LimitUse lu = calcLimitUse(log, e.params.limits, params[i].torque.output_scale);
-          o.measures = {{"distance_m", g.distance_m},
-                        {"speed_mps", g.speed_mps},
-                        {"flight_fraction", g.flight_fraction},
-                        {"steps", double(g.steps)},
-                        {"stride_period_s", g.stride_period_s},
-                        {"hip_period_s", calcRhythmPeriod(getLogColumn(log, walklog::time()),
-                                                          getLogColumn(log, walklog::thetaHat(kLeftHip)))},
-                        {"entrainment_step", g.entrainment_step > 0 ? g.entrainment_step : NAN},
-                        {"lateral_drift_m", g.lateral_drift_m},
-                        {"max_abs_trunk_roll_deg", g.max_abs_roll_rad * 180 / M_PI},
-                        {"max_abs_hip_pitch_deg", lu.max_abs_hip_deg},
-                        {"max_knee_deg", lu.max_knee_deg},
-                        {"min_knee_deg", lu.min_knee_deg},
-                        {"t_at_paper_limits_s", lu.t_at_limit_s},
-                        {"t_past_knee_stop_s", lu.t_knee_stop_s}};
+          o.measures = {
+              {"distance_m", g.distance_m},
+              {"speed_mps", g.speed_mps},
+              {"flight_fraction", g.flight_fraction},
+              {"steps", double(g.steps)},
+              {"stride_period_s", g.stride_period_s},
+              {"hip_period_s", calcRhythmPeriod(getLogColumn(log, walklog::time()),
+                                                getLogColumn(log, walklog::thetaHat(kLeftHip)))},
+              {"entrainment_step", g.entrainment_step > 0 ? g.entrainment_step : NAN},
+              {"lateral_drift_m", g.lateral_drift_m},
+              {"max_abs_trunk_roll_deg", g.max_abs_roll_rad * 180 / M_PI},
+              {"max_abs_hip_pitch_deg", lu.max_abs_hip_deg},
+              {"max_knee_deg", lu.max_knee_deg},
+              {"min_knee_deg", lu.min_knee_deg},
+              {"t_at_paper_limits_s", lu.t_at_limit_s},
+              {"t_past_knee_stop_s", lu.t_knee_stop_s}};
           outcomes.push_back(o);
           e.say(
               fmt::format("{:>30}: {}, {:.2f} m, {:.3f} m/s, {} steps, max |hip| {:.1f} deg, "
@@ -145,7 +149,7 @@ int main(int argc, char** argv) {
             const auto& s = r.samples[k];
             trace.addRow({s.t, s.x, s.z, s.pitch, s.roll});
           }
-          const std::string file = "walk-variant-" + kVariants[i].name + ".csv";
+          const std::string file = "walk-variant-" + variants[i].name + ".csv";
           e.writeTable(file, trace, params[i]);
           files.push_back(file);
         }
@@ -160,19 +164,19 @@ int main(int argc, char** argv) {
             "({} s from standing; x: fell, +: diverged)'\nset key top left font ',8' "
             "noenhanced\nset xrange [0:{}]\nset xlabel 'time t [s]'\nset ylabel 'trunk "
             "forward position x [m]'\n",
-            (kPanels.size() + 1) / 2, duration, duration);
+            (panels.size() + 1) / 2, duration, duration);
         int label = 1;
-        for (const auto& panel : kPanels) {
+        for (const auto& panel : panels) {
           std::string marks, plots = fmt::format(
                                  "{} using \"t\":\"trunk_x\" with lines ls 7 lw 2 title "
                                  "{}",
                                  gpQuote(e.dataPath(files[variantIndex(kReference)])),
-                                 gpQuote(kVariants[variantIndex(kReference)].label));
+                                 gpQuote(variants[variantIndex(kReference)].label));
           int style = 1;
           for (const auto& name : panel.variants) {
             const size_t i = variantIndex(name);
             const auto& r = results[i];
-            std::string title = kVariants[i].label;
+            std::string title = variants[i].label;
             if (r.outcome != Outcome::kCompleted) {
               const bool fell = r.outcome == Outcome::kFell;
               title += fmt::format(": {} at {:.2f} s", fell ? "fell" : "diverged", r.t_end);
@@ -188,6 +192,6 @@ int main(int argc, char** argv) {
                                 marks, plots);
         }
         script += "unset multiplot\n";
-        e.render({"walk-variants", script, 12.0, 4.0 * double((kPanels.size() + 1) / 2)});
+        e.render({"walk-variants", script, 12.0, 4.0 * double((panels.size() + 1) / 2)});
       });
 }

@@ -1,13 +1,15 @@
 // The claim checks: each verdict branch on a synthetic context, each check shown able to fail,
 // and the claims judged (not aborted) on walks that fall or go backwards.
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "control/controllers.hpp"
 #include "gait/cadence.hpp"
 #include "report/claims.hpp"
-#include "report/variants.hpp"
 #include "report/limit_use.hpp"
+#include "report/variants.hpp"
 #include "sim/fall.hpp"
 #include "sim/walker.hpp"
 
@@ -528,9 +530,8 @@ TEST_CASE("every robustness friction other than the file's has its walk variant"
   const auto names = getFrictionVariants();
   CHECK(names.size() == 3);  // mu = 0.6, 1.5, 2 of criteria.robust_mu_* (1 is the file's)
   for (const std::string& name : names) {
-    const auto v = std::find_if(kVariants.begin(), kVariants.end(),
-                                [&](const Variant& x) { return x.name == name; });
-    REQUIRE(v != kVariants.end());
+    const Variant* v = nullptr;
+    REQUIRE_NOTHROW(v = &getVariant(name));
     Params p = defaultParams();
     applyOverrides(p, v->sets);
     CHECK(fmt::format("friction-{:g}", p.ground.mu) == name);  // it sets that friction only

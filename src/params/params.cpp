@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "cpgwalk/paper_toml.hpp"
+#include "params/toml_text.hpp"
 
 namespace cpgwalk {
 namespace {
@@ -281,15 +282,6 @@ void validateRelations(const Params& p) {
                     p.init.knee / kDeg, p.limits.knee / kDeg));
 }
 
-toml::table parseToml(const std::string& text, const std::string& source) {
-  try {
-    return toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw ParamError(fmt::format("{}:{}:{}: TOML syntax error: {}", source, e.source().begin.line,
-                                 e.source().begin.column, std::string(e.description())));
-  }
-}
-
 }  // namespace
 
 Params::Params()
@@ -329,7 +321,7 @@ void Params::validate() const {
 }
 
 Params parseParamText(const std::string& text, const std::string& source, const Params* base) {
-  const toml::table doc = parseToml(text, source);
+  const toml::table doc = parseTomlText(text, source);
   Params p = base ? *base : Params();
   std::set<std::string> given;
   for (auto&& [section, node] : doc) {

@@ -8,12 +8,12 @@
 
 #include "control/controllers.hpp"
 #include "cpg/analysis.hpp"
-#include "gait/criteria.hpp"
 #include "cpg/network.hpp"
 #include "gait/cadence.hpp"
+#include "gait/criteria.hpp"
 #include "io/output.hpp"
-#include "report/limit_use.hpp"
 #include "io/walk_log.hpp"
+#include "report/limit_use.hpp"
 #include "report/log_access.hpp"
 #include "report/variants.hpp"
 
@@ -35,7 +35,6 @@ constexpr double kStart = 1e-9;          // C7: at the origin
 constexpr double kCycleMismatch = 0.02;  // C7: last cycle against the one before
 constexpr double kLongerUp = 1.25;       // C9: limits prolong standing by this factor
 constexpr double kRollFactor = 2.0;      // C11: without the lateral PD it rolls this much more
-
 
 std::string num(double x, const char* f = "{:.3f}") {
   return std::isfinite(x) ? fmt::format(fmt::runtime(f), x) : std::string("n/a");
@@ -101,8 +100,8 @@ const std::vector<ClaimText>& getClaimTexts() {
              "completes but misses a criterion or a friction",
              w.min_speed_mps, 100 * w.max_flight_fraction, 100 * w.max_drift_ratio,
              w.max_roll * 180 / M_PI, w.min_stances, 100 * w.max_slide_ratio,
-             1000 * w.min_clearance_m,
-             joined(getFrictionVariants(), ", "), 100 * w.robust_slide_ratio);
+             1000 * w.min_clearance_m, joined(getFrictionVariants(), ", "),
+             100 * w.robust_slide_ratio);
        }()},
       {"C2", "Sec. IV",
        "The first steps are awkward; the CPG entrains with the robot within about three steps, "
@@ -271,7 +270,8 @@ Claim checkC1(const ClaimContext& ctx) {
   const GaitSummary& g = ctx.gait;
   const WalkVerdict& v = ctx.criteria;
   const double drift = g.distance_m > 0 ? g.lateral_drift_m / g.distance_m : NAN;
-  const double hip_period = calcRhythmPeriod(column(ctx, walklog::time()), column(ctx, walklog::thetaHat(kLeftHip)));
+  const double hip_period =
+      calcRhythmPeriod(column(ctx, walklog::time()), column(ctx, walklog::thetaHat(kLeftHip)));
   c.measured = fmt::format(
       "{}; {} m at {} m/s, flight {}, drift {} of the distance, max roll {} deg, swing {} / {}; "
       "the feet slide {} m (weight-weighted); stride period {} s, hip rhythm {} s",
@@ -308,17 +308,17 @@ Claim checkC1(const ClaimContext& ctx) {
       num(ff.duty_factor, "{:.2f}"),
       frictions.empty() ? "walks as " + joined(getFrictionVariants(), ", ") + " too"
                         : joined(frictions, "; "));
-  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
-           {"max_contacts_per_stance", ff.max_contacts},
-           {"in_stance_hops", ff.hops},
-           {"scuffs", ff.scuffs},
-           {"slide_p90_m", ff.slide_p90},
-           {"stride_length_m", ff.stride_length},
-           {"clearance_p10_m", ff.clearance_p10},
-           {"duty_factor", ff.duty_factor}})
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, double>>{{"max_contacts_per_stance", ff.max_contacts},
+                                                   {"in_stance_hops", ff.hops},
+                                                   {"scuffs", ff.scuffs},
+                                                   {"slide_p90_m", ff.slide_p90},
+                                                   {"stride_length_m", ff.stride_length},
+                                                   {"clearance_p10_m", ff.clearance_p10},
+                                                   {"duty_factor", ff.duty_factor}})
     c.numbers.push_back({name, value});
   const bool robust = frictions.empty();
-  c.verdict = v.walks() && robust  ? Verdict::kReproduced
+  c.verdict = v.walks() && robust    ? Verdict::kReproduced
               : ctx.main.completed() ? Verdict::kPartly
                                      : Verdict::kNotReproduced;
   c.why = v.walks() && robust
@@ -371,7 +371,8 @@ Claim checkC2(const ClaimContext& ctx) {
 Claim checkC3(const ClaimContext& ctx) {
   Claim c = makeClaim("C3", ctx);
   c.thresholds = {{"jerky", kJerky}, {"steady", kSteady}, {"min_cycles", kMinCycles}};
-  const auto per = cyclePeriods(column(ctx, walklog::time()), column(ctx, walklog::thetaHat(kLeftHip)));
+  const auto per =
+      cyclePeriods(column(ctx, walklog::time()), column(ctx, walklog::thetaHat(kLeftHip)));
   const auto& alone = ctx.cpg_alone.periods;
   if (per.size() < size_t(kMinCycles) || alone.size() < 3) {
     c.measured = fmt::format("{} NO cycles in the main walk ({}), fewer than {}", per.size(),
@@ -581,13 +582,12 @@ Claim checkC8(const ClaimContext& ctx) {
   return c;
 }
 
-
 Claim checkC9(const ClaimContext& ctx) {
   Claim c = makeClaim("C9", ctx);
   c.thresholds = {{"longer_up_factor", kLongerUp}};
   std::vector<std::string> parts;
   int engaged = 0, kept = 0, helped = 0, harmed = 0;
-  for (const auto& pr : kLimitPairs) {
+  for (const auto& pr : getLimitPairs()) {
     const WalkOutcome &a = variant(ctx, pr.with), &b = variant(ctx, pr.without);
     const double t_lim = measure(a, "t_at_paper_limits_s");
     const bool eng = t_lim > 0;
@@ -603,9 +603,9 @@ Claim checkC9(const ClaimContext& ctx) {
         "them: {} (max |hip| {:.1f} deg)",
         pr.with, outcomeText(a), measure(a, "max_abs_hip_pitch_deg"), measure(a, "max_knee_deg"),
         t_lim, outcomeText(b), measure(b, "max_abs_hip_pitch_deg")));
-    c.numbers.push_back({std::string(pr.with) + ".t_at_limits_s", t_lim});
-    c.numbers.push_back({std::string(pr.with) + ".t_end_s", a.t_end});
-    c.numbers.push_back({std::string(pr.without) + ".t_end_s", b.t_end});
+    c.numbers.push_back({pr.with + ".t_at_limits_s", t_lim});
+    c.numbers.push_back({pr.with + ".t_end_s", a.t_end});
+    c.numbers.push_back({pr.without + ".t_end_s", b.t_end});
   }
   const WalkOutcome &stop = variant(ctx, "no-knee-stop"), &none = variant(ctx, "no-joint-limits");
   parts.push_back("without the knee stop alone: " + outcomeText(stop) +
@@ -621,7 +621,7 @@ Claim checkC9(const ClaimContext& ctx) {
   c.why = fmt::format(
       "The paper's limits engage in {} of {} pairs; they keep the robot up in {}, only delay its "
       "fall in {} and hasten it in {}. Without cpgwalk's knee stop alone the robot {}.",
-      engaged, std::size(kLimitPairs), kept, helped, harmed, calcOutcomeText(stop));
+      engaged, getLimitPairs().size(), kept, helped, harmed, calcOutcomeText(stop));
   return c;
 }
 
@@ -755,7 +755,7 @@ std::vector<std::string> calcReadings(const Params& p) {
   if (p.ground.friction == FrictionModel::kSpring) r.push_back("A12");  // Sec. IV: no friction
   if (p.torque.gain_scale != 1.0) r.push_back("A13");                   // Sec. III-B's gains
   if (p.init.hip_pitch != 0.0 || p.init.knee != 0.0 || p.init.ankle_pitch != 0.0)
-    r.push_back("A15");  // Sec. IV: "upright"
+    r.push_back("A15");                                      // Sec. IV: "upright"
   if (p.torque.knee_scale_ratio != 1.0) r.push_back("A16");  // eqs. 8-9: one scale
   return r;
 }
@@ -828,11 +828,11 @@ void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims) {
     }
   for (size_t i = 0; i < claims.size(); ++i)
     claims[i].robustness = claims[i].verdict == Verdict::kReported ? "no verdict to move"
-                           : flips[i].empty()
-                               ? fmt::format("holds across {:+g}..{:+g} % of every analysis "
-                                             "threshold",
-                                             -100 * kRobustSteps[3], 100 * kRobustSteps[3])
-                               : "flips: " + joined(flips[i], "; ");
+                           : flips[i].empty()                      ? fmt::format(
+                                                                         "holds across {:+g}..{:+g} % of every analysis "
+                                                                                              "threshold",
+                                                                         -100 * kRobustSteps[3], 100 * kRobustSteps[3])
+                                              : "flips: " + joined(flips[i], "; ");
 }
 
 std::vector<std::map<std::string, double>> readRows(const std::string& path) {
