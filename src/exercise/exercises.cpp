@@ -21,22 +21,34 @@ constexpr double kCpgSeconds = 20.0;
 // every walking exercise walks 20 s (as `cpgwalk walk --duration 20`)
 constexpr double kWalkSeconds = 20.0;
 
-const char* const kPeriodTol = "periods from zero crossings over 10 s: 2 %";
-const char* const kSpeedTol = "speed read from the walk's line (3 digits) and rounding: 0.02 m/s";
-const char* const kRatioTol = "a ratio of two measured periods: 0.03";
-const char* const kFormulaTol = "a formula: 0.01";
-const char* const kEndTol = "read from the walk's line: 0.05 s";
-const char* const kSummaryTol = "read from the summary: 5 %";
-const char* const kLagTol = "lags from zero crossings: 0.02 cycles";
-
-ExerciseAnswer answer(std::string key, std::string what, double ref, double tol,
-                      std::string reason) {
-  return {std::move(key), std::move(what), ref, tol, std::move(reason)};
+// how far an answer may be off, and why: a fraction of the reference or an absolute amount
+struct Tolerance {
+  double amount;  // a fraction of |reference| if relative, else in the answer's unit
+  bool relative;
+  const char* reason;
+};
+constexpr Tolerance relative(double fraction, const char* reason) {
+  return {fraction, true, reason};
+}
+constexpr Tolerance absolute(double amount, const char* reason) {
+  return {amount, false, reason};
 }
 
-// a relative tolerance as an absolute one
-double rel(double ref, double fraction) {
-  return std::fabs(ref) * fraction;
+constexpr Tolerance kPeriodTol = relative(0.02, "periods from zero crossings over 10 s: 2 %");
+constexpr Tolerance kSpeedTol =
+    absolute(0.02, "speed read from the walk's line (3 digits) and rounding: 0.02 m/s");
+constexpr Tolerance kRatioTol = absolute(0.03, "a ratio of two measured periods: 0.03");
+constexpr Tolerance kFormulaTol = absolute(0.01, "a formula: 0.01");
+constexpr Tolerance kEndTol = absolute(0.05, "read from the walk's line: 0.05 s");
+constexpr Tolerance kSummaryTol = relative(0.05, "read from the summary: 5 %");
+constexpr Tolerance kLagTol = absolute(0.02, "lags from zero crossings: 0.02 cycles");
+constexpr Tolerance kJointTol = relative(0.03, "read from `cpgwalk joint`: 3 %");
+constexpr Tolerance kWeightTol = absolute(0.1, "found by trying weights in steps of 0.1: 0.1");
+constexpr Tolerance kLineEndTol = absolute(0.005, "read from the walk's line: 5 ms");
+
+ExerciseAnswer answer(std::string key, std::string what, double ref, const Tolerance& tol) {
+  const double range = tol.relative ? std::fabs(ref) * tol.amount : tol.amount;
+  return {std::move(key), std::move(what), ref, range, tol.reason};
 }
 
 Params with(const Params& p, const std::vector<std::string>& sets) {
@@ -94,16 +106,16 @@ Exercise oneOscillator(const Params& p) {
   const auto& m = base.matsuoka;
   e.answers = {
       answer("period_s", "simulated period of one NO with the parameter file [s]",
-             base.stats.period, rel(base.stats.period, 0.02), kPeriodTol),
+             base.stats.period, kPeriodTol),
       answer("matsuoka_period_s", "Matsuoka's predicted period 2 pi / omega [s]", m.period,
-             rel(m.period, 0.01), "a formula: 1 %"),
+             relative(0.01, "a formula: 1 %")),
       answer("period_half_tau_s", "simulated period with tau and tau' both halved [s]",
-             f.stats.period, rel(f.stats.period, 0.02), kPeriodTol),
+             f.stats.period, kPeriodTol),
       answer("amplitude_ratio_double_u0", "amplitude with 2 u0 over amplitude with u0 [-]", ratio,
-             0.02, "the ratio is exact (eqs. 1-3 are homogeneous); 0.02 for reading"),
-      answer("w_ef_min", "smallest w_ef that oscillates, 1 + tau/tau' [-]", m.region.w_ef_min, 0.01,
+             absolute(0.02, "the ratio is exact (eqs. 1-3 are homogeneous); 0.02 for reading")),
+      answer("w_ef_min", "smallest w_ef that oscillates, 1 + tau/tau' [-]", m.region.w_ef_min,
              kFormulaTol),
-      answer("w_ef_max", "largest w_ef that oscillates, 1 + beta [-]", m.region.w_ef_max, 0.01,
+      answer("w_ef_max", "largest w_ef that oscillates, 1 + beta [-]", m.region.w_ef_max,
              kFormulaTol),
   };
   e.solution = fmt::format(
@@ -144,13 +156,12 @@ Exercise twoOscillators(const Params& p) {
   }
   e.answers = {
       answer("lag_cycles", "lag of the right hip NO behind the left, w_lr = w_rl = 1 [cycles]",
-             pair.lag[kRightHip], 0.02, kLagTol),
-      answer("period_pair_s", "period of the pair with w_lr = w_rl = 1 [s]", period,
-             rel(period, 0.02), kPeriodTol),
+             pair.lag[kRightHip], kLagTol),
+      answer("period_pair_s", "period of the pair with w_lr = w_rl = 1 [s]", period, kPeriodTol),
       answer("period_ratio_pair_single", "that period over one NO's simulated period [-]",
-             period / single, 0.03, kRatioTol),
-      answer("w_max", "largest w_lr = w_rl at which both hip NOs still oscillate [-]", lo, 0.1,
-             "found by trying weights in steps of 0.1: 0.1"),
+             period / single, kRatioTol),
+      answer("w_max", "largest w_lr = w_rl at which both hip NOs still oscillate [-]", lo,
+             kWeightTol),
   };
   e.solution = fmt::format(
       "With the knees uncoupled and w_lr = w_rl = 1 the two hip NOs lock in antiphase (lag "
@@ -169,15 +180,15 @@ Exercise network(const Params& p) {
   const auto s = calcCpgSummary(p.cpg, kCpgSeconds, p.sim.cpg_dt);
   const double period = s.osc[kLeftHip].period, single = s.single.stats.period;
   e.answers = {
-      answer("period_s", "network period [s]", period, rel(period, 0.02), kPeriodTol),
+      answer("period_s", "network period [s]", period, kPeriodTol),
       answer("lag_lk", "lag of the left knee NO behind the left hip NO [cycles]", s.lag[kLeftKnee],
-             0.02, kLagTol),
+             kLagTol),
       answer("lag_rh", "lag of the right hip NO behind the left hip NO [cycles]", s.lag[kRightHip],
-             0.02, kLagTol),
+             kLagTol),
       answer("lag_rk", "lag of the right knee NO behind the left hip NO [cycles]",
-             s.lag[kRightKnee], 0.02, kLagTol),
+             s.lag[kRightKnee], kLagTol),
       answer("period_ratio_network_single", "network period over one NO's simulated period [-]",
-             period / single, 0.03, kRatioTol),
+             period / single, kRatioTol),
   };
   e.solution = fmt::format(
       "`cpgwalk cpg --summary --duration 20`: all four NOs oscillate at {:.4f} s; the right "
@@ -201,16 +212,17 @@ Exercise singleJoint(const Params& p) {
   const auto tr = calcSineTracking(inertia, kp, kd, ts, cpg_period);
   e.answers = {
       answer("inertia_kg_m2", "the thigh's inertia about the hip, Iyy + m (l/2)^2 [kg m^2]",
-             inertia, rel(inertia, 0.02), "arithmetic: 2 %"),
+             inertia, relative(0.02, "arithmetic: 2 %")),
       answer("ts_max_estimate_ms", "the estimate 2 I / kd of the largest stable Ts [ms]",
-             2e3 * inertia / kd, rel(2e3 * inertia / kd, 0.03), "arithmetic: 3 %"),
+             2e3 * inertia / kd, relative(0.03, "arithmetic: 3 %")),
       answer("ts_max_ms", "the largest stable Ts of the sample-and-hold loop [ms]", 1e3 * ts_max,
-             rel(1e3 * ts_max, 0.03), "read from `cpgwalk joint`: 3 %"),
+             kJointTol),
       answer("kd_max", "the largest stable kd at the parameter file's Ts [N m s/rad]", kd_max,
-             rel(kd_max, 0.03), "read from `cpgwalk joint`: 3 %"),
+             kJointTol),
       answer("tracking_lag_ms", "lag of the joint behind a sine at the CPG period [ms]",
-             1e3 * tr.lag_s, std::max(1.0, rel(1e3 * tr.lag_s, 0.1)),
-             "lag from crossings: 10 % (at least 1 ms)"),
+             1e3 * tr.lag_s,
+             absolute(std::max(1.0, std::fabs(1e3 * tr.lag_s) * 0.1),
+                      "lag from crossings: 10 % (at least 1 ms)")),
   };
   e.solution = fmt::format(
       "The thigh about the hip: I = {:.3g} + {:.3g} x ({:.3g}/2)^2 = {:.4g} kg m^2. Held "
@@ -239,16 +251,16 @@ Exercise feedback(const Params& p) {
   const auto& g = base.result.gait;
   e.answers = {
       answer("cpg_period_s", "period of the CPG alone (`cpgwalk cpg --summary`) [s]", cpg_period,
-             rel(cpg_period, 0.02), kPeriodTol),
+             kPeriodTol),
       answer("hip_period_s", "period of the left hip angle in the walk [s]", base.hipPeriod(),
-             rel(base.hipPeriod(), 0.02), kPeriodTol),
+             kPeriodTol),
       answer("hip_period_no_feedback_s", "period of the left hip angle without feedback [s]",
-             none.hipPeriod(), rel(none.hipPeriod(), 0.02), kPeriodTol),
-      answer("speed_mps", "speed of the walk [m/s]", g.speed_mps, 0.02, kSpeedTol),
+             none.hipPeriod(), kPeriodTol),
+      answer("speed_mps", "speed of the walk [m/s]", g.speed_mps, kSpeedTol),
       answer("speed_no_feedback_mps", "speed without feedback [m/s]", none.result.gait.speed_mps,
-             0.02, kSpeedTol),
+             kSpeedTol),
       answer("speed_half_gain_mps", "speed with both gains halved [m/s]",
-             weak.result.gait.speed_mps, 0.02, kSpeedTol),
+             weak.result.gait.speed_mps, kSpeedTol),
   };
   e.solution = fmt::format(
       "The CPG alone oscillates at {:.4f} s. In the walk the hips swing at {:.4f} s (stride "
@@ -276,12 +288,12 @@ Exercise ankle(const Params& p) {
   const auto &g = base.result.gait, &h = none.result.gait;
   e.answers = {
       answer("max_pitch_deg", "largest trunk pitch of the walk [deg]", deg(g.max_abs_pitch_rad),
-             rel(deg(g.max_abs_pitch_rad), 0.05), kSummaryTol),
+             kSummaryTol),
       answer("max_pitch_no_ankle_deg", "largest trunk pitch without the ankle controller [deg]",
-             deg(h.max_abs_pitch_rad), rel(deg(h.max_abs_pitch_rad), 0.05), kSummaryTol),
+             deg(h.max_abs_pitch_rad), kSummaryTol),
       answer("t_end_no_ankle_s", "how long the walk without the ankle controller lasts [s]",
-             none.result.t_end, 0.05, kEndTol),
-      answer("speed_no_ankle_mps", "speed without the ankle controller [m/s]", h.speed_mps, 0.02,
+             none.result.t_end, kEndTol),
+      answer("speed_no_ankle_mps", "speed without the ankle controller [m/s]", h.speed_mps,
              kSpeedTol),
   };
   e.solution = fmt::format(
@@ -301,14 +313,11 @@ Exercise friction(const Params& p) {
              high = walk(p, {"ground.mu=3"}, kWalkSeconds);
   e.answers = {
       answer("slip_m", "weight-weighted slip of the feet in the walk [m]",
-             base.result.gait.slip_distance_m, rel(base.result.gait.slip_distance_m, 0.05),
-             kSummaryTol),
+             base.result.gait.slip_distance_m, kSummaryTol),
       answer("slip_mu_1_5_m", "the same with mu = 1.5 [m]", mid.result.gait.slip_distance_m,
-             rel(mid.result.gait.slip_distance_m, 0.05), kSummaryTol),
-      answer("speed_mu_1_5_mps", "speed with mu = 1.5 [m/s]", mid.result.gait.speed_mps, 0.02,
-             kSpeedTol),
-      answer("t_end_mu_3_s", "how long the walk lasts with mu = 3 [s]", high.result.t_end, 0.05,
-             kEndTol),
+             kSummaryTol),
+      answer("speed_mu_1_5_mps", "speed with mu = 1.5 [m/s]", mid.result.gait.speed_mps, kSpeedTol),
+      answer("t_end_mu_3_s", "how long the walk lasts with mu = 3 [s]", high.result.t_end, kEndTol),
   };
   e.solution = fmt::format(
       "mu = {}: {}, slip {:.3f} m. mu = 1.5: {}, slip {:.3f} m. mu = 3: {}. The gait was "
@@ -346,13 +355,13 @@ Exercise sampleTime(const Params& p) {
       1e3 * calcMaxStableTs(calcThighInertia(p.body), p.torque.kp_h, p.torque.kd_h);
   e.answers = {
       answer("ts_bound_ms", "the sample time at which the walk starts to diverge [ms]", bound,
-             0.5 * (first_bad - last_ok) + 0.05,
-             "between the last Ts that walks and the first that diverges"),
-      answer("t_end_ts_2ms_s", "when the walk with Ts = 2 ms diverges [s]", t_end_2ms, 0.005,
-             "read from the walk's line: 5 ms"),
+             absolute(0.5 * (first_bad - last_ok) + 0.05,
+                      "between the last Ts that walks and the first that diverges")),
+      answer("t_end_ts_2ms_s", "when the walk with Ts = 2 ms diverges [s]", t_end_2ms, kLineEndTol),
   };
   e.solution = fmt::format(
-      "Walks of 5 s with `--set sim.ts=T --set sim.cpg_dt=T --set sim.log_every=10T`:\n\n{}\nThe loop diverges "
+      "Walks of 5 s with `--set sim.ts=T --set sim.cpg_dt=T --set sim.log_every=10T`:\n\n{}\nThe "
+      "loop diverges "
       "between {} and {} ms (look at the stride and speed just below it: the gait breaks down "
       "before the loop diverges). The single-joint bound of exercise 4 (the thigh alone) is "
       "{:.3f} ms: the same order, lower in the robot because a joint's inertia is smaller "
@@ -371,13 +380,13 @@ Exercise trunkInertia(const Params& p) {
   const auto &gs = small.result.gait, &gl = large.result.gait;
   e.answers = {
       answer("speed_small_iyy_mps", "speed with the trunk's Iyy divided by 5 [m/s]", gs.speed_mps,
-             0.02, kSpeedTol),
+             kSpeedTol),
       answer("speed_large_iyy_mps", "speed with the trunk's Iyy multiplied by 5 [m/s]",
-             gl.speed_mps, 0.02, kSpeedTol),
+             gl.speed_mps, kSpeedTol),
       answer("max_pitch_small_iyy_deg", "largest trunk pitch with Iyy / 5 [deg]",
-             deg(gs.max_abs_pitch_rad), rel(deg(gs.max_abs_pitch_rad), 0.05), kSummaryTol),
+             deg(gs.max_abs_pitch_rad), kSummaryTol),
       answer("max_pitch_large_iyy_deg", "largest trunk pitch with 5 Iyy [deg]",
-             deg(gl.max_abs_pitch_rad), rel(deg(gl.max_abs_pitch_rad), 0.05), kSummaryTol),
+             deg(gl.max_abs_pitch_rad), kSummaryTol),
   };
   e.solution = fmt::format(
       "Table I gives the trunk Iyy = {} kg m^2 for a 1 kg, 0.12 m trunk: a uniform rod would "
