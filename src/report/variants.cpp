@@ -4,8 +4,10 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "cpgwalk/variants_toml.hpp"
 #include "params/params.hpp"
@@ -107,9 +109,8 @@ VariantList parseVariantText(const std::string& text, const std::string& source)
   for (auto&& [k, v] : doc)
     if (k != "variant" && k != "limit_pair")
       throw ParamError(
-          fmt::format("{}: {} = {}: unknown key (allowed: [[variant]] and "
-                      "[[limit_pair]] tables)",
-                      source, k.str(), nodeText(v)));
+          fmt::format("{}: {} = {}: unknown key (allowed: [[variant]], [[limit_pair]])", source,
+                      k.str(), nodeText(v)));
   VariantList list;
   std::set<std::string> names;
   const Params base = defaultParams();
