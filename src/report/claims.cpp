@@ -587,7 +587,7 @@ Claim checkC9(const ClaimContext& ctx) {
   c.thresholds = {{"longer_up_factor", kLongerUp}};
   std::vector<std::string> parts;
   int engaged = 0, kept = 0, helped = 0, harmed = 0;
-  for (const auto& pr : kLimitPairs) {
+  for (const auto& pr : getLimitPairs()) {
     const WalkOutcome &a = variant(ctx, pr.with), &b = variant(ctx, pr.without);
     const double t_lim = measure(a, "t_at_paper_limits_s");
     const bool eng = t_lim > 0;
@@ -603,9 +603,9 @@ Claim checkC9(const ClaimContext& ctx) {
         "them: {} (max |hip| {:.1f} deg)",
         pr.with, outcomeText(a), measure(a, "max_abs_hip_pitch_deg"), measure(a, "max_knee_deg"),
         t_lim, outcomeText(b), measure(b, "max_abs_hip_pitch_deg")));
-    c.numbers.push_back({std::string(pr.with) + ".t_at_limits_s", t_lim});
-    c.numbers.push_back({std::string(pr.with) + ".t_end_s", a.t_end});
-    c.numbers.push_back({std::string(pr.without) + ".t_end_s", b.t_end});
+    c.numbers.push_back({pr.with + ".t_at_limits_s", t_lim});
+    c.numbers.push_back({pr.with + ".t_end_s", a.t_end});
+    c.numbers.push_back({pr.without + ".t_end_s", b.t_end});
   }
   const WalkOutcome &stop = variant(ctx, "no-knee-stop"), &none = variant(ctx, "no-joint-limits");
   parts.push_back("without the knee stop alone: " + outcomeText(stop) +
@@ -621,7 +621,7 @@ Claim checkC9(const ClaimContext& ctx) {
   c.why = fmt::format(
       "The paper's limits engage in {} of {} pairs; they keep the robot up in {}, only delay its "
       "fall in {} and hasten it in {}. Without cpgwalk's knee stop alone the robot {}.",
-      engaged, std::size(kLimitPairs), kept, helped, harmed, calcOutcomeText(stop));
+      engaged, getLimitPairs().size(), kept, helped, harmed, calcOutcomeText(stop));
   return c;
 }
 
