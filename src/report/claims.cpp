@@ -154,17 +154,18 @@ const std::vector<ClaimText>& getClaimTexts() {
        "rhythm reported beside"},
       {"C9", "Sec. III-E",
        "The joint limits keep the robot stable when the CPG asks for an unrealizable pattern.",
-       fmt::format("pairs of walks with and without the paper's 30/50 deg limits (cpgwalk's knee "
-                   "hyperextension stop kept in both; removed alone in `no-knee-stop`), in "
-                   "conditions where the CPG asks for more (a larger output scale or u0: the C9 "
-                   "variants of src/report/variants.hpp) and in the main reading; a pair counts "
-                   "where the limits engage (time at them > 0). The limits keep the robot up when "
-                   "with them it completes and without them it falls or diverges; they help when "
-                   "with them it stands {0}x as long, harm when without them it stands {0}x as "
-                   "long: reproduced if they keep it up in an engaged pair and harm in none, "
-                   "partly if the pairs where they keep it up or help outnumber those where they "
-                   "harm, not reproduced otherwise (also when they never engage)",
-                   kLongerUp)},
+       fmt::format(
+           "pairs of walks with and without the paper's 30/50 deg limits (cpgwalk's knee "
+           "hyperextension stop kept in both; removed alone in `no-knee-stop`), in "
+           "conditions where the CPG asks for more (a larger output scale or u0: the C9 "
+           "limit pairs of data/params/variants.toml) and in the main reading; a pair counts "
+           "where the limits engage (time at them > 0). The limits keep the robot up when "
+           "with them it completes and without them it falls or diverges; they help when "
+           "with them it stands {0}x as long, harm when without them it stands {0}x as "
+           "long: reproduced if they keep it up in an engaged pair and harm in none, "
+           "partly if the pairs where they keep it up or help outnumber those where they "
+           "harm, not reproduced otherwise (also when they never engage)",
+           kLongerUp)},
       {"C10", "Sec. II", "The Table II parameters satisfy Matsuoka's conditions for oscillation.",
        "1 + tau/tau' < w_ef < 1 + beta for one NO, and the network oscillates, under the reading "
        "used (A1); the literal order of the printed constants reported beside"},

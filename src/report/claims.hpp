@@ -1,8 +1,9 @@
 #pragma once
 // The paper's claims, each checked by its own function over one context: the main walk (its
 // log, outcome, gait summary and walking-criteria verdict), the CPG runs and the outcomes of the
-// walk variants (src/report/variants.hpp). Each check states its threshold in advance, reports
-// the numbers it rests on and gives a verdict under one rule (kVerdictRule).
+// walk variants (data/params/variants.toml, read by src/report/variants.hpp). Each check states its
+// threshold in advance, reports the numbers it rests on and gives a verdict under one rule
+// (kVerdictRule).
 //
 // A walk that falls or diverges is evidence, not an error: its claims are judged on it ("not
 // reproduced: the main walk fell at 3.20 s ..."). Only a broken pipeline (a missing column or
@@ -105,9 +106,9 @@ const std::vector<ClaimSpec>& getClaimTable();
 
 std::vector<Claim> evaluateClaims(const ClaimContext& ctx);
 
-// every verdict recomputed with each analysis threshold (analysis.contact_force, max_gap, min_swing,
-// min_stance, stride_tolerance) at -25, -12.5, +12.5, +25 % (the main walk re-analysed; the
-// variant walks as run); fills Claim::robustness: "holds" or where it flips
+// every verdict recomputed with each analysis threshold (analysis.contact_force, max_gap,
+// min_swing, min_stance, stride_tolerance) at -25, -12.5, +12.5, +25 % (the main walk re-analysed;
+// the variant walks as run); fills Claim::robustness: "holds" or where it flips
 void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims);
 // what calcRobustness moves: these analysis thresholds, by these fractions (outward on each side)
 inline const std::vector<std::string> kRobustKeys = {"analysis.contact_force", "analysis.max_gap",

@@ -232,20 +232,16 @@ std::string WalkResult::summaryJson() const {
                                 {"max_contacts_per_stance", f.max_contacts},
                                 {"in_stance_hops", f.hops}})
     ff[name] = n;
-  const std::pair<const char*, double> measures[] = {{"mean_contacts_per_stance", f.mean_contacts},
-                                                     {"longest_in_stance_gap_s", f.longest_gap},
-                                                     {"stance_time_s", f.stance_time},
-                                                     {"swing_time_s", f.swing_time},
-                                                     {"duty_factor", f.duty_factor},
-                                                     {"stride_length_m", f.stride_length},
-                                                     {"step_length_m", f.step_length},
-                                                     {"slide_median_m", f.slide_median},
-                                                     {"slide_p90_m", f.slide_p90},
-                                                     {"slide_max_m", f.slide_max},
-                                                     {"peak_slip_speed_mps", f.peak_slip_speed},
-                                                     {"clearance_min_m", f.clearance_min},
-                                                     {"clearance_p10_m", f.clearance_p10},
-                                                     {"clearance_median_m", f.clearance_median}};
+  // clang-format off
+  const std::pair<const char*, double> measures[] = {
+      {"mean_contacts_per_stance", f.mean_contacts}, {"longest_in_stance_gap_s", f.longest_gap},
+      {"stance_time_s", f.stance_time},              {"swing_time_s", f.swing_time},
+      {"duty_factor", f.duty_factor},                {"stride_length_m", f.stride_length},
+      {"step_length_m", f.step_length},              {"slide_median_m", f.slide_median},
+      {"slide_p90_m", f.slide_p90},                  {"slide_max_m", f.slide_max},
+      {"peak_slip_speed_mps", f.peak_slip_speed},    {"clearance_min_m", f.clearance_min},
+      {"clearance_p10_m", f.clearance_p10},          {"clearance_median_m", f.clearance_median}};
+  // clang-format on
   for (const auto& [name, x] : measures) ff[name] = num(x);
   j["footfall"] = ff;
   j["walks"] = verdict.walks();
