@@ -1,6 +1,7 @@
 // The Simbody robot: Table I mass properties, joint conventions, energy, standing contact.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 #include <sstream>
 
 #include "contact/ground.hpp"
@@ -186,4 +187,27 @@ TEST_CASE("the joint limits hold when the CPG asks for more") {
   CHECK(hip_max < p.limits.hip + one_deg);
   CHECK(knee_max < p.limits.knee + one_deg);
   CHECK(knee_min > -one_deg);
+}
+
+TEST_CASE("RobotModel::calcQDot gives Simbody's N(q) u bit for bit") {
+  const RobotModel m(defaultParams());
+  SimTK::State s = m.makeInitialState();
+  const int nq = s.getNQ(), nu = s.getNU();
+  REQUIRE(nq > nu);  // an unused q slot is part of what is compared
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-1.4, 1.4), rate(-20.0, 20.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    SimTK::Vector& y = s.updY();
+    for (int i = 0; i < nq; ++i) y[i] = angle(rng);  // the trunk's pitch within +-80 deg
+    m.system().realize(s, SimTK::Stage::Position);
+    SimTK::Vector u(nu), expected, got(nq);
+    for (int i = 0; i < nu; ++i) u[i] = rate(rng);
+    m.matter().multiplyByN(s, false, u, expected);
+    m.calcQDot(s, &u[0], &got[0]);
+    REQUIRE(expected.size() == nq);
+    for (int i = 0; i < nq; ++i) {
+      INFO("trial " << trial << ", q " << i);
+      REQUIRE(got[i] == expected[i]);  // equal doubles, not close ones
+    }
+  }
 }

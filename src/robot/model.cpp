@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "robot/forces.hpp"
 
@@ -137,6 +138,10 @@ RobotModel::RobotModel(const Params& p) : p_(p), matter_(system_), force_subsyst
     q_index_[j] = SimTK::QIndex(mb.getFirstQIndex(layout) + joints_[j].q_index);
     u_index_[j] = SimTK::UIndex(mb.getFirstUIndex(layout) + joints_[j].q_index);
   }
+  trunk_q0_ = trunk_body_->getFirstQIndex(layout);
+  trunk_u0_ = trunk_body_->getFirstUIndex(layout);
+  if (trunk_body_->getNumQ(layout) != 6)
+    throw std::logic_error("RobotModel: the trunk's Free mobilizer must use Euler angles");
   standing_height_ = buildInitialState().second;
 }
 
@@ -146,6 +151,23 @@ std::string RobotModel::getCornerName(int side, int corner) {
   const bool left_edge = corner % 2 == 0;  // y > 0: the left foot's outer edge
   return std::string(side == kLeft ? "l_" : "r_") + (corner < 2 ? "heel_" : "toe_") +
          (left_edge == (side == kLeft) ? "out" : "in");
+}
+
+void RobotModel::calcQDot(const SimTK::State& s, const double* u, double* qdot) const {
+  // slots Simbody keeps but does not use (the Free mobilizer's room for a quaternion) stay 0
+  for (int i = 0, n = s.getNQ(); i < n; ++i) qdot[i] = 0.0;
+  for (int j = 0; j < kNumJoints; ++j) qdot[q_index_[j]] = u[u_index_[j]];
+  // the trunk: body-fixed x-y-z Euler angles under the angular velocity, then the position
+  // under the linear velocity
+  const double* q = getData(s.getQ()) + trunk_q0_;
+  const SimTK::Vec3& w = SimTK::Vec3::getAs(u + trunk_u0_);
+  const double cy = std::cos(q[1]);
+  const SimTK::Vec3 qdot_r = SimTK::Rotation::multiplyByBodyXYZ_N_P(
+      SimTK::Vec2(std::cos(q[0]), cy), SimTK::Vec2(std::sin(q[0]), std::sin(q[1])), 1 / cy, w);
+  for (int i = 0; i < 3; ++i) {
+    qdot[trunk_q0_ + i] = qdot_r[i];
+    qdot[trunk_q0_ + 3 + i] = u[trunk_u0_ + 3 + i];
+  }
 }
 
 void RobotModel::setJointAngle(SimTK::State& s, int j, double q) const {

@@ -86,6 +86,15 @@ class RobotModel {
   SimTK::UIndex getJointUIndex(int j) const { return u_index_[j]; }
   void setJointAngle(SimTK::State& s, int j, double q) const;
 
+  // qdot = N(q) u for a state of makeInitialState()'s layout: the numbers of Simbody's
+  // SimbodyMatterSubsystem::multiplyByN, bit for bit, without its dispatch over the mobilizers
+  // (a fifth of the project's time per sample with Debian's Simbody). N is the identity for the
+  // Pin and Universal joints; the trunk's Free mobilizer in Euler-angle mode maps its angular
+  // velocity with Rotation::multiplyByBodyXYZ_N_P from the sines and cosines of its q, which
+  // Simbody computes the same way; q slots Simbody keeps unused get 0, as Simbody gives them (a
+  // test compares the two). u, qdot: nu and nq numbers.
+  void calcQDot(const SimTK::State& s, const double* u, double* qdot) const;
+
   // Upright standing state: joints at init.*, feet flat with the static penetration that the
   // weight and ground.stiffness predict, at rest. Realized to Stage::Acceleration.
   SimTK::State makeInitialState() const;
@@ -125,6 +134,7 @@ class RobotModel {
   std::array<JointInfo, kNumJoints> joints_;
   std::array<SimTK::QIndex, kNumJoints> q_index_;
   std::array<SimTK::UIndex, kNumJoints> u_index_;
+  int trunk_q0_ = 0, trunk_u0_ = 0;  // where the trunk's Free mobilizer sits in q and u
   const SimTK::MobilizedBody* trunk_body_ = nullptr;
   std::array<const SimTK::MobilizedBody*, 2> foot_body_{};
   std::array<const SimTK::MobilizedBody*, kNumJoints> joint_body_{};

@@ -44,7 +44,8 @@ void RobotIntegrator::advance(SimTK::State& s, double t_next) {
       u_new_.resize(nu);
       double* u_new = u_new_.updContiguousScalarData();
       for (int i = 0; i < nu; ++i) u_new[i] = u[i] + h * udot[i];
-      model_.matter().multiplyByN(s, false, u_new_, qdot_);
+      qdot_.resize(nq);
+      model_.calcQDot(s, u_new, qdot_.updContiguousScalarData());
       // the step's end time, then one in-place update of y = (q, u); in this order the second
       // invalidation finds the stages below Stage::Time gone already and has nothing to undo
       s.updTime() = k + 1 < n ? t + h : t_next;

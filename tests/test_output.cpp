@@ -1,0 +1,58 @@
+// Output files: a long table's text does not depend on how its formatting is split between
+// threads, and preparing a large buffer's pages leaves its contents alone (io/output.hpp,
+// io/memory.hpp).
+#include <catch2/catch.hpp>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "io/memory.hpp"
+#include "io/output.hpp"
+
+using namespace cpgwalk;
+
+TEST_CASE("a long table's text is its rows formatted one after the other, and reads back exactly") {
+  // 93 columns like the walk log, rows enough for several two-thread blocks (about 560 rows
+  // each) and a last pair with one block
+  const size_t cols = 93, rows = 5 * 563 + 7;
+  std::vector<std::string> names;
+  for (size_t c = 0; c < cols; ++c) names.push_back("c" + std::to_string(c));
+  CsvTable table(names);
+  table.reserveRows(rows);
+  std::vector<double> row(cols), all;
+  for (size_t r = 0; r < rows; ++r) {
+    for (size_t c = 0; c < cols; ++c)
+      row[c] = c % 7 == 0 ? double(r % 2) : std::sin(0.37 * r + c) * std::pow(10.0, int(c % 9) - 4);
+    table.addRow(row);
+    all.insert(all.end(), row.begin(), row.end());
+  }
+  std::string expected;
+  for (size_t c = 0; c < cols; ++c) expected += (c ? "," : "") + names[c];
+  expected += '\n';
+  for (size_t k = 0; k < all.size(); ++k)
+    expected += formatNumber(all[k]) + ((k + 1) % cols ? "," : "\n");
+  const std::string text = table.str();
+  REQUIRE(text == expected);
+  // every number reads back as the double it came from (the shortest round-trip text)
+  size_t k = 0, at = text.find('\n') + 1;
+  while (at < text.size()) {
+    const size_t end = text.find_first_of(",\n", at);
+    double x = 0.0;
+    std::from_chars(text.data() + at, text.data() + end, x);
+    REQUIRE(x == all[k++]);
+    at = end + 1;
+  }
+  CHECK(k == all.size());
+}
+
+TEST_CASE("preparing a large buffer's pages keeps what it holds") {
+  // 5 MB: whole huge pages inside, partial pages at both ends
+  std::vector<std::uint64_t> v(5 * (1 << 20) / 8 + 123);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = i * 0x9E3779B97F4A7C15ull;
+  prepareLargeBuffer(v);
+  bool same = true;
+  for (size_t i = 0; i < v.size(); ++i) same = same && v[i] == i * 0x9E3779B97F4A7C15ull;
+  CHECK(same);
+}
