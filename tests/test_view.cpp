@@ -1,6 +1,8 @@
 // The browser view of a walk (`cpgwalk view`): the page opens in headless Chromium without a
 // JavaScript error, and a screenshot at t = 2 s shows the robot (pixels of both leg colours in
 // the 3D view). A page with a broken script must be reported as broken.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -19,17 +21,19 @@ using clitest::slurp;
 const auto& sh = clitest::shellStatus;
 
 // headless Chromium as root with a fresh profile, no network services; `what` is
-// "--dump-dom" or "--screenshot=FILE"; stdout goes to `out`
+// "--dump-dom" or "--screenshot=FILE"; stdout goes to `out`. The profile and the error file
+// are named by the process too: ctest runs the test cases in parallel processes.
 int chromium(const std::string& url, const std::string& what, const fs::path& out) {
   static int profile = 0;
-  const fs::path dir = kTmp / ("profile-" + std::to_string(profile++));
+  const std::string me = std::to_string(::getpid());
+  const fs::path dir = kTmp / ("profile-" + me + "-" + std::to_string(profile++));
   fs::remove_all(dir);
   const std::string cmd =
       "timeout 120 chromium --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader "
       "--disable-quic --no-first-run --disable-background-networking "
       "--disable-component-update --disable-sync --user-data-dir=" +
       dir.string() + " --window-size=1200,800 --virtual-time-budget=3000 " + what + " '" + url +
-      "' >" + out.string() + " 2>" + (kTmp / "chromium.err").string();
+      "' >" + out.string() + " 2>" + (kTmp / ("chromium-" + me + ".err")).string();
   const int rc = sh(cmd);
   fs::remove_all(dir);
   return rc;
