@@ -13,24 +13,19 @@
 
 using namespace cpgwalk;
 
-TEST_CASE(
-    "a long table's text is its rows formatted one after the other, formatted ahead or not, and "
-    "reads back exactly") {
+TEST_CASE("a long table's text is its rows formatted one after the other, and reads back exactly") {
   // 93 columns like the walk log, rows enough for several two-thread blocks (about 560 rows
   // each) and a last pair with one block
   const size_t cols = 93, rows = 5 * 563 + 7;
   std::vector<std::string> names;
   for (size_t c = 0; c < cols; ++c) names.push_back("c" + std::to_string(c));
-  // one table formatted when written, one formatted ahead (its blocks while rows are added)
-  CsvTable table(names), ahead(names);
+  CsvTable table(names);
   table.reserveRows(rows);
-  ahead.setFormatAhead(true);
   std::vector<double> row(cols), all;
   for (size_t r = 0; r < rows; ++r) {
     for (size_t c = 0; c < cols; ++c)
       row[c] = c % 7 == 0 ? double(r % 2) : std::sin(0.37 * r + c) * std::pow(10.0, int(c % 9) - 4);
     table.addRow(row);
-    ahead.addRow(row);
     all.insert(all.end(), row.begin(), row.end());
   }
   std::string expected;
@@ -40,9 +35,6 @@ TEST_CASE(
     expected += formatNumber(all[k]) + ((k + 1) % cols ? "," : "\n");
   const std::string text = table.str();
   REQUIRE(text == expected);
-  REQUIRE(ahead.str() == expected);
-  const CsvTable copy = ahead;  // a copy shares the text formatted ahead
-  REQUIRE(copy.str() == expected);
   // every number reads back as the double it came from (the shortest round-trip text)
   size_t k = 0, at = text.find('\n') + 1;
   while (at < text.size()) {

@@ -138,7 +138,6 @@ int main(int argc, char** argv) {
       const double duration = p.sim.duration;
       Walker walker(p);
       WalkOptions opts(p);
-      opts.format_log_ahead = !walk_out.empty();
       if (!walk_quiet)
         opts.progress = [&](double t) {
           if (std::fmod(t + 1e-9, 10.0) < 1e-6 || t < 1.0 + 1e-9)

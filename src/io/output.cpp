@@ -135,27 +135,12 @@ void CsvTable::addRow(const std::vector<double>& row) {
     throw std::logic_error(
         fmt::format("CsvTable: row of {} values for {} columns", row.size(), columns_.size()));
   values_.insert(values_.end(), row.begin(), row.end());
-  if (format_ahead_ && rows() - ahead_rows_ >= getBlockRows()) {
-    // the thread formats its own copy of the block: the table may grow, move or go meanwhile
-    std::vector<double> block(values_.begin() + ahead_rows_ * columns_.size(), values_.end());
-    ahead_.push_back(
-        std::async(std::launch::async, [block = std::move(block), n = columns_.size()] {
-          std::string text;
-          text.reserve(block.size() * 25 + 64);  // a number and its comma: <= 25
-          appendValues(text, block.data(), block.size(), n);
-          return text;
-        }).share());
-    ahead_rows_ = rows();
-  }
 }
 
-size_t CsvTable::getBlockRows() const {
-  return std::max<size_t>(1, (1 << 20) / (20 * columns_.size() + 1));
-}
-
-void CsvTable::appendValues(std::string& text, const double* v, size_t count, size_t n) {
-  for (size_t k = 0; k < count; ++k) {
-    appendNumber(text, v[k]);
+void CsvTable::appendRows(std::string& text, size_t r0, size_t r1) const {
+  const size_t n = columns_.size();
+  for (size_t k = r0 * n; k < r1 * n; ++k) {
+    appendNumber(text, values_[k]);
     text += (k + 1) % n ? ',' : '\n';
   }
 }
@@ -164,26 +149,24 @@ void CsvTable::writeTo(std::ostream& out) const {
   std::string header;
   for (size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
   out << header << '\n';
-  for (const auto& text : ahead_) out << text.get();
-  // the rest in blocks, two at a time: this thread formats one while a second thread formats
-  // the next; written in order, so the bytes do not depend on the threads. The two buffers
-  // are reused: at most about 2 MB sit in memory.
-  const size_t n = columns_.size(), n_rows = rows(), block = getBlockRows();
+  // blocks of about 1 MB of text, two at a time: this thread formats one while a second thread
+  // formats the next (a long walk's log is formatting-bound); written in order, so the bytes
+  // do not depend on the threads. The two buffers are reused: at most 2 MB sit in memory.
+  const size_t n_rows = rows(), block = std::max<size_t>(1, (1 << 20) / (20 * columns_.size() + 1));
   std::string first, second;
   for (std::string* text : {&first, &second}) {
-    text->reserve(std::min(n_rows - ahead_rows_, block) * n * 25 + 64);  // <= 25 per number
+    text->reserve(std::min(n_rows, block) * columns_.size() * 25 +
+                  64);  // a number and its comma: <= 25 chars
     prepareLargeBuffer(*text);
   }
-  for (size_t r = ahead_rows_; r < n_rows; r += 2 * block) {
+  for (size_t r = 0; r < n_rows; r += 2 * block) {
     const size_t mid = std::min(r + block, n_rows), end = std::min(r + 2 * block, n_rows);
     first.clear();
     second.clear();
     std::future<void> other;
     if (mid < end)
-      other = std::async(std::launch::async, [&, mid, end] {
-        appendValues(second, values_.data() + mid * n, (end - mid) * n, n);
-      });
-    appendValues(first, values_.data() + r * n, (mid - r) * n, n);
+      other = std::async(std::launch::async, [&, mid, end] { appendRows(second, mid, end); });
+    appendRows(first, r, mid);
     out << first;
     if (other.valid()) {
       other.get();

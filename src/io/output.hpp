@@ -8,7 +8,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -78,22 +77,13 @@ class CsvTable {
   const std::vector<std::string>& columns() const { return columns_; }
   std::string str() const;
   void write(const std::filesystem::path& path, const Params& p, const Provenance& prov) const;
-  // with on, each block of rows (about 1 MB of text), once complete, is formatted by a second
-  // thread while the caller goes on: a walk whose log will be written formats it during the
-  // walk, and writing only copies the text. The same bytes either way.
-  void setFormatAhead(bool on) { format_ahead_ = on; }
 
  private:
   void writeTo(std::ostream& out) const;  // the header row, then every row
-  // count values (row-major, n columns, starting a row) as CSV lines
-  static void appendValues(std::string& text, const double* v, size_t count, size_t n);
-  size_t getBlockRows() const;  // rows of about 1 MB of text
+  void appendRows(std::string& text, size_t r0, size_t r1) const;  // rows [r0, r1) as CSV lines
 
   std::vector<std::string> columns_;
   std::vector<double> values_;  // row-major
-  bool format_ahead_ = false;
-  std::vector<std::shared_future<std::string>> ahead_;  // the text of the first ahead_rows_ rows
-  size_t ahead_rows_ = 0;
 };
 
 }  // namespace cpgwalk

@@ -127,7 +127,6 @@ WalkResult Walker::run(const WalkOptions& opts) {
   res.samples.reserve(n_samples + 1);
   prepareLargeBuffer(res.samples);
   res.log.reserveRows(n_samples / log_stride + 1);
-  res.log.setFormatAhead(opts.format_log_ahead);
   std::vector<double> row(res.log.columns().size());
 
   for (long k = 0;; ++k) {

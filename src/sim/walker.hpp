@@ -45,7 +45,6 @@ struct WalkOptions {
   bool timing = false;                     // time the Simbody stages and the force (make bench)
   TrunkPush push;                          // none by default
   std::function<void(double t)> progress;  // called about every simulated second
-  bool format_log_ahead = false;           // the log will be written: format it while walking
 };
 
 struct WalkResult {
