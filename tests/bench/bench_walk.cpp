@@ -46,14 +46,31 @@ int main() {
   fmt::print("bench walk: Simbody {} ({}); the project {} {}\n", CPGWALK_SIMBODY_VERSION,
              CPGWALK_SIMBODY_BUILD, CPGWALK_PROJECT_FLAGS, client);
 
-  // the whole process, log and summary written; best of three against the machine's load
+  // the floor: one realize per sample and nothing else, in blocks of 20000
+  Walker w(p);
+  const RobotModel& m = w.model();
+  SimTK::State s = m.makeInitialState();
+  auto calcRealizeMicroseconds = [&] {
+    const int reps = 20000;
+    const auto t0 = clock_type::now();
+    for (int k = 0; k < reps; ++k) {
+      s.updQ()[0] += 0.0;  // invalidates Stage::Position
+      m.system().realize(s, SimTK::Stage::Acceleration);
+    }
+    return 1e6 * secondsSince(t0) / reps;
+  };
+
+  // the whole process, log and summary written, each run followed by a block of the floor; the
+  // best of five of each, so that both come from the machine's fast moments (on this virtual
+  // machine the same walk takes 0.84 s or 1.2 s, as the host lets it)
   const std::filesystem::path dir = CPGWALK_BENCH_TMP;
   std::filesystem::create_directories(dir);
   const std::string cmd = fmt::format(
       "{} walk --duration {} --out {}/walk.csv --summary {}/walk-summary.json --quiet >/dev/null",
       CPGWALK_BINARY, duration, dir.string(), dir.string());
-  double process_s = 1e30, process_cpu_s = 1e30;
-  for (int rep = 0; rep < 3; ++rep) {
+  double process_s = 1e30, process_cpu_s = 1e30, realize_us = 1e30;
+  const int reps = 5;
+  for (int rep = 0; rep < reps; ++rep) {
     const double cpu0 = childCpuSeconds();
     const auto t0 = clock_type::now();
     if (std::system(cmd.c_str()) != 0) {
@@ -62,17 +79,17 @@ int main() {
     }
     process_s = std::min(process_s, secondsSince(t0));
     process_cpu_s = std::min(process_cpu_s, childCpuSeconds() - cpu0);
+    realize_us = std::min(realize_us, calcRealizeMicroseconds());
   }
   const double rtf = duration / process_s;
   fmt::print(
-      "  60 s walk, whole process (best of 3): {:.2f} s wall, {:.1f}x real time ({:.2f} s of "
+      "  60 s walk, whole process (best of {}): {:.2f} s wall, {:.1f}x real time ({:.2f} s of "
       "CPU: {:.1f}x per CPU second)\n",
-      process_s, rtf, process_cpu_s, duration / process_cpu_s);
+      reps, process_s, rtf, process_cpu_s, duration / process_cpu_s);
   if (process_cpu_s < 0.9 * process_s)
     fmt::print("  (the machine is busy: the wall time includes waiting for a core)\n");
 
   // one sample in the process: untimed for the total, timed stage by stage for the split
-  Walker w(p);
   WalkOptions o(p);
   o.duration = duration;
   const WalkResult plain = w.run(o);
@@ -81,7 +98,7 @@ int main() {
   const double n = double(std::max(1L, plain.samples_run));
   const double sample_us = 1e6 * plain.wall_s / n;
   const StageSeconds& st = timed.wall_stages;
-  auto us = [&](double s) { return 1e6 * s / n; };
+  auto us = [&](double x) { return 1e6 * x / n; };
   const double simbody_us = us(st.total() - timed.wall_force_s);
   fmt::print("  one {} ms sample in the walk: {:.2f} us\n", 1e3 * ts, sample_us);
   fmt::print(
@@ -92,16 +109,6 @@ int main() {
       "{:.2f} us (sampling, CPG and controllers, log rows, integrator update)\n",
       sample_us - simbody_us, us(timed.wall_force_s), sample_us - us(st.total()));
 
-  // the floor: one realize per sample and nothing else
-  const RobotModel& m = w.model();
-  SimTK::State s = m.makeInitialState();
-  const int reps = 20000;
-  const auto t0 = clock_type::now();
-  for (int k = 0; k < reps; ++k) {
-    s.updQ()[0] += 0.0;  // invalidates Stage::Position
-    m.system().realize(s, SimTK::Stage::Acceleration);
-  }
-  const double realize_us = 1e6 * secondsSince(t0) / reps;
   const double bound = ts / (1e-6 * realize_us);
   fmt::print(
       "  realize-only bound: one realize(Position .. Acceleration) {:.2f} us (standing state), "
