@@ -45,6 +45,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Catch2 2 REQUIRED)
+find_package(Threads REQUIRED)  # the map runner's jobs, the log's second formatting thread
 
 # version string: project version plus `git describe`, regenerated at every build
 set(CPGWALK_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/cpgwalk/version.hpp)
@@ -70,9 +71,10 @@ cpgwalk_embed(data/params/variants.toml kVariantsTomlText variants_toml.hpp)
 
 file(GLOB CPGWALK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
 list(FILTER CPGWALK_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
-# the code that runs at every sample of a walk at -O3: without -ffast-math or -march it keeps
-# every floating-point result of -O2 (the outputs are byte-identical) and the walk takes 2.4 %
-# fewer instructions (issue 11); elsewhere -O3 only brings GCC's false -Wstringop-overflow
+# the code that runs at every sample of a walk at -O3: on x86-64 without -march (no FMA) and
+# without -ffast-math it keeps every floating-point result of -O2 (the outputs are
+# byte-identical) and the walk takes 2.4 % fewer instructions (issue 11); elsewhere -O3 only
+# brings GCC's false -Wstringop-overflow
 set(CPGWALK_HOT_SOURCES ${CPGWALK_CORE_SOURCES})
 list(FILTER CPGWALK_HOT_SOURCES INCLUDE REGEX "/src/(contact|control|cpg|io|robot|sim)/")
 set_source_files_properties(${CPGWALK_HOT_SOURCES} PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
@@ -82,7 +84,7 @@ target_include_directories(cpgwalk_core PUBLIC ${CMAKE_SOURCE_DIR}/src
                                               ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(cpgwalk_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
                       Boost::iostreams Boost::filesystem Boost::system
-                      tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt)
+                      tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt Threads::Threads)
 target_include_directories(cpgwalk_core SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 
 file(GLOB CPGWALK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

@@ -14,9 +14,9 @@
 using namespace cpgwalk;
 
 TEST_CASE("a long table's text is its rows formatted one after the other, and reads back exactly") {
-  // 93 columns like the walk log, rows enough for several two-thread blocks (about 560 rows
-  // each) and a last pair with one block
-  const size_t cols = 93, rows = 5 * 563 + 7;
+  // 93 columns like the walk log: two full pairs of blocks, then a last pair with one block
+  // of 7 rows
+  const size_t cols = 93, rows = 4 * CsvTable::getBlockRows(cols) + 7;
   std::vector<std::string> names;
   for (size_t c = 0; c < cols; ++c) names.push_back("c" + std::to_string(c));
   CsvTable table(names);
@@ -47,11 +47,34 @@ TEST_CASE("a long table's text is its rows formatted one after the other, and re
   CHECK(k == all.size());
 }
 
-TEST_CASE("preparing a large buffer's pages keeps what it holds") {
+TEST_CASE("the pages prepared for a buffer lie inside it") {
+  const std::uintptr_t page = 4096;
+  // a buffer from 100 bytes into one page to 3 pages and 5 bytes later: the two whole pages
+  const AlignedRange r = calcAlignedRange(100, 3 * page + 5, page);
+  CHECK(r.first == page);
+  CHECK(r.last == 3 * page);
+  // aligned ends stay where they are
+  const AlignedRange e = calcAlignedRange(page, 3 * page, page);
+  CHECK(e.first == page);
+  CHECK(e.last == 3 * page);
+  // a buffer inside one page holds no whole page
+  const AlignedRange none = calcAlignedRange(page + 1, 2 * page - 1, page);
+  CHECK(none.first == none.last);
+  // 2 MB pages inside a 5 MB buffer that starts off their grid
+  const std::uintptr_t huge = std::uintptr_t(2) << 20, at = huge + 12345;
+  const AlignedRange h = calcAlignedRange(at, at + 5 * (1 << 20), huge);
+  CHECK(h.first == 2 * huge);
+  CHECK(h.last == 3 * huge);
+  CHECK(h.first >= at);
+  CHECK(h.last <= at + 5 * (1 << 20));
+}
+
+TEST_CASE("preparing a buffer's pages keeps what it holds") {
   // 5 MB: whole huge pages inside, partial pages at both ends
   std::vector<std::uint64_t> v(5 * (1 << 20) / 8 + 123);
   for (size_t i = 0; i < v.size(); ++i) v[i] = i * 0x9E3779B97F4A7C15ull;
-  prepareLargeBuffer(v);
+  adviseHugePages(v);
+  populateElements(v, 0, v.size());
   bool same = true;
   for (size_t i = 0; i < v.size(); ++i) same = same && v[i] == i * 0x9E3779B97F4A7C15ull;
   CHECK(same);

@@ -1,6 +1,7 @@
 // The Simbody robot: Table I mass properties, joint conventions, energy, standing contact.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <sstream>
 
@@ -207,7 +208,8 @@ TEST_CASE("RobotModel::calcQDot gives Simbody's N(q) u bit for bit") {
     REQUIRE(expected.size() == nq);
     for (int i = 0; i < nq; ++i) {
       INFO("trial " << trial << ", q " << i);
-      REQUIRE(got[i] == expected[i]);  // equal doubles, not close ones
+      // the same bits (not close values, and -0 is not +0)
+      REQUIRE(std::memcmp(&got[i], &expected[i], sizeof(double)) == 0);
     }
   }
 }

@@ -107,7 +107,16 @@ TEST_CASE("a bad variants file is rejected with one line naming the key, value a
              Contains("variants = ") && Contains("unknown key"));
   CHECK_THAT(parseError(""), Contains("at least one [[variant]]"));
   CHECK_THAT(parseError("[[variant]\n"), Contains("bad-variants.toml:1:") && Contains("syntax"));
-  CHECK_THAT(parseError("x"), !Contains("\n"));  // one line
+  CHECK_THAT(
+      parseError(kGood + "[[variant]]\nname = \"A\"\nlabel = \"A\"\nsets = []\nabout = \"x\"\n"),
+      Contains("name = 'A': must be unique, also ignoring case"));
+  CHECK_THAT(parseError(kGood + "[[limit_pair]]\nwith = \"a\"\nwithout = \"a\"\n"),
+             Contains("limit_pair[1]: without = 'a': must name another variant than with"));
+  // every message is one line that names the file
+  for (const std::string& bad : {std::string("x"), kGood + kGood, std::string("[[variant]]\n")}) {
+    const std::string e = parseError(bad);
+    CHECK_THAT(e, Contains("bad-variants.toml") && !Contains("\n"));
+  }
 }
 
 TEST_CASE("a variant that does not exist is an error naming the variants") {

@@ -1,46 +1,45 @@
 #include "io/memory.hpp"
 
-#include <cstdint>
-
 #if defined(__linux__)
 #include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace cpgwalk {
 
+AlignedRange calcAlignedRange(std::uintptr_t begin, std::uintptr_t end, std::uintptr_t align) {
+  const std::uintptr_t first = (begin + align - 1) & ~(align - 1), last = end & ~(align - 1);
+  return last > first ? AlignedRange{first, last} : AlignedRange{first, first};
+}
+
 namespace {
 
-constexpr std::size_t kSmall = 1 << 20;  // below this the faults cost less than the calls [B]
-
-std::uintptr_t alignUp(std::uintptr_t x, std::uintptr_t a) {
-  return (x + a - 1) & ~(a - 1);
+#if defined(__linux__)
+void advise(void* p, std::size_t bytes, std::uintptr_t align, int advice) {
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  const AlignedRange r = calcAlignedRange(a, a + bytes, align);
+  if (r.last > r.first) ::madvise(reinterpret_cast<void*>(r.first), r.last - r.first, advice);
 }
-std::uintptr_t alignDown(std::uintptr_t x, std::uintptr_t a) {
-  return x & ~(a - 1);
-}
+#endif
 
 }  // namespace
 
-void prepareLargeBuffer(void* p, std::size_t bytes) {
-  if (bytes < kSmall) return;
-#if defined(__linux__)
-  const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p), b = a + bytes;
-#if defined(MADV_HUGEPAGE)
-  // the whole 2 MB pages inside the buffer
-  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-  if (alignDown(b, kHuge) > alignUp(a, kHuge))
-    ::madvise(reinterpret_cast<void*>(alignUp(a, kHuge)), alignDown(b, kHuge) - alignUp(a, kHuge),
-              MADV_HUGEPAGE);
-#endif
-#if defined(MADV_POPULATE_WRITE)
-  // all the whole 4 kB pages, mapped now (untouched pages read as zero either way)
-  constexpr std::uintptr_t kPage = 4096;
-  if (alignDown(b, kPage) > alignUp(a, kPage))
-    ::madvise(reinterpret_cast<void*>(alignUp(a, kPage)), alignDown(b, kPage) - alignUp(a, kPage),
-              MADV_POPULATE_WRITE);
-#endif
+void adviseHugePages(void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  advise(p, bytes, std::uintptr_t(2) << 20, MADV_HUGEPAGE);
 #else
   (void)p;
+  (void)bytes;
+#endif
+}
+
+void populatePages(void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  static const std::uintptr_t page = std::uintptr_t(::sysconf(_SC_PAGESIZE));
+  advise(p, bytes, page, MADV_POPULATE_WRITE);
+#else
+  (void)p;
+  (void)bytes;
 #endif
 }
 

@@ -127,7 +127,11 @@ CsvTable::CsvTable(std::vector<std::string> columns) : columns_(std::move(column
 
 void CsvTable::reserveRows(size_t rows) {
   values_.reserve(rows * columns_.size());
-  prepareLargeBuffer(values_);
+  adviseHugePages(values_);
+}
+
+void CsvTable::prepareRows(size_t rows) {
+  populateElements(values_, values_.size(), rows * columns_.size());
 }
 
 void CsvTable::addRow(const std::vector<double>& row) {
@@ -135,6 +139,10 @@ void CsvTable::addRow(const std::vector<double>& row) {
     throw std::logic_error(
         fmt::format("CsvTable: row of {} values for {} columns", row.size(), columns_.size()));
   values_.insert(values_.end(), row.begin(), row.end());
+}
+
+size_t CsvTable::getBlockRows(size_t columns) {
+  return std::max<size_t>(1, (1 << 20) / (20 * columns + 1));
 }
 
 void CsvTable::appendRows(std::string& text, size_t r0, size_t r1) const {
@@ -151,21 +159,26 @@ void CsvTable::writeTo(std::ostream& out) const {
   out << header << '\n';
   // blocks of about 1 MB of text, two at a time: this thread formats one while a second thread
   // formats the next (a long walk's log is formatting-bound); written in order, so the bytes
-  // do not depend on the threads. The two buffers are reused: at most 2 MB sit in memory.
-  const size_t n_rows = rows(), block = std::max<size_t>(1, (1 << 20) / (20 * columns_.size() + 1));
+  // do not depend on the threads. The two buffers (up to 25 characters a number) are reused.
+  const size_t n = columns_.size(), n_rows = rows(), block = getBlockRows(n);
   std::string first, second;
   for (std::string* text : {&first, &second}) {
-    text->reserve(std::min(n_rows, block) * columns_.size() * 25 +
-                  64);  // a number and its comma: <= 25 chars
-    prepareLargeBuffer(*text);
+    text->reserve(std::min(n_rows, block) * n * 25 + 64);
+    populateElements(*text, 0, text->capacity());
   }
-  for (size_t r = 0; r < n_rows; r += 2 * block) {
+  for (size_t r = 0; r < n_rows && out; r += 2 * block) {
     const size_t mid = std::min(r + block, n_rows), end = std::min(r + 2 * block, n_rows);
     first.clear();
     second.clear();
+    auto formatSecond = [&, mid, end] { appendRows(second, mid, end); };
     std::future<void> other;
-    if (mid < end)
-      other = std::async(std::launch::async, [&, mid, end] { appendRows(second, mid, end); });
+    if (mid < end) {
+      try {
+        other = std::async(std::launch::async, formatSecond);
+      } catch (const std::system_error&) {  // no thread to be had: this one does both
+        other = std::async(std::launch::deferred, formatSecond);
+      }
+    }
     appendRows(first, r, mid);
     out << first;
     if (other.valid()) {

@@ -71,15 +71,20 @@ class CsvTable {
  public:
   explicit CsvTable(std::vector<std::string> columns);
   void addRow(const std::vector<double>& row);  // must match the number of columns
-  // room for this many rows (its pages prepared, io/memory.hpp)
+  // room for this many rows (huge pages advised, io/memory.hpp)
   void reserveRows(size_t rows);
+  // maps the pages of the reserved rows up to this many now (io/memory.hpp), before they are
+  // added
+  void prepareRows(size_t rows);
+  // rows per block of text when written (about 1 MB), for a table of this many columns
+  static size_t getBlockRows(size_t columns);
   size_t rows() const { return columns_.empty() ? 0 : values_.size() / columns_.size(); }
   const std::vector<std::string>& columns() const { return columns_; }
   std::string str() const;
   void write(const std::filesystem::path& path, const Params& p, const Provenance& prov) const;
 
  private:
-  void writeTo(std::ostream& out) const;  // the header row, then every row
+  void writeTo(std::ostream& out) const;                           // the header row, then every row
   void appendRows(std::string& text, size_t r0, size_t r1) const;  // rows [r0, r1) as CSV lines
 
   std::vector<std::string> columns_;

@@ -112,15 +112,18 @@ VariantList parseVariantText(const std::string& text, const std::string& source)
           fmt::format("{}: {} = {}: unknown key (allowed: [[variant]], [[limit_pair]])", source,
                       k.str(), nodeText(v)));
   VariantList list;
-  std::set<std::string> names;
+  std::set<std::string> names, folded;  // as written, and in lower case (file names)
   const Params base = defaultParams();
   const auto variants = tablesOf(doc, "variant", source);
   for (size_t i = 0; i < variants.size(); ++i) {
     const TableReader r(source, "variant", *variants[i], i, {"name", "label", "sets", "about"});
     Variant v{r.getString("name", checkName), r.getString("label"), r.getStrings("sets"),
               r.getString("about")};
-    if (!names.insert(v.name).second)
-      r.fail("name", r.textOf("name"), "must be unique (an earlier variant has it)");
+    std::string lower = v.name;
+    for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (!names.insert(v.name).second || !folded.insert(lower).second)
+      r.fail("name", r.textOf("name"),
+             "must be unique, also ignoring case (an earlier variant has it)");
     Params p = base;
     try {
       applyOverrides(p, v.sets);
@@ -138,6 +141,11 @@ VariantList parseVariantText(const std::string& text, const std::string& source)
     LimitPair pair{r.getString("with"), r.getString("without")};
     for (const auto& [key, name] : {std::pair{"with", pair.with}, {"without", pair.without}})
       if (!names.count(name)) r.fail(key, r.textOf(key), "must name a [[variant]] of the file");
+    if (pair.without == pair.with)
+      r.fail("without", r.textOf("without"), "must name another variant than with");
+    for (const auto& earlier : list.limit_pairs)
+      if (earlier.with == pair.with && earlier.without == pair.without)
+        r.fail("with", r.textOf("with"), "must not repeat an earlier pair");
     list.limit_pairs.push_back(std::move(pair));
   }
   return list;

@@ -1,6 +1,7 @@
 #include "sim/integrator.hpp"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "robot/forces.hpp"
 
@@ -14,6 +15,9 @@ RobotIntegrator::RobotIntegrator(const RobotModel& model, const SimParams& sim)
 RobotIntegrator::~RobotIntegrator() = default;
 
 void RobotIntegrator::initialize(const SimTK::State& s) {
+  // symplectic Euler's qdot (RobotModel::calcQDot) is for the trunk's Euler angles
+  if (!model_.matter().getUseEulerAngles(s))
+    throw std::logic_error("RobotIntegrator: the State must use Euler angles (makeInitialState)");
   if (sim_.integrator != Integrator::kRkMerson) return;
   merson_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(model_.system());
   merson_->setAccuracy(sim_.accuracy);

@@ -125,13 +125,19 @@ WalkResult Walker::run(const WalkOptions& opts) {
   const long push_from = std::lround(opts.push.t_start / ts),
              push_to = push_from + std::lround(opts.push.duration / ts);
   res.samples.reserve(n_samples + 1);
-  prepareLargeBuffer(res.samples);
+  adviseHugePages(res.samples);
   res.log.reserveRows(n_samples / log_stride + 1);
   std::vector<double> row(res.log.columns().size());
 
   for (long k = 0;; ++k) {
     const SimTK::State& s = run.state();
     // (1) sample, (2) update the CPG and the controllers, hold the torques
+    if (k % progress_stride == 0) {
+      // the pages of the next simulated second of samples and log rows, mapped in one call
+      // each (io/memory.hpp): a walk that falls early maps no more than it fills
+      populateElements(res.samples, k, k + progress_stride);
+      res.log.prepareRows((k + progress_stride) / log_stride + 1);
+    }
     const WalkSample& ws = run.sample();
     const double t = ws.t;
     if (ws.diverged) {
