@@ -59,6 +59,23 @@ TEST_CASE("a 2 s walk reproduces the committed reference log byte for byte") {
   }
 }
 
+TEST_CASE("1 s walks with the other integrators and friction law reproduce their references") {
+  // tests/data/README.md: the commands that made them; the paths the default walk does not take
+  // (rk4 with two substeps, Simbody's rkmerson and its run-state copy, regularised friction)
+  const std::pair<const char*, std::vector<std::string>> cases[] = {
+      {"rk4-substeps-2", {"sim.integrator=rk4", "sim.substeps=2", "ground.mu=0.6"}},
+      {"rkmerson", {"sim.integrator=rkmerson"}},
+      {"regularised", {"ground.friction=regularised"}}};
+  for (const auto& [name, sets] : cases) {
+    INFO(name);
+    Params p = defaultParams();
+    applyOverrides(p, sets);
+    const std::string ref =
+        readTextFile(std::string(CPGWALK_SOURCE_DIR "/tests/data/walk-1s-") + name + ".csv");
+    CHECK(walk(p, 1.0, 0.05).log.str() == ref);
+  }
+}
+
 TEST_CASE("halving Ts or a 10x finer integrator step changes speed and stride by < 1 %") {
   const double duration = 24.0;
   const WalkResult base = walk(defaultParams(), duration, 1.0);
