@@ -84,9 +84,6 @@ const HeldTorques& RobotForces::getHeldTorques(const SimTK::State& s) const {
 void RobotForces::setHeldTorques(SimTK::State& s, const HeldTorques& tau) const {
   updHeld(s).tau = tau;
 }
-const SimTK::Vec3& RobotForces::getTrunkForce(const SimTK::State& s) const {
-  return getHeld(s).push;
-}
 void RobotForces::setTrunkForce(SimTK::State& s, const SimTK::Vec3& f) const {
   updHeld(s).push = f;
 }

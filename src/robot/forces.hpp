@@ -77,7 +77,6 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   // copies switches, held torques and anchors from one State to another of the same system
   void copyRunState(const SimTK::State& from, SimTK::State& to) const;
   // a force on the trunk's centre of mass, ground frame, held like the torques [N] (pushes)
-  const SimTK::Vec3& getTrunkForce(const SimTK::State& s) const;
   void setTrunkForce(SimTK::State& s, const SimTK::Vec3& f) const;
 
   // ground force under a foot; needs Stage::Velocity

@@ -214,10 +214,6 @@ std::vector<SimTK::Vec3> RobotModel::calcSkeleton(const SimTK::State& s) const {
   return out;
 }
 
-double RobotModel::calcSoleHeight(const SimTK::State& s, int side) const {
-  return calcSoleHeight(foot(side).getBodyTransform(s));
-}
-
 double RobotModel::calcSoleHeight(const SimTK::Transform& X) const {
   double z = kInf;
   for (const auto& c : corners_) z = std::min(z, (X * c)[2]);

@@ -110,9 +110,8 @@ class RobotModel {
   // their positions in the ground frame [m]; needs Stage::Position
   std::vector<SimTK::Vec3> calcSkeleton(const SimTK::State& s) const;
 
-  // height of a foot's lowest sole corner above the ground [m]; needs Stage::Position
-  double calcSoleHeight(const SimTK::State& s, int side) const;
-  // the same for a foot at pose X (its body transform)
+  // height of the lowest sole corner of a foot at pose X (its body transform) above the
+  // ground [m]
   double calcSoleHeight(const SimTK::Transform& X) const;
 
   double calcTotalMass() const;
