@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "analysis/stability.hpp"
-#include "sim/walker.hpp"
 #include "cpg/network.hpp"
 #include "robot/model.hpp"
 #include "sim/walk_run.hpp"
+#include "sim/walker.hpp"
 
 using namespace cpgwalk;
 
@@ -30,7 +30,8 @@ TEST_CASE("the multipliers of a linear map come out sorted and exact") {
   };
   const Eigen::MatrixXd jn =
       calcCentralJacobian(f, Eigen::VectorXd::Zero(4), Eigen::VectorXd::Constant(4, 1e-3), 2);
-  CHECK((jn - j).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK((jn - j).cwiseAbs().maxCoeff() < 1e-12);  // rounding only: the quadratic term cancels
+  // 1e-12 on the eigenvalues: rounding of a 4x4 eigensolver, the values are exact otherwise
   const Multipliers m = calcMultipliers(jn);
   REQUIRE(m.values.size() == 4);
   CHECK(m.values[0].real() == Approx(0.9).margin(1e-12));
@@ -120,6 +121,7 @@ TEST_CASE("the reduced state is the same for a walk turned and moved on the grou
   StrideMap map(p, StrideOptions{});
   const Eigen::VectorXd x = map.walkFromStanding(6.0).back();
   const std::vector<double> full = map.calcRunState(x);
+  // 1e-12: reducing is a rearrangement (and an angle's rotation back), rounding only
   CHECK((map.calcReduced(full) - x).cwiseAbs().maxCoeff() < 1e-12);
 
   // the same run state turned by 0.6 rad about the vertical and moved by (1.5, -0.4) m
@@ -152,7 +154,7 @@ TEST_CASE("the reduced state is the same for a walk turned and moved on the grou
         for (int c = 0; c < 3; ++c) moved[i + c] = r[c];
       }
     b.setStateVector(moved);
-    CHECK((map.calcReduced(moved) - x).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((map.calcReduced(moved) - x).cwiseAbs().maxCoeff() < 1e-12);  // as above
   }
   // and it walks on the same: 0.3 s later the reduced states agree (flat ground, vertical
   // gravity: position and heading are symmetries of the dynamics)
@@ -163,6 +165,8 @@ TEST_CASE("the reduced state is the same for a walk turned and moved on the grou
   const Eigen::VectorXd ra = map.calcReduced(a.calcStateVector()),
                         rb = map.calcReduced(b.calcStateVector());
   INFO("largest difference " << (ra - rb).cwiseAbs().maxCoeff());
+  // 1e-8: rk4's rounding grown over 600 steps of a contact-rich walk; a broken symmetry (an
+  // anchor or a heading left unturned) differs by 1e-3 or more, like the moved state below
   CHECK((ra - rb).cwiseAbs().maxCoeff() < 1e-8);
   CHECK((ra - x).cwiseAbs().maxCoeff() > 1e-3);  // and the state did move
 }
@@ -171,7 +175,7 @@ TEST_CASE("the parameter file's walk is a stable limit cycle, whatever the pertu
   StabilityOptions o;  // eps 1e-4, 1e-5, 1e-6
   const StabilityResult r = calcStability(defaultParams(), o, [](const std::string&) {});
   REQUIRE(r.walks);
-  CHECK(r.residual < 1e-8);  // a fixed point
+  CHECK(r.residual < 1e-8);  // a fixed point: Newton's residual, against strides of ~1e-2
   std::vector<double> largest;
   for (const Multipliers& m : r.multipliers) largest.push_back(std::abs(m.values[0]));
   INFO("largest |multiplier| " << largest[0] << ", " << largest[1] << ", " << largest[2]);
