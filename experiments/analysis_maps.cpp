@@ -329,9 +329,10 @@ std::string walkMapFragment(const WalkMap& m, const MapTable& t, const Params& p
       m.title, m.about, duration, m.name, m.name);
   md += fmt::format(
       "Of {} cells, {} walk (the walking criteria of the parameter file, criteria.*, in every "
-      "cell: slide up to 5 % of the stride, where C1's robustness check allows 10 % away from "
-      "the file's friction), {} complete without walking and {} fall.",
-      t.cells.size(), walks, t.cells.size() - walks - falls, falls);
+      "cell: slide up to {:g} % of the stride, where C1's robustness check allows {:g} % away "
+      "from the file's friction), {} complete without walking and {} fall.",
+      t.cells.size(), walks, 100 * p.criteria.max_slide_ratio, 100 * p.criteria.robust_slide_ratio,
+      t.cells.size() - walks - falls, falls);
   if (walks > 0)
     md += fmt::format(
         " The fastest walk is {:.3f} m/s at {}; the cost of transport of the "

@@ -221,15 +221,13 @@ int main(int argc, char** argv) {
             fmt::format("wrote {}/claims.md and {}/report.md: {}", report_dir, report_dir, tally));
 
         if (!readme.empty()) {
-          std::string text = readTextFile(readme);
-          const auto a = text.find(kBegin), b = text.find(kEnd);
-          if (a == std::string::npos || b == std::string::npos || b < a)
-            throw OutputError(readme + ": no verdict-table markers");
-          text = text.substr(0, a) + kBegin + "\n" + verdictTable(claims, false) + "\n" + tally +
-                 ". Details: [paper/claims.md](paper/claims.md), report: "
-                 "[paper/report.md](paper/report.md).\n" +
-                 text.substr(b);
-          writeTextFile(readme, text);
+          const auto text =
+              calcTextWithBlock(readTextFile(readme), kBegin, kEnd,
+                                verdictTable(claims, false) + "\n" + tally +
+                                    ". Details: [paper/claims.md](paper/claims.md), report: "
+                                    "[paper/report.md](paper/report.md).\n");
+          if (!text) throw OutputError(readme + ": no verdict-table markers");
+          writeTextFile(readme, *text);
           e.say("updated the verdict table of " + readme);
         }
       });

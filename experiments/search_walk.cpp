@@ -10,7 +10,7 @@
 // Phase 1 (a third of `--evaluations`) draws candidates uniformly in the box below (the gain
 // scale log-uniformly); phase 2 perturbs the best so far (Gaussian, 7 % of each range) in
 // batches; both walk at the file's friction. Phase 3 (`--robust-evaluations`) starts from the
-// 8 best of phase 2 and perturbs its own best (4 %), each candidate walking at every friction
+// 8 best of phases 1-2 and perturbs its own best (4 %), each candidate walking at every friction
 // of `--eval-mu` (default: the robustness frictions criteria.robust_mu_*, lowest first),
 // judged at the file's friction by the criteria and elsewhere by the robustness criteria
 // (criteria.robust_slide); its score is the lowest, and a candidate that falls is not walked
@@ -135,14 +135,13 @@ WalkResult walkCandidate(const Params& p, double duration) {
 // robustness criteria (slide up to c.robust_slide_ratio).
 void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double duration, int threads,
                  const WalkCriteria& c, const std::vector<double>& mus) {
-  const WalkCriteria rc = calcRobustCriteria(c);
   runParallel(batch.size(), threads, [&](size_t i) {
     Evaluation& e = batch[i];
     e.score = 1e9;
     for (double mu : mus) {
       WalkResult r = walkCandidate(applyCandidate(base, e.x, mu), duration);
       const double score = calcWalkScore(r.gait, r.outcome == Outcome::kCompleted, r.t_end,
-                                         duration, mu == base.ground.mu ? c : rc);
+                                         duration, calcCriteriaAt(c, mu, base.ground.mu));
       if (score < e.score) {
         e.score = score;
         e.result = std::move(r);

@@ -1,15 +1,9 @@
 // The walk under the other readings of the paper and with parts of the controller removed.
 //
-// Each variant is the parameter file plus a few overrides; each walks `--duration` s from
-// standing (in parallel, one Walker per thread). Readings (paper/ambiguities.md): the literal
-// output scale of eqs. 8-9 (A7), with and without feedback; the literal order of Table II's time
-// constants (A1); eq. 2 driven by u (A3); eq. 7 as printed (A2); the posture controller on the
-// ankle roll (A4); the joint limits as reference clip only, stops only, or off (A9); a higher
-// friction coefficient (A11).
-// Ablations (issue 5): no stretch reflex, no ankle posture controller, no cross-oscillator
-// inhibition, no joint limits, no lateral PD; the paper's 30/50 deg limits and cpgwalk's knee
-// hyperextension stop each removed alone, and walks in which the limits engage (output scale 1
-// or 0.5, u0 = 12) with and without them (C9).
+// Each variant is a [[variant]] of data/params/variants.toml: the parameter file plus a few
+// overrides (its comments group them: the readings of paper/ambiguities.md, the ablations of
+// issue 5, the C9 walks with and without the limits, the frictions of A11 and issue 8); each
+// walks `--duration` s from standing (in parallel, one Walker per thread).
 //
 // data/walk-variants.csv               one row per variant: name, outcome word, reason, measures
 // data/walk-variants.json              the same, read by claims (report/outcomes.hpp)

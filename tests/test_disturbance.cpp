@@ -60,7 +60,7 @@ TEST_CASE("on a 5 deg slope the standing robot's ground force leans by 5 deg") {
   m.system().realize(s, SimTK::Stage::Velocity);
   RobotIntegrator integ(m, p.sim);
   integ.initialize(s);
-  REQUIRE_FALSE(m.forces().getAnchors(s).on[kLeft][0]);  // no anchor before the first touchdown
+  REQUIRE_FALSE(m.forces().getAnchors(s).on[kLeft][0]);     // no anchor before the first touchdown
   for (int k = 1; k <= std::lround(8.0 / p.sim.ts); ++k) {  // 8 s: it rocks on heels and toes first
     integ.advance(s, k * p.sim.ts);
     m.forces().updateAnchors(s);
@@ -73,7 +73,7 @@ TEST_CASE("on a 5 deg slope the standing robot's ground force leans by 5 deg") {
   // rocking left after 8 s (a 4 or 6 deg slope would be off by 20 %), 0.5 % on the weight
   CHECK(f[0] / f[2] == Approx(std::tan(p.ground.slope)).epsilon(0.01));
   CHECK(f.norm() == Approx(weight).epsilon(0.005));
-  CHECK(std::fabs(f[1]) < 1e-3 * weight);
+  CHECK(std::fabs(f[1]) < 1e-3 * weight);  // no sideways force on a level, symmetric stance
 }
 
 TEST_CASE("the walk applies its push over the samples of its window, and only there") {

@@ -184,3 +184,13 @@ TEST_CASE("the search score orders falls, completed misses and walks") {
   CHECK(miss < 2.0);
   CHECK(walk >= 2.0);
 }
+
+TEST_CASE("a walk at the file's friction is judged by the criteria, elsewhere by the robust ones") {
+  const Params p = defaultParams();
+  const WalkCriteria& c = p.criteria;
+  REQUIRE(c.robust_slide_ratio != c.max_slide_ratio);  // else the check below tells nothing
+  CHECK(calcCriteriaAt(c, p.ground.mu, p.ground.mu).max_slide_ratio == c.max_slide_ratio);
+  for (double mu : c.robust_mu)
+    if (mu != p.ground.mu)
+      CHECK(calcCriteriaAt(c, mu, p.ground.mu).max_slide_ratio == c.robust_slide_ratio);
+}

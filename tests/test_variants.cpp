@@ -57,8 +57,7 @@ TEST_CASE("every variant's overrides apply cleanly to the parameter file and cha
   std::set<std::string> seen = {base};
   for (const auto& v : getVariants()) {
     INFO(v.name);
-    std::string p;
-    REQUIRE_NOTHROW(p = resolved(v.sets));
+    const std::string p = resolved(v.sets);  // (getVariants has applied them already)
     CHECK(!v.label.empty());
     CHECK(!v.about.empty());
     if (v.name == "paper-toml") continue;
@@ -110,6 +109,12 @@ TEST_CASE("a bad variants file is rejected with one line naming the key, value a
   CHECK_THAT(
       parseError(kGood + "[[variant]]\nname = \"A\"\nlabel = \"A\"\nsets = []\nabout = \"x\"\n"),
       Contains("name = 'A': must be unique, also ignoring case"));
+  const std::string pair = "[[limit_pair]]\nwith = \"a\"\nwithout = \"b\"\n";
+  CHECK_THAT(parseError(kGood +
+                        "[[variant]]\nname = \"b\"\nlabel = \"B\"\nsets = [\"cpg.u0=4\"]\n"
+                        "about = \"x\"\n" +
+                        pair + pair),
+             Contains("limit_pair[2]: with = 'a': must not repeat an earlier pair"));
   CHECK_THAT(parseError(kGood + "[[limit_pair]]\nwith = \"a\"\nwithout = \"a\"\n"),
              Contains("limit_pair[1]: without = 'a': must name another variant than with"));
   // every message is one line that names the file

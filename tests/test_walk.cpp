@@ -150,13 +150,15 @@ TEST_CASE("the footfall measures from a log with 1 row in 10 equal those from ev
 // Issue 8's robustness: the same parameters meet the criteria over criteria.robust_duration at
 // every friction of criteria.robust_mu_* (slide up to criteria.robust_slide of the stride).
 TEST_CASE("the parameter file's walk meets the criteria at every robustness friction") {
-  const WalkCriteria c = defaultParams().criteria;
-  const WalkCriteria robust = calcRobustCriteria(c);  // <= 10 % of the stride away from mu = 1
+  const Params file = defaultParams();
+  const WalkCriteria& c = file.criteria;
   for (double mu : c.robust_mu) {
-    Params p = defaultParams();
+    Params p = file;
     p.ground.mu = mu;
     const WalkResult r = walk(p, c.robust_duration_s, 1.0);
-    const WalkVerdict v = calcWalkVerdict(r.gait, r.outcome == Outcome::kCompleted, robust);
+    // the file's own friction by the criteria, the others by the robustness criteria
+    const WalkVerdict v = calcWalkVerdict(r.gait, r.outcome == Outcome::kCompleted,
+                                          calcCriteriaAt(c, mu, file.ground.mu));
     INFO("mu = " << mu << ": " << outcomeName(r.outcome) << " at " << r.t_end << " s");
     CHECK(v.completed);
     for (const auto& k : v.checks) {

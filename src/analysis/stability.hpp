@@ -6,9 +6,10 @@
 // (eqs. 8-9; the left hip's reference turning from flexion to extension). It comes once per
 // stride whatever the robot does and it is a function of the CPG state alone. Of the eight
 // zero crossings of the four NO outputs it is the farthest from a change of the contact set
-// (a sole corner touching down or lifting off): in the parameter file's walk when this was
-// written 20 ms (40 samples), against 3-18 ms for the other seven, and 65-70 ms from a whole
-// foot's touchdown or lift-off (getSectionClearance measures it for every walk analysed). The
+// (a sole corner touching down or lifting off): in the walk of the day it was chosen
+// (an earlier parameter file) 20 ms against 3-18 ms for the other seven, by a one-off comparison
+// no committed program repeats; getSectionClearance measures the chosen section's clearance for
+// every walk analysed (data/analysis/stability.md: 24 ms for the present walk). The
 // contact set and the friction anchors, which make the map non-smooth where they change, are
 // therefore constant near the section.
 //

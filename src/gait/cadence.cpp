@@ -1,6 +1,5 @@
 #include "gait/cadence.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "gait/stats.hpp"

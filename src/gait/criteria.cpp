@@ -27,6 +27,10 @@ WalkCriteria calcRobustCriteria(const WalkCriteria& c) {
   return r;
 }
 
+WalkCriteria calcCriteriaAt(const WalkCriteria& c, double mu, double file_mu) {
+  return mu == file_mu ? c : calcRobustCriteria(c);
+}
+
 bool WalkVerdict::walks() const {
   return completed &&
          std::all_of(checks.begin(), checks.end(), [](const CriterionCheck& c) { return c.pass; });

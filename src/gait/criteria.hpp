@@ -1,22 +1,22 @@
 #pragma once
 // What "walks" means in cpgwalk (issue 8), and the search objective built on it.
 //
-// Over the second half of a run that completed (flight and roll: over the whole run):
-//   forward speed >= 0.1 m/s; both feet unloaded < 1 % of the samples (no hopping, running);
-//   lateral drift < 10 % of the distance; |trunk roll| < 10 deg;
+// Over the second half of a run that completed (flight and roll: over the whole run), with the
+// limits of the parameter file's [criteria] keys named in brackets:
+//   forward speed >= [min_speed]; both feet unloaded in < [max_flight] of the samples (no
+//   hopping, running); lateral drift < [max_drift] of the distance; |trunk roll| < [max_roll_deg];
 //   planted: no airborne gap over analysis.max_gap inside any stance and no scuff of a swing
 //     foot (issue 8's "one loaded contact per stance": shorter flickers of the contact are
 //     counted as loaded contacts and reported, not judged);
-//   slide: the 90th percentile of the per-stance loaded slide <= 5 % of the stride length;
-//   clearance: the 10th percentile of the swing clearance >= 10 mm;
-//   at least 6 stances (a robot that stands still has none).
+//   slide: the 90th percentile of the per-stance loaded slide <= [max_slide] of the stride;
+//   clearance: the 10th percentile of the swing clearance >= [min_clearance];
+//   at least [min_stances] stances (a robot that stands still has none).
 // Robustness (issue 8): the same parameters meet these over robust_duration_s at each friction
 // of robust_mu, with slide <= robust_slide_ratio of the stride there (search_walk checks its
-// finalists so; tests/test_walk.cpp holds the frictions the chosen walk meets). A gait that
+// finalists so; tests/test_walk.cpp checks the chosen walk at every one). A gait that
 // meets them at one friction value only is not a walk. Every limit is a key of the parameter
 // file's [criteria] section (Params::criteria).
 
-#include <array>
 #include <string>
 #include <vector>
 
@@ -27,6 +27,9 @@ namespace cpgwalk {
 
 // the criteria at a robustness friction: slide up to robust_slide_ratio
 WalkCriteria calcRobustCriteria(const WalkCriteria& c);
+// the criteria a walk at friction mu is judged by: c itself at the parameter file's friction
+// file_mu, the robustness criteria at any other
+WalkCriteria calcCriteriaAt(const WalkCriteria& c, double mu, double file_mu);
 
 // one criterion: what was measured, against what, and whether it holds
 struct CriterionCheck {

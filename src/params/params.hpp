@@ -382,7 +382,7 @@ void visitParams(P& p, F&& f) {
   crit("max_slide", positive(10.0), w.max_slide_ratio);
   crit("min_clearance", range(0.0, 1.0), w.min_clearance_m);
   crit("min_stances", range(0, 10000), w.min_stances);
-  for (int i = 0; i < 4; ++i)
+  for (size_t i = 0; i < w.robust_mu.size(); ++i)
     crit("robust_mu_" + std::to_string(i + 1), positive(10.0), w.robust_mu[i]);
   crit("robust_duration", positive(3600.0), w.robust_duration_s);
   crit("robust_slide", positive(10.0), w.robust_slide_ratio);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <stdexcept>
 
 #include "control/controllers.hpp"
 #include "cpg/analysis.hpp"
@@ -99,9 +100,8 @@ const std::vector<ClaimText>& getClaimTexts() {
              "up to {} % of the stride there): reproduced if all, partly if the main walk "
              "completes but misses a criterion or a friction",
              w.min_speed_mps, 100 * w.max_flight_fraction, 100 * w.max_drift_ratio,
-             w.max_roll * 180 / M_PI, w.min_stances, 100 * w.max_slide_ratio,
-             1000 * w.min_clearance_m, joined(getFrictionVariants(), ", "),
-             100 * w.robust_slide_ratio);
+             w.max_roll * kDeg, w.min_stances, 100 * w.max_slide_ratio, 1000 * w.min_clearance_m,
+             joined(getFrictionVariants(), ", "), 100 * w.robust_slide_ratio);
        }()},
       {"C2", "Sec. IV",
        "The first steps are awkward; the CPG entrains with the robot within about three steps, "
@@ -812,6 +812,7 @@ void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims) {
           if constexpr (std::is_same_v<std::decay_t<decltype(f)>, double>)
             if (k == key) field = &f;
         });
+        if (!field) throw std::logic_error("kRobustKeys: '" + key + "' is no number key");
         *field *= 1 + step;
         const auto moved = evaluateClaims(calcReanalysedContext(ctx, p));
         const std::string& unit = getKeyDoc(key).unit;
@@ -824,12 +825,13 @@ void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims) {
         }
       }
     }
+  const double kMaxStep = *std::max_element(std::begin(kRobustSteps), std::end(kRobustSteps));
   for (size_t i = 0; i < claims.size(); ++i)
     claims[i].robustness = claims[i].verdict == Verdict::kReported ? "no verdict to move"
                            : flips[i].empty()                      ? fmt::format(
                                                                          "holds across {:+g}..{:+g} % of every analysis "
                                                                                               "threshold",
-                                                                         -100 * kRobustSteps[3], 100 * kRobustSteps[3])
+                                                                         -100 * kMaxStep, 100 * kMaxStep)
                                               : "flips: " + joined(flips[i], "; ");
 }
 
