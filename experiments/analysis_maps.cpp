@@ -614,28 +614,20 @@ int main(int argc, char** argv) {
                        "instead of a map: write the data dir's fragments (*.md) into this "
                        "report's analysis section");
         app.add_option("--readme", readme, "with --report: update this README's push table");
-        app.add_option("--jobs", jobs, "parallel cells (0: every core)")
-            ->check(CLI::Range(0, 256))
-            ->capture_default_str();
+        addRangeOption(app, "--jobs", jobs, "parallel cells (0: every core)", 0, 256);
         app.add_option("--shard", shard_text, "run the cells with index % n == i only: i/n")
             ->capture_default_str();
         app.add_option("--merge", merge, "join these partial CSVs instead of running cells")
             ->check(CLI::ExistingFile);
-        app.add_option("--duration", duration, "walk per cell of the walk maps [s]")
-            ->check(kFinite & CLI::Range(1.0, 600.0))
-            ->capture_default_str();
-        app.add_option("--converge", pm.converge, "push map: walking before the pushes [s]")
-            ->check(kFinite & CLI::Range(1.0, 120.0))
-            ->capture_default_str();
-        app.add_option("--phases", pm.phases, "push map: phases of the stride")
-            ->check(CLI::Range(1, 100))
-            ->capture_default_str();
-        app.add_option("--magnitudes", pm.magnitudes, "push map: impulses, up to --max-impulse")
-            ->check(CLI::Range(1, 100))
-            ->capture_default_str();
-        app.add_option("--max-impulse", pm.max_impulse, "push map: the largest impulse [N s]")
-            ->check(kFinite & CLI::Range(0.001, 100.0))
-            ->capture_default_str();
+        addRangeOption(app, "--duration", duration, "walk per cell of the walk maps [s]", 1.0,
+                       600.0);
+        addRangeOption(app, "--converge", pm.converge, "push map: walking before the pushes [s]",
+                       1.0, 120.0);
+        addRangeOption(app, "--phases", pm.phases, "push map: phases of the stride", 1, 100);
+        addRangeOption(app, "--magnitudes", pm.magnitudes,
+                       "push map: impulses, up to --max-impulse", 1, 100);
+        addRangeOption(app, "--max-impulse", pm.max_impulse, "push map: the largest impulse [N s]",
+                       0.001, 100.0);
       },
       [&](Experiment& e) {
         if (!report.empty()) return writeReportSection(e, report, readme);

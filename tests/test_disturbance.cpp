@@ -78,15 +78,15 @@ TEST_CASE("on a 5 deg slope the standing robot's ground force leans by 5 deg") {
 
 TEST_CASE("the walk applies its push over the samples of its window, and only there") {
   const Params p = defaultParams();
-  auto walk = [&](double force) {
+  auto walk = [&](double force, double seconds = 0.05) {
     Walker w(p);
     WalkOptions o(p);
     o.duration = 1.0;
     o.log_every = p.sim.ts;
-    o.push = {0.5, 0.05, SimTK::Vec3(0.0, force, 0.0)};  // 50 ms sideways from 0.5 s
+    o.push = {0.5, seconds, SimTK::Vec3(0.0, force, 0.0)};  // 50 ms sideways from 0.5 s
     return w.run(o).samples;
   };
-  const auto quiet = walk(0.0), pushed = walk(40.0);
+  const auto quiet = walk(0.0), pushed = walk(40.0), longer = walk(40.0, 0.1);
   REQUIRE(quiet.size() == pushed.size());
   size_t first = quiet.size();  // the first sample that differs
   for (size_t k = 0; k < quiet.size() && first == quiet.size(); ++k)
@@ -97,4 +97,10 @@ TEST_CASE("the walk applies its push over the samples of its window, and only th
   // 2 N s to the left gives the 2.8 kg robot 0.7 m/s; the feet hold it back, but after 0.45 s
   // it stands more than 1 cm further left
   CHECK(pushed.back().y - quiet.back().y > 0.01);
+  // and it ends with its window: a 100 ms push is the 50 ms one until the sample at 0.55 s, and
+  // another from the next sample on
+  const size_t end = std::lround(0.55 / p.sim.ts);
+  REQUIRE(longer.size() > end + 1);
+  for (size_t k = 0; k <= end; ++k) REQUIRE(longer[k].y == pushed[k].y);
+  CHECK(longer[end + 1].y != pushed[end + 1].y);
 }
