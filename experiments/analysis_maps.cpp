@@ -37,6 +37,7 @@
 
 #include "analysis/map.hpp"
 #include "gait/criteria.hpp"
+#include "gait/stats.hpp"
 #include "harness.hpp"
 #include "report/analysis_section.hpp"
 #include "report/claims.hpp"
@@ -410,9 +411,7 @@ PushReference calcPushReference(const Params& p, const PushMap& pm) {
     if (td.stride_period > 0) strides.push_back(td.stride_period);
   }
   if (strides.empty() || !std::isfinite(ref.t_left)) return ref;
-  std::vector<double> sorted = strides;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  ref.stride_s = sorted[sorted.size() / 2];
+  ref.stride_s = calcMedian(strides);
   ref.spread = 0;
   for (double s : strides) ref.spread = std::max(ref.spread, std::fabs(s / ref.stride_s - 1));
   return ref;

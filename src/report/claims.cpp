@@ -12,6 +12,7 @@
 #include "cpg/network.hpp"
 #include "gait/cadence.hpp"
 #include "gait/criteria.hpp"
+#include "gait/stats.hpp"
 #include "io/output.hpp"
 #include "io/walk_log.hpp"
 #include "report/limit_use.hpp"
@@ -500,8 +501,7 @@ Claim checkC5(const ClaimContext& ctx) {
       peaks.push_back(m);
     }
     if (peaks.empty()) break;
-    std::nth_element(peaks.begin(), peaks.begin() + peaks.size() / 2, peaks.end());
-    ratio[side] = first / peaks[peaks.size() / 2];
+    ratio[side] = first / calcMedian(peaks);
   }
   c.numbers = {{"ratio_l", ratio[0]}, {"ratio_r", ratio[1]}, {"first_touchdown_s", t1}};
   if (!std::isfinite(ratio[0]) || !std::isfinite(ratio[1])) {
