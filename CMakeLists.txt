@@ -68,6 +68,7 @@ function(cpgwalk_embed file name header)
 endfunction()
 cpgwalk_embed(data/params/paper.toml kPaperTomlText paper_toml.hpp)
 cpgwalk_embed(data/params/variants.toml kVariantsTomlText variants_toml.hpp)
+cpgwalk_embed(data/params/ladder.toml kLadderTomlText ladder_toml.hpp)
 
 file(GLOB CPGWALK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
 list(FILTER CPGWALK_CORE_SOURCES EXCLUDE REGEX "/src/cli/")

@@ -6,6 +6,8 @@
 #   make test      the Catch2 tests and a short run of every experiment (ctest)
 #   make figures   run the experiments: data/ (CSV + .params.toml) and figures/ (PDF + PNG)
 #   make analysis  beyond the paper: stability and robustness maps (data/analysis/, < 10 min)
+#   make ladder    the faithfulness ladder: every claim from the printed values to the planted
+#                  walk, and over populations of walks (about 90 min; results committed)
 #   make bench     speed benchmarks (with both Simbodies once the source build exists)
 #   make simbody-release   optional: Simbody from Debian's source with -DNDEBUG, and the
 #                  project built against it in build/release-simbody (6-11 min on 2 idle cores)
@@ -60,7 +62,7 @@ N := $(words $(FIGURES))
 place = $(firstword $(foreach i,$(shell seq $(N)),$(if $(filter $(1),$(word $(i),$(FIGURES))),$(i))))
 
 .PHONY: all deps build test figures figure-files search bench simbody-release clean solutions \
-        analysis
+        analysis ladder
 
 all: build
 
@@ -161,10 +163,13 @@ figures/walk-variants.png: $(EXP)/walk_variants $(PARAMS)
 	@$(RUN_EXP)
 
 # the verdicts: every claim checked against the data; rewrites README's verdict table
-paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figures/cpg-time-constants.png
+# (with the faithfulness ladder's claims as `make ladder` left them: committed)
+LADDER_CLAIMS := data/claims-ladder.csv data/claims-population.csv
+paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figures/cpg-time-constants.png $(LADDER_CLAIMS)
 	@echo "==> the claims: paper/claims.md, paper/report.md, README's verdict table"
 	@$(EXP)/claims --params $(PARAMS) --walk $(WALK) --walk-summary data/walk-summary.json \
 	  --variants data/walk-variants.json --cpg-summary data/cpg-time-constants-summary.csv \
+	  --ladder data/claims-ladder.csv --population data/claims-population.csv \
 	  --report-dir paper --readme README.md --data-dir data --fig-dir figures
 
 # the exercises' worked solutions, computed from the parameter file (about 25 s)
@@ -210,6 +215,19 @@ analysis: build
 # `make figures`: its result is already in the parameter file)
 search: build
 	$(EXP)/search_walk --params $(PARAMS) --data-dir data --fig-dir figures --write-params $(PARAMS)
+
+# The faithfulness ladder (data/params/ladder.toml): the seeded CMA-ES search of every rung
+# (data/params/ladder/, data/ladder/, figures/ladder-search.png), then every claim at every rung
+# and over each rung's population of walks (data/claims-ladder.csv, data/claims-population.csv),
+# then make figures, which puts the claims x rungs table into paper/claims.md and README. About
+# 90 minutes on 2 cores; not part of `make figures` (its results are committed). The judgement
+# can be split over machines: `ladder_claims --shard i/n` on each, then `--merge` of the parts.
+ladder: build
+	@echo "==> the ladder's search: data/params/ladder/, data/ladder/"
+	$(EXP)/ladder --params $(PARAMS) --data-dir data --fig-dir figures
+	@echo "==> every claim at every rung and over the populations"
+	$(EXP)/ladder_claims --params $(PARAMS) --data-dir data --fig-dir figures
+	@$(MAKE) --no-print-directory figures
 
 bench: build
 	$(BUILD)/tests/bench_cpg

@@ -8,12 +8,41 @@ foreach(src ${EXPERIMENT_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE cpgwalk_experiment)
   if(NOT name STREQUAL "paper_figures" AND NOT name STREQUAL "claims"
-     AND NOT name STREQUAL "analysis_maps")
+     AND NOT name STREQUAL "analysis_maps" AND NOT name STREQUAL "ladder_claims")
     set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/${name})
     add_test(NAME experiment.${name}
              COMMAND ${name} --quick --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
   endif()
 endforeach()
+
+# the ladder's judgement reads what the ladder's search wrote (its short run is the fixture)
+set_tests_properties(experiment.ladder PROPERTIES FIXTURES_SETUP ladder_search)
+set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/ladder)
+add_test(NAME experiment.ladder_claims
+         COMMAND ladder_claims --quick --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
+set_tests_properties(experiment.ladder_claims PROPERTIES FIXTURES_REQUIRED ladder_search
+                     FIXTURES_SETUP ladder_single)
+# ... in two shards merged: the single run's bytes
+foreach(i 0 1)
+  add_test(NAME experiment.ladder_claims.shard.${i}
+           COMMAND ladder_claims --quick --shard ${i}/2 --jobs 1 --rung-dir ${tmp}/data/params/ladder
+                   --population ${tmp}/data/ladder/ladder-population.csv
+                   --data-dir ${tmp}/shards --fig-dir ${tmp}/shards)
+  set_tests_properties(experiment.ladder_claims.shard.${i} PROPERTIES
+                       FIXTURES_REQUIRED ladder_search FIXTURES_SETUP ladder_shards)
+  list(APPEND ladder_parts ${tmp}/shards/claims-ladder.part-${i}-of-2.csv)
+endforeach()
+add_test(NAME experiment.ladder_claims.merge
+         COMMAND ladder_claims --quick --merge ${ladder_parts} --rung-dir ${tmp}/data/params/ladder
+                 --population ${tmp}/data/ladder/ladder-population.csv
+                 --data-dir ${tmp}/merged --fig-dir ${tmp}/merged)
+set_tests_properties(experiment.ladder_claims.merge PROPERTIES FIXTURES_REQUIRED ladder_shards
+                     FIXTURES_SETUP ladder_merged)
+add_test(NAME experiment.ladder_claims.merge_equals_single
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${tmp}/merged/claims-ladder.csv
+                 ${tmp}/data/claims-ladder.csv)
+set_tests_properties(experiment.ladder_claims.merge_equals_single PROPERTIES
+                     FIXTURES_REQUIRED "ladder_single;ladder_merged")
 
 # the paper's figures: a short walk (the fixture), then every figure from it
 set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/paper_figures)
@@ -62,7 +91,7 @@ set_tests_properties(experiment.claims PROPERTIES FIXTURES_REQUIRED claim_inputs
 # that goes backwards (started leaning back): the same variants and CPG inputs
 set(claims_fall_sets --set torque.output_scale=1)
 set(claims_back_sets --set init.hip_pitch_deg=-9.5 --set init.ankle_pitch_deg=9.5)
-set(claims_fall_expect "C1: not reproduced[^;]*[(]fell at")
+set(claims_fall_expect "C1: not reproduced.*[(]the main walk fell at")
 set(claims_back_expect "C1: partly reproduced")
 foreach(kind fall back)
   add_test(NAME experiment.claims.${kind}.walk

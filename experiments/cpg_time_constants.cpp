@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "cpg/network.hpp"
+#include "cpg/summary.hpp"
 #include "harness.hpp"
 
 using namespace cpgwalk;
@@ -43,27 +44,21 @@ int main(int argc, char** argv) {
         }
         e.writeTable("cpg-time-constants.csv", series);
 
-        CsvTable summary({"reading", "tau_s", "tau_adapt_s", "condition_w_ef_min",
-                          "isolated_inside_region", "network_oscillates", "network_period_s",
-                          "network_amplitude", "isolated_oscillates", "lh_rh_phase_lag_cycles"});
+        CsvTable summary(getTimeConstantColumns());
         int reading = 0;
         for (const auto* cp : {&a, &b}) {
           const auto& tr = reading == 0 ? ta : tb;
-          const auto region = calcMatsuokaRegion(cp->w_ef, cp->beta, cp->tau, cp->tau_adapt);
-          const auto net = calcOscillationStats(tr.t, tr.thetaHat(kLeftHip), t_from);
-          const auto iso =
-              measureOscillation(isolateOscillators(*cp), kLeftHip, duration, t_from, dt);
-          const double lag =
-              calcPhaseLag(tr.t, tr.thetaHat(kLeftHip), tr.thetaHat(kRightHip), t_from);
-          summary.addRow({double(reading), cp->tau, cp->tau_adapt, region.w_ef_min,
-                          double(region.inside), double(net.oscillating), net.period, net.amplitude,
-                          double(iso.oscillating), lag});
+          const std::vector<double> row =
+              calcTimeConstantReading(reading, *cp, tr, duration, t_from, dt);
+          summary.addRow(row);
+          const double w_ef_min = row[3], period = row[6], amplitude = row[7];
+          const bool net_osc = row[5] > 0.5, iso_osc = row[8] > 0.5;
           e.say(fmt::format(
               "reading {}: tau = {} s, tau' = {} s: Matsuoka needs w_ef > {:.3f} (w_ef = {}), "
               "network {} (period {:.3f} s, amplitude {:.3f}), isolated NO {}",
-              reading == 0 ? "A" : "B", cp->tau, cp->tau_adapt, region.w_ef_min, cp->w_ef,
-              net.oscillating ? "oscillates" : "is at rest", net.period, net.amplitude,
-              iso.oscillating ? "oscillates" : "is at rest"));
+              reading == 0 ? "A" : "B", cp->tau, cp->tau_adapt, w_ef_min, cp->w_ef,
+              net_osc ? "oscillates" : "is at rest", period, amplitude,
+              iso_osc ? "oscillates" : "is at rest"));
           ++reading;
         }
         e.writeTable("cpg-time-constants-summary.csv", summary);

@@ -118,18 +118,6 @@ Params applyCandidate(const Params& base, const std::vector<double>& x, double m
   return p;
 }
 
-WalkResult walkCandidate(const Params& p, double duration) {
-  Walker w(p);
-  WalkOptions o(p);
-  o.duration = duration;
-  o.log_every = duration;  // the log is not needed
-  WalkResult r = w.run(o);
-  r.log = CsvTable({});
-  r.samples.clear();
-  for (auto& f : r.gait.feet) f = {};
-  return r;
-}
-
 // each candidate walks at every friction of `mus`; its score is the lowest, its result that
 // walk's. At the parameter file's friction it is judged by the criteria `c`, elsewhere by the
 // robustness criteria (slide up to c.robust_slide_ratio).
@@ -139,7 +127,7 @@ void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double dura
     Evaluation& e = batch[i];
     e.score = 1e9;
     for (double mu : mus) {
-      WalkResult r = walkCandidate(applyCandidate(base, e.x, mu), duration);
+      WalkResult r = runGaitWalk(applyCandidate(base, e.x, mu), duration);
       const double score = calcWalkScore(r.gait, r.outcome == Outcome::kCompleted, r.t_end,
                                          duration, calcCriteriaAt(c, mu, base.ground.mu));
       if (score < e.score) {
@@ -149,23 +137,6 @@ void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double dura
       if (e.score < 1.0) break;  // fell: the other frictions cannot raise the lowest
     }
   });
-}
-
-// the parameter file's line "# search_walk: ..." says which run wrote its values
-std::string replaceRunLine(const std::string& text, const std::string& run) {
-  const std::string marker = "# search_walk:";
-  std::istringstream in(text);
-  std::string out;
-  bool found = false;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind(marker, 0) == 0) {
-      line = marker + " " + run;
-      found = true;
-    }
-    out += line + "\n";
-  }
-  if (!found) throw ParamError("the parameter file has no line starting with '" + marker + "'");
-  return out;
 }
 
 struct RobustRun {
@@ -332,8 +303,8 @@ int main(int argc, char** argv) {
         runParallel(robust.size(), threads, [&](size_t k) {
           RobustRun& rr = robust[k];
           rr.mu = crit.robust_mu[k % n_mu];
-          rr.result = walkCandidate(applyCandidate(e.params, all[order[k / n_mu]].x, rr.mu),
-                                    crit.robust_duration_s);
+          rr.result = runGaitWalk(applyCandidate(e.params, all[order[k / n_mu]].x, rr.mu),
+                                  crit.robust_duration_s);
           const bool done = rr.result.outcome == Outcome::kCompleted;
           rr.score =
               calcWalkScore(rr.result.gait, done, rr.result.t_end, crit.robust_duration_s, rc);
@@ -361,7 +332,7 @@ int main(int argc, char** argv) {
         WalkResult verified;
         for (size_t f = 0; f < order.size() && pick < 0; ++f) {
           if (!all_walk[f]) continue;
-          verified = walkCandidate(applyCandidate(e.params, all[order[f]].x), verify_duration);
+          verified = runGaitWalk(applyCandidate(e.params, all[order[f]].x), verify_duration);
           const bool ok =
               calcWalkVerdict(verified.gait, verified.outcome == Outcome::kCompleted, crit).walks();
           e.say(fmt::format("finalist {} (candidate {}): robust; {} s verification: {}", f,
@@ -378,7 +349,7 @@ int main(int argc, char** argv) {
           for (size_t f = 1; f < order.size(); ++f)
             if (n_walk[f] > n_walk[pick] || (n_walk[f] == n_walk[pick] && worst[f] > worst[pick]))
               pick = long(f);
-          verified = walkCandidate(applyCandidate(e.params, all[order[pick]].x), verify_duration);
+          verified = runGaitWalk(applyCandidate(e.params, all[order[pick]].x), verify_duration);
         }
         const size_t best = order[pick];
         const double search_s =
@@ -409,9 +380,9 @@ int main(int argc, char** argv) {
               updates.push_back({set.substr(0, eq), set.substr(eq + 1),
                                  fmt::format("chosen: search_walk (seed {})", seed)});
             }
-            writeTextFile(
-                write_params,
-                replaceRunLine(updateParamText(readTextFile(write_params), updates), run));
+            writeTextFile(write_params,
+                          replaceMarkedLine(updateParamText(readTextFile(write_params), updates),
+                                            "# search_walk:", "# search_walk: " + run));
             e.say("wrote the chosen values into " + write_params);
           }
         }

@@ -15,15 +15,10 @@
 
 #include <fmt/format.h>
 
-#include "app/parallel.hpp"
-#include "gait/cadence.hpp"
-#include "gait/criteria.hpp"
 #include "gait/gait.hpp"
 #include "harness.hpp"
-#include "io/walk_log.hpp"
-#include "report/limit_use.hpp"
-#include "report/log_access.hpp"
 #include "report/outcomes.hpp"
+#include "report/variant_runs.hpp"
 #include "report/variants.hpp"
 #include "sim/walker.hpp"
 
@@ -85,20 +80,8 @@ int main(int argc, char** argv) {
         if (e.quick) duration = 1.0;
         const auto& variants = getVariants();
         const std::vector<Panel> panels = makePanels();
-        std::vector<Params> params;
-        for (const auto& v : variants) {
-          Params p = e.params;
-          applyOverrides(p, v.sets);
-          params.push_back(p);
-        }
-        std::vector<WalkResult> results(variants.size());
-        runParallel(variants.size(), threads, [&](size_t i) {
-          Walker w(params[i]);
-          WalkOptions o(params[i]);
-          o.duration = duration;
-          o.log_every = 0.01;
-          results[i] = w.run(o);
-        });
+        const std::vector<Params> params = calcVariantParams(e.params, variants);
+        const std::vector<WalkResult> results = runVariantWalks(params, duration, 0.01, threads);
 
         std::vector<WalkOutcome> outcomes;
         std::vector<std::string> files;
@@ -106,38 +89,16 @@ int main(int argc, char** argv) {
           const auto& r = results[i];
           const auto& g = r.gait;
           const auto& v = variants[i];
-          WalkOutcome o{v.name,   v.label, v.sets, v.about, outcomeName(r.outcome),
-                        r.reason, r.t_end, false,  {}};
-          // at a robustness friction by the robustness criteria (issue 8)
-          const WalkCriteria crit = isFrictionVariant(v.name)
-                                        ? calcRobustCriteria(params[i].criteria)
-                                        : params[i].criteria;
-          o.walks = calcWalkVerdict(g, r.outcome == Outcome::kCompleted, crit).walks();
-          // the limits measured against the parameter file's (the paper's 30/50 deg)
-          const DataTable log = DataTable::parse(r.log.str(), v.name);
-          const LimitUse lu = calcLimitUse(log, e.params.limits, params[i].torque.output_scale);
-          o.measures = {
-              {"distance_m", g.distance_m},
-              {"speed_mps", g.speed_mps},
-              {"flight_fraction", g.flight_fraction},
-              {"steps", double(g.steps)},
-              {"stride_period_s", g.stride_period_s},
-              {"hip_period_s", calcRhythmPeriod(getLogColumn(log, walklog::time()),
-                                                getLogColumn(log, walklog::thetaHat(kLeftHip)))},
-              {"entrainment_step", g.entrainment_step > 0 ? g.entrainment_step : NAN},
-              {"lateral_drift_m", g.lateral_drift_m},
-              {"max_abs_trunk_roll_deg", g.max_abs_roll_rad * 180 / M_PI},
-              {"max_abs_hip_pitch_deg", lu.max_abs_hip_deg},
-              {"max_knee_deg", lu.max_knee_deg},
-              {"min_knee_deg", lu.min_knee_deg},
-              {"t_at_paper_limits_s", lu.t_at_limit_s},
-              {"t_past_knee_stop_s", lu.t_knee_stop_s}};
+          const WalkOutcome o = calcVariantOutcome(v, e.params, params[i], r);
+          const double max_hip = o.getMeasure("max_abs_hip_pitch_deg"),
+                       max_knee = o.getMeasure("max_knee_deg"),
+                       at_limits = o.getMeasure("t_at_paper_limits_s");
           outcomes.push_back(o);
           e.say(
               fmt::format("{:>30}: {}, {:.2f} m, {:.3f} m/s, {} steps, max |hip| {:.1f} deg, "
                           "max knee {:.1f} deg, {:.2f} s at the limits",
-                          v.name, calcOutcomeText(o), g.distance_m, g.speed_mps, g.steps,
-                          lu.max_abs_hip_deg, lu.max_knee_deg, lu.t_at_limit_s));
+                          v.name, calcOutcomeText(o), g.distance_m, g.speed_mps, g.steps, max_hip,
+                          max_knee, at_limits));
           CsvTable trace({"t", "trunk_x", "trunk_z", "trunk_pitch", "trunk_roll"});
           for (size_t k = 0; k < r.samples.size(); k += 20) {
             const auto& s = r.samples[k];

@@ -157,7 +157,7 @@ ClaimContext baseContext(const DataTable& log) {
   c.gait.footfall.clearance_p10 = 0.015;
   c.gait.footfall.duty_factor = 0.55;
   c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
-  c.cpg_alone.periods = std::vector<double>(20, 0.878);
+  c.cpg_alone.zero_periods = std::vector<double>(20, 0.878);
   for (const char* fell : {"no-ankle-controller", "no-feedback", "no-lateral-pd", "no-joint-limits",
                            "no-knee-stop", "paper-limits-off"})
     c.variants[fell] = outcome(fell, "fell", 2.0, false);
@@ -216,6 +216,7 @@ Params printedParams() {
   p.torque.gain_scale = 1.0;
   p.torque.knee_scale_ratio = 1.0;
   p.init.hip_pitch = p.init.knee = p.init.ankle_pitch = 0.0;
+  p.limits.knee_min = -p.limits.knee;  // Sec. III-E's 50 deg both ways, no stop at 0 (A17)
   return p;
 }
 
@@ -224,36 +225,61 @@ Params printedParams() {
 TEST_CASE("the synthetic context reproduces every claim (C12 is reported)") {
   const ClaimContext c = baseContext(baseLog());
   const auto claims = evaluateClaims(c);
-  REQUIRE(claims.size() == 12);
+  REQUIRE(claims.size() == 13);
   for (const auto& cl : claims) {
     INFO(cl.id << ": " << cl.measured << " / " << cl.why);
     CHECK(cl.verdict == (cl.id == "C12" ? Verdict::kReported : Verdict::kReproduced));
   }
 }
 
-TEST_CASE("C1: reproduced, partly (completes, misses a criterion), not (falls)") {
+TEST_CASE("C1: walks as the paper says it; a skate walks, a hop, a shuffle and a stand do not") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C1") == Verdict::kReproduced);
+  // a skate: the loaded feet slide a fifth of the stride; the paper's words do not exclude it
+  c.gait.footfall.slide_p90 = 0.025;
+  c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
+  CHECK(verdictOf(c, "C1") == Verdict::kReproduced);
+  CHECK(verdictOf(c, "C1p") != Verdict::kReproduced);
+  c = baseContext(baseLog());  // a hop: both feet off the ground 5 % of the time
+  c.gait.flight_fraction = 0.05;
+  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
+  CHECK_THAT(run(c, "C1").why, Catch::Contains("flight 5.00 %"));
+  c = baseContext(baseLog());  // a shuffle: touchdowns that do not alternate, no stride period
+  c.gait.stride_period_s = NAN;
+  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
+  CHECK_THAT(run(c, "C1").why, Catch::Contains("does not step alternately"));
+  c = baseContext(baseLog());  // standing on the spot (or creeping backwards)
+  c.gait.speed_mps = 0.01;
+  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
+  CHECK_THAT(run(c, "C1").why, Catch::Contains("speed 0.010 m/s >= 0.02 m/s"));
+  c.main = outcome("main", "fell", 3.2, false);
+  CHECK(verdictOf(c, "C1") == Verdict::kNotReproduced);
+  CHECK_THAT(run(c, "C1").measured, Catch::Contains("fell at 3.20 s"));
+}
+
+TEST_CASE("C1p: reproduced, partly (completes, misses a criterion), not (falls)") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK(verdictOf(c, "C1p") == Verdict::kReproduced);
   c.gait.speed_mps = -0.01;  // backwards
   c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
-  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
-  CHECK_THAT(run(c, "C1").why, Catch::Contains("speed -0.010 m/s >= 0.1 m/s"));
+  CHECK(verdictOf(c, "C1p") == Verdict::kPartly);
+  CHECK_THAT(run(c, "C1p").why, Catch::Contains("speed -0.010 m/s >= 0.1 m/s"));
   for (const char* f : {"friction-0.6", "friction-1.5", "friction-2"}) {
     c = baseContext(baseLog());  // planted at mu = 1 but not at this friction: partly
     c.variants[f] = outcome(f, "completed", 30.0, false);
-    CHECK(verdictOf(c, "C1") == Verdict::kPartly);
-    CHECK_THAT(run(c, "C1").why, Catch::Contains(f));
+    CHECK(verdictOf(c, "C1p") == Verdict::kPartly);
+    CHECK_THAT(run(c, "C1p").why, Catch::Contains(f));
     c.variants.erase(f);  // a missing variant is named, not silently skipped
-    CHECK_THROWS_WITH(run(c, "C1"), Catch::Contains(f));
+    CHECK_THROWS_WITH(run(c, "C1p"), Catch::Contains(f));
   }
   c = baseContext(baseLog());  // a skate: the loaded feet slide a fifth of the stride
   c.gait.footfall.slide_p90 = 0.025;
   c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
-  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
+  CHECK(verdictOf(c, "C1p") == Verdict::kPartly);
   c.main = outcome("main", "fell", 3.2, false);
   c.criteria = calcWalkVerdict(c.gait, false, defaultParams().criteria);
-  CHECK(verdictOf(c, "C1") == Verdict::kNotReproduced);
-  CHECK_THAT(run(c, "C1").measured, Catch::Contains("fell at 3.20 s"));
+  CHECK(verdictOf(c, "C1p") == Verdict::kNotReproduced);
+  CHECK_THAT(run(c, "C1p").measured, Catch::Contains("fell at 3.20 s"));
 }
 
 TEST_CASE("C2: entrained by step 4 reproduced, by 8 partly, later or never not") {
@@ -275,7 +301,7 @@ TEST_CASE("C2: entrained by step 4 reproduced, by 8 partly, later or never not")
 TEST_CASE("C3: jerky then steady by feedback reproduced; steady only partly; too short not") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C3") == Verdict::kReproduced);
-  c.cpg_alone.periods = {0.5, 0.7, 0.9, 0.878, 0.878};  // the CPG alone as irregular
+  c.cpg_alone.zero_periods = {0.5, 0.7, 0.9, 0.878, 0.878};  // the CPG alone as irregular
   CHECK(verdictOf(c, "C3") == Verdict::kPartly);
   LogShape smooth;
   smooth.jerk = 0.0;
@@ -382,7 +408,7 @@ TEST_CASE("C12 is reported, with no cost of transport for a walk that does not p
   CHECK_THAT(run(c, "C12").measured, Catch::Contains("undefined"));
 }
 
-TEST_CASE("one rule for readings: C1 and C4 name the same deviation at the same level") {
+TEST_CASE("one rule for readings: departures named apart, C4 a consistency check") {
   ClaimContext c = baseContext(baseLog());
   c.params.torque.output_scale = 0.12;  // A7
   const DataTable scaled = makeLog(c.params, LogShape{});
@@ -391,11 +417,27 @@ TEST_CASE("one rule for readings: C1 and C4 name the same deviation at the same 
   CHECK(c1.verdict == Verdict::kReproduced);
   CHECK(c4.verdict == Verdict::kReproduced);
   CHECK_THAT(calcVerdictText(c1), Catch::Contains("A7"));
-  CHECK(calcVerdictText(c1) == calcVerdictText(c4));
+  // C4 is a consistency check: its own class, its departures named, no reproduction
+  CHECK(c4.consistency);
+  CHECK_THAT(calcVerdictText(c4),
+             Catch::StartsWith("consistent (a consistency check, no reproduction; departures A7"));
+  CHECK_THAT(c4.measured, Catch::Contains("not directly: departures A7"));
   CHECK(calcReadings(printedParams()).empty());
   Claim as_printed = c1;
   as_printed.readings = calcReadings(printedParams());
   CHECK(calcVerdictText(as_printed) == "reproduced as printed");
+  // forced readings and choices are named apart from departures and do not make a departure
+  as_printed.readings = {"A1", "A2", "A12"};
+  CHECK(calcVerdictText(as_printed) ==
+        "reproduced as printed (forced readings A1, A2; chosen A12)");
+  as_printed.readings = {"A1", "A7", "A13", "A17"};
+  CHECK(calcVerdictText(as_printed) ==
+        "reproduced with departures A7, A13, A17 (forced readings A1)");
+  as_printed.verdict = Verdict::kNotReproduced;
+  CHECK(calcVerdictText(as_printed) ==
+        "not reproduced, with departures A7, A13, A17 (forced readings A1)");
+  CHECK(getDepartures(calcReadings(defaultParams())) ==
+        std::vector<std::string>{"A7", "A8", "A13", "A15", "A16", "A17"});
 }
 
 TEST_CASE("the fall detector sees legs splayed, a knee bent back, the trunk below a hip") {
@@ -492,12 +534,16 @@ TEST_CASE("robustness: a verdict that rests on a threshold says where it flips")
   ClaimContext base = baseContext(log);
   const ClaimContext c = calcReanalysedContext(base, base.params);
   std::vector<Claim> claims = evaluateClaims(c);
-  const Claim& c2 = claims[1];
-  INFO(c2.measured);
-  REQUIRE(c2.verdict == Verdict::kReproduced);
+  auto byId = [&](const std::string& id) -> Claim& {
+    for (auto& cl : claims)
+      if (cl.id == id) return cl;
+    throw std::runtime_error("no claim " + id);
+  };
+  INFO(byId("C2").measured);
+  REQUIRE(byId("C2").verdict == Verdict::kReproduced);
   calcRobustness(c, claims);
-  CHECK_THAT(claims[1].robustness, Catch::Contains("at analysis.min_swing = 0.06 s (-25.0 %)"));
-  CHECK_THAT(claims[9].robustness, Catch::StartsWith("holds"));  // C10: the CPG alone
+  CHECK_THAT(byId("C2").robustness, Catch::Contains("at analysis.min_swing = 0.06 s (-25.0 %)"));
+  CHECK_THAT(byId("C10").robustness, Catch::StartsWith("holds"));  // C10: the CPG alone
 }
 
 TEST_CASE("a gait that does not alternate its feet has no stride period; the rhythm is measured") {

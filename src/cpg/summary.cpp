@@ -103,4 +103,52 @@ std::string formatCpgSummary(const CpgSummary& s, const CpgParams& p) {
   return out;
 }
 
+const std::vector<std::string>& getTimeConstantColumns() {
+  static const std::vector<std::string> cols = {"reading",
+                                                "tau_s",
+                                                "tau_adapt_s",
+                                                "condition_w_ef_min",
+                                                "isolated_inside_region",
+                                                "network_oscillates",
+                                                "network_period_s",
+                                                "network_amplitude",
+                                                "isolated_oscillates",
+                                                "lh_rh_phase_lag_cycles"};
+  return cols;
+}
+
+std::vector<double> calcTimeConstantReading(int reading, const CpgParams& cp, const CpgTrace& tr,
+                                            double duration, double t_from, double dt) {
+  const auto region = calcMatsuokaRegion(cp.w_ef, cp.beta, cp.tau, cp.tau_adapt);
+  const auto net = calcOscillationStats(tr.t, tr.thetaHat(kLeftHip), t_from);
+  const auto iso = measureOscillation(isolateOscillators(cp), kLeftHip, duration, t_from, dt);
+  const double lag = calcPhaseLag(tr.t, tr.thetaHat(kLeftHip), tr.thetaHat(kRightHip), t_from);
+  return {double(reading),
+          cp.tau,
+          cp.tau_adapt,
+          region.w_ef_min,
+          double(region.inside),
+          double(net.oscillating),
+          net.period,
+          net.amplitude,
+          double(iso.oscillating),
+          lag};
+}
+
+std::vector<std::map<std::string, double>> calcTimeConstantReadings(const CpgParams& p,
+                                                                    double duration, double dt) {
+  CpgParams b = p;
+  std::swap(b.tau, b.tau_adapt);
+  std::vector<std::map<std::string, double>> rows;
+  int reading = 0;
+  for (const CpgParams* cp : std::vector<const CpgParams*>{&p, &b}) {
+    const CpgTrace tr = simulateCpg(*cp, duration, dt, 0.002);
+    const auto v = calcTimeConstantReading(reading++, *cp, tr, duration, duration / 2, dt);
+    std::map<std::string, double> row;
+    for (size_t i = 0; i < v.size(); ++i) row[getTimeConstantColumns()[i]] = v[i];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace cpgwalk

@@ -8,9 +8,12 @@
 // Both measure theta_hat = y_e - y_f (eqs. 8-9) over the second half of the run.
 
 #include <array>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "cpg/analysis.hpp"
+#include "cpg/network.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {
@@ -40,6 +43,19 @@ struct CpgSummary {
   SingleNoSummary single;               // one NO alone with the same parameters
 };
 CpgSummary calcCpgSummary(const CpgParams& p, double duration, double dt);
+
+// One reading of Table II's time constants (A1) in the columns of
+// data/cpg-time-constants-summary.csv (getTimeConstantColumns(), "reading" first): Matsuoka's
+// condition w_ef_min = 1 + tau/tau', whether w_ef is inside the region, whether the network
+// (trace `tr`, zero feedback) and an isolated NO oscillate over t >= t_from, the network's period
+// and amplitude and the left-right hip phase lag. Both readings: calcTimeConstantReadings.
+const std::vector<std::string>& getTimeConstantColumns();
+std::vector<double> calcTimeConstantReading(int reading, const CpgParams& cp, const CpgTrace& tr,
+                                            double duration, double t_from, double dt);
+// reading 0 (the parameters as given) and 1 (tau and tau' swapped), each simulated for
+// `duration` s, as rows by column name (what claim C10 reads)
+std::vector<std::map<std::string, double>> calcTimeConstantReadings(const CpgParams& p,
+                                                                    double duration, double dt);
 
 // plain-text reports, one quantity a line ("name: value unit")
 std::string formatSingleNo(const SingleNoSummary& s, const CpgParams& p);

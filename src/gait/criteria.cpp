@@ -77,11 +77,29 @@ WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCrit
   return v;
 }
 
-double calcWalkScore(const GaitSummary& g, bool completed, double t_end, double duration,
-                     const WalkCriteria& c) {
-  if (!completed) return std::min(t_end / duration, 0.999);
-  const WalkVerdict v = calcWalkVerdict(g, completed, c);
-  // shortfall of each check relative to its threshold (checks against 0 count 1 per unit)
+WalkVerdict calcPaperWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c) {
+  WalkVerdict v;
+  v.completed = completed;
+  const bool alternates = std::isfinite(g.stride_period_s) && g.stride_period_s > 0;
+  v.checks = {
+      atLeast("speed", g.speed_mps, c.paper_min_speed_mps, "speed {:.3f} m/s >= {} m/s"),
+      below("flight", 100 * g.flight_fraction, 100 * c.max_flight_fraction,
+            "flight {:.2f} % < {} %"),
+      atLeast("stances", g.footfall.stances, c.min_stances, "{:.0f} stances >= {}"),
+      {"alternates", double(alternates), 1.0, alternates,
+       alternates ? std::string("steps alternately")
+                  : std::string("does not step alternately (no clean stride period)")},
+      atLeast("lifts", 1000 * g.footfall.clearance_p10, 1000 * c.paper_min_clearance_m,
+              "swing clearance {:.1f} mm (10th percentile) >= {} mm"),
+  };
+  return v;
+}
+
+namespace {
+
+// the shortfall of each failed check relative to its threshold (checks against 0 count 1 per
+// unit, a measure that could not be taken 1), each at most 5
+double calcShortfall(const WalkVerdict& v) {
   double pen = 0.0;
   for (const auto& k : v.checks) {
     if (k.pass) continue;
@@ -92,6 +110,40 @@ double calcWalkScore(const GaitSummary& g, bool completed, double t_end, double 
     const double scale = k.threshold != 0 ? std::fabs(k.threshold) : 1.0;
     pen += std::min(5.0, std::fabs(k.measured - k.threshold) / scale);
   }
+  return pen;
+}
+
+// in [0, 1]: speed, slide and clearance margins of a walk that meets the criteria
+double calcMargins(const GaitSummary& g, const WalkCriteria& c) {
+  const FootfallSummary& f = g.footfall;
+  const double speed_margin = std::clamp(g.speed_mps / c.min_speed_mps - 1.0, 0.0, 1.0);
+  const double slide_margin =
+      std::clamp(1.0 - f.slide_p90 / f.stride_length / c.max_slide_ratio, 0.0, 1.0);
+  const double clear_margin = std::clamp(f.clearance_p10 / c.min_clearance_m - 1.0, 0.0, 1.0);
+  return 0.5 * speed_margin + 0.25 * slide_margin + 0.25 * clear_margin;
+}
+
+}  // namespace
+
+double calcLadderScore(const GaitSummary& g, bool completed, double t_end, double duration,
+                       const WalkCriteria& c) {
+  if (!completed) return std::min(t_end / duration, 0.999);
+  const WalkVerdict paper = calcPaperWalkVerdict(g, completed, c);
+  if (!paper.walks()) return 1.0 + 1.0 / (1.0 + std::max(calcShortfall(paper), 1e-9));
+  const WalkVerdict planted = calcWalkVerdict(g, completed, c);
+  if (!planted.walks()) return 2.0 + 1.0 / (1.0 + std::max(calcShortfall(planted), 1e-9));
+  return 3.0 + calcMargins(g, c);
+}
+
+int getLadderLevel(double score) {
+  return score < 1.0 ? 0 : score < 2.0 ? 1 : score < 3.0 ? 2 : 3;
+}
+
+double calcWalkScore(const GaitSummary& g, bool completed, double t_end, double duration,
+                     const WalkCriteria& c) {
+  if (!completed) return std::min(t_end / duration, 0.999);
+  const WalkVerdict v = calcWalkVerdict(g, completed, c);
+  const double pen = calcShortfall(v);
   if (pen > 0) return 1.0 + 1.0 / (1.0 + pen);
   const FootfallSummary& f = g.footfall;
   const double speed_margin = std::clamp(g.speed_mps / c.min_speed_mps - 1.0, 0.0, 1.0);

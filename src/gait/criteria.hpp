@@ -52,6 +52,24 @@ struct WalkVerdict {
 
 WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c);
 
+// "Walks continuously" as the paper says it (C1's first level, the ladder's admissible walks):
+// completed; speed >= [paper_min_speed]; flight < [max_flight]; at least [min_stances] stances;
+// steps alternately (a clean stride period: the later touchdowns alternate feet within
+// analysis.stride_spread, gait/cadence.hpp); lifts its swing feet (10th percentile of the swing
+// clearance >= [paper_min_clearance]: a foot dragged along the ground takes no step). No slide,
+// drift or roll limit: a skate walks in the paper's words.
+WalkVerdict calcPaperWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c);
+
+// How far a walk climbs the two levels, higher is better (the ladder's objective):
+//   [0, 1)  fell: t_end / duration;
+//   (1, 2)  completed, not a paper-level walk: 1 + 1 / (1 + shortfalls of calcPaperWalkVerdict);
+//   (2, 3)  a paper-level walk without planted feet: 2 + 1 / (1 + shortfalls of calcWalkVerdict);
+//   [3, 4]  planted (calcWalkVerdict walks): 3 + the margins of calcWalkScore.
+double calcLadderScore(const GaitSummary& g, bool completed, double t_end, double duration,
+                       const WalkCriteria& c);
+// the level of a ladder score: 0 fell, 1 completed, 2 walks as the paper says, 3 planted
+int getLadderLevel(double score);
+
 // Search objective, higher is better: t_end / duration (< 1) for a walk that fell;
 // 1 + 1 / (1 + penalties) (in (1, 2)) for one that completed but misses a criterion, each
 // criterion adding its shortfall relative to its threshold; for a walk that meets them all

@@ -437,4 +437,20 @@ std::string updateParamText(const std::string& text, const std::vector<ParamUpda
   return out;
 }
 
+std::string replaceMarkedLine(const std::string& text, const std::string& marker,
+                              const std::string& line) {
+  std::istringstream in(text);
+  std::string out;
+  bool found = false;
+  for (std::string l; std::getline(in, l);) {
+    if (l.rfind(marker, 0) == 0) {
+      l = line;
+      found = true;
+    }
+    out += l + "\n";
+  }
+  if (!found) throw ParamError("the parameter file has no line starting with '" + marker + "'");
+  return out;
+}
+
 }  // namespace cpgwalk

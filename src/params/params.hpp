@@ -200,6 +200,8 @@ struct WalkCriteria {
   double max_slide_ratio;           // per-stance slide (90th percentile) / stride length [-]
   double min_clearance_m;           // swing clearance, 10th percentile [m]
   int min_stances;                  // stances over the second half [-]
+  double paper_min_speed_mps;       // "walks continuously" (C1 as the paper says it) [m/s]
+  double paper_min_clearance_m;     // ... its swing feet leave the ground: 10th percentile [m]
   std::array<double, 4> robust_mu;  // frictions of the robustness criterion [-]
   double robust_duration_s;         // walk at each of them [s]
   double robust_slide_ratio;        // slide limit there (instead of max_slide_ratio) [-]
@@ -382,6 +384,8 @@ void visitParams(P& p, F&& f) {
   crit("max_slide", positive(10.0), w.max_slide_ratio);
   crit("min_clearance", range(0.0, 1.0), w.min_clearance_m);
   crit("min_stances", range(0, 10000), w.min_stances);
+  crit("paper_min_speed", range(0.0, 10.0), w.paper_min_speed_mps);
+  crit("paper_min_clearance", range(0.0, 1.0), w.paper_min_clearance_m);
   for (size_t i = 0; i < w.robust_mu.size(); ++i)
     crit("robust_mu_" + std::to_string(i + 1), positive(10.0), w.robust_mu[i]);
   crit("robust_duration", positive(3600.0), w.robust_duration_s);
@@ -425,5 +429,10 @@ struct ParamUpdate {
   std::string key, value, note;
 };
 std::string updateParamText(const std::string& text, const std::vector<ParamUpdate>& updates);
+
+// `text` with every line that starts with `marker` replaced by `line` (a search's run line,
+// "# search_walk: ..."); throws ParamError when no line starts with it
+std::string replaceMarkedLine(const std::string& text, const std::string& marker,
+                              const std::string& line);
 
 }  // namespace cpgwalk

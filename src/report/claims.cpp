@@ -52,6 +52,13 @@ std::string joined(const std::vector<std::string>& v, const char* sep) {
   return out;
 }
 
+// the ablation variants the claims read (data/params/variants.toml)
+constexpr const char* kNoAnkle = "no-ankle-controller";  // C6
+constexpr const char* kNoFeedback = "no-feedback";       // C8
+constexpr const char* kNoKneeStop = "no-knee-stop";      // C9
+constexpr const char* kNoLimits = "no-joint-limits";     // C9
+constexpr const char* kNoLateral = "no-lateral-pd";      // C11
+
 const WalkOutcome& variant(const ClaimContext& c, const std::string& name) {
   const auto it = c.variants.find(name);
   if (it == c.variants.end()) throw ClaimError("claim check not computable: no variant " + name);
@@ -87,9 +94,31 @@ struct ClaimText {
   std::string check;
 };
 
+// checks of the package's own consistency, not reproductions of a result: C4 (the torques are
+// eqs. 6-9 of the logged outputs) and C10 (Table II inside Matsuoka's region, under the reading
+// A1 chosen for that reason)
+bool isConsistencyCheck(const std::string& id) {
+  return id == "C4" || id == "C10";
+}
+
 const std::vector<ClaimText>& getClaimTexts() {
   static const std::vector<ClaimText> texts = {
       {"C1", "Sec. IV", "With the Table II parameters the robot walks continuously.",
+       [] {
+         const WalkCriteria w = defaultParams().criteria;
+         return fmt::format(
+             "the main walk (from standing, the length `make figures` runs) walks as the paper "
+             "says it (src/gait/criteria.hpp, calcPaperWalkVerdict): it completes, progresses "
+             "forward (speed >= {} m/s), steps alternately (a clean stride period) lifting its "
+             "feet (swing clearance >= {} mm, 10th percentile), has at least {} stances and "
+             "flight < {} %; no slide, drift or roll limit (those are C1p's): reproduced if so, "
+             "partly if it completes without",
+             w.paper_min_speed_mps, 1000 * w.paper_min_clearance_m, w.min_stances,
+             100 * w.max_flight_fraction);
+       }()},
+      {"C1p", "Sec. IV",
+       "With the Table II parameters the robot walks continuously, with planted feet (the "
+       "package's reading of a walk, not the paper's words).",
        [] {
          const WalkCriteria w = defaultParams().criteria;
          return fmt::format(
@@ -114,7 +143,8 @@ const std::vector<ClaimText>& getClaimTexts() {
       {"C3", "Sec. IV-A",
        "The oscillator outputs are jerky at the start and then stabilize, because of the sensory "
        "feedback.",
-       fmt::format("cycle periods of the left hip NO output: reproduced if the first three "
+       fmt::format("cycle periods of the left hip NO output between its upward zero crossings "
+                   "(its rise from rest is no cycle): reproduced if the first three "
                    "deviate more than {} from the final period, the last ten less than {}, and "
                    "the start-up deviation is larger than that of the CPG alone (no feedback); "
                    "partly if it only settles",
@@ -186,7 +216,8 @@ Claim makeClaim(const char* id, const ClaimContext& ctx) {
   Claim c;
   for (const auto& t : getClaimTexts())
     if (std::string(t.id) == id)
-      c.id = t.id, c.section = t.section, c.paper = t.paper, c.check = t.check;
+      c.id = t.id, c.section = t.section, c.paper = t.paper, c.check = t.check,
+      c.consistency = isConsistencyCheck(t.id);
   c.readings = calcReadings(ctx.params);
   return c;
 }
@@ -207,6 +238,18 @@ std::vector<double> cyclePeriods(const std::vector<double>& t, const std::vector
   if (t.size() < 3) return p;
   const OscillationStats s = calcOscillationStats(t, x, t.front());
   for (size_t i = 1; i < s.crossings.size(); ++i) p.push_back(s.crossings[i] - s.crossings[i - 1]);
+  return p;
+}
+
+// cycle periods of a signal between its upward crossings of 0 (linearly interpolated): the NO
+// output theta_hat = y_e - y_f swings about 0, and its start from rest is no crossing (C3)
+std::vector<double> zeroCrossingPeriods(const std::vector<double>& t,
+                                        const std::vector<double>& x) {
+  std::vector<double> up, p;
+  for (size_t k = 1; k < t.size() && k < x.size(); ++k)
+    if (x[k - 1] < 0 && x[k] >= 0)
+      up.push_back(t[k - 1] + (t[k] - t[k - 1]) * -x[k - 1] / (x[k] - x[k - 1]));
+  for (size_t i = 1; i < up.size(); ++i) p.push_back(up[i] - up[i - 1]);
   return p;
 }
 
@@ -269,6 +312,37 @@ Claim checkNeeded(const ClaimContext& ctx, Claim c, const std::string& variant_n
 
 Claim checkC1(const ClaimContext& ctx) {
   Claim c = makeClaim("C1", ctx);
+  const GaitSummary& g = ctx.gait;
+  const WalkCriteria& w = ctx.params.criteria;
+  const WalkVerdict v = calcPaperWalkVerdict(g, ctx.main.completed(), w);
+  c.thresholds = {{"paper_min_speed_mps", w.paper_min_speed_mps},
+                  {"min_stances", double(w.min_stances)},
+                  {"max_flight_fraction", w.max_flight_fraction}};
+  c.numbers = {{"t_end_s", ctx.main.t_end},
+               {"speed_mps", g.speed_mps},
+               {"flight_fraction", g.flight_fraction},
+               {"stances", double(g.footfall.stances)},
+               {"stride_period_s", g.stride_period_s},
+               {"walks_as_paper", double(v.walks())}};
+  std::vector<std::string> checks, failed;
+  for (const auto& k : v.checks) {
+    checks.push_back(k.text);
+    if (!k.pass) failed.push_back(k.text);
+  }
+  c.measured = calcOutcomeText(ctx.main) + "; " + joined(checks, ", ");
+  c.verdict = v.walks()              ? Verdict::kReproduced
+              : ctx.main.completed() ? Verdict::kPartly
+                                     : Verdict::kNotReproduced;
+  c.why = v.walks() ? "The main walk completes, progresses forward and steps alternately without "
+                      "flight."
+          : ctx.main.completed()
+              ? "The main walk completes but misses: " + joined(failed, "; ") + "."
+              : "The main walk " + calcOutcomeText(ctx.main) + ".";
+  return c;
+}
+
+Claim checkC1p(const ClaimContext& ctx) {
+  Claim c = makeClaim("C1p", ctx);
   const GaitSummary& g = ctx.gait;
   const WalkVerdict& v = ctx.criteria;
   const double drift = g.distance_m > 0 ? g.lateral_drift_m / g.distance_m : NAN;
@@ -374,8 +448,8 @@ Claim checkC3(const ClaimContext& ctx) {
   Claim c = makeClaim("C3", ctx);
   c.thresholds = {{"jerky", kJerky}, {"steady", kSteady}, {"min_cycles", kMinCycles}};
   const auto per =
-      cyclePeriods(column(ctx, walklog::time()), column(ctx, walklog::thetaHat(kLeftHip)));
-  const auto& alone = ctx.cpg_alone.periods;
+      zeroCrossingPeriods(column(ctx, walklog::time()), column(ctx, walklog::thetaHat(kLeftHip)));
+  const auto& alone = ctx.cpg_alone.zero_periods;
   if (per.size() < size_t(kMinCycles) || alone.size() < 3) {
     c.measured = fmt::format("{} NO cycles in the main walk ({}), fewer than {}", per.size(),
                              calcOutcomeText(ctx.main), kMinCycles);
@@ -447,12 +521,21 @@ Claim checkC4(const ClaimContext& ctx) {
     corrs.push_back(fmt::format("{} {}", kJointNames[joint[i]], num(r, "{:.2f}")));
     c.numbers.push_back({std::string("correlation_") + kJointNames[joint[i]], r});
   }
+  // "directly": eqs. 8-9 take the NO output as the reference in rad; a scale is a departure
+  const double knee_scale = p.torque.output_scale * p.torque.knee_scale_ratio;
+  std::vector<std::string> scales;
+  if (p.torque.output_scale != 1.0) scales.push_back("A7");
+  if (p.torque.knee_scale_ratio != 1.0) scales.push_back("A16");
   c.measured = fmt::format(
       "largest torque residual: hips {:.2g} N m of {:.3g} N m, knees {:.2g} N m of {:.3g} N m; "
-      "reference = {} x NO output (limits.mode {}); angle-reference correlation: {}",
-      res[0], peak[0], res[1], peak[1], p.torque.output_scale,
+      "reference = {} x NO output at the hips, {:.6g} x at the knees ({}; limits.mode {}); "
+      "angle-reference correlation: {}",
+      res[0], peak[0], res[1], peak[1], p.torque.output_scale, knee_scale,
+      scales.empty() ? std::string("directly, as eqs. 8-9 print")
+                     : "not directly: departures " + joined(scales, ", ") + ", eqs. 8-9 print 1",
       std::array<const char*, 4>{"reference", "stop", "both", "off"}[int(p.limits.mode)],
       joined(corrs, ", "));
+  c.numbers.push_back({"knee_scale", knee_scale});
   c.numbers.push_back({"relative_residual_hips", rel[0]});
   c.numbers.push_back({"relative_residual_knees", rel[1]});
   c.numbers.push_back({"output_scale", p.torque.output_scale});
@@ -524,8 +607,7 @@ Claim checkC5(const ClaimContext& ctx) {
 }
 
 Claim checkC6(const ClaimContext& ctx) {
-  return checkNeeded(ctx, makeClaim("C6", ctx), "no-ankle-controller",
-                     "without the ankle controller");
+  return checkNeeded(ctx, makeClaim("C6", ctx), kNoAnkle, "without the ankle controller");
 }
 
 Claim checkC7(const ClaimContext& ctx) {
@@ -573,8 +655,8 @@ Claim checkC7(const ClaimContext& ctx) {
 }
 
 Claim checkC8(const ClaimContext& ctx) {
-  Claim c = checkNeeded(ctx, makeClaim("C8", ctx), "no-feedback", "without feedback");
-  const WalkOutcome& v = variant(ctx, "no-feedback");
+  Claim c = checkNeeded(ctx, makeClaim("C8", ctx), kNoFeedback, "without feedback");
+  const WalkOutcome& v = variant(ctx, kNoFeedback);
   const double stride = measure(v, "stride_period_s"), hip = measure(v, "hip_period_s");
   c.measured += fmt::format("; its stride period {} s, hip rhythm {} s, speed {} m/s", num(stride),
                             num(hip), num(measure(v, "speed_mps")));
@@ -608,7 +690,7 @@ Claim checkC9(const ClaimContext& ctx) {
     c.numbers.push_back({pr.with + ".t_end_s", a.t_end});
     c.numbers.push_back({pr.without + ".t_end_s", b.t_end});
   }
-  const WalkOutcome &stop = variant(ctx, "no-knee-stop"), &none = variant(ctx, "no-joint-limits");
+  const WalkOutcome &stop = variant(ctx, kNoKneeStop), &none = variant(ctx, kNoLimits);
   parts.push_back("without the knee stop alone: " + outcomeText(stop) +
                   "; without any limit or stop: " + outcomeText(none));
   c.measured = joined(parts, "; ");
@@ -671,7 +753,7 @@ Claim checkC10(const ClaimContext& ctx) {
 Claim checkC11(const ClaimContext& ctx) {
   Claim c = makeClaim("C11", ctx);
   c.thresholds = {{"roll_factor", kRollFactor}};
-  const WalkOutcome& v = variant(ctx, "no-lateral-pd");
+  const WalkOutcome& v = variant(ctx, kNoLateral);
   const GaitSummary& g = ctx.gait;
   const double drift = g.distance_m > 0 ? g.lateral_drift_m / g.distance_m : NAN;
   const double roll = g.max_abs_roll_rad * kDeg, v_roll = measure(v, "max_abs_trunk_roll_deg");
@@ -725,15 +807,51 @@ double calcClaimCostOfTransport(const GaitSummary& g) {
   return g.distance_m > 0 ? g.cost_of_transport : NAN;
 }
 
+ReadingKind getReadingKind(const std::string& id) {
+  // A1 lost primes, A2 eq. 7's typo, A3 eq. 2 against the model it cites, A4 "roll" against
+  // eq. 11: the paper forces a reading
+  static const std::vector<std::string> forced = {"A1", "A2", "A3", "A4"};
+  // printed or stated values the package departs from
+  static const std::vector<std::string> departures = {"A7", "A8", "A13", "A15", "A16", "A17"};
+  if (std::find(forced.begin(), forced.end(), id) != forced.end()) return ReadingKind::kForced;
+  if (std::find(departures.begin(), departures.end(), id) != departures.end())
+    return ReadingKind::kDeparture;
+  return ReadingKind::kChoice;  // where the paper is silent (A12 the friction law, ...)
+}
+
+std::vector<std::string> getDepartures(const std::vector<std::string>& readings) {
+  std::vector<std::string> out;
+  for (const auto& r : readings)
+    if (getReadingKind(r) == ReadingKind::kDeparture) out.push_back(r);
+  return out;
+}
+
 std::string calcVerdictText(const Claim& c) {
-  const std::string r = joined(c.readings, ", ");
+  if (c.consistency) {
+    const std::string dep = joined(getDepartures(c.readings), ", ");
+    const char* result = c.verdict == Verdict::kReproduced ? "consistent"
+                         : c.verdict == Verdict::kPartly   ? "partly consistent"
+                                                           : "inconsistent";
+    return fmt::format("{} (a consistency check, no reproduction{})", result,
+                       dep.empty() ? "" : "; departures " + dep);
+  }
+  std::vector<std::string> of[3];  // by ReadingKind
+  for (const auto& r : c.readings) of[int(getReadingKind(r))].push_back(r);
+  std::vector<std::string> notes;
+  if (!of[int(ReadingKind::kForced)].empty())
+    notes.push_back("forced readings " + joined(of[int(ReadingKind::kForced)], ", "));
+  if (!of[int(ReadingKind::kChoice)].empty())
+    notes.push_back("chosen " + joined(of[int(ReadingKind::kChoice)], ", "));
+  const std::string paren = notes.empty() ? "" : " (" + joined(notes, "; ") + ")";
+  const std::string dep = joined(of[int(ReadingKind::kDeparture)], ", ");
   switch (c.verdict) {
     case Verdict::kReproduced:
-      return r.empty() ? "reproduced as printed" : "reproduced with readings " + r;
+      return (dep.empty() ? "reproduced as printed" : "reproduced with departures " + dep) + paren;
     case Verdict::kPartly:
-      return r.empty() ? "partly reproduced" : "partly reproduced (readings " + r + ")";
+      return (dep.empty() ? "partly reproduced" : "partly reproduced, with departures " + dep) +
+             paren;
     case Verdict::kNotReproduced:
-      return r.empty() ? "not reproduced" : "not reproduced (readings " + r + ")";
+      return (dep.empty() ? "not reproduced" : "not reproduced, with departures " + dep) + paren;
     case Verdict::kReported:
       return "reported (no verdict)";
   }
@@ -758,6 +876,8 @@ std::vector<std::string> calcReadings(const Params& p) {
   if (p.init.hip_pitch != 0.0 || p.init.knee != 0.0 || p.init.ankle_pitch != 0.0)
     r.push_back("A15");                                      // Sec. IV: "upright"
   if (p.torque.knee_scale_ratio != 1.0) r.push_back("A16");  // eqs. 8-9: one scale
+  // Sec. III-E gives the knee a 50 deg limit only; a stop short of it on the extension side
+  if (p.limits.knee_min > -p.limits.knee) r.push_back("A17");
   return r;
 }
 
@@ -780,15 +900,36 @@ ClaimContext makeClaimContext(const Params& p, const DataTable& walk, const Walk
   ClaimContext c{p, &walk, main, {}, {}, {}, {}, std::move(cpg_readings)};
   for (const auto& v : variants) c.variants[v.name] = v;
   const auto alone = simulateCpg(p.cpg, 20.0, p.sim.cpg_dt, 0.005);
-  c.cpg_alone.periods = cyclePeriods(alone.t, alone.thetaHat(kLeftHip));
+  c.cpg_alone.zero_periods = zeroCrossingPeriods(alone.t, alone.thetaHat(kLeftHip));
   return calcReanalysedContext(c, p);
+}
+
+std::vector<std::string> getClaimVariants() {
+  std::vector<std::string> out = getFrictionVariants();
+  for (const char* name : {kNoAnkle, kNoFeedback, kNoKneeStop, kNoLimits, kNoLateral})
+    out.push_back(name);
+  for (const auto& pair : getLimitPairs())
+    for (const auto& name : {pair.with, pair.without})
+      if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  return out;
 }
 
 const std::vector<ClaimSpec>& getClaimTable() {
   static const std::vector<ClaimSpec> table = {
-      {"C1", checkC1}, {"C2", checkC2},   {"C3", checkC3},   {"C4", checkC4},
-      {"C5", checkC5}, {"C6", checkC6},   {"C7", checkC7},   {"C8", checkC8},
-      {"C9", checkC9}, {"C10", checkC10}, {"C11", checkC11}, {"C12", checkC12}};
+      // id, check, the number a population of walks spreads (claims-population.csv)
+      {"C1", checkC1, "speed_mps"},
+      {"C1p", checkC1p, "speed_mps"},
+      {"C2", checkC2, "entrainment_step"},
+      {"C3", checkC3, "early_deviation"},
+      {"C4", checkC4, "relative_residual_hips"},
+      {"C5", checkC5, "ratio_l"},
+      {"C6", checkC6, "variant_t_end_s"},
+      {"C7", checkC7, "start"},
+      {"C8", checkC8, "variant_t_end_s"},
+      {"C9", checkC9, "helped_pairs"},
+      {"C10", checkC10, "w_ef_min"},
+      {"C11", checkC11, "variant_max_abs_roll_deg"},
+      {"C12", checkC12, "cost_of_transport"}};
   return table;
 }
 

@@ -29,17 +29,29 @@ class ClaimError : public std::runtime_error {
 
 enum class Verdict { kReproduced, kPartly, kNotReproduced, kReported };
 
-// what a deviation or reading does to a verdict, stated in claims.md
+// what a reading or departure does to a verdict, stated in claims.md
 inline constexpr const char* kVerdictRule =
-    "A claim is **reproduced as printed** when its check passes on runs that use only the "
-    "paper's printed values and equations (with values chosen where the paper is silent: A5, A6, "
-    "A9, A10, A11); **reproduced with readings A..** when the check passes but the runs it rests "
-    "on depart from a printed value, pick one of two printed versions or read an unclear "
-    "passage one way (A1, A2, A3, A4, A12, A15) or deviate from the paper (A7, A8, A13, A16); "
-    "**partly reproduced** when only part of the check passes; "
-    "**not reproduced** when it fails. The readings in effect are named with every verdict and "
-    "never change its level: a claim that needs a deviation to pass is reproduced with that "
-    "deviation named, not partly.";
+    "Every entry of paper/ambiguities.md in effect is of one of three kinds. A **forced "
+    "reading** is one the paper leaves no way around (A1 the lost primes of Table II, A2 eq. 7's "
+    "typo, A3 eq. 2 against the model it cites, A4 'ankle roll' against eq. 11). A **choice** "
+    "picks one faithful reading where the paper is silent or unclear (A5, A6 and the omitted "
+    "values, A9, A10, A12, A14). A **departure** changes a printed or stated value (A7 the "
+    "output scale, A8 trunk-roll feedback, A13 the gain scale, A15 the flexed start, A16 the "
+    "knees' own scale, A17 the knee hyperextension stop). A claim is **reproduced as printed** "
+    "when its check passes on runs without departures, **reproduced with departures A..** when "
+    "it passes on runs with them (named), **partly reproduced** when only part of the check "
+    "passes, **not reproduced** when it fails; forced readings and choices are named in "
+    "brackets. Departures never change the level of a verdict: they are named beside it, and "
+    "the faithfulness ladder (paper/claims.md) shows which claims hold with fewer of them. C4 "
+    "and C10 are **consistency checks** (consistent or inconsistent), not reproductions: C4 "
+    "recomputes the logged torques from the logged outputs, C10 holds by the choice of A1; they "
+    "are counted apart.";
+
+// the three kinds of an ambiguity entry (kVerdictRule)
+enum class ReadingKind { kForced, kChoice, kDeparture };
+ReadingKind getReadingKind(const std::string& id);
+// the departures among readings, in their order
+std::vector<std::string> getDepartures(const std::vector<std::string>& readings);
 
 struct Claim {
   std::string id;        // "C1"
@@ -53,17 +65,20 @@ struct Claim {
   std::vector<std::pair<std::string, double>> numbers;     // measured, by name
   std::vector<std::pair<std::string, double>> thresholds;  // fixed in advance, by name
   std::string robustness;                                  // filled by calcRobustness
+  bool consistency = false;  // a check of the package's consistency (C4, C10), no reproduction
 };
 
-// "reproduced as printed", "reproduced with readings A1, A7", "partly reproduced (readings A7)",
-// "not reproduced", "reported (no verdict)"
+// "consistent (a consistency check, no reproduction; departures A7)" for C4 and C10; else
+// "reproduced as printed (forced readings A1, A2)", "reproduced with departures A7, A13
+// (forced readings A1; chosen A12)", "partly reproduced, with departures A7", "not reproduced",
+// "reported (no verdict)"
 std::string calcVerdictText(const Claim& c);
 // one word for tables and CSV: reproduced, partly, not-reproduced, reported
 const char* getVerdictWord(Verdict v);
 
 // the CPG alone (no feedback), for C3
 struct CpgRun {
-  std::vector<double> periods;  // cycle periods of the left hip NO output [s]
+  std::vector<double> zero_periods;  // the left hip NO's, between upward zero crossings [s]
 };
 
 struct ClaimContext {
@@ -100,11 +115,14 @@ std::vector<std::string> calcReadings(const Params& p);
 struct ClaimSpec {
   const char* id;
   std::function<Claim(const ClaimContext&)> check;
+  const char* headline;  // the entry of Claim::numbers a population of walks spreads
 };
-// the twelve claims, C1..C12
+// the claims: C1 (walks, as the paper says it), C1p (with planted feet), C2..C12
 const std::vector<ClaimSpec>& getClaimTable();
 
 std::vector<Claim> evaluateClaims(const ClaimContext& ctx);
+// the names of the walk variants the claims read (a context needs these only)
+std::vector<std::string> getClaimVariants();
 
 // every verdict recomputed with each analysis threshold (analysis.contact_force, max_gap,
 // min_swing, min_stance, stride_tolerance) at -25, -12.5, +12.5, +25 % (the main walk re-analysed;

@@ -260,4 +260,16 @@ std::string WalkResult::summaryJson() const {
   return j.dump(2) + "\n";
 }
 
+WalkResult runGaitWalk(const Params& p, double duration) {
+  Walker w(p);
+  WalkOptions o(p);
+  o.duration = duration;
+  o.log_every = duration;  // the log is not needed
+  WalkResult r = w.run(o);
+  r.log = CsvTable({});
+  r.samples.clear();
+  for (auto& f : r.gait.feet) f = {};
+  return r;
+}
+
 }  // namespace cpgwalk

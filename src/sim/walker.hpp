@@ -76,6 +76,10 @@ class Walker {
   std::unique_ptr<RobotModel> model_;
 };
 
+// A walk judged by its outcome and gait summary only (searches): `duration` s from standing,
+// one log row, the samples and each foot's stance list dropped to keep the memory small.
+WalkResult runGaitWalk(const Params& p, double duration);
+
 // the log's column names (see README)
 std::vector<std::string> walkLogColumns(const RobotModel& m);
 

@@ -1,0 +1,239 @@
+// Every claim judged at every rung of the faithfulness ladder and over each rung's population
+// of walks (the second half of `make ladder`; experiments/ladder.cpp is the search).
+//
+//   ladder_claims [--rung-dir data/params/ladder] [--population data/ladder/ladder-population.csv]
+//                 [--jobs N] [--shard i/n | --merge A.csv B.csv ...] [common flags]
+//
+// The units: each rung file (<r>-<name>.toml, in rung order), judged on its own walks
+// (report/judge.hpp: a walk of the ladder file's walk_duration, every variant); then each
+// population walk (its rung file with its values), judged with the variants the claims read and
+// a main walk of population_duration. Units run in parallel (one walk at a time each); a shard
+// i/n judges the units with index % n == i and writes claims-ladder.part-i-of-n.csv, --merge
+// joins the parts (every unit once, the same inputs: each row carries a hash of the rung files,
+// the population file and the program version) into the same bytes as one run.
+//
+// data/claims-ladder.csv       claim, rung, file, departures, verdict, headline, value
+// data/claims-population.csv   claim, rung, asked, walks, walks_where_it_holds, partly, headline,
+//                              defined, min, median, max (the headline number's spread over the
+//                              walks where it is defined); a rung without walks has walks = 0
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+
+#include "analysis/map.hpp"
+#include "cpgwalk/version.hpp"
+#include "harness.hpp"
+#include "io/table.hpp"
+#include "ladder/ladder.hpp"
+#include "ladder/population.hpp"
+#include "report/judge.hpp"
+
+using namespace cpgwalk;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Unit {
+  int rung = 0;
+  int member = -1;  // -1: the rung itself
+  Params params;
+};
+
+// 64-bit FNV-1a in hex
+std::string calcHash(const std::string& text) {
+  unsigned long long h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", h);
+}
+
+std::string cellNumber(double x) {
+  return std::isfinite(x) ? formatNumber(x) : std::string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string rung_dir, population_file, shard_text = "0/1";
+  std::vector<std::string> merge;
+  int jobs = 2;
+  return runExperiment(
+      argc, argv, "ladder_claims", "every claim at every rung of the ladder and over walks",
+      [&](CLI::App& app) {
+        app.add_option("--rung-dir", rung_dir,
+                       "the rungs' parameter files (default: <data-dir>/params/ladder)");
+        app.add_option("--population", population_file,
+                       "the population walks (default: <data-dir>/ladder/ladder-population.csv)");
+        addRangeOption(app, "--jobs", jobs, "units judged in parallel", 1, 256);
+        app.add_option("--shard", shard_text, "judge the units with index % n == i only: i/n")
+            ->capture_default_str();
+        app.add_option("--merge", merge, "join these partial CSVs instead of judging")
+            ->check(CLI::ExistingFile);
+      },
+      [&](Experiment& e) {
+        const LadderSpec& spec = getLadder();
+        LadderSearch s = spec.search;
+        if (e.quick)
+          s.walk_duration = s.population_duration = s.variant_duration =
+              s.population_variant_duration = 1.0;
+        const fs::path dir =
+            rung_dir.empty() ? e.data_dir / "params" / "ladder" : fs::path(rung_dir);
+        const fs::path pop_path = population_file.empty()
+                                      ? e.dataPath("ladder/ladder-population.csv")
+                                      : fs::path(population_file);
+        const MapShard shard = parseMapShard(shard_text);
+        if (!merge.empty() && !shard.whole())
+          throw ParamError("--merge and --shard: give one of them");
+
+        // the rung files, in rung order, and the inputs' hash
+        std::vector<std::pair<int, fs::path>> files;
+        const std::regex name(R"(([0-9]+)-[A-Za-z0-9_.-]+\.toml)");
+        if (!fs::is_directory(dir))
+          throw ParamError(
+              fmt::format("--rung-dir {}: no such folder (make ladder writes it)", dir.string()));
+        for (const auto& entry : fs::directory_iterator(dir)) {
+          std::smatch m;
+          const std::string f = entry.path().filename().string();
+          if (std::regex_match(f, m, name)) files.push_back({std::stoi(m[1]), entry.path()});
+        }
+        std::sort(files.begin(), files.end());
+        for (size_t r = 0; r < files.size(); ++r)
+          if (files[r].first != int(r))
+            throw ParamError(fmt::format("--rung-dir {}: rung {} is missing (found {})",
+                                         dir.string(), r, files[r].second.filename().string()));
+        if (files.empty())
+          throw ParamError(
+              fmt::format("--rung-dir {}: no rung file <r>-<name>.toml (make ladder "
+                          "writes them)",
+                          dir.string()));
+        std::string inputs = kVersion;
+        std::vector<Unit> units;
+        for (const auto& [r, path] : files) {
+          inputs += readTextFile(path);
+          units.push_back({r, -1, loadParams(path.string())});
+        }
+        const std::string pop_text = readTextFile(pop_path);
+        inputs += pop_text;
+        const DataTable pop = DataTable::parse(pop_text, pop_path.string());
+        for (size_t k = 0; k < pop.rows(); ++k) {
+          const int r = int(pop.col("rung")[k]);
+          if (r < 0 || r >= int(files.size()))
+            throw ParamError(fmt::format("{}: row {}: rung {} has no rung file in {}",
+                                         pop_path.string(), k + 2, r, dir.string()));
+          Unit u{r, int(pop.col("member")[k]), units[size_t(r)].params};
+          std::vector<std::string> sets;
+          for (const auto& c : pop.columns())
+            if (c.find('.') != std::string::npos && std::isfinite(pop.col(c)[k]))
+              sets.push_back(c + "=" + formatNumber(pop.col(c)[k]));
+          applyOverrides(u.params, sets);
+          units.push_back(std::move(u));
+        }
+        const std::string hash = calcHash(inputs);
+        const auto& claims = getClaimTable();
+        std::vector<std::string> columns = {"rung", "member", "inputs", "departures"};
+        for (const auto& c : claims) {
+          columns.push_back(std::string("verdict_") + c.id);
+          columns.push_back(std::string("value_") + c.id);
+        }
+
+        MapTable table;
+        if (!merge.empty()) {
+          std::vector<MapTable> parts;
+          for (const auto& f : merge) parts.push_back(parseMapTable(readTextFile(f), f));
+          table = mergeMapParts(parts, units.size());
+          if (table.columns != columns)
+            throw ParamError("--merge: the parts' columns are not those of the claim table");
+          for (size_t k = 0; k < table.cells.size(); ++k)
+            if (table.get(table.cells[k], "inputs") != hash)
+              throw ParamError(fmt::format(
+                  "--merge: unit {} was judged on other inputs (hash {}, these rung files and "
+                  "population give {})",
+                  table.cells[k], table.get(table.cells[k], "inputs"), hash));
+          e.say(fmt::format("merged {} parts: {} units", parts.size(), units.size()));
+        } else {
+          MapRunOptions ro;
+          ro.jobs = jobs;
+          ro.shard = shard;
+          ro.label = "ladder_claims";
+          e.say(fmt::format("{} rungs and {} population walks on {} jobs", files.size(), pop.rows(),
+                            jobs));
+          table = runMap(
+              columns, units.size(),
+              [&](size_t k) {
+                const Unit& u = units[k];
+                const bool rung = u.member < 0;
+                const JudgeOptions o{rung ? s.walk_duration : s.population_duration,
+                                     rung ? s.variant_duration : s.population_variant_duration, 1,
+                                     rung};
+                const Judgement j = judgeClaims(u.params, o);
+                std::vector<std::string> row = {
+                    std::to_string(u.rung), std::to_string(u.member), hash,
+                    fmt::format("{}", fmt::join(getDepartures(calcReadings(u.params)), " "))};
+                for (size_t c = 0; c < claims.size(); ++c) {
+                  double v = NAN;
+                  for (const auto& [n, x] : j.claims[c].numbers)
+                    if (n == claims[c].headline) v = x;
+                  row.push_back(getVerdictWord(j.claims[c].verdict));
+                  row.push_back(cellNumber(v));
+                }
+                return row;
+              },
+              ro);
+        }
+        if (!shard.whole()) {
+          const fs::path part =
+              e.dataPath(fmt::format("claims-ladder.part-{}-of-{}.csv", shard.index, shard.count));
+          writeTextFile(part, table.str());
+          e.say(fmt::format("wrote {} ({} units)", part.string(), table.cells.size()));
+          return;
+        }
+
+        // claim x rung, each rung judged on its own walks
+        std::string ladder_csv = "claim,rung,file,departures,verdict,headline,value\n";
+        for (const auto& c : claims)
+          for (size_t r = 0; r < files.size(); ++r)
+            ladder_csv += fmt::format(
+                "{},{},{},{},{},{},{}\n", c.id, r, files[r].second.filename().string(),
+                table.get(r, "departures"), table.get(r, std::string("verdict_") + c.id),
+                c.headline, table.get(r, std::string("value_") + c.id));
+        writeSidecar(e.dataPath("claims-ladder.csv"), e.params, e.provenance);
+        writeTextFile(e.dataPath("claims-ladder.csv"), ladder_csv);
+
+        // claim x rung over the population walks
+        std::string pop_csv =
+            "claim,rung,asked,walks,walks_where_it_holds,partly,headline,defined,min,median,"
+            "max\n";
+        std::vector<std::vector<PopulationRow>> by_rung;
+        for (size_t r = 0; r < files.size(); ++r) {
+          std::vector<std::vector<Claim>> walks;
+          for (size_t k = files.size(); k < units.size(); ++k) {
+            if (units[k].rung != int(r)) continue;
+            std::vector<Claim> judged;
+            for (const auto& c : claims) {
+              Claim cl;
+              cl.id = c.id;
+              const std::string w = table.get(k, std::string("verdict_") + c.id);
+              for (Verdict v : {Verdict::kReproduced, Verdict::kPartly, Verdict::kNotReproduced,
+                                Verdict::kReported})
+                if (w == getVerdictWord(v)) cl.verdict = v;
+              const std::string value = table.get(k, std::string("value_") + c.id);
+              if (!value.empty()) cl.numbers.push_back({c.headline, std::stod(value)});
+              judged.push_back(std::move(cl));
+            }
+            walks.push_back(std::move(judged));
+          }
+          for (const PopulationRow& row : calcPopulationRows(walks))
+            pop_csv +=
+                fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", row.claim, r, s.population,
+                            row.walks, row.holds, row.partly, row.headline, row.defined,
+                            cellNumber(row.min), cellNumber(row.median), cellNumber(row.max));
+        }
+        writeSidecar(e.dataPath("claims-population.csv"), e.params, e.provenance);
+        writeTextFile(e.dataPath("claims-population.csv"), pop_csv);
+        e.say(fmt::format("wrote {} and {}", e.dataPath("claims-ladder.csv").string(),
+                          e.dataPath("claims-population.csv").string()));
+      });
+}
