@@ -6,6 +6,7 @@
 #include "gait/criteria.hpp"
 #include "gait/footfall.hpp"
 #include "gait/gait.hpp"
+#include "made_up_gait.hpp"
 #include "params/params.hpp"
 
 using namespace cpgwalk;
@@ -132,17 +133,7 @@ namespace {
 
 // a gait summary that meets every criterion; the tests below break one thing at a time
 GaitSummary goodGait() {
-  GaitSummary g;
-  g.speed_mps = 0.2;
-  g.half_distance_m = 2.0;
-  g.half_drift_m = 0.05;
-  g.flight_fraction = 0.0;
-  g.max_abs_roll_rad = 0.02;
-  g.footfall.stances = 30;
-  g.footfall.stride_length = 0.12;
-  g.footfall.slide_p90 = 0.002;
-  g.footfall.clearance_p10 = 0.015;
-  return g;
+  return makePlantedGait();
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "io/output.hpp"
 #include "ladder/ladder.hpp"
 #include "ladder/population.hpp"
+#include "made_up_gait.hpp"
 #include "report/claims.hpp"
 #include "report/ladder_section.hpp"
 
@@ -30,22 +31,6 @@ std::string errorOf(const std::string& text) {
     return e.what();
   }
   return "";
-}
-
-// a gait that walks with planted feet by the default criteria
-GaitSummary plantedGait() {
-  GaitSummary g;
-  g.speed_mps = 0.15;
-  g.flight_fraction = 0.0;
-  g.stride_period_s = 0.64;
-  g.half_distance_m = 4.5;
-  g.half_drift_m = 0.05;
-  g.max_abs_roll_rad = 0.05;
-  g.footfall.stances = 90;
-  g.footfall.stride_length = 0.096;
-  g.footfall.slide_p90 = 0.002;
-  g.footfall.clearance_p10 = 0.012;
-  return g;
 }
 
 Claim claimOf(const std::string& id, Verdict v, double value) {
@@ -134,9 +119,9 @@ TEST_CASE("bad ladder files: one line naming the file, table, key and what is al
 
 TEST_CASE("the ladder score orders fell < completes < walks as the paper says < planted") {
   const WalkCriteria c = defaultParams().criteria;
-  const GaitSummary planted = plantedGait();
+  const GaitSummary planted = makePlantedGait();
   GaitSummary skate = planted;  // the loaded feet slide a fifth of the stride
-  skate.footfall.slide_p90 = 0.02;
+  skate.footfall.slide_p90 = 0.025;
   GaitSummary hop = planted;  // both feet off the ground 5 % of the time
   hop.flight_fraction = 0.05;
   GaitSummary shuffle = planted;  // no clean stride period
@@ -158,7 +143,7 @@ TEST_CASE("the ladder score orders fell < completes < walks as the paper says < 
   CHECK(getLadderLevel(calcLadderScore(planted, true, d, d, c)) == 3);
   // a smaller shortfall scores higher within a level
   GaitSummary worse = skate;
-  worse.footfall.slide_p90 = 0.05;
+  worse.footfall.slide_p90 = 0.06;
   CHECK(calcLadderScore(worse, true, d, d, c) < calcLadderScore(skate, true, d, d, c));
 }
 
