@@ -141,9 +141,8 @@ std::string calcLadderSection(const std::vector<LadderClaimRow>& ladder,
   out +=
       "\nEach rung's verdict is judged on its own walks: the rung's parameter file (named "
       "below) walked from standing with every variant on it. In brackets: in how many walks "
-      "of the rung's population the claim is reproduced (the rung's best distinct walks at "
-      "its level; no bracket where the rung has no population, i.e. its best walk does not "
-      "walk as the paper says).\n\n";
+      "of the rung's population the claim is reproduced (the best distinct walks of the "
+      "rung's search that walk as the paper says; no bracket where its search found none).\n\n";
   for (const auto& [r, fd] : rungs) {
     const PopulationClaimRow* pop = findPop("C1", r);
     out += fmt::format("- rung {}: `data/params/ladder/{}`, departures {}; population: {}\n", r,
