@@ -18,6 +18,22 @@ endforeach()
 # the ladder's judgement reads what the ladder's search wrote (its short run is the fixture)
 set_tests_properties(experiment.ladder PROPERTIES FIXTURES_SETUP ladder_search)
 set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/ladder)
+# the search split over shards rung by rung (with two starts per try, so that every rung has
+# units to split) gives the same data bytes as one run
+set(shtmp ${CMAKE_BINARY_DIR}/experiment-tests/ladder-shards)
+add_test(NAME experiment.ladder.single_starts
+         COMMAND ladder --quick --starts 2 --data-dir ${shtmp}/single --fig-dir ${shtmp}/figures)
+set_tests_properties(experiment.ladder.single_starts PROPERTIES FIXTURES_SETUP ladder_starts)
+add_test(NAME experiment.ladder.shards
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ladder-shards.sh $<TARGET_FILE:ladder> 3
+                 ${shtmp}/sharded ${shtmp}/figures --quick --starts 2)
+set_tests_properties(experiment.ladder.shards PROPERTIES FIXTURES_SETUP ladder_sharded)
+foreach(f ladder/ladder-search.csv ladder/ladder-rungs.csv ladder/ladder-population.csv)
+  add_test(NAME experiment.ladder.shards_equal_single.${f}
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${shtmp}/sharded/${f} ${shtmp}/single/${f})
+  set_tests_properties(experiment.ladder.shards_equal_single.${f} PROPERTIES
+                       FIXTURES_REQUIRED "ladder_starts;ladder_sharded")
+endforeach()
 add_test(NAME experiment.ladder_claims
          COMMAND ladder_claims --quick --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
 set_tests_properties(experiment.ladder_claims PROPERTIES FIXTURES_REQUIRED ladder_search

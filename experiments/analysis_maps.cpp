@@ -85,7 +85,7 @@ std::vector<std::string> calcWalkRow(const Params& p, double duration) {
           num(g.footfall.stride_length),
           num(g.stride_period_s),
           g.entrainment_step > 0 ? std::to_string(g.entrainment_step) : "nan",
-          isEntrainedAsPaper(g) ? "1" : "0",
+          isStrideSettledAsPaper(g) ? "1" : "0",
           num(calcClaimCostOfTransport(g))};
 }
 

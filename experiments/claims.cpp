@@ -128,7 +128,8 @@ int main(int argc, char** argv) {
                           variants_text = readTextFile(variants_file);
         const ClaimContext ctx =
             makeClaimContext(e.params, walk, readWalkSummaryJson(summary_text, summary_file),
-                             readOutcomesJson(variants_text, variants_file), readRows(cpg_file));
+                             readOutcomesJson(variants_text, variants_file), readRows(cpg_file),
+                             readSampleGaitJson(summary_text, summary_file));
         std::vector<Claim> claims = evaluateClaims(ctx);
         calcRobustness(ctx, claims);
 

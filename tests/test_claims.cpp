@@ -157,6 +157,11 @@ ClaimContext baseContext(const DataTable& log) {
   c.gait.footfall.clearance_p10 = 0.015;
   c.gait.footfall.duty_factor = 0.55;
   c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
+  // every sample: the left hip NO crosses zero upwards every T from 0.15 s, so the left foot
+  // touches down a quarter, the right three quarters into each NO cycle from the first on
+  c.sample.present = true;
+  c.sample.gait = c.gait;
+  for (double t = 0.15; t < 20.0; t += T) c.sample.no_up_crossings.push_back(t);
   c.cpg_alone.zero_periods = std::vector<double>(20, 0.878);
   for (const char* fell : {"no-ankle-controller", "no-feedback", "no-lateral-pd", "no-joint-limits",
                            "no-knee-stop", "paper-limits-off"})
@@ -282,20 +287,41 @@ TEST_CASE("C1p: reproduced, partly (completes, misses a criterion), not (falls)"
   CHECK_THAT(run(c, "C1p").measured, Catch::Contains("fell at 3.20 s"));
 }
 
-TEST_CASE("C2: entrained by step 4 reproduced, by 8 partly, later or never not") {
+TEST_CASE("C2: the CPG locked by step 4 reproduced, by 8 partly, later, never or unlocked not") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C2") == Verdict::kReproduced);
-  c.gait.entrainment_step = 6;
-  CHECK(verdictOf(c, "C2") == Verdict::kPartly);
-  c.gait.entrainment_step = 12;
-  CHECK(verdictOf(c, "C2") == Verdict::kNotReproduced);
-  c.gait.entrainment_step = -1;
-  CHECK(verdictOf(c, "C2") == Verdict::kNotReproduced);
-  c.gait.entrainment_step = 3;  // entrained but not walking: partly
-  failCheck(c.criteria, "speed");
-  CHECK(verdictOf(c, "C2") == Verdict::kPartly);
-  c.gait.entrainment_step = 12;  // entrained late and not walking: still partly, as its text says
-  CHECK(verdictOf(c, "C2") == Verdict::kPartly);
+  CHECK_THAT(run(c, "C2").measured, Catch::Contains("every 0.5 ms sample") &&
+                                        Catch::Contains("0.878 s alone") &&
+                                        Catch::Contains("locked to the stride period"));
+  // the touchdowns late in their NO cycles for the first steps: the phase settles later
+  const auto delayed = [&](int steps) {
+    ClaimContext d = c;
+    for (int k = 0; k < steps; ++k) d.sample.gait.touchdowns[k].t += 0.05;  // 0.083 cycle
+    return d;
+  };
+  CHECK(verdictOf(delayed(3), "C2") == Verdict::kReproduced);  // settled from step 4
+  CHECK(verdictOf(delayed(6), "C2") == Verdict::kPartly);      // from step 7
+  CHECK(verdictOf(delayed(12), "C2") == Verdict::kNotReproduced);
+  // the NO's first cycles 5 % long: its period settles later
+  ClaimContext slow = c;
+  for (size_t i = 0; i < slow.sample.no_up_crossings.size(); ++i)
+    slow.sample.no_up_crossings[i] += 0.03 * std::min<double>(i, 10) - 0.3;
+  CHECK(run(slow, "C2").numbers[1].second > 4);  // no_step
+  CHECK(verdictOf(slow, "C2") != Verdict::kReproduced);
+  // a CPG at its own period (the free 0.878 s) against a 0.6 s stride: not entrained
+  ClaimContext free = c;
+  free.sample.no_up_crossings.clear();
+  for (double t = 0.15; t < 20.0; t += 0.878) free.sample.no_up_crossings.push_back(t);
+  CHECK(verdictOf(free, "C2") == Verdict::kNotReproduced);
+  CHECK_THAT(run(free, "C2").measured, Catch::Contains("NOT locked"));
+  // entrained but not walking as the paper says: partly
+  ClaimContext still = c;
+  still.gait.speed_mps = 0.0;
+  CHECK(verdictOf(still, "C2") == Verdict::kPartly);
+  // without the every-sample record the log's NO output and touchdowns are used, and named
+  ClaimContext logged = c;
+  logged.sample = SampleGait{};
+  CHECK_THAT(run(logged, "C2").measured, Catch::Contains("the log"));
 }
 
 TEST_CASE("C3: jerky then steady by feedback reproduced; steady only partly; too short not") {
@@ -529,9 +555,11 @@ TEST_CASE("C9: the paper's limits judged on pairs of walks where they engage") {
 TEST_CASE("robustness: a verdict that rests on a threshold says where it flips") {
   LogShape shape;
   shape.gait_columns = true;
-  shape.bounce_until = 3.0;  // 65 ms bounces: swings once min_swing is below 65 ms
   const DataTable log = makeLog(defaultParams(), shape);
   ClaimContext base = baseContext(log);
+  // the first five touchdowns 0.016 cycle late: within the 0.02 cycle phase tolerance, not
+  // within 0.015 (-25 %)
+  for (int k = 0; k < 5; ++k) base.sample.gait.touchdowns[k].t += 0.016 * 0.6;
   const ClaimContext c = calcReanalysedContext(base, base.params);
   std::vector<Claim> claims = evaluateClaims(c);
   auto byId = [&](const std::string& id) -> Claim& {
@@ -542,7 +570,7 @@ TEST_CASE("robustness: a verdict that rests on a threshold says where it flips")
   INFO(byId("C2").measured);
   REQUIRE(byId("C2").verdict == Verdict::kReproduced);
   calcRobustness(c, claims);
-  CHECK_THAT(byId("C2").robustness, Catch::Contains("at analysis.min_swing = 0.06 s (-25.0 %)"));
+  CHECK_THAT(byId("C2").robustness, Catch::Contains("analysis.entrain_phase_tolerance = 0.015"));
   CHECK_THAT(byId("C10").robustness, Catch::StartsWith("holds"));  // C10: the CPG alone
 }
 

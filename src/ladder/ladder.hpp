@@ -40,8 +40,9 @@ struct Departure {
 
 // the search of every rung ([search] of the ladder file)
 struct LadderSearch {
-  uint64_t seed = 1;           // [-] rung r, try d: seed + 1000 r + d
+  uint64_t seed = 1;           // [-] rung r, unit k: seed + 1000 r + k
   int evaluations = 0;         // [-] candidate walks per rung
+  int starts = 1;              // [-] CMA-ES starts per departure tried (ladder/search.hpp)
   double eval_duration = 0.0;  // [s] each candidate's walk
   double sigma0 = 0.0;         // [-] CMA-ES initial step in box units
   int population = 0;          // [-] walks judged per rung

@@ -189,6 +189,8 @@ struct AnalysisParams {
   double min_stance;        // shorter contacts are scuffs, not steps [s], chosen
   double stride_tolerance;  // entrained: stride periods within this fraction [-]
   double stride_spread;     // steps cleanly: late strides within this fraction [-], chosen
+  double entrain_period_tolerance;  // C2: NO cycles within this fraction of the final [-], chosen
+  double entrain_phase_tolerance;   // C2: touchdown phases within this of the final [cycle], chosen
 };
 
 // What "walks" means (issue 8; gait/criteria.hpp judges a walk by these).
@@ -373,6 +375,8 @@ void visitParams(P& p, F&& f) {
   f("analysis.min_stance", positive(10.0), p.analysis.min_stance);
   f("analysis.stride_tolerance", positive(1.0), p.analysis.stride_tolerance);
   f("analysis.stride_spread", positive(1.0), p.analysis.stride_spread);
+  f("analysis.entrain_period_tolerance", positive(1.0), p.analysis.entrain_period_tolerance);
+  f("analysis.entrain_phase_tolerance", positive(0.5), p.analysis.entrain_phase_tolerance);
   auto& w = p.criteria;
   const auto crit = [&f](const std::string& key, Bounds b, auto& field) {
     f("criteria." + key, b, field);

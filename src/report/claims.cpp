@@ -341,6 +341,17 @@ Claim checkC1(const ClaimContext& ctx) {
   return c;
 }
 
+// the loaded contacts per stance at most, named by what it is measured on: every sample when
+// the context has them (a one-sample unload at toe-off counts), else the log's rows
+std::string calcContactsText(const ClaimContext& ctx) {
+  return ctx.sample.present ? fmt::format(
+                                  "{} loaded contacts at most (every 0.5 ms sample; a one-sample "
+                                  "rebound of the load at toe-off counts as a contact)",
+                                  ctx.sample.gait.footfall.max_contacts)
+                            : fmt::format("{} loaded contacts at most (the log's rows)",
+                                          ctx.gait.footfall.max_contacts);
+}
+
 Claim checkC1p(const ClaimContext& ctx) {
   Claim c = makeClaim("C1p", ctx);
   const GaitSummary& g = ctx.gait;
@@ -376,22 +387,23 @@ Claim checkC1p(const ClaimContext& ctx) {
   }
   const FootfallSummary& ff = g.footfall;
   c.measured += fmt::format(
-      "; per stance {} loaded contacts at most, {} in-stance hops, {} scuffs, slide {} mm "
+      "; per stance {}, {} in-stance hops, {} scuffs, slide {} mm "
       "(90th percentile) of a {} mm stride, swing clearance {} mm (10th percentile), duty factor "
       "{}; {}",
-      ff.max_contacts, ff.hops, ff.scuffs, num(1000 * ff.slide_p90, "{:.1f}"),
+      calcContactsText(ctx), ff.hops, ff.scuffs, num(1000 * ff.slide_p90, "{:.1f}"),
       num(1000 * ff.stride_length, "{:.0f}"), num(1000 * ff.clearance_p10, "{:.1f}"),
       num(ff.duty_factor, "{:.2f}"),
       frictions.empty() ? "walks as " + joined(getFrictionVariants(), ", ") + " too"
                         : joined(frictions, "; "));
-  for (const auto& [name, value] :
-       std::vector<std::pair<std::string, double>>{{"max_contacts_per_stance", ff.max_contacts},
-                                                   {"in_stance_hops", ff.hops},
-                                                   {"scuffs", ff.scuffs},
-                                                   {"slide_p90_m", ff.slide_p90},
-                                                   {"stride_length_m", ff.stride_length},
-                                                   {"clearance_p10_m", ff.clearance_p10},
-                                                   {"duty_factor", ff.duty_factor}})
+  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{
+           {"max_contacts_per_stance",
+            ctx.sample.present ? ctx.sample.gait.footfall.max_contacts : ff.max_contacts},
+           {"in_stance_hops", ff.hops},
+           {"scuffs", ff.scuffs},
+           {"slide_p90_m", ff.slide_p90},
+           {"stride_length_m", ff.stride_length},
+           {"clearance_p10_m", ff.clearance_p10},
+           {"duty_factor", ff.duty_factor}})
     c.numbers.push_back({name, value});
   const bool robust = frictions.empty();
   c.verdict = v.walks() && robust    ? Verdict::kReproduced
@@ -410,37 +422,75 @@ Claim checkC1p(const ClaimContext& ctx) {
 
 Claim checkC2(const ClaimContext& ctx) {
   Claim c = makeClaim("C2", ctx);
-  c.thresholds = {{"entrained_by_step", kEntrainedBy}, {"entrained_late_step", kEntrainedLate}};
+  const AnalysisParams& a = ctx.params.analysis;
+  c.thresholds = {{"entrained_by_step", kEntrainedBy},
+                  {"entrained_late_step", kEntrainedLate},
+                  {"period_tolerance", a.entrain_period_tolerance},
+                  {"phase_tolerance", a.entrain_phase_tolerance}};
   if (judgeFailedWalk(ctx, c)) return c;
-  const GaitSummary& g = ctx.gait;
-  const int e = g.entrainment_step;
-  double early = 0.0;
-  for (int k = 0; k + 1 < e && k < int(g.touchdowns.size()); ++k)
-    if (g.touchdowns[k].stride_period > 0)
-      early = std::max(early, std::fabs(g.touchdowns[k].stride_period / g.stride_period_s - 1));
-  c.numbers = {{"entrainment_step", e > 0 ? double(e) : NAN},
-               {"stride_period_s", g.stride_period_s},
-               {"early_deviation", e > 0 ? early : NAN}};
-  const bool walks = ctx.criteria.walks();
-  if (e <= 0) {
-    c.measured = std::isfinite(g.stride_period_s)
-                     ? "the stride period never settles within the tolerance"
-                     : "the gait does not step cleanly: no stride period";
-    c.verdict = Verdict::kNotReproduced;
-    c.why = "No periodic gait settles within the walk.";
-    return c;
-  }
+  std::string source;
+  const Entrainment e = calcClaimEntrainment(ctx, &source);
+  const auto step = [](int k) { return k > 0 ? double(k) : NAN; };
+  const int both = e.no_step > 0 && e.phase_step > 0 ? std::max(e.no_step, e.phase_step) : -1;
+  const double free_period =
+      ctx.cpg_alone.zero_periods.empty() ? NAN : calcMedian(ctx.cpg_alone.zero_periods);
+  const double first = e.no_periods.empty() ? NAN : e.no_periods.front();
+  c.numbers = {{"entrainment_step", step(both)},
+               {"no_step", step(e.no_step)},
+               {"phase_step", step(e.phase_step)},
+               {"stride_step", step(e.stride_step)},
+               {"free_no_period_s", free_period},
+               {"first_no_period_s", first},
+               {"no_period_s", e.no_period},
+               {"stride_period_s", e.stride_period},
+               {"locked", double(e.locked)},
+               {"no_scatter", e.no_scatter},
+               {"phase_l", e.phase[0]},
+               {"phase_r", e.phase[1]},
+               {"phase_scatter", e.phase_scatter}};
+  const auto stepText = [](int k) {
+    return k > 0 ? fmt::format("from step {}", k) : std::string("never");
+  };
   c.measured = fmt::format(
-      "entrained from step {} (t = {:.2f} s); final stride period {:.3f} s; strides before it "
-      "deviate up to {}{}",
-      e, g.touchdowns[e - 1].t, g.stride_period_s, pct(early), walks ? "" : "; does not walk");
-  c.verdict = walks && isEntrainedAsPaper(g)  ? Verdict::kReproduced
-              : !walks || e <= kEntrainedLate ? Verdict::kPartly
-                                              : Verdict::kNotReproduced;
-  c.why = !walks ? fmt::format("The gait settles by step {}, but the robot does not walk.", e)
-          : e <= kEntrainedBy
-              ? fmt::format("The gait settles by step {}, within the paper's few steps.", e)
-              : fmt::format("The gait settles at step {}, later than the paper's three steps.", e);
+      "{}: the left hip NO's cycle {} s alone (the free CPG), {} s in the walk's first cycle "
+      "(from t = {} s), final {} s, within {} of it {} (steady scatter {}); {} the stride period "
+      "{} s; each touchdown's phase in its NO cycle: final {} (left) and {} (right) of a cycle, "
+      "within {} cycle {} (steady scatter {} cycle); the stride period within {} of its final "
+      "value {}",
+      source, num(free_period), num(first),
+      num(e.no_starts.empty() ? NAN : e.no_starts[0], "{:.2f}"), num(e.no_period, "{:.4f}"),
+      pct(a.entrain_period_tolerance), stepText(e.no_step), pct(e.no_scatter),
+      e.locked ? "locked to" : "NOT locked to", num(e.stride_period, "{:.4f}"),
+      num(e.phase[0], "{:.3f}"), num(e.phase[1], "{:.3f}"), num(a.entrain_phase_tolerance),
+      stepText(e.phase_step), num(e.phase_scatter, "{:.4f}"), pct(a.stride_tolerance),
+      stepText(e.stride_step));
+  const bool walks =
+      calcPaperWalkVerdict(ctx.gait, ctx.main.completed(), ctx.params.criteria).walks();
+  if (!walks) c.measured += "; does not walk as the paper says";
+  c.verdict = walks && isEntrainedAsPaper(e) ? Verdict::kReproduced
+              : e.locked && both > 0 && (!walks || both <= kEntrainedLate)
+                  ? Verdict::kPartly
+                  : Verdict::kNotReproduced;
+  // the verdict rests on the CPG's own measures (the claim is about the CPG); the stride period
+  // is the body's, reported beside them
+  c.why = !e.locked
+              ? "The CPG does not run at the body's rhythm: its final NO period is not the stride "
+                "period, so it is not entrained."
+          : both <= 0 ? "The NO period or the touchdown phase never settles within its tolerance."
+          : !walks    ? fmt::format(
+                            "The CPG locks by step {}, but the robot does not walk as the "
+                               "paper says.",
+                            both)
+          : both <= kEntrainedBy
+              ? fmt::format(
+                    "The CPG locks to the body's rhythm (NO period by step {}, touchdown "
+                    "phase by step {}), within the paper's three steps.",
+                    e.no_step, e.phase_step)
+              : fmt::format(
+                    "The CPG locks to the body's rhythm, but its touchdown phase settles "
+                    "only by step {} (NO period by step {}), later than the paper's three "
+                    "steps.",
+                    e.phase_step, e.no_step);
   return c;
 }
 
@@ -795,7 +845,25 @@ Claim checkC12(const ClaimContext& ctx) {
 
 }  // namespace
 
-bool isEntrainedAsPaper(const GaitSummary& g) {
+Entrainment calcClaimEntrainment(const ClaimContext& ctx, std::string* source) {
+  const EntrainmentOptions o{ctx.params.analysis.entrain_period_tolerance,
+                             ctx.params.analysis.entrain_phase_tolerance};
+  if (ctx.sample.present) {
+    if (source) *source = "every 0.5 ms sample";
+    return calcEntrainment(ctx.sample.no_up_crossings, ctx.sample.gait, ctx.main.t_end, o);
+  }
+  if (source) *source = "the log (its summary has no every-sample record)";
+  return calcEntrainment(
+      calcUpCrossings(column(ctx, walklog::time()), column(ctx, walklog::thetaHat(kLeftHip))),
+      ctx.gait, ctx.main.t_end, o);
+}
+
+bool isEntrainedAsPaper(const Entrainment& e) {
+  return e.locked && e.no_step > 0 && e.phase_step > 0 &&
+         std::max(e.no_step, e.phase_step) <= kEntrainedBy;
+}
+
+bool isStrideSettledAsPaper(const GaitSummary& g) {
   return g.entrainment_step > 0 && g.entrainment_step <= kEntrainedBy;
 }
 
@@ -896,8 +964,9 @@ ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis
 
 ClaimContext makeClaimContext(const Params& p, const DataTable& walk, const WalkOutcome& main,
                               const std::vector<WalkOutcome>& variants,
-                              std::vector<std::map<std::string, double>> cpg_readings) {
-  ClaimContext c{p, &walk, main, {}, {}, {}, {}, std::move(cpg_readings)};
+                              std::vector<std::map<std::string, double>> cpg_readings,
+                              SampleGait sample) {
+  ClaimContext c{p, &walk, main, {}, {}, {}, {}, std::move(cpg_readings), std::move(sample)};
   for (const auto& v : variants) c.variants[v.name] = v;
   const auto alone = simulateCpg(p.cpg, 20.0, p.sim.cpg_dt, 0.005);
   c.cpg_alone.zero_periods = zeroCrossingPeriods(alone.t, alone.thetaHat(kLeftHip));

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "gait/criteria.hpp"
+#include "gait/entrainment.hpp"
 #include "io/table.hpp"
 #include "params/params.hpp"
 #include "report/outcomes.hpp"
@@ -90,6 +91,7 @@ struct ClaimContext {
   CpgRun cpg_alone;
   std::map<std::string, WalkOutcome> variants;              // by name
   std::vector<std::map<std::string, double>> cpg_readings;  // cpg-time-constants-summary rows
+  SampleGait sample;  // the main walk on every sample (C2, C1p), when its summary had it
 };
 
 // The context from the main walk's log and outcome, the variants and the CPG readings: the one
@@ -97,15 +99,21 @@ struct ClaimContext {
 // alone).
 ClaimContext makeClaimContext(const Params& p, const DataTable& walk, const WalkOutcome& main,
                               const std::vector<WalkOutcome>& variants,
-                              std::vector<std::map<std::string, double>> cpg_readings);
+                              std::vector<std::map<std::string, double>> cpg_readings,
+                              SampleGait sample = {});
 // the context re-analysed with other analysis thresholds (gait summary and criteria only)
 ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis);
 
-// C2's measure: whether a gait is entrained (GaitSummary::entrainment_step) by the step the
-// paper's "within about three steps" allows (reproduced when it also walks)
-bool isEntrainedAsPaper(const GaitSummary& g);
+// C2's measure: the CPG's entrainment (gait/entrainment.hpp) on every sample when the context
+// has them, else on the log (`source` says which)
+Entrainment calcClaimEntrainment(const ClaimContext& ctx, std::string* source = nullptr);
+// whether it is entrained (locked, NO period and touchdown phase settled) by the step the
+// paper's "after three steps" allows
+bool isEntrainedAsPaper(const Entrainment& e);
 // ... that step
 int getEntrainedByStep();
+// the stride period settled (GaitSummary::entrainment_step, C2's third measure) by that step
+bool isStrideSettledAsPaper(const GaitSummary& g);
 // C12's measure: the cost of transport, NaN without forward progress
 double calcClaimCostOfTransport(const GaitSummary& g);
 
@@ -129,9 +137,13 @@ std::vector<std::string> getClaimVariants();
 // the variant walks as run); fills Claim::robustness: "holds" or where it flips
 void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims);
 // what calcRobustness moves: these analysis thresholds, by these fractions (outward on each side)
-inline const std::vector<std::string> kRobustKeys = {"analysis.contact_force", "analysis.max_gap",
-                                                     "analysis.min_swing", "analysis.min_stance",
-                                                     "analysis.stride_tolerance"};
+inline const std::vector<std::string> kRobustKeys = {"analysis.contact_force",
+                                                     "analysis.max_gap",
+                                                     "analysis.min_swing",
+                                                     "analysis.min_stance",
+                                                     "analysis.stride_tolerance",
+                                                     "analysis.entrain_period_tolerance",
+                                                     "analysis.entrain_phase_tolerance"};
 inline constexpr double kRobustSteps[] = {-0.125, -0.25, 0.125, 0.25};
 
 // reads a numeric CSV into rows by column name

@@ -28,6 +28,10 @@ Judgement judgeClaims(const Params& p, const JudgeOptions& o) {
   }
   j.main = WalkOutcome{"main", "", {}, "", outcomeName(r.outcome), r.reason, r.t_end, false, {}};
   const DataTable log = DataTable::parse(r.log.str(), "main walk");
+  SampleGait sample;  // what the claims measure on every sample
+  sample.present = true;
+  sample.no_up_crossings = r.no_up_crossings;
+  sample.gait = r.gait;
   r = WalkResult{};
 
   std::vector<Variant> variants;
@@ -43,7 +47,8 @@ Judgement judgeClaims(const Params& p, const JudgeOptions& o) {
     outcomes.push_back(calcVariantOutcome(variants[i], p, vp[i], vr[i]));
 
   const ClaimContext ctx = makeClaimContext(
-      p, log, j.main, outcomes, calcTimeConstantReadings(p.cpg, kCpgDuration, p.sim.cpg_dt));
+      p, log, j.main, outcomes, calcTimeConstantReadings(p.cpg, kCpgDuration, p.sim.cpg_dt),
+      std::move(sample));
   j.walks_as_paper = calcPaperWalkVerdict(ctx.gait, j.main.completed(), p.criteria).walks();
   j.planted = ctx.criteria.walks();
   j.main.walks = j.planted;

@@ -117,4 +117,37 @@ WalkOutcome readWalkSummaryJson(const std::string& text, const std::string& name
   }
 }
 
+SampleGait readSampleGaitJson(const std::string& text, const std::string& name) {
+  SampleGait out;
+  try {
+    const json j = json::parse(text);
+    if (!j.contains("every_sample")) return out;
+    const json& es = j.at("every_sample");
+    out.present = true;
+    out.no_up_crossings = es.at("left_hip_no_up_crossings_s").get<std::vector<double>>();
+    const auto t = es.at("touchdown_t_s").get<std::vector<double>>();
+    const auto side = es.at("touchdown_side").get<std::vector<int>>();
+    const auto period = es.at("touchdown_stride_period_s").get<std::vector<double>>();
+    if (side.size() != t.size() || period.size() != t.size())
+      throw OutputError("every_sample: the touchdown lists differ in length");
+    for (size_t k = 0; k < t.size(); ++k) {
+      if (side[k] != 0 && side[k] != 1)
+        throw OutputError(
+            fmt::format("every_sample: touchdown {} on side {} (0 or 1)", k, side[k]));
+      out.gait.touchdowns.push_back({t[k], side[k], period[k]});
+    }
+    const auto number = [](const json& v) { return v.is_null() ? NAN : v.get<double>(); };
+    out.gait.stride_period_s = number(j.at("stride_period_s"));
+    out.gait.entrainment_step =
+        j.at("entrainment_step").is_null() ? -1 : j.at("entrainment_step").get<int>();
+    out.gait.footfall.max_contacts = j.at("footfall").at("max_contacts_per_stance").get<int>();
+    out.gait.footfall.stances = j.at("footfall").at("stances").get<int>();
+  } catch (const json::exception& e) {
+    throw OutputError(name + ": " + e.what() + " (is it a cpgwalk walk summary?)");
+  } catch (const OutputError& e) {
+    throw OutputError(name + ": " + e.what());
+  }
+  return out;
+}
+
 }  // namespace cpgwalk

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "gait/gait.hpp"
+
 namespace cpgwalk {
 
 struct WalkOutcome {
@@ -39,5 +41,16 @@ std::string writeOutcomesJson(const std::vector<WalkOutcome>& walks);
 std::vector<WalkOutcome> readOutcomesJson(const std::string& text, const std::string& name);
 // the main walk's outcome, reason and t_end from a walk summary
 WalkOutcome readWalkSummaryJson(const std::string& text, const std::string& name);
+
+// What the claims measure on every 0.5 ms sample of the main walk rather than on its log: the
+// summary's "every_sample" and "footfall" entries (sim/walker.hpp writes them).
+struct SampleGait {
+  bool present = false;                 // the summary had them
+  std::vector<double> no_up_crossings;  // [s] the left hip NO's upward zero crossings
+  // touchdowns, stride_period_s, entrainment_step, footfall.max_contacts and .stances only
+  GaitSummary gait;
+};
+// throws OutputError naming `name` on malformed text; present = false when a summary lacks them
+SampleGait readSampleGaitJson(const std::string& text, const std::string& name);
 
 }  // namespace cpgwalk

@@ -128,6 +128,7 @@ WalkResult Walker::run(const WalkOptions& opts) {
   adviseHugePages(res.samples);
   res.log.reserveRows(n_samples / log_stride + 1);
   std::vector<double> row(res.log.columns().size());
+  double prev_theta = 0.0, prev_t = 0.0;  // the left hip NO's output at the previous sample
 
   for (long k = 0;; ++k) {
     const SimTK::State& s = run.state();
@@ -149,6 +150,12 @@ WalkResult Walker::run(const WalkOptions& opts) {
     const TrunkPose& pose = ws.pose;
     const RobotSample& smp = ws.robot;
     const Controller::Output& out = ws.out;
+    // the left hip NO's upward zero crossings, from every sample (gait/entrainment.hpp)
+    const double theta = out.theta_hat[kLeftHip];
+    if (k > 0 && prev_theta < 0 && theta >= 0)
+      res.no_up_crossings.push_back(prev_t + (t - prev_t) * -prev_theta / (theta - prev_theta));
+    prev_theta = theta;
+    prev_t = t;
     if (push_to > push_from && (k == push_from || k == push_to))  // the push starts or ends
       run.setTrunkForce(k == push_from ? opts.push.force : SimTK::Vec3(0.0));
 
@@ -251,6 +258,20 @@ std::string WalkResult::summaryJson() const {
   for (const auto& [name, x] : measures) ff[name] = num(x);
   j["footfall"] = ff;
   j["walks"] = verdict.walks();
+  // what the claims measure on every sample rather than on the log (report/outcomes.hpp)
+  nlohmann::ordered_json es;
+  es["left_hip_no_up_crossings_s"] = no_up_crossings;
+  std::vector<double> td_t, td_period;
+  std::vector<int> td_side;
+  for (const Touchdown& d : gait.touchdowns) {
+    td_t.push_back(d.t);
+    td_side.push_back(d.side);
+    td_period.push_back(d.stride_period);
+  }
+  es["touchdown_t_s"] = td_t;
+  es["touchdown_side"] = td_side;
+  es["touchdown_stride_period_s"] = td_period;
+  j["every_sample"] = es;
   nlohmann::ordered_json checks = nlohmann::ordered_json::array();
   for (const auto& c : verdict.checks)
     checks.push_back({{"name", c.name}, {"pass", c.pass}, {"text", c.text}});

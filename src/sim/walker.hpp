@@ -52,7 +52,8 @@ struct WalkResult {
   double t_end = 0.0;  // [s]
   std::string reason;  // why the walk ended early
   CsvTable log{{}};
-  std::vector<GaitSample> samples;  // every sample
+  std::vector<GaitSample> samples;      // every sample
+  std::vector<double> no_up_crossings;  // [s] the left hip NO's upward zero crossings, every sample
   GaitSummary gait;
   WalkVerdict verdict;        // gait judged by the parameters' criteria
   double wall_s = 0.0;        // [s]

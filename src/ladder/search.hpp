@@ -1,0 +1,137 @@
+#pragma once
+// The search of the faithfulness ladder (experiments/ladder.cpp), rung by rung, in units that
+// can run apart and be replayed from a record of their scores.
+//
+// Rung r's units: rung 0 tries no departure, rung 1 the ladder file's first, rung r > 1 each
+// departure not yet admitted; every try has search.starts starts, one unit each, numbered
+// k = try * starts + start. Start 0 begins at the previous rung's best walk (keys new to the
+// box at their printed value, else mid-box), start s > 0 at a uniform point drawn from the
+// unit's seed. Unit k of rung r has seed search.seed + 1000 r + k and a budget of
+// max(one CMA-ES generation, evaluations / units) walks. A unit is a CMA-ES
+// (src/optim/cmaes.hpp) in the box [0, 1]^n, restarted with twice the population (IPOP) from a
+// uniform point drawn from the unit's seed while its budget lasts. The rung keeps the departure
+// of the unit whose best walk scores highest (ties: the lower unit), and the next rung starts
+// from that walk. The ladder is done after the first rung whose best walk is planted (ladder
+// level 3, gait/criteria.hpp) or when no departure is left.
+//
+// The search is a deterministic function of the scores its candidates get: replaying a record
+// of them (LadderRecord, read from ladder-search.csv) gives every candidate's coordinates bit
+// for bit without a walk, and checks them against the values the record holds. So a shard can
+// search some units of rung R from the record of rungs 0..R-1, and a merge can check its parts.
+//
+// Inputs: the ladder file (LadderSpec), an evaluator (walks, or a record). State: LadderRun,
+// every candidate and every rung so far. Limits: the units of a rung run one after the other
+// in one process (a shard runs a subset); the walks of one CMA-ES generation run in parallel
+// inside the evaluator.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "io/output.hpp"
+#include "io/table.hpp"
+#include "ladder/ladder.hpp"
+
+namespace cpgwalk {
+
+// one candidate walk of the search
+struct LadderEval {
+  int rung = 0, unit = 0;        // its rung, and its unit within the rung
+  std::vector<double> u;         // [-] box coordinates in [0, 1]
+  double score = 0.0;            // [-] calcLadderScore
+  std::vector<double> measures;  // what the evaluator measured (the experiment's columns)
+};
+
+// a unit: one departure's CMA-ES (with restarts) from one start
+struct LadderUnit {
+  std::string departure;              // the departure tried ("" at rung 0)
+  std::vector<std::string> admitted;  // every departure of the rung, this one last
+  int start = 0;                      // 0: from the previous rung's best
+  uint64_t seed = 0;                  // [-] CMA-ES seed of its first run
+  int budget = 0;                     // [-] walks
+  int restarts = 0;                   // [-] IPOP restarts made
+  std::vector<size_t> evals;          // its candidates, indices into LadderRun::evals
+  size_t best = 0;                    // the best of them (index into LadderRun::evals)
+};
+
+struct LadderRung {
+  int index = 0;
+  std::vector<LadderUnit> units;
+  size_t chosen = 0;  // the unit whose best walk scores highest
+};
+
+struct LadderRun {
+  std::vector<LadderEval> evals;
+  std::vector<LadderRung> rungs;
+};
+
+// scores the candidates evals[first..] of `unit` (rung `rung`): sets score and measures
+using LadderEvaluate = std::function<void(int rung, const LadderUnit& unit,
+                                          std::vector<LadderEval>& evals, size_t first)>;
+
+struct LadderSearchOptions {
+  int lambda = 0;          // CMA-ES population (0: its default 4 + 3 ln n)
+  int starts = 1;          // starts per try (search.starts)
+  std::vector<bool> skip;  // units of the next rung not to search (a shard's others)
+  std::function<void(const std::string&)> say;  // progress lines (may be empty)
+};
+
+// the units of the rung after `run`'s last (not searched yet); empty when none is left
+std::vector<LadderUnit> calcNextUnits(const LadderSpec& spec, const LadderSearch& s,
+                                      const LadderRun& run, const LadderSearchOptions& o);
+
+// Searches the rung after `run`'s last and appends it: every unit, except those o.skip marks
+// (they stay without candidates). The chosen unit is among the searched ones.
+void searchNextRung(const LadderSpec& spec, const LadderSearch& s, LadderRun& run,
+                    const LadderEvaluate& evaluate, const LadderSearchOptions& o);
+
+// whether the ladder ends with `run`'s last rung (planted, or no departure left)
+bool isLadderDone(const LadderSpec& spec, const LadderRun& run);
+
+// the best walk of a rung (its chosen unit's best)
+const LadderEval& getRungBest(const LadderRun& run, const LadderRung& rung);
+
+// every candidate of the rung's chosen departure (all its starts), in unit order
+std::vector<size_t> getChosenCandidates(const LadderRung& rung);
+
+// The candidates of `run` as a search table (ladder-search.csv): columns rung, try (the unit),
+// evaluation (within the unit), score, level, the measures named (LadderEval::measures in that
+// order), then every key of every unit's box (file units, NaN where a unit's box lacks it);
+// rows of every rung, or of rung `only` when >= 0, unit by unit.
+CsvTable calcLadderSearchTable(const LadderSpec& spec, const LadderRun& run, int only,
+                               const std::vector<std::string>& measures);
+
+// A record of a search: the rows of ladder-search.csv (or a shard's part), one per candidate,
+// with columns rung, try (the unit), evaluation (within the unit), score, the measures named
+// and each searched key's value in file units (NaN where the unit's box lacks it).
+class LadderRecord {
+ public:
+  LadderRecord() = default;
+  // `name` is used in messages
+  LadderRecord(const DataTable& table, const std::string& name, std::vector<std::string> measures);
+  // the rungs present (0..getRungs()-1 each with some row)
+  int getRungs() const;
+  // the units of rung r that have rows
+  std::vector<int> getUnits(int rung) const;
+  // adds another record's rows (a part); throws OutputError when a unit is in both
+  void add(const LadderRecord& other);
+  // An evaluator that gives each candidate the score and measures the record holds for it and
+  // checks that the record's key values are those of the candidate's coordinates. Throws
+  // OutputError (naming the record, rung, unit and walk) when the record has no such row or its
+  // values differ: the record was not made by this search.
+  LadderEvaluate getEvaluator(const LadderSpec& spec) const;
+
+ private:
+  struct Row {
+    double score = 0.0;
+    std::vector<double> measures;
+    std::map<std::string, double> values;  // key -> file value
+  };
+  std::string name_;
+  std::vector<std::string> measures_;
+  std::map<std::pair<int, int>, std::vector<Row>> rows_;  // (rung, unit) -> rows in order
+};
+
+}  // namespace cpgwalk
