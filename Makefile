@@ -165,11 +165,12 @@ figures/walk-variants.png: $(EXP)/walk_variants $(PARAMS)
 # the verdicts: every claim checked against the data; rewrites README's verdict table
 # (with the faithfulness ladder's claims as `make ladder` left them: committed)
 LADDER_CLAIMS := data/claims-ladder.csv data/claims-population.csv
-paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figures/cpg-time-constants.png $(LADDER_CLAIMS)
+CLAIM_MAPS := $(wildcard data/analysis/*.csv)
+paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figures/cpg-time-constants.png $(LADDER_CLAIMS) $(CLAIM_MAPS)
 	@echo "==> the claims: paper/claims.md, paper/report.md, README's verdict table"
 	@$(EXP)/claims --params $(PARAMS) --walk $(WALK) --walk-summary data/walk-summary.json \
 	  --variants data/walk-variants.json --cpg-summary data/cpg-time-constants-summary.csv \
-	  --ladder data/claims-ladder.csv --population data/claims-population.csv \
+	  --ladder data/claims-ladder.csv --population data/claims-population.csv --maps data/analysis \
 	  --report-dir paper --readme README.md --data-dir data --fig-dir figures
 
 # the exercises' worked solutions, computed from the parameter file (about 25 s)

@@ -17,6 +17,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <sstream>
 
 #include "harness.hpp"
 #include "report/analysis_section.hpp"
@@ -103,7 +104,7 @@ int main(int argc, char** argv) {
   std::string walk_file = "data/walk.csv", summary_file = "data/walk-summary.json",
               variants_file = "data/walk-variants.json",
               cpg_file = "data/cpg-time-constants-summary.csv", report_dir = "paper", readme,
-              ladder_file, population_file;
+              ladder_file, population_file, maps_dir;
   return runExperiment(
       argc, argv, "claims", "check every claim of the paper against the data",
       [&](CLI::App& app) {
@@ -120,16 +121,24 @@ int main(int argc, char** argv) {
                        "the ladder's claims (data/claims-ladder.csv, from make ladder)");
         app.add_option("--population", population_file,
                        "the ladder's populations (data/claims-population.csv)");
+        app.add_option("--maps", maps_dir,
+                       "the analysis maps' folder (data/analysis, from make analysis), for C13 "
+                       "and C15; without it they are reported untested");
       },
       [&](Experiment& e) {
         ensureWritableDir(report_dir);
         const DataTable walk = DataTable::read(walk_file);
         const std::string summary_text = readTextFile(summary_file),
                           variants_text = readTextFile(variants_file);
-        const ClaimContext ctx =
+        ClaimContext ctx =
             makeClaimContext(e.params, walk, readWalkSummaryJson(summary_text, summary_file),
                              readOutcomesJson(variants_text, variants_file), readRows(cpg_file),
                              readSampleGaitJson(summary_text, summary_file));
+        if (!maps_dir.empty())
+          for (const std::string& name : getClaimMaps()) {
+            const fs::path f = fs::path(maps_dir) / (name + ".csv");
+            if (fs::is_regular_file(f)) ctx.maps[name] = parseMapTable(readTextFile(f), f.string());
+          }
         std::vector<Claim> claims = evaluateClaims(ctx);
         calcRobustness(ctx, claims);
 
@@ -151,14 +160,24 @@ int main(int argc, char** argv) {
             counts[0], counts[1], counts[2], counts[3], consistent, checks);
         // the faithfulness ladder, as make ladder left it
         std::string ladder_text, population_text;
-        if (!ladder_file.empty()) ladder_text = readTextFile(ladder_file);
+        std::string judged_by;  // the first line of the ladder CSV's sidecar
+        if (!ladder_file.empty()) {
+          ladder_text = readTextFile(ladder_file);
+          const fs::path side = sidecarPath(ladder_file);
+          if (fs::is_regular_file(side)) {
+            std::istringstream in(readTextFile(side));
+            std::string line;
+            std::getline(in, line);
+            if (line.rfind("# written by ", 0) == 0) judged_by = line.substr(13);
+          }
+        }
         if (!population_file.empty()) population_text = readTextFile(population_file);
         const std::string ladder = calcLadderSection(
             ladder_text.empty() ? std::vector<LadderClaimRow>{}
                                 : parseLadderClaims(ladder_text, ladder_file),
             population_text.empty() ? std::vector<PopulationClaimRow>{}
                                     : parsePopulationClaims(population_text, population_file),
-            claims);
+            claims, judged_by);
         // the summary is left out: it holds the wall-clock time (its outcome is in the log)
         const std::string inputs =
             calcHash(readTextFile(walk_file) + variants_text + readTextFile(cpg_file) +

@@ -83,18 +83,6 @@ std::vector<double> calcMeasures(const WalkResult& r) {
           g.half_distance_m > 0 ? 100 * g.half_drift_m / g.half_distance_m : NAN};
 }
 
-const char* levelName(int level) {
-  static const char* names[] = {"falls", "completes", "walks as the paper says", "planted"};
-  return names[std::clamp(level, 0, 3)];
-}
-
-// the value of a key in `sets` ("key=value"), NaN when absent
-double getSetValue(const std::vector<std::string>& sets, const std::string& key) {
-  for (const auto& s : sets)
-    if (s.rfind(key + "=", 0) == 0) return std::stod(s.substr(key.size() + 1));
-  return NAN;
-}
-
 // a search table (the record or a part) as a record; a part's sidecar must be this version's
 LadderRecord readRecord(const fs::path& path, bool part) {
   if (!fs::is_regular_file(path))
@@ -168,7 +156,7 @@ void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearc
         rung.index,
         t.admitted.empty() ? std::string("none") : fmt::format("{}", fmt::join(t.admitted, ", ")),
         t.seed, t.evals.size(), s.eval_duration, tries, best.score,
-        levelName(getLadderLevel(best.score)));
+        getLadderLevelName(getLadderLevel(best.score)));
     std::string text = updateParamText(std::string(getPaperToml()), updates);
     text = replaceMarkedLine(text, "# search_walk:", "# ladder: " + line);
     std::string header;  // the provenance as comment lines
@@ -214,7 +202,7 @@ void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearc
     const std::vector<size_t> chosen =
         selectPopulation(cands, s.population, s.distinct, quick ? 0 : 2);
     e.say(fmt::format("rung {}: a population of {} distinct walks ({}; {} asked)", rung.index,
-                      chosen.size(), levelName(level), s.population));
+                      chosen.size(), getLadderLevelName(level), s.population));
     for (size_t m = 0; m < chosen.size(); ++m) {
       const LadderEval& ev = run.evals[pool[chosen[m]]];
       member_sets.push_back(calcRungSets(printed, spec, t.admitted, ev.u));

@@ -62,15 +62,60 @@ CsvTable extract(const DataTable& log, const std::vector<std::string>& cols, dou
 }
 
 // left/right time series of one joint: two panels sharing the time axis
+// The start-up of a torque: at t = 0 the PD of eqs. 6-7 meets the standing angle with the
+// first reference, a torque far outside the gait's range. The axis shows the gait: its range
+// from kStartUpSeconds on (with 10 % margin), and a label names the start-up's extremes when
+// they lie beyond it.
+constexpr double kStartUpSeconds = 0.05;  // [s]
+
+struct StartUp {
+  double lo = 0.0, hi = 0.0;  // the gait's range after the start-up (scaled)
+  std::string label;          // "" when the start-up stays within it
+};
+
+StartUp calcStartUp(const DataTable& log, const std::string& left, const std::string& right,
+                    double scale) {
+  const auto& t = log.col(walklog::time());
+  StartUp s{1e300, -1e300, ""};
+  double first_lo = 1e300, first_hi = -1e300;
+  for (const std::string& c : {left, right}) {
+    const auto& x = log.col(c);
+    for (size_t k = 0; k < t.size() && t[k] <= kShowSeconds; ++k) {
+      const double v = x[k] * scale;
+      if (t[k] < kStartUpSeconds)
+        first_lo = std::min(first_lo, v), first_hi = std::max(first_hi, v);
+      else
+        s.lo = std::min(s.lo, v), s.hi = std::max(s.hi, v);
+    }
+  }
+  if (!(s.hi > s.lo)) return {0.0, 0.0, ""};
+  const double margin = 0.1 * (s.hi - s.lo);
+  s.lo -= margin;
+  s.hi += margin;
+  if (first_lo >= s.lo && first_hi <= s.hi) return {0.0, 0.0, ""};
+  s.label = fmt::format(
+      "off the axis: the start-up in the first {:.0f} ms, {:.0f} .. {:.0f} N m (the standing "
+      "angle against the first reference)",
+      1000 * kStartUpSeconds, first_lo, first_hi);
+  return s;
+}
+
 std::string leftRightScript(const std::string& file, const std::string& left,
                             const std::string& right, const std::string& ylabel,
-                            const std::string& title, double scale = 1.0) {
+                            const std::string& title, double scale = 1.0,
+                            const StartUp& start = {}) {
+  const std::string range =
+      start.label.empty()
+          ? std::string()
+          : fmt::format("set yrange [{}:{}]\nset label 1 \"{}\" at graph 0.01, graph 0.93 "
+                        "font ',9'\n",
+                        start.lo, start.hi, start.label);
   return fmt::format(
-      "set multiplot layout 2,1 title \"{0}\"\nset ylabel \"{1}\"\nset key top right\n"
+      "set multiplot layout 2,1 title \"{0}\"\nset ylabel \"{1}\"\nset key top right\n{8}"
       "set xrange [0:{2}]\nplot {3} using \"{7}\":(column(\"{4}\")*{6}) with lines ls 1 title "
       "'left'\nset xlabel 'time t [s]'\nplot {3} using \"{7}\":(column(\"{5}\")*{6}) with lines "
       "ls 2 title 'right'\nunset multiplot\n",
-      title, ylabel, kShowSeconds, file, left, right, scale, walklog::time());
+      title, ylabel, kShowSeconds, file, left, right, scale, walklog::time(), range);
 }
 
 // the frame of the drawn diagrams (figures 1, 2, 4): no axes, equal scales
@@ -398,7 +443,8 @@ void plotLeftRight(const FigureContext& ctx) {
   const std::string l = column(legJoint(kLeft, pn.joint)), r = column(legJoint(kRight, pn.joint));
   e.writeTable(stem + ".csv", extract(log, {walklog::time(), l, r}, kShowSeconds));
   e.render({stem,
-            pn.torque ? leftRightScript(file, l, r, "torque [N m]", pn.what)
+            pn.torque ? leftRightScript(file, l, r, "torque [N m]", pn.what, 1.0,
+                                        calcStartUp(log, l, r, 1.0))
                       : leftRightScript(file, l, r, "angle [deg]", pn.what, 180 / M_PI),
             8.0, 5.0});
 }

@@ -25,6 +25,8 @@ struct LogShape {
   bool track = true, periodic_knees = true;
   double tau_offset = 0.0;   // added to the logged left hip torque
   double knee_offset = 0.0;  // added to the logged left knee torque
+  double knee_hat_mean = 0.0;  // the knee NOs' outputs swing about this
+  double smooth_noise = 0.0;   // [rad] rms of white noise added to every hip and knee angle
   std::array<double, 2> ankle_rise{3.0, 3.0};
   double first_touchdown = 0.3;
   // the gait columns (trunk, foot forces, every joint): each foot on the ground for 0.46 T of
@@ -73,13 +75,15 @@ DataTable makeLog(const Params& p, const LogShape& s) {
   for (int k = 0; k * dt <= s.duration + 1e-9; ++k) {
     const double t = k * dt;
     const double ramp = 1 - std::exp(-(t / 0.3) * (t / 0.3));
-    const std::array<double, 4> hat = {std::sin(phase), 0.5 + 0.5 * std::sin(phase + 1),
-                                       -std::sin(phase), 0.5 - 0.5 * std::sin(phase + 1)};
+    const std::array<double, 4> hat = {std::sin(phase), s.knee_hat_mean + 0.5 * std::sin(phase + 1),
+                                       -std::sin(phase),
+                                       s.knee_hat_mean - 0.5 * std::sin(phase + 1)};
     const auto ref = calcJointReferences(p.torque, p.limits, hat);
     std::array<double, 4> q, qd;
     for (int i = 0; i < 4; ++i) {
       q[i] = s.track ? ramp * ref[i] : 0.1 * ramp * rnd();
       if (i % 2 && !s.periodic_knees) q[i] = 0.2 * ramp * rnd();
+      if (s.smooth_noise > 0) q[i] += s.smooth_noise * std::sqrt(12.0) * rnd();
       qd[i] = k ? (q[i] - q_prev[i]) / dt : 0.0;
     }
     q_prev = q;
@@ -163,6 +167,20 @@ ClaimContext baseContext(const DataTable& log) {
   c.sample.gait = c.gait;
   for (double t = 0.15; t < 20.0; t += T) c.sample.no_up_crossings.push_back(t);
   c.cpg_alone.zero_periods = std::vector<double>(20, 0.878);
+  // the CPG alone: one period 0.878 s, the NOs a quarter cycle apart
+  for (int o = 0; o < 4; ++o)
+    for (int i = 0; i < 20; ++i) c.cpg_alone.up[o].push_back(0.878 * (i + 0.25 * o));
+  // the analysis maps: every completing cell periodic; the stride period rising with the slope
+  for (const char* name : {"u0-kh", "kh-kk", "tau-beta"})
+    c.maps[name] = parseMapTable(
+        "cell,a,b,ia,ib,outcome,outcome_code,speed_mps,stride_period_s\n"
+        "0,1,1,0,0,walks,2,0.2,0.6\n1,2,1,1,0,falls,0,0.1,nan\n2,1,2,0,1,completes,1,0.1,0.62\n",
+        name);
+  c.maps["slope"] = parseMapTable(
+      "cell,slope_deg,ia,ib,outcome,outcome_code,speed_mps,stride_period_s\n"
+      "0,-2,0,0,completes,1,0.2,0.595\n1,0,1,0,walks,2,0.2,0.6\n2,2,2,0,walks,2,0.2,0.604\n"
+      "3,4,3,0,falls,0,0.2,nan\n",
+      "slope");
   for (const char* fell : {"no-ankle-controller", "no-feedback", "no-lateral-pd", "no-joint-limits",
                            "no-knee-stop", "paper-limits-off"})
     c.variants[fell] = outcome(fell, "fell", 2.0, false);
@@ -222,6 +240,7 @@ Params printedParams() {
   p.torque.knee_scale_ratio = 1.0;
   p.init.hip_pitch = p.init.knee = p.init.ankle_pitch = 0.0;
   p.limits.knee_min = -p.limits.knee;  // Sec. III-E's 50 deg both ways, no stop at 0 (A17)
+  p.ankle.support = SupportPhase::kSingle;  // Sec. III-C: in single support only (A18)
   return p;
 }
 
@@ -230,7 +249,7 @@ Params printedParams() {
 TEST_CASE("the synthetic context reproduces every claim (C12 is reported)") {
   const ClaimContext c = baseContext(baseLog());
   const auto claims = evaluateClaims(c);
-  REQUIRE(claims.size() == 13);
+  REQUIRE(claims.size() == 17);
   for (const auto& cl : claims) {
     INFO(cl.id << ": " << cl.measured << " / " << cl.why);
     CHECK(cl.verdict == (cl.id == "C12" ? Verdict::kReported : Verdict::kReproduced));
@@ -550,6 +569,60 @@ TEST_CASE("C9: the paper's limits judged on pairs of walks where they engage") {
   c = baseContext(baseLog());
   c.variants["literal-scale"] = outcome("literal-scale", "completed", 30.0, true, 0.0);
   CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
+}
+
+TEST_CASE("C13: every map cell that keeps its posture periodic reproduced; one that stands not") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK(verdictOf(c, "C13") == Verdict::kReproduced);
+  c.maps["kh-kk"] = parseMapTable(
+      "cell,a,b,ia,ib,outcome,outcome_code,speed_mps,stride_period_s\n"
+      "0,1,1,0,0,completes,1,0.0,nan\n1,2,1,1,0,walks,2,0.2,0.6\n",
+      "kh-kk");
+  CHECK(verdictOf(c, "C13") == Verdict::kNotReproduced);
+  CHECK_THAT(run(c, "C13").measured, Catch::Contains("a = 1, b = 1 (kh-kk"));
+  c.maps.erase("u0-kh");  // without the maps: reported, untested
+  CHECK(verdictOf(c, "C13") == Verdict::kReported);
+}
+
+TEST_CASE("C14: smooth repeating joint angles reproduced; noisy ones not") {
+  {
+    const Claim cl = run(baseContext(baseLog()), "C14");
+    INFO(cl.measured);
+    CHECK(cl.verdict == Verdict::kReproduced);
+  }
+  LogShape rough;
+  rough.smooth_noise = 0.02;  // 20 mrad of noise on every hip and knee angle
+  const DataTable noisy = makeLog(defaultParams(), rough);
+  CHECK(verdictOf(baseContext(noisy), "C14") != Verdict::kReproduced);
+}
+
+TEST_CASE("C15: a stride period that follows the slope reproduced; a flat or erratic one not") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK(verdictOf(c, "C15") == Verdict::kReproduced);
+  const std::string head = "cell,slope_deg,ia,ib,outcome,outcome_code,speed_mps,stride_period_s\n";
+  c.maps["slope"] = parseMapTable(
+      head + "0,-2,0,0,walks,2,0.2,0.6\n1,0,1,0,walks,2,0.2,0.6005\n2,2,2,0,walks,2,0.2,0.6\n",
+      "slope");  // within a sample: does not follow
+  CHECK(verdictOf(c, "C15") == Verdict::kNotReproduced);
+  c.maps["slope"] = parseMapTable(
+      head + "0,-2,0,0,walks,2,0.2,0.59\n1,0,1,0,walks,2,0.2,0.61\n2,2,2,0,walks,2,0.2,0.6\n",
+      "slope");  // back and forth
+  CHECK(verdictOf(c, "C15") == Verdict::kNotReproduced);
+  c.maps.erase("slope");
+  CHECK(verdictOf(c, "C15") == Verdict::kReported);
+}
+
+TEST_CASE("C16: NOs of fixed period and phase reproduced; a drifting phase or no crossing not") {
+  CHECK(verdictOf(baseContext(baseLog()), "C16") == Verdict::kReproduced);
+  LogShape above;
+  above.knee_hat_mean = 0.6;  // the knee NOs never cross zero: no phase to fix
+  const DataTable no_cross = makeLog(defaultParams(), above);
+  CHECK(verdictOf(baseContext(no_cross), "C16") == Verdict::kNotReproduced);
+  // the CPG alone with a drifting knee is reported beside, the verdict is the walk's
+  ClaimContext c = baseContext(baseLog());
+  for (size_t i = 0; i < c.cpg_alone.up[1].size(); ++i) c.cpg_alone.up[1][i] += 0.01 * i;
+  CHECK(verdictOf(c, "C16") == Verdict::kReproduced);
+  CHECK(run(c, "C16").numbers[1].second > 0.01);  // alone_phase_spread
 }
 
 TEST_CASE("robustness: a verdict that rests on a threshold says where it flips") {

@@ -46,7 +46,14 @@ TEST_CASE("the built-in variants are data/params/variants.toml") {
   CHECK(std::string(getVariantsToml()) ==
         readTextFile(CPGWALK_SOURCE_DIR "/data/params/variants.toml"));
   const auto& v = getVariants();
-  REQUIRE(v.size() == 30);
+  // one variant per [[variant]] table of the file, counted in its text
+  const std::string text(getVariantsToml());
+  size_t tables = 0;
+  for (size_t i = text.find("\n[[variant]]"); i != std::string::npos;
+       i = text.find("\n[[variant]]", i + 1))
+    ++tables;
+  REQUIRE(tables >= 30);
+  REQUIRE(v.size() == tables);
   CHECK(v.front().name == "paper-toml");  // the reference comes first
   CHECK(v.front().sets.empty());
   CHECK(getLimitPairs().size() == 4);

@@ -81,10 +81,14 @@ Controller::Output Controller::update(const RobotSample& s) {
   for (int i = 0; i < 4; ++i) rate[i] = s.qd[kOscJoint[i]];
   const auto tau4 = calcCpgJointTorques(p_.torque, out.theta_ref, theta, rate);
   for (int i = 0; i < 4; ++i) out.tau[kOscJoint[i]] = tau4[i];
+  // the support feet of eq. 10's trunk terms (A18)
+  std::array<bool, 2> loaded{};
+  for (int side : {kLeft, kRight}) loaded[side] = s.fn[side] > p_.ankle.contact_force;
   for (int side : {kLeft, kRight}) {
     const int hp = legJoint(side, 0), hr = legJoint(side, 1), kn = legJoint(side, 2),
               ap = legJoint(side, 3), ar = legJoint(side, 4);
-    out.support[side] = s.fn[side] > p_.ankle.contact_force;
+    out.support[side] = loaded[side] && (p_.ankle.support == SupportPhase::kLoaded ||
+                                         !loaded[side == kLeft ? kRight : kLeft]);
     out.ankle_ref[side] = calcAnkleReference(s.q[hp], s.q[kn]);  // eq. 11
     out.tau[hr] = calcPdTorque(p_.lateral.kp_hip, p_.lateral.kd_hip, 0.0, s.q[hr], s.qd[hr]);
     if (p_.ankle.axis == PostureAxis::kPitch) {

@@ -14,7 +14,9 @@
 //   eq. 10     support foot:  tau_a = kp1 (theta_ref_a - theta_a) + kd (0 - dtheta_a)
 //                                    + kp2 (0 - theta_tr) + kd2 (0 - dtheta_tr)
 //              swing foot: the first line only (the paper applies eq. 10 to the support leg;
-//              the swing ankle's control is not given: chosen, A6)
+//              the swing ankle's control is not given: chosen, A6). A support foot carries more
+//              than ankle.contact_force; with ankle.support = single only the one loaded foot of
+//              a single support phase is one (A18)
 //              ankle.posture_axis = roll moves eq. 10 to the ankle roll joint (A4's other
 //              reading) and gives the ankle pitch the lateral ankle PD instead
 //   lateral    hip roll, ankle roll: PD to zero (Sec. III-A); at a support ankle optionally

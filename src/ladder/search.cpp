@@ -15,18 +15,6 @@ namespace cpgwalk {
 
 namespace {
 
-const char* getLevelName(int level) {
-  static const char* names[] = {"falls", "completes", "walks as the paper says", "planted"};
-  return names[std::clamp(level, 0, 3)];
-}
-
-// the value of a key in `sets` ("key=value"), NaN when absent
-double getSetValue(const std::vector<std::string>& sets, const std::string& key) {
-  for (const auto& s : sets)
-    if (s.rfind(key + "=", 0) == 0) return std::stod(s.substr(key.size() + 1));
-  return NAN;
-}
-
 // a uniform point of [0, 1]^n from rng (the same draws as CMA-ES's uniforms)
 Eigen::VectorXd drawUniform(std::mt19937_64& rng, int n) {
   Eigen::VectorXd x(n);
@@ -79,7 +67,7 @@ void searchUnit(const LadderSearch& s, int rung, int k, LadderUnit& t, Eigen::Ve
       used += int(cands.size());
       if (cm.getGeneration() % 5 == 0 || cm.isDone())
         say(o, fmt::format("{}: {}/{} walks, best score {:.4f} ({})", label, used, t.budget,
-                           best_score, getLevelName(getLadderLevel(best_score))));
+                           best_score, getLadderLevelName(getLadderLevel(best_score))));
     }
     if (used >= t.budget || cm.getStopReason() == "max_evaluations") break;
     // restart: twice the population from a uniform point (IPOP)
@@ -92,6 +80,17 @@ void searchUnit(const LadderSearch& s, int rung, int k, LadderUnit& t, Eigen::Ve
 }
 
 }  // namespace
+
+const char* getLadderLevelName(int level) {
+  static const char* names[] = {"falls", "completes", "walks as the paper says", "planted"};
+  return names[std::clamp(level, 0, 3)];
+}
+
+double getSetValue(const std::vector<std::string>& sets, const std::string& key) {
+  for (const auto& s : sets)
+    if (s.rfind(key + "=", 0) == 0) return std::stod(s.substr(key.size() + 1));
+  return NAN;
+}
 
 std::vector<LadderUnit> calcNextUnits(const LadderSpec& spec, const LadderSearch& s,
                                       const LadderRun& run, const LadderSearchOptions& o) {
@@ -176,7 +175,7 @@ void searchNextRung(const LadderSpec& spec, const LadderSearch& s, LadderRun& ru
                      t.admitted.empty()
                          ? std::string("no departure")
                          : "departures " + fmt::format("{}", fmt::join(t.admitted, ", ")),
-                     best, getLevelName(getLadderLevel(best))));
+                     best, getLadderLevelName(getLadderLevel(best))));
   run.rungs.push_back(std::move(rung));
 }
 

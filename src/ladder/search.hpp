@@ -78,6 +78,11 @@ struct LadderSearchOptions {
   std::function<void(const std::string&)> say;  // progress lines (may be empty)
 };
 
+// "falls", "completes", "walks as the paper says", "planted" (getLadderLevel's 0..3)
+const char* getLadderLevelName(int level);
+// the value of a key in `sets` ("key=value"), NaN when absent
+double getSetValue(const std::vector<std::string>& sets, const std::string& key);
+
 // the units of the rung after `run`'s last (not searched yet); empty when none is left
 std::vector<LadderUnit> calcNextUnits(const LadderSpec& spec, const LadderSearch& s,
                                       const LadderRun& run, const LadderSearchOptions& o);

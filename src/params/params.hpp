@@ -75,6 +75,12 @@ enum class PostureAxis {
   kRoll,   // Sec. III-C's text: ankle roll (with the trunk roll); pitch gets the lateral PD
 };
 
+// which feet eq. 10's trunk terms act on (A18)
+enum class SupportPhase {
+  kLoaded,  // every foot that carries more than contact_force, double support too (our reading)
+  kSingle,  // the one loaded foot in single support only (Sec. III-C's words, strictly)
+};
+
 // Posture-stabilizing controller of the ankle pitch joints, eqs. 10-11.
 struct AnkleParams {
   double kp1;            // ankle angle gain [N m/rad], chosen
@@ -83,6 +89,7 @@ struct AnkleParams {
   double kd2;            // trunk pitch-rate gain [N m s/rad], chosen
   double contact_force;  // a foot with more normal force supports [N], chosen
   PostureAxis axis;      // A4, chosen
+  SupportPhase support;  // A18, chosen
 };
 
 // PD control of the four lateral (roll) joints, Sec. III-A.
@@ -183,12 +190,12 @@ struct InitParams {
 
 // Gait measures (gait/gait.hpp): what counts as a step, when a gait is entrained.
 struct AnalysisParams {
-  double contact_force;     // a foot is loaded above this normal force [N], chosen
-  double max_gap;           // longer airborne gaps inside a stance are hops [s], issue 8
-  double min_swing;         // shorter lifts of a foot are bounces, not swings [s], chosen
-  double min_stance;        // shorter contacts are scuffs, not steps [s], chosen
-  double stride_tolerance;  // entrained: stride periods within this fraction [-]
-  double stride_spread;     // steps cleanly: late strides within this fraction [-], chosen
+  double contact_force;             // a foot is loaded above this normal force [N], chosen
+  double max_gap;                   // longer airborne gaps inside a stance are hops [s], issue 8
+  double min_swing;                 // shorter lifts of a foot are bounces, not swings [s], chosen
+  double min_stance;                // shorter contacts are scuffs, not steps [s], chosen
+  double stride_tolerance;          // entrained: stride periods within this fraction [-]
+  double stride_spread;             // steps cleanly: late strides within this fraction [-], chosen
   double entrain_period_tolerance;  // C2: NO cycles within this fraction of the final [-], chosen
   double entrain_phase_tolerance;   // C2: touchdown phases within this of the final [cycle], chosen
 };
@@ -319,6 +326,7 @@ void visitParams(P& p, F&& f) {
   detail::visitPd(f, "ankle.kp2", a.kp2, "ankle.kd2", a.kd2);
   f("ankle.contact_force", range(0.0, 1e3), a.contact_force);
   f("ankle.posture_axis", oneOf("pitch", "roll"), a.axis);
+  f("ankle.support", oneOf("loaded", "single"), a.support);
   auto& la = p.lateral;
   detail::visitPd(f, "lateral.kp_hip", la.kp_hip, "lateral.kd_hip", la.kd_hip);
   detail::visitPd(f, "lateral.kp_ankle", la.kp_ankle, "lateral.kd_ankle", la.kd_ankle);

@@ -12,6 +12,7 @@
 #include "cpg/network.hpp"
 #include "gait/cadence.hpp"
 #include "gait/criteria.hpp"
+#include "gait/entrainment.hpp"
 #include "gait/stats.hpp"
 #include "io/output.hpp"
 #include "io/walk_log.hpp"
@@ -26,17 +27,25 @@ namespace {
 constexpr double kDeg = 180 / M_PI;
 
 // thresholds fixed in advance (stated in each check's text)
-constexpr int kEntrainedBy = 4;          // C2: reproduced if entrained by this step
-constexpr int kEntrainedLate = 8;        // C2: partly if by this one
-constexpr double kJerky = 0.05;          // C3: first three cycles deviate more
-constexpr double kSteady = 0.01;         // C3: last ten cycles deviate less
-constexpr int kMinCycles = 14;           // C3, C7: cycles needed
-constexpr double kResidual = 1e-6;       // C4: relative torque residual at round-off
-constexpr double kAnkleRise = 1.5;       // C5: first-step peak over steady peak
-constexpr double kStart = 1e-9;          // C7: at the origin
-constexpr double kCycleMismatch = 0.02;  // C7: last cycle against the one before
-constexpr double kLongerUp = 1.25;       // C9: limits prolong standing by this factor
-constexpr double kRollFactor = 2.0;      // C11: without the lateral PD it rolls this much more
+constexpr int kEntrainedBy = 4;             // C2: reproduced if entrained by this step
+constexpr int kEntrainedLate = 8;           // C2: partly if by this one
+constexpr double kSmoothFrom = 3.0;         // C14: the joint angles after the start [s]
+constexpr double kSmoothWindow = 0.05;      // C14: the moving average's window [s]
+constexpr double kMaxRoughness = 0.01;      // C14: rms left out, of the range [-]
+constexpr double kMaxMismatch = 0.05;       // C14: last stride against the one before [-]
+constexpr double kMinPeriodChange = 0.002;  // C15: stride period change over the slopes [s]
+constexpr size_t kSkipCycles = 3;           // C16: the CPG's first cycles left out
+constexpr double kMaxPeriodSpread = 0.01;   // C16: (max - min) / median of the periods [-]
+constexpr double kMaxPhaseSpread = 0.01;    // C16: phase behind the left hip NO [cycle]
+constexpr double kJerky = 0.05;             // C3: first three cycles deviate more
+constexpr double kSteady = 0.01;            // C3: last ten cycles deviate less
+constexpr int kMinCycles = 14;              // C3, C7: cycles needed
+constexpr double kResidual = 1e-6;          // C4: relative torque residual at round-off
+constexpr double kAnkleRise = 1.5;          // C5: first-step peak over steady peak
+constexpr double kStart = 1e-9;             // C7: at the origin
+constexpr double kCycleMismatch = 0.02;     // C7: last cycle against the one before
+constexpr double kLongerUp = 1.25;          // C9: limits prolong standing by this factor
+constexpr double kRollFactor = 2.0;         // C11: without the lateral PD it rolls this much more
 
 std::string num(double x, const char* f = "{:.3f}") {
   return std::isfinite(x) ? fmt::format(fmt::runtime(f), x) : std::string("n/a");
@@ -136,9 +145,15 @@ const std::vector<ClaimText>& getClaimTexts() {
       {"C2", "Sec. IV",
        "The first steps are awkward; the CPG entrains with the robot within about three steps, "
        "after which a stable limit-cycle walk emerges.",
-       fmt::format("entrainment step (the first step after which every stride period stays within "
-                   "analysis.stride_tolerance of the final one) on a walk that walks: reproduced "
-                   "if <= {}, partly if <= {} or if it entrains without walking",
+       fmt::format("the CPG's entrainment on every 0.5 ms sample (src/gait/entrainment.hpp): the "
+                   "left hip NO's cycle period (from the free CPG's to the walking period) and "
+                   "each touchdown's phase within its NO cycle, each settled from the step after "
+                   "which every later one is within analysis.entrain_period_tolerance / "
+                   "entrain_phase_tolerance of its final value; the CPG locked when its final "
+                   "period is the stride period. The verdict rests on these two (the claim is "
+                   "the CPG's); the stride period settling within analysis.stride_tolerance is "
+                   "reported as the body's. Reproduced if locked and both settle by step {} on a "
+                   "walk as the paper says, partly if by step {} or without such a walk",
                    kEntrainedBy, kEntrainedLate)},
       {"C3", "Sec. IV-A",
        "The oscillator outputs are jerky at the start and then stabilize, because of the sensory "
@@ -208,6 +223,26 @@ const std::vector<ClaimText>& getClaimTexts() {
       {"C12", "Sec. I",
        "Limit-cycle control is energy-efficient (a claim the paper cites, not one it measures).",
        "cost of transport: the integral of the sum of abs(tau dq/dt) over m g distance; reported"},
+      {"C13", "Sec. IV-C",
+       "A limit cycle is guaranteed given the robot's posture stability is not compromised.",
+       "every cell of the walk maps (u0 x k_h, k_h x k_k, tau x beta; make analysis) that "
+       "completes without a fall has a periodic gait: a clean stride period (feet alternating, "
+       "the later strides within analysis.stride_spread of their median); reproduced when every "
+       "such cell has one"},
+      {"C14", "Abstract", "The CPG gives a smooth and continuous walking pattern.",
+       "continuous: the main walk completes; smooth: for each hip and knee angle after the first "
+       "3 s, the rms of its second difference over the log's 5 ms rows (x_k - (x_k-1 + x_k+1) / "
+       "2) is below 1 % of the angle's range (a jump or noise shows in it, a smooth swing leaves "
+       "0.1 %); and the last stride repeats the one before within 5 % (rms over range)"},
+      {"C15", "Sec. V", "The CPG achieves global entrainment with the environment.",
+       "the stride period follows the environment: over the slope map's cells that complete "
+       "(make analysis), the stride period changes with the slope in one direction only, by more "
+       "than 2 ms (four samples); friction is reported beside it"},
+      {"C16", "Sec. II",
+       "The neurons with the dynamic system give NO outputs of fixed period and phase difference.",
+       "over the main walk's second half (its log, crossings interpolated) each NO's period "
+       "varies by less than 1 % ((max - min) / median) and each NO's phase behind the left hip "
+       "NO by less than 0.01 cycle; the CPG alone (no feedback, from its fourth cycle) beside it"},
   };
   return texts;
 }
@@ -843,6 +878,267 @@ Claim checkC12(const ClaimContext& ctx) {
   return c;
 }
 
+// the walk maps C13 reads, and the slope and friction maps of C15 (data/analysis/<name>.csv)
+const std::vector<std::string> kLimitCycleMaps = {"u0-kh", "kh-kk", "tau-beta"};
+
+Claim checkC13(const ClaimContext& ctx) {
+  Claim c = makeClaim("C13", ctx);
+  int completing = 0, periodic = 0;
+  std::vector<std::string> missing, examples;
+  for (const std::string& name : kLimitCycleMaps) {
+    const auto it = ctx.maps.find(name);
+    if (it == ctx.maps.end()) {
+      missing.push_back(name);
+      continue;
+    }
+    const MapTable& m = it->second;
+    for (size_t cell : m.cells) {
+      if (m.getNumber(cell, "outcome_code") < 1) continue;  // fell
+      ++completing;
+      if (std::isfinite(m.getNumber(cell, "stride_period_s"))) {
+        ++periodic;
+      } else if (examples.size() < 3) {
+        std::string where;
+        for (size_t i = 0; i < m.columns.size() && m.columns[i] != "ia"; ++i)
+          where += (where.empty() ? "" : ", ") + m.columns[i] + " = " + m.get(cell, m.columns[i]);
+        examples.push_back(
+            fmt::format("{} ({}: speed {} m/s)", where, name, num(m.getNumber(cell, "speed_mps"))));
+      }
+    }
+  }
+  c.numbers = {{"completing_cells", double(completing)},
+               {"periodic_cells", double(periodic)},
+               {"aperiodic_cells", double(completing - periodic)}};
+  if (!missing.empty()) {
+    c.verdict = Verdict::kReported;
+    c.measured = "the walk maps " + joined(missing, ", ") + " are not there (make analysis)";
+    c.why = "Without the maps the claim is not tested.";
+    return c;
+  }
+  c.measured = fmt::format(
+      "{} of the {} map cells that complete without a fall have a periodic gait{}", periodic,
+      completing, examples.empty() ? std::string() : "; without one: " + joined(examples, "; "));
+  c.verdict =
+      completing > 0 && periodic == completing ? Verdict::kReproduced : Verdict::kNotReproduced;
+  c.why = completing == 0 ? "No map cell completes, so the claim is not shown."
+          : periodic == completing
+              ? "Every cell whose posture holds walks with a periodic gait."
+              : fmt::format(
+                    "{} cells keep their posture for the whole run without settling into a "
+                    "periodic gait (they stand, shuffle or step irregularly): posture "
+                    "stability does not guarantee a limit cycle here.",
+                    completing - periodic);
+  return c;
+}
+
+// rms of x's second difference x_k - (x_{k-1} + x_{k+1}) / 2 (the log's rows), over x's range,
+// for t >= t0: a smooth curve leaves (w dt)^2 / 2 of its amplitude, a jump or noise its size
+double calcRoughness(const std::vector<double>& t, const std::vector<double>& x, double t0) {
+  double sum = 0, lo = 1e300, hi = -1e300;
+  int n = 0;
+  for (size_t k = 1; k + 1 < t.size(); ++k) {
+    if (t[k] < t0) continue;
+    const double d = x[k] - 0.5 * (x[k - 1] + x[k + 1]);
+    sum += d * d;
+    lo = std::min(lo, x[k]);
+    hi = std::max(hi, x[k]);
+    ++n;
+  }
+  return n > 1 && hi > lo ? std::sqrt(sum / n) / (hi - lo) : NAN;
+}
+
+Claim checkC14(const ClaimContext& ctx) {
+  Claim c = makeClaim("C14", ctx);
+  c.thresholds = {{"max_roughness", kMaxRoughness}, {"max_cycle_mismatch", kMaxMismatch}};
+  if (judgeFailedWalk(ctx, c)) return c;
+  const auto& t = column(ctx, walklog::time());
+  const double T = ctx.gait.stride_period_s;
+  double rough = 0, mismatch = 0;
+  std::vector<std::string> parts;
+  for (int side : {kLeft, kRight})
+    for (int joint : {kHipPitch, kKnee}) {
+      const auto& x = column(ctx, walklog::q(legJoint(side, joint)));
+      const double r = calcRoughness(t, x, kSmoothFrom);
+      const double m = T > 0 ? cycleMismatch(t, x, T) : NAN;
+      rough = std::isnan(r) ? NAN : std::max(rough, r);
+      mismatch = std::isnan(m) ? NAN : std::max(mismatch, m);
+      parts.push_back(fmt::format("{} {} {} / {}", side == kLeft ? "left" : "right",
+                                  joint == kKnee ? "knee" : "hip", pct(r), pct(m)));
+    }
+  c.numbers = {{"max_roughness", rough}, {"max_cycle_mismatch", mismatch}};
+  const bool smooth = rough < kMaxRoughness, repeats = mismatch < kMaxMismatch;
+  c.measured = fmt::format(
+      "{}; roughness (rms second difference of the log's rows, of the range) / last stride "
+      "against the one before: {}",
+      calcOutcomeText(ctx.main), joined(parts, ", "));
+  c.verdict = smooth && repeats   ? Verdict::kReproduced
+              : smooth || repeats ? Verdict::kPartly
+                                  : Verdict::kNotReproduced;
+  c.why = smooth && repeats ? "The walk lasts, its joint angles are smooth and repeat stride to "
+                              "stride."
+          : smooth          ? "The joint angles are smooth but do not repeat stride to stride."
+          : repeats         ? "The joint angles repeat stride to stride but are not smooth."
+                            : "The joint angles are neither smooth nor repeating.";
+  return c;
+}
+
+Claim checkC15(const ClaimContext& ctx) {
+  Claim c = makeClaim("C15", ctx);
+  c.thresholds = {{"min_change_s", kMinPeriodChange}};
+  const auto slope = ctx.maps.find("slope");
+  if (slope == ctx.maps.end()) {
+    c.verdict = Verdict::kReported;
+    c.measured = "the slope map is not there (make analysis)";
+    c.why = "Without the slope map the claim is not tested.";
+    return c;
+  }
+  std::vector<std::pair<double, double>> cells;  // slope, stride period
+  for (size_t cell : slope->second.cells) {
+    const double T = slope->second.getNumber(cell, "stride_period_s");
+    if (slope->second.getNumber(cell, "outcome_code") >= 1 && std::isfinite(T))
+      cells.push_back({slope->second.getNumber(cell, "slope_deg"), T});
+  }
+  bool up = true, down = true;
+  double lo = 1e300, hi = -1e300;
+  for (size_t k = 0; k < cells.size(); ++k) {
+    lo = std::min(lo, cells[k].second);
+    hi = std::max(hi, cells[k].second);
+    if (k > 0) {
+      up = up && cells[k].second >= cells[k - 1].second;
+      down = down && cells[k].second <= cells[k - 1].second;
+    }
+  }
+  const double change = cells.size() >= 3 ? hi - lo : NAN;
+  std::string friction = "the friction map is not there";
+  const auto fr = ctx.maps.find("friction");
+  if (fr != ctx.maps.end()) {
+    double flo = 1e300, fhi = -1e300, mlo = NAN, mhi = NAN;
+    for (size_t cell : fr->second.cells) {
+      const double T = fr->second.getNumber(cell, "stride_period_s");
+      if (fr->second.getNumber(cell, "outcome_code") < 1 || !std::isfinite(T)) continue;
+      const double mu = fr->second.getNumber(cell, "mu");
+      if (std::isnan(mlo)) mlo = mu;
+      mhi = mu;
+      flo = std::min(flo, T), fhi = std::max(fhi, T);
+    }
+    friction = std::isnan(mlo) ? "no friction cell completes"
+                               : fmt::format(
+                                     "over mu = {} .. {} the stride period stays within "
+                                     "{} .. {} s (the feet do not slip)",
+                                     num(mlo, "{:.2g}"), num(mhi, "{:.2g}"), num(flo, "{:.4f}"),
+                                     num(fhi, "{:.4f}"));
+  }
+  c.numbers = {{"slope_cells", double(cells.size())},
+               {"period_change_s", change},
+               {"one_direction", double(up || down)}};
+  c.measured =
+      cells.size() < 3
+          ? fmt::format("{} slope cells complete with a periodic gait", cells.size())
+          : fmt::format(
+                "over slopes {} .. {} deg ({} cells) the stride period runs {} "
+                "from {} to {} s ({}){}; {}",
+                num(cells.front().first, "{:.0f}"), num(cells.back().first, "{:.0f}"), cells.size(),
+                up     ? "up"
+                : down ? "down"
+                       : "back and forth",
+                num(cells.front().second, "{:.4f}"), num(cells.back().second, "{:.4f}"),
+                pct(change / hi), "", friction);
+  const bool follows = cells.size() >= 3 && (up || down) && change > kMinPeriodChange;
+  c.verdict = follows ? Verdict::kReproduced : Verdict::kNotReproduced;
+  c.why = follows ? "The gait's rhythm follows the ground: the stride period changes steadily "
+                    "with the slope while the robot keeps walking."
+          : cells.size() < 3 ? "Too few slopes keep a periodic gait to tell."
+                             : "The stride period does not follow the slope steadily.";
+  return c;
+}
+
+// C16's measure: the four NOs' periods and phases behind the left hip NO, from cycle `skip` on
+struct FixedRhythm {
+  bool enough = false;         // every NO has at least three cycles and lags
+  double period_spread = NAN;  // [-] max over the NOs of (max - min) / median of the periods
+  double phase_spread = NAN;   // [cycle] max deviation of a lag from its median
+  std::string phases;          // "left knee 0.250, right hip 0.500, ..."
+};
+
+FixedRhythm calcFixedRhythm(const std::array<std::vector<double>, 4>& up, size_t skip) {
+  static const char* names[] = {"left hip", "left knee", "right hip", "right knee"};
+  FixedRhythm f;
+  const auto& ref = up[kLeftHip];
+  double period_spread = 0, phase_spread = 0;
+  std::vector<std::string> phases;
+  for (int o = 0; o < 4; ++o) {
+    std::vector<double> periods, lag;
+    for (size_t i = skip + 1; i < up[o].size(); ++i) periods.push_back(up[o][i] - up[o][i - 1]);
+    if (periods.size() < 3) return f;
+    const double m = calcMedian(periods);
+    period_spread = std::max(period_spread, (*std::max_element(periods.begin(), periods.end()) -
+                                             *std::min_element(periods.begin(), periods.end())) /
+                                                m);
+    if (o == kLeftHip) continue;
+    // each crossing of this NO: its lag behind the left hip's last crossing, in cycles
+    for (size_t i = skip; i < up[o].size(); ++i) {
+      const size_t j = std::upper_bound(ref.begin(), ref.end(), up[o][i]) - ref.begin();
+      if (j == 0 || j >= ref.size()) continue;
+      lag.push_back((up[o][i] - ref[j - 1]) / (ref[j] - ref[j - 1]));
+    }
+    if (lag.size() < 3) return f;
+    // the median lag modulo 1 (unwrapped about the last one)
+    std::vector<double> d;
+    for (double x : lag) d.push_back(x - lag.back() - std::floor(x - lag.back() + 0.5));
+    const double lm = calcMedian(d);
+    for (double x : d) phase_spread = std::max(phase_spread, std::fabs(x - lm));
+    const double mean = lag.back() + lm;
+    phases.push_back(fmt::format("{} {}", names[o], num(mean - std::floor(mean), "{:.3f}")));
+  }
+  f.enough = true;
+  f.period_spread = period_spread;
+  f.phase_spread = phase_spread;
+  f.phases = joined(phases, ", ");
+  return f;
+}
+
+Claim checkC16(const ClaimContext& ctx) {
+  Claim c = makeClaim("C16", ctx);
+  c.thresholds = {{"max_period_spread", kMaxPeriodSpread}, {"max_phase_spread", kMaxPhaseSpread}};
+  const FixedRhythm alone = calcFixedRhythm(ctx.cpg_alone.up, kSkipCycles);
+  const auto text = [](const FixedRhythm& f) {
+    return f.enough ? fmt::format(
+                          "periods vary by {} at most; phase behind the left hip NO: {} "
+                          "(cycles), each varying by {} cycle at most",
+                          pct(f.period_spread), f.phases, num(f.phase_spread, "{:.4f}"))
+                    : std::string("no sustained oscillation");
+  };
+  c.numbers = {{"alone_period_spread", alone.period_spread},
+               {"alone_phase_spread", alone.phase_spread}};
+  if (judgeFailedWalk(ctx, c)) return c;
+  // the NOs with the robot (the paper's sentence: "the interconnection of these neurons and the
+  // dynamic system"): the main walk's second half, from its log
+  const auto& t = column(ctx, walklog::time());
+  std::array<std::vector<double>, 4> up;
+  for (int o = 0; o < 4; ++o)
+    for (double x : calcUpCrossings(t, column(ctx, walklog::thetaHat(o))))
+      if (x >= 0.5 * ctx.main.t_end) up[o].push_back(x);
+  const FixedRhythm walk = calcFixedRhythm(up, 0);
+  c.numbers.push_back({"period_spread", walk.period_spread});
+  c.numbers.push_back({"phase_spread", walk.phase_spread});
+  c.measured = fmt::format(
+      "with the robot (the main walk's second half): {}; the CPG alone (from "
+      "its {}th cycle): {}",
+      text(walk), kSkipCycles + 1, text(alone));
+  const bool fixed_period = walk.enough && walk.period_spread < kMaxPeriodSpread,
+             fixed_phase = walk.enough && walk.phase_spread < kMaxPhaseSpread;
+  c.verdict = fixed_period && fixed_phase   ? Verdict::kReproduced
+              : fixed_period || fixed_phase ? Verdict::kPartly
+                                            : Verdict::kNotReproduced;
+  c.why = fixed_period && fixed_phase ? "With the robot the four NOs keep one period and fixed "
+                                        "phase differences."
+          : !walk.enough              ? "The NOs do not oscillate through the walk's second half."
+          : fixed_period              ? "The period is fixed, the phase differences are not."
+          : fixed_phase               ? "The phase differences are fixed, the period is not."
+                                      : "Neither the period nor the phase differences are fixed.";
+  return c;
+}
+
 }  // namespace
 
 Entrainment calcClaimEntrainment(const ClaimContext& ctx, std::string* source) {
@@ -946,6 +1242,7 @@ std::vector<std::string> calcReadings(const Params& p) {
   if (p.torque.knee_scale_ratio != 1.0) r.push_back("A16");  // eqs. 8-9: one scale
   // Sec. III-E gives the knee a 50 deg limit only; a stop short of it on the extension side
   if (p.limits.knee_min > -p.limits.knee) r.push_back("A17");
+  if (p.ankle.support == SupportPhase::kLoaded) r.push_back("A18");  // Sec. III-C: single support
   return r;
 }
 
@@ -970,7 +1267,18 @@ ClaimContext makeClaimContext(const Params& p, const DataTable& walk, const Walk
   for (const auto& v : variants) c.variants[v.name] = v;
   const auto alone = simulateCpg(p.cpg, 20.0, p.sim.cpg_dt, 0.005);
   c.cpg_alone.zero_periods = zeroCrossingPeriods(alone.t, alone.thetaHat(kLeftHip));
+  for (int o = 0; o < 4; ++o) c.cpg_alone.up[o] = calcUpCrossings(alone.t, alone.thetaHat(o));
   return calcReanalysedContext(c, p);
+}
+
+const std::vector<std::string>& getClaimMaps() {
+  static const std::vector<std::string> maps = [] {
+    std::vector<std::string> m = kLimitCycleMaps;
+    m.push_back("slope");
+    m.push_back("friction");
+    return m;
+  }();
+  return maps;
 }
 
 std::vector<std::string> getClaimVariants() {
@@ -998,7 +1306,11 @@ const std::vector<ClaimSpec>& getClaimTable() {
       {"C9", checkC9, "helped_pairs"},
       {"C10", checkC10, "w_ef_min"},
       {"C11", checkC11, "variant_max_abs_roll_deg"},
-      {"C12", checkC12, "cost_of_transport"}};
+      {"C12", checkC12, "cost_of_transport"},
+      {"C13", checkC13, "aperiodic_cells"},
+      {"C14", checkC14, "max_roughness"},
+      {"C15", checkC15, "period_change_s"},
+      {"C16", checkC16, "phase_spread"}};
   return table;
 }
 

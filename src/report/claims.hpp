@@ -9,12 +9,14 @@
 // reproduced: the main walk fell at 3.20 s ..."). Only a broken pipeline (a missing column or
 // variant) throws ClaimError.
 
+#include <array>
 #include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "analysis/map.hpp"
 #include "gait/criteria.hpp"
 #include "gait/entrainment.hpp"
 #include "io/table.hpp"
@@ -36,7 +38,7 @@ inline constexpr const char* kVerdictRule =
     "reading** is one the paper leaves no way around (A1 the lost primes of Table II, A2 eq. 7's "
     "typo, A3 eq. 2 against the model it cites, A4 'ankle roll' against eq. 11). A **choice** "
     "picks one faithful reading where the paper is silent or unclear (A5, A6 and the omitted "
-    "values, A9, A10, A12, A14). A **departure** changes a printed or stated value (A7 the "
+    "values, A9, A10, A12, A14, A18). A **departure** changes a printed or stated value (A7 the "
     "output scale, A8 trunk-roll feedback, A13 the gain scale, A15 the flexed start, A16 the "
     "knees' own scale, A17 the knee hyperextension stop). A claim is **reproduced as printed** "
     "when its check passes on runs without departures, **reproduced with departures A..** when "
@@ -79,7 +81,8 @@ const char* getVerdictWord(Verdict v);
 
 // the CPG alone (no feedback), for C3
 struct CpgRun {
-  std::vector<double> zero_periods;  // the left hip NO's, between upward zero crossings [s]
+  std::vector<double> zero_periods;       // the left hip NO's, between upward zero crossings [s]
+  std::array<std::vector<double>, 4> up;  // each NO's upward zero crossings (Osc order) [s], C16
 };
 
 struct ClaimContext {
@@ -92,6 +95,7 @@ struct ClaimContext {
   std::map<std::string, WalkOutcome> variants;              // by name
   std::vector<std::map<std::string, double>> cpg_readings;  // cpg-time-constants-summary rows
   SampleGait sample;  // the main walk on every sample (C2, C1p), when its summary had it
+  std::map<std::string, MapTable> maps;  // the analysis maps by name (C13, C15), when there
 };
 
 // The context from the main walk's log and outcome, the variants and the CPG readings: the one
@@ -125,10 +129,12 @@ struct ClaimSpec {
   std::function<Claim(const ClaimContext&)> check;
   const char* headline;  // the entry of Claim::numbers a population of walks spreads
 };
-// the claims: C1 (walks, as the paper says it), C1p (with planted feet), C2..C12
+// the claims: C1 (walks, as the paper says it), C1p (with planted feet), C2..C16
 const std::vector<ClaimSpec>& getClaimTable();
 
 std::vector<Claim> evaluateClaims(const ClaimContext& ctx);
+// the analysis maps the claims read (data/analysis/<name>.csv; C13, C15)
+const std::vector<std::string>& getClaimMaps();
 // the names of the walk variants the claims read (a context needs these only)
 std::vector<std::string> getClaimVariants();
 

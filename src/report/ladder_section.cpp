@@ -95,7 +95,7 @@ std::vector<PopulationClaimRow> parsePopulationClaims(const std::string& text,
 
 std::string calcLadderSection(const std::vector<LadderClaimRow>& ladder,
                               const std::vector<PopulationClaimRow>& population,
-                              const std::vector<Claim>& claims) {
+                              const std::vector<Claim>& claims, const std::string& judged_by) {
   std::map<int, std::pair<std::string, std::string>> rungs;  // file, departures
   for (const auto& r : ladder) rungs[r.rung] = {r.file, r.departures};
   if (rungs.empty()) return "The ladder has not been run (`make ladder`).\n";
@@ -142,7 +142,14 @@ std::string calcLadderSection(const std::vector<LadderClaimRow>& ladder,
       "\nEach rung's verdict is judged on its own walks: the rung's parameter file (named "
       "below) walked from standing with every variant on it. In brackets: in how many walks "
       "of the rung's population the claim is reproduced (the best distinct walks of the "
-      "rung's search that walk as the paper says; no bracket where its search found none).\n\n";
+      "rung's search that walk as the paper says; no bracket where its search found none).";
+  if (!judged_by.empty())
+    out += fmt::format(
+        " The rungs and populations were judged by {}: a claim whose check changed since is "
+        "judged there by its earlier check, and a claim added since shows '-' (`make ladder` "
+        "judges every rung again).",
+        judged_by);
+  out += "\n\n";
   for (const auto& [r, fd] : rungs) {
     const PopulationClaimRow* pop = findPop("C1", r);
     out += fmt::format("- rung {}: `data/params/ladder/{}`, departures {}; population: {}\n", r,
@@ -171,9 +178,13 @@ std::string calcLadderSection(const std::vector<LadderClaimRow>& ladder,
     }
     std::string list;
     for (const auto& w : where) list += (list.empty() ? "" : "; ") + w;
+    const bool judged = std::any_of(ladder.begin(), ladder.end(),
+                                    [&](const LadderClaimRow& r) { return r.claim == c.id; });
     out += fmt::format("- **{}** ({}): {}\n", c.id, calcVerdictText(c),
-                       where.empty() ? "no rung and no walk of a population reproduces it."
-                                     : "reproduced " + list + ".");
+                       !judged         ? "not judged at the rungs (the ladder's judgement has no "
+                                         "row for it)."
+                       : where.empty() ? "no rung and no walk of a population reproduces it."
+                                       : "reproduced " + list + ".");
   }
   if (listed == 0) out += "- every claim is reproduced on the package's walk.\n";
   return out;

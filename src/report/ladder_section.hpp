@@ -42,8 +42,10 @@ std::vector<PopulationClaimRow> parsePopulationClaims(const std::string& text,
 // on the parameter file) as the last column, then one line per claim the package's walk does
 // not reproduce (or only partly): the rungs and populations that reproduce it and their
 // departures, or that none does.
+// `judged_by`: what judged the rungs ("cpgwalk 0.1.0+abc", from the ladder CSV's sidecar), named
+// with a note that claims changed or added since are judged by their earlier check or absent
 std::string calcLadderSection(const std::vector<LadderClaimRow>& ladder,
                               const std::vector<PopulationClaimRow>& population,
-                              const std::vector<Claim>& claims);
+                              const std::vector<Claim>& claims, const std::string& judged_by = "");
 
 }  // namespace cpgwalk
