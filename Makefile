@@ -166,11 +166,17 @@ figures/walk-variants.png: $(EXP)/walk_variants $(PARAMS)
 # (with the faithfulness ladder's claims as `make ladder` left them: committed)
 LADDER_CLAIMS := data/claims-ladder.csv data/claims-population.csv
 CLAIM_MAPS := $(wildcard data/analysis/*.csv)
-paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figures/cpg-time-constants.png $(LADDER_CLAIMS) $(CLAIM_MAPS)
+# C9's sweep of CPG demand with and without the paper's joint limits (about a minute)
+data/limit-sweep.csv: $(EXP)/limit_sweep $(PARAMS)
+	@echo "==> C9's sweep: walks with and without the paper's joint limits"
+	@$(EXP)/limit_sweep --params $(PARAMS) --data-dir data --fig-dir figures
+
+paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figures/cpg-time-constants.png $(LADDER_CLAIMS) $(CLAIM_MAPS) data/limit-sweep.csv
 	@echo "==> the claims: paper/claims.md, paper/report.md, README's verdict table"
 	@$(EXP)/claims --params $(PARAMS) --walk $(WALK) --walk-summary data/walk-summary.json \
 	  --variants data/walk-variants.json --cpg-summary data/cpg-time-constants-summary.csv \
 	  --ladder data/claims-ladder.csv --population data/claims-population.csv --maps data/analysis \
+	  --limit-sweep data/limit-sweep.csv \
 	  --report-dir paper --readme README.md --data-dir data --fig-dir figures
 
 # the exercises' worked solutions, computed from the parameter file (about 25 s)

@@ -36,7 +36,7 @@ std::vector<Panel> makePanels() {
   return {
       {"readings of the paper (paper/ambiguities.md)",
        {"literal-scale", "literal-scale-no-feedback", "time-constants-swapped", "adaptation-by-u",
-        "eq7-as-printed", "posture-on-roll"}},
+        "eq7-as-printed", "posture-on-roll", "single-support-ankle"}},
       {"joint limits (A9, C9)",
        {"limits-reference-only", "limits-stops-only", "no-joint-limits", "paper-limits-off",
         "no-knee-stop"}},

@@ -23,8 +23,8 @@ namespace {
 struct LogShape {
   double T = 0.6, duration = 20.0, jerk = 0.3;
   bool track = true, periodic_knees = true;
-  double tau_offset = 0.0;   // added to the logged left hip torque
-  double knee_offset = 0.0;  // added to the logged left knee torque
+  double tau_offset = 0.0;     // added to the logged left hip torque
+  double knee_offset = 0.0;    // added to the logged left knee torque
   double knee_hat_mean = 0.0;  // the knee NOs' outputs swing about this
   double smooth_noise = 0.0;   // [rad] rms of white noise added to every hip and knee angle
   std::array<double, 2> ankle_rise{3.0, 3.0};
@@ -239,7 +239,7 @@ Params printedParams() {
   p.torque.gain_scale = 1.0;
   p.torque.knee_scale_ratio = 1.0;
   p.init.hip_pitch = p.init.knee = p.init.ankle_pitch = 0.0;
-  p.limits.knee_min = -p.limits.knee;  // Sec. III-E's 50 deg both ways, no stop at 0 (A17)
+  p.limits.knee_min = -p.limits.knee;       // Sec. III-E's 50 deg both ways, no stop at 0 (A17)
   p.ankle.support = SupportPhase::kSingle;  // Sec. III-C: in single support only (A18)
   return p;
 }
@@ -569,6 +569,27 @@ TEST_CASE("C9: the paper's limits judged on pairs of walks where they engage") {
   c = baseContext(baseLog());
   c.variants["literal-scale"] = outcome("literal-scale", "completed", 30.0, true, 0.0);
   CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
+}
+
+TEST_CASE("C9 over the sweep: more walks survive with the limits reproduced; as many or none not") {
+  ClaimContext c = baseContext(baseLog());
+  const auto cell = [](double engaged, double with, double without) {
+    return std::map<std::string, double>{{"engaged", engaged},
+                                         {"with_completed", with},
+                                         {"without_completed", without},
+                                         {"with_t_end_s", with ? 20.0 : 1.0},
+                                         {"without_t_end_s", without ? 20.0 : 0.8}};
+  };
+  c.limit_sweep = {cell(1, 1, 0), cell(1, 1, 1), cell(1, 0, 0), cell(0, 1, 0)};
+  CHECK(verdictOf(c, "C9") == Verdict::kReproduced);
+  CHECK_THAT(run(c, "C9").measured, Catch::Contains("engage (at a limit for >= 1 % of the walk) "
+                                                    "in 3: of those, 2 complete with the paper's "
+                                                    "limits, 1 without"));
+  c.limit_sweep = {cell(1, 1, 1), cell(1, 0, 0), cell(0, 1, 0)};  // as many: not shown
+  CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
+  c.limit_sweep = {cell(0, 1, 0), cell(0, 0, 0)};  // never engaged: untested
+  CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
+  CHECK_THAT(run(c, "C9").why, Catch::Contains("never engage"));
 }
 
 TEST_CASE("C13: every map cell that keeps its posture periodic reproduced; one that stands not") {

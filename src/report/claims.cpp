@@ -201,6 +201,11 @@ const std::vector<ClaimText>& getClaimTexts() {
       {"C9", "Sec. III-E",
        "The joint limits keep the robot stable when the CPG asks for an unrealizable pattern.",
        fmt::format(
+           "limit_sweep (make figures): a grid of CPG demand (torque.output_scale x cpg.u0, 16 "
+           "cells of 20 s) walked with and without the paper's 30/50 deg limits (cpgwalk's knee "
+           "stop kept in both); over the cells where the limits engage (at a limit for 1 % of "
+           "the walk or more), reproduced if more walks complete with the limits than without. "
+           "Without the sweep (the ladder's rungs): "
            "pairs of walks with and without the paper's 30/50 deg limits (cpgwalk's knee "
            "hyperextension stop kept in both; removed alone in `no-knee-stop`), in "
            "conditions where the CPG asks for more (a larger output scale or u0: the C9 "
@@ -750,9 +755,48 @@ Claim checkC8(const ClaimContext& ctx) {
   return c;
 }
 
+// C9 over limit_sweep's grid: the walks that complete with and without the paper's limits,
+// counted over the cells where the limits engage
+Claim checkC9Sweep(const ClaimContext& ctx, Claim c) {
+  int engaged = 0, with = 0, without = 0, longer = 0;
+  double gain = 0.0;
+  for (const auto& row : ctx.limit_sweep) {
+    if (row.at("engaged") < 1) continue;
+    ++engaged;
+    with += row.at("with_completed") > 0;
+    without += row.at("without_completed") > 0;
+    const double a = row.at("with_t_end_s"), b = row.at("without_t_end_s");
+    if (a > b) ++longer, gain = std::max(gain, a / b - 1);
+  }
+  const WalkOutcome &stop = variant(ctx, kNoKneeStop), &none = variant(ctx, kNoLimits);
+  c.numbers = {{"cells", double(ctx.limit_sweep.size())},
+               {"engaged_cells", double(engaged)},
+               {"survive_with", double(with)},
+               {"survive_without", double(without)},
+               {"longer_with", double(longer)}};
+  c.measured = fmt::format(
+      "over {} cells of CPG demand (output scale x u0, limit_sweep), the limits engage (at a "
+      "limit for >= 1 % of the walk) in {}: of those, {} complete with the paper's limits, {} "
+      "without; with them the robot stands longer in {} (by {} at most); without the knee stop "
+      "alone: {}; without any limit or stop: {}",
+      ctx.limit_sweep.size(), engaged, with, without, longer, pct(gain), outcomeText(stop),
+      outcomeText(none));
+  c.verdict = engaged > 0 && with > without ? Verdict::kReproduced : Verdict::kNotReproduced;
+  c.why = engaged == 0 ? "The paper's limits never engage in the sweep, so the claim is untested."
+          : with > without
+              ? fmt::format("Walks survive in {} of {} with the limits, {} without.", with, engaged,
+                            without)
+              : fmt::format(
+                    "Walks survive in {} of {} with the limits and {} without: the limits "
+                    "do not keep the robot up where the CPG asks for more.",
+                    with, engaged, without);
+  return c;
+}
+
 Claim checkC9(const ClaimContext& ctx) {
   Claim c = makeClaim("C9", ctx);
-  c.thresholds = {{"longer_up_factor", kLongerUp}};
+  c.thresholds = {{"longer_up_factor", kLongerUp}, {"engaged_fraction", 0.01}};
+  if (!ctx.limit_sweep.empty()) return checkC9Sweep(ctx, c);
   std::vector<std::string> parts;
   int engaged = 0, kept = 0, helped = 0, harmed = 0;
   for (const auto& pr : getLimitPairs()) {
@@ -790,6 +834,7 @@ Claim checkC9(const ClaimContext& ctx) {
       "The paper's limits engage in {} of {} pairs; they keep the robot up in {}, only delay its "
       "fall in {} and hasten it in {}. Without cpgwalk's knee stop alone the robot {}.",
       engaged, getLimitPairs().size(), kept, helped, harmed, calcOutcomeText(stop));
+  c.why += " (From the C9 limit pairs of the walk variants: limit_sweep was not run.)";
   return c;
 }
 

@@ -96,6 +96,7 @@ struct ClaimContext {
   std::vector<std::map<std::string, double>> cpg_readings;  // cpg-time-constants-summary rows
   SampleGait sample;  // the main walk on every sample (C2, C1p), when its summary had it
   std::map<std::string, MapTable> maps;  // the analysis maps by name (C13, C15), when there
+  std::vector<std::map<std::string, double>> limit_sweep;  // limit_sweep's rows (C9), when there
 };
 
 // The context from the main walk's log and outcome, the variants and the CPG readings: the one

@@ -1,0 +1,85 @@
+// C9 as a sweep: walks with and without the paper's 30/50 deg joint limits (Sec. III-E) over a
+// grid of CPG demand, where the CPG asks for more than the limits allow.
+//
+//   limit_sweep [--duration S] [--threads N] [common flags]
+//
+// The grid: torque.output_scale in {the parameter file's, 0.25, 0.5, 1 (eqs. 8-9 as printed)}
+// x cpg.u0 in {the file's, 8, 12, 16}; each cell walks `--duration` s from standing twice, with
+// the file's limits and without the paper's 30/50 deg (limits.hip_deg = limits.knee_deg = 180,
+// cpgwalk's knee hyperextension stop kept in both, as the C9 variants do). The limits engage in a
+// cell when its walk with them spends at least kEngaged of its time at one of them (their use
+// measured as the walk variants measure it: report/variant_runs.hpp). Claim C9 counts, over the
+// engaged cells, the walks that complete with and without the limits.
+//
+// data/limit-sweep.csv   cell, output_scale, u0, with_t_end_s, with_completed, at_limits
+//                        (fraction of the walk with them at a paper limit), engaged,
+//                        without_t_end_s, without_completed
+
+#include <fmt/format.h>
+
+#include "harness.hpp"
+#include "report/variant_runs.hpp"
+
+using namespace cpgwalk;
+
+namespace {
+constexpr double kEngaged = 0.01;           // [-] at a paper limit for 1 % of the walk or more
+constexpr double kLogEvery = 0.01;          // [s] the walks' log rows (the limit use reads them)
+const double kScales[] = {0.25, 0.5, 1.0};  // [rad] besides the file's torque.output_scale
+const double kU0[] = {8.0, 12.0, 16.0};     // [-] besides the file's cpg.u0
+}  // namespace
+
+int main(int argc, char** argv) {
+  double duration = 20.0;
+  int threads = 2;
+  return runExperiment(
+      argc, argv, "limit_sweep", "walks with and without the paper's joint limits (C9)",
+      [&](CLI::App& app) {
+        addRangeOption(app, "--duration", duration, "each walk [s]", 0.5, 600.0);
+        addRangeOption(app, "--threads", threads, "parallel walks", 1, 64);
+      },
+      [&](Experiment& e) {
+        std::vector<double> scales = {e.params.torque.output_scale}, u0s = {e.params.cpg.u0};
+        scales.insert(scales.end(), std::begin(kScales), std::end(kScales));
+        u0s.insert(u0s.end(), std::begin(kU0), std::end(kU0));
+        if (e.quick) {
+          duration = 1.0;
+          scales.resize(2);
+          u0s.resize(1);
+        }
+        std::vector<Variant> variants;  // with, without, cell by cell
+        for (double s : scales)
+          for (double u : u0s) {
+            const std::vector<std::string> sets = {fmt::format("torque.output_scale={}", s),
+                                                   fmt::format("cpg.u0={}", u)};
+            variants.push_back({fmt::format("with-{}", variants.size() / 2), "", sets, "C9"});
+            std::vector<std::string> off = sets;
+            off.insert(off.end(), {"limits.hip_deg=180", "limits.knee_deg=180"});
+            variants.push_back({fmt::format("without-{}", variants.size() / 2), "", off, "C9"});
+          }
+        e.say(fmt::format("{} cells, {} walks of {} s", variants.size() / 2, variants.size(),
+                          duration));
+        const std::vector<Params> vp = calcVariantParams(e.params, variants);
+        const std::vector<WalkResult> runs = runVariantWalks(vp, duration, kLogEvery, threads);
+        CsvTable t({"cell", "output_scale", "u0", "with_t_end_s", "with_completed", "at_limits",
+                    "engaged", "without_t_end_s", "without_completed"});
+        int engaged = 0, with = 0, without = 0;
+        for (size_t k = 0; k + 1 < variants.size(); k += 2) {
+          const WalkOutcome a = calcVariantOutcome(variants[k], e.params, vp[k], runs[k]);
+          const WalkOutcome b =
+              calcVariantOutcome(variants[k + 1], e.params, vp[k + 1], runs[k + 1]);
+          const double at = a.t_end > 0 ? a.getMeasure("t_at_paper_limits_s") / a.t_end : 0.0;
+          const bool eng = at >= kEngaged;
+          engaged += eng;
+          with += eng && a.completed();
+          without += eng && b.completed();
+          t.addRow({double(k / 2), vp[k].torque.output_scale, vp[k].cpg.u0, a.t_end,
+                    double(a.completed()), at, double(eng), b.t_end, double(b.completed())});
+        }
+        e.writeTable("limit-sweep.csv", t);
+        e.say(
+            fmt::format("the limits engage in {} of {} cells; of those {} complete with them, {} "
+                        "without",
+                        engaged, variants.size() / 2, with, without));
+      });
+}
