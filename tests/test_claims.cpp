@@ -583,8 +583,8 @@ TEST_CASE("C9 over the sweep: more walks survive with the limits reproduced; as 
   c.limit_sweep = {cell(1, 1, 0), cell(1, 1, 1), cell(1, 0, 0), cell(0, 1, 0)};
   CHECK(verdictOf(c, "C9") == Verdict::kReproduced);
   CHECK_THAT(run(c, "C9").measured, Catch::Contains("engage (at a limit for >= 1 % of the walk) "
-                                                    "in 3: of those, 2 complete with the paper's "
-                                                    "limits, 1 without"));
+                                                    "in 3 (0 pushed): of those, 2 complete with "
+                                                    "the paper's limits, 1 without"));
   c.limit_sweep = {cell(1, 1, 1), cell(1, 0, 0), cell(0, 1, 0)};  // as many: not shown
   CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
   c.limit_sweep = {cell(0, 1, 0), cell(0, 0, 0)};  // never engaged: untested

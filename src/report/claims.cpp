@@ -202,7 +202,9 @@ const std::vector<ClaimText>& getClaimTexts() {
        "The joint limits keep the robot stable when the CPG asks for an unrealizable pattern.",
        fmt::format(
            "limit_sweep (make figures): a grid of CPG demand (torque.output_scale x cpg.u0, 16 "
-           "cells of 20 s) walked with and without the paper's 30/50 deg limits (cpgwalk's knee "
+           "cells) and 9 pushes of the parameter file's walk (forward, backward, sideways, at the "
+           "edge of what it recovers from), each 20 s walked with and without the paper's 30/50 "
+           "deg limits (cpgwalk's knee "
            "stop kept in both); over the cells where the limits engage (at a limit for 1 % of "
            "the walk or more), reproduced if more walks complete with the limits than without. "
            "Without the sweep (the ladder's rungs): "
@@ -758,11 +760,14 @@ Claim checkC8(const ClaimContext& ctx) {
 // C9 over limit_sweep's grid: the walks that complete with and without the paper's limits,
 // counted over the cells where the limits engage
 Claim checkC9Sweep(const ClaimContext& ctx, Claim c) {
-  int engaged = 0, with = 0, without = 0, longer = 0;
+  int engaged = 0, with = 0, without = 0, longer = 0, pushed = 0, pushed_engaged = 0;
   double gain = 0.0;
   for (const auto& row : ctx.limit_sweep) {
+    const bool push = row.count("push") && row.at("push") >= 0;
+    pushed += push;
     if (row.at("engaged") < 1) continue;
     ++engaged;
+    pushed_engaged += push;
     with += row.at("with_completed") > 0;
     without += row.at("without_completed") > 0;
     const double a = row.at("with_t_end_s"), b = row.at("without_t_end_s");
@@ -775,12 +780,12 @@ Claim checkC9Sweep(const ClaimContext& ctx, Claim c) {
                {"survive_without", double(without)},
                {"longer_with", double(longer)}};
   c.measured = fmt::format(
-      "over {} cells of CPG demand (output scale x u0, limit_sweep), the limits engage (at a "
-      "limit for >= 1 % of the walk) in {}: of those, {} complete with the paper's limits, {} "
-      "without; with them the robot stands longer in {} (by {} at most); without the knee stop "
-      "alone: {}; without any limit or stop: {}",
-      ctx.limit_sweep.size(), engaged, with, without, longer, pct(gain), outcomeText(stop),
-      outcomeText(none));
+      "over {} cells of CPG demand (output scale x u0) and pushes ({} of them; limit_sweep), the "
+      "limits engage (at a limit for >= 1 % of the walk) in {} ({} pushed): of those, {} "
+      "complete with the paper's limits, {} without; with them the robot stands longer in {} (by "
+      "{} at most); without the knee stop alone: {}; without any limit or stop: {}",
+      ctx.limit_sweep.size(), pushed, engaged, pushed_engaged, with, without, longer, pct(gain),
+      outcomeText(stop), outcomeText(none));
   c.verdict = engaged > 0 && with > without ? Verdict::kReproduced : Verdict::kNotReproduced;
   c.why = engaged == 0 ? "The paper's limits never engage in the sweep, so the claim is untested."
           : with > without

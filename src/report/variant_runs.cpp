@@ -20,13 +20,15 @@ std::vector<Params> calcVariantParams(const Params& base, const std::vector<Vari
 }
 
 std::vector<WalkResult> runVariantWalks(const std::vector<Params>& params, double duration,
-                                        double log_every, int threads) {
+                                        double log_every, int threads,
+                                        const std::vector<TrunkPush>& pushes) {
   std::vector<WalkResult> results(params.size());
   runParallel(params.size(), threads, [&](size_t i) {
     Walker w(params[i]);
     WalkOptions o(params[i]);
     o.duration = duration;
     o.log_every = log_every;
+    if (i < pushes.size()) o.push = pushes[i];
     results[i] = w.run(o);
   });
   return results;

@@ -19,9 +19,11 @@ namespace cpgwalk {
 // every variant's parameters: base with its sets
 std::vector<Params> calcVariantParams(const Params& base, const std::vector<Variant>& variants);
 
-// every variant's walk, in parallel on `threads` threads (one Walker each)
+// every variant's walk, in parallel on `threads` threads (one Walker each); walk i pushed by
+// pushes[i] where given
 std::vector<WalkResult> runVariantWalks(const std::vector<Params>& params, double duration,
-                                        double log_every, int threads);
+                                        double log_every, int threads,
+                                        const std::vector<TrunkPush>& pushes = {});
 
 // the outcome of variant v (parameters vp, walk r) on the base parameters
 WalkOutcome calcVariantOutcome(const Variant& v, const Params& base, const Params& vp,
