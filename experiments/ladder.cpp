@@ -303,24 +303,23 @@ int main(int argc, char** argv) {
         if (rung_evaluations > 0) s.evaluations = rung_evaluations;
         if (rung_starts > 0) s.starts = rung_starts;
         if (only_rung < 0 && (rung_evaluations > 0 || rung_starts > 0))
-          throw ParamError("ladder: --rung-evaluations and --rung-starts need --rung R");
+          throw ParamError("--rung-evaluations and --rung-starts need --rung R");
         settle(base, base_o);
         settle(s, o);
         if (e.quick) max_rungs = std::min(max_rungs, 3);
         const MapShard shard = parseMapShard(shard_text);
         if (only_rung < 0 &&
             (!shard.whole() || !merge.empty() || (!record_file.empty() && !replay)))
-          throw ParamError("ladder: --shard, --merge and --record need --rung R (or --replay)");
+          throw ParamError("--shard, --merge and --record need --rung R (or --replay)");
         if (replay && (only_rung >= 0 || !merge.empty() || !shard.whole()))
-          throw ParamError("ladder: --replay replays every rung: no --rung, --shard or --merge");
+          throw ParamError("--replay replays every rung: no --rung, --shard or --merge");
         if (!merge.empty() && !shard.whole())
-          throw ParamError("ladder: --merge and --shard: give one of them");
+          throw ParamError("--merge and --shard: give one of them");
         if (only_rung >= max_rungs)
-          throw ParamError(
-              fmt::format("ladder: --rung {} is beyond --max-rungs {}", only_rung, max_rungs));
+          throw ParamError(fmt::format("--rung {} is beyond --max-rungs {}", only_rung, max_rungs));
         if (formatParams(e.params, "") != formatParams(defaultParams(), ""))
           throw ParamError(
-              "ladder: the rungs are written from data/params/paper.toml as built in; "
+              "the rungs are written from data/params/paper.toml as built in; "
               "--params and --set must leave it unchanged");
         const fs::path dir =
             rung_dir.empty() ? e.data_dir / "params" / "ladder" : fs::path(rung_dir);
@@ -353,7 +352,7 @@ int main(int argc, char** argv) {
             searchNextRung(spec, s, run, record.getEvaluator(spec), quiet);
           if (int(run.rungs.size()) != record.getRungs())
             throw ParamError(
-                fmt::format("ladder --replay: {} holds rungs 0..{}, the ladder ends "
+                fmt::format("--replay: {} holds rungs 0..{}, the ladder ends "
                             "at rung {}",
                             record_path.string(), record.getRungs() - 1, run.rungs.size() - 1));
           e.say(fmt::format("replayed rungs 0..{} from {} ({} walks, none rerun)",
@@ -380,21 +379,21 @@ int main(int argc, char** argv) {
           const LadderRecord record = readRecord(path, false);
           if (record.getRungs() < only_rung)
             throw ParamError(
-                fmt::format("ladder --rung {}: {} holds rungs 0..{} only; rung {} comes first",
-                            only_rung, path.string(), record.getRungs() - 1, record.getRungs()));
+                fmt::format("--rung {}: {} holds rungs 0..{} only; rung {} comes first", only_rung,
+                            path.string(), record.getRungs() - 1, record.getRungs()));
           LadderSearchOptions quiet = base_o;
           for (int r = 0; r < only_rung; ++r) {
             if (isLadderDone(spec, run))
               throw ParamError(
-                  fmt::format("ladder --rung {}: the ladder ends at rung {}", only_rung, r - 1));
+                  fmt::format("--rung {}: the ladder ends at rung {}", only_rung, r - 1));
             searchNextRung(spec, base, run, record.getEvaluator(spec), quiet);
           }
           e.say(fmt::format("replayed rungs 0..{} from {} ({} walks, none rerun)", only_rung - 1,
                             path.string(), run.evals.size()));
         }
         if (isLadderDone(spec, run))
-          throw ParamError(fmt::format("ladder --rung {}: the ladder ends at rung {}", only_rung,
-                                       only_rung - 1));
+          throw ParamError(
+              fmt::format("--rung {}: the ladder ends at rung {}", only_rung, only_rung - 1));
         const std::vector<LadderUnit> units = calcNextUnits(spec, s, run, o);
         if (merge.empty()) {  // a shard of the rung
           o.skip.assign(units.size(), true);

@@ -136,7 +136,7 @@ void searchNextRung(const LadderSpec& spec, const LadderSearch& s, LadderRun& ru
   rung.index = int(run.rungs.size());
   rung.units = calcNextUnits(spec, s, run, o);
   if (rung.units.empty())
-    throw std::logic_error(fmt::format("ladder: no departure is left for rung {}", rung.index));
+    throw std::logic_error(fmt::format("the ladder has no departure left for rung {}", rung.index));
   // the previous rung's best walk, by key (box coordinates)
   std::map<std::string, double> warm;
   if (!run.rungs.empty()) {
@@ -167,7 +167,7 @@ void searchNextRung(const LadderSpec& spec, const LadderSearch& s, LadderRun& ru
   }
   if (!any)
     throw std::invalid_argument(
-        fmt::format("ladder: rung {}: no unit was searched (the shard holds none of its {})",
+        fmt::format("the ladder's rung {}: no unit was searched (the shard holds none of its {})",
                     rung.index, rung.units.size()));
   const LadderUnit& t = rung.units[rung.chosen];
   const double best = run.evals[t.best].score;
