@@ -4,7 +4,7 @@
 #   make deps      check / install the Debian packages
 #   make build     configure and build into build/ (main program: build/cpgwalk)
 #   make test      the Catch2 tests and a short run of every experiment (ctest)
-#   make figures   run the experiments: data/ (CSV + .params.toml) and figures/ (PDF + PNG)
+#   make figures   run the experiments: data/ (CSV + CSV.params.toml) and figures/ (PDF + PNG)
 #   make analysis  beyond the paper: stability and robustness maps (data/analysis/, < 10 min)
 #   make ladder    the faithfulness ladder: every claim from the printed values to the planted
 #                  walk, and over populations of walks (about 90 min; results committed)
@@ -192,7 +192,7 @@ exercise-%: build
 
 # beyond the paper (issue 12): the limit cycle's stability and the basin and robustness maps,
 # sized for this 2-core machine (under 10 minutes); not part of `make figures`. Writes
-# data/analysis/ (CSV + .params.toml + a markdown fragment per map), figures/analysis-*, and
+# data/analysis/ (CSV + CSV.params.toml + a markdown fragment per map), figures/analysis-*, and
 # the analysis section of paper/report.md, then updates make figures' checksum of the report.
 ANALYSIS_DIR := data/analysis
 MAPS = $(EXP)/analysis_maps --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures

@@ -150,6 +150,17 @@ add_test(NAME experiment.analysis_maps.merge_equals_single
          COMMAND ${CMAKE_COMMAND} -E compare_files ${tmp}/merged/kh-kk.csv ${tmp}/data/kh-kk.csv)
 set_tests_properties(experiment.analysis_maps.merge_equals_single PROPERTIES
                      FIXTURES_REQUIRED "map_single;map_merged")
+# a map and the walk variants made again from their sidecars alone: the same bytes
+add_test(NAME experiment.analysis_maps.rerun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rerun-check.sh $<TARGET_FILE:analysis_maps>
+                 ${tmp}/data/kh-kk.csv ${tmp}/rerun)
+set_tests_properties(experiment.analysis_maps.rerun PROPERTIES FIXTURES_REQUIRED map_single)
+add_test(NAME experiment.walk_variants.rerun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rerun-check.sh $<TARGET_FILE:walk_variants>
+                 ${CMAKE_BINARY_DIR}/experiment-tests/walk_variants/data/walk-variants.csv
+                 ${CMAKE_BINARY_DIR}/experiment-tests/walk_variants/rerun)
+set_tests_properties(experiment.walk_variants PROPERTIES FIXTURES_SETUP variants_run)
+set_tests_properties(experiment.walk_variants.rerun PROPERTIES FIXTURES_REQUIRED variants_run)
 add_test(NAME experiment.analysis_maps.report
          COMMAND analysis_maps --quick --report ${tmp}/report.md --data-dir ${tmp}/data
                  --fig-dir ${tmp}/figures)

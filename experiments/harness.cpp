@@ -14,12 +14,20 @@ void Experiment::say(const std::string& message) const {
 }
 
 void Experiment::writeTable(const std::string& file, const CsvTable& table) const {
-  writeTable(file, table, params);
+  table.write(dataPath(file), params, provenance);
+  say(fmt::format("wrote {} ({} rows)", dataPath(file).string(), table.rows()));
 }
 
 void Experiment::writeTable(const std::string& file, const CsvTable& table, const Params& p) const {
-  table.write(dataPath(file), p, provenance);
+  // the file's parameters are not the run's: its sidecar names the command, not a rerun
+  Provenance own = provenance;
+  own.rerun.clear();
+  table.write(dataPath(file), p, own);
   say(fmt::format("wrote {} ({} rows)", dataPath(file).string(), table.rows()));
+}
+
+void Experiment::writeText(const std::string& file, const std::string& text) const {
+  writeWithSidecar(dataPath(file), text, params, provenance);
 }
 
 void Experiment::render(const Figure& f) const {
@@ -39,7 +47,6 @@ int runExperiment(int argc, char** argv, const std::string& name, const std::str
   app.add_option("--fig-dir", fig_dir, "folder for figures")->capture_default_str();
   app.add_flag("--quick", quick, "a shortened run (for the test suite)");
   if (add_options) add_options(app);
-  const std::string command = joinCommand(argc, argv);
   return parseAndRun(app, argc, argv, [&]() -> int {
     Experiment e;
     e.name = name;
@@ -47,7 +54,7 @@ int runExperiment(int argc, char** argv, const std::string& name, const std::str
     e.data_dir = data_dir;
     e.fig_dir = fig_dir;
     e.quick = quick;
-    e.provenance = Provenance{command};
+    e.provenance = makeProvenance(app, argc, argv);
     ensureWritableDir(e.data_dir);
     ensureWritableDir(e.fig_dir);
     const auto start = std::chrono::steady_clock::now();

@@ -83,20 +83,17 @@ std::vector<double> calcMeasures(const WalkResult& r) {
           g.half_distance_m > 0 ? 100 * g.half_drift_m / g.half_distance_m : NAN};
 }
 
-// a search table (the record or a part) as a record; a part's sidecar must be this version's
-LadderRecord readRecord(const fs::path& path, bool part) {
+// a search table (the record or a part) as a record; a part's sidecar must name this version,
+// this run's parameters and its options (the shard's aside: getShardOptions)
+LadderRecord readRecord(const fs::path& path, const Experiment* merging) {
   if (!fs::is_regular_file(path))
     throw ParamError(
         fmt::format("{}: no such file (the search's record: `ladder` writes it)", path.string()));
-  if (part) {
-    const fs::path side = sidecarPath(path);
-    const std::string want = "# written by cpgwalk " + std::string(kVersion) + "\n";
-    if (!fs::is_regular_file(side) || readTextFile(side).rfind(want, 0) != 0)
-      throw ParamError(fmt::format(
-          "--merge {}: its sidecar {} is missing or not from cpgwalk {}: parts must come from "
-          "this version",
-          path.string(), side.string(), kVersion));
-  }
+  if (merging)
+    if (const std::string d =
+            findSidecarDifference(path, merging->params, merging->provenance, getShardOptions());
+        !d.empty())
+      throw ParamError("--merge " + d);
   return LadderRecord(DataTable::read(path), path.string(), kMeasures);
 }
 
@@ -345,7 +342,7 @@ int main(int argc, char** argv) {
         const fs::path record_path =
             record_file.empty() ? e.dataPath("ladder/ladder-search.csv") : fs::path(record_file);
         if (replay) {  // every rung of the record, no walk
-          const LadderRecord record = readRecord(record_path, false);
+          const LadderRecord record = readRecord(record_path, nullptr);
           LadderSearchOptions quiet = o;
           quiet.say = nullptr;
           while (int(run.rungs.size()) < record.getRungs() && !isLadderDone(spec, run))
@@ -376,7 +373,7 @@ int main(int argc, char** argv) {
         // one rung: replay the ones before it from the record
         if (only_rung > 0) {
           const fs::path& path = record_path;
-          const LadderRecord record = readRecord(path, false);
+          const LadderRecord record = readRecord(path, nullptr);
           if (record.getRungs() < only_rung)
             throw ParamError(
                 fmt::format("--rung {}: {} holds rungs 0..{} only; rung {} comes first", only_rung,
@@ -422,7 +419,7 @@ int main(int argc, char** argv) {
         LadderRecord parts;
         bool first = true;
         for (const auto& f : merge) {
-          const LadderRecord part = readRecord(f, true);
+          const LadderRecord part = readRecord(f, &e);
           for (int r = 0; r < 100; ++r)
             if (r != only_rung && !part.getUnits(r).empty())
               throw ParamError(

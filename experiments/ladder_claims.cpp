@@ -141,8 +141,7 @@ int main(int argc, char** argv) {
 
         MapTable table;
         if (!merge.empty()) {
-          std::vector<MapTable> parts;
-          for (const auto& f : merge) parts.push_back(parseMapTable(readTextFile(f), f));
+          const std::vector<MapTable> parts = readMapParts(merge, e.params, e.provenance);
           table = mergeMapParts(parts, units.size());
           if (table.columns != columns)
             throw ParamError("--merge: the parts' columns are not those of the claim table");
@@ -186,7 +185,7 @@ int main(int argc, char** argv) {
         if (!shard.whole()) {
           const fs::path part =
               e.dataPath(fmt::format("claims-ladder.part-{}-of-{}.csv", shard.index, shard.count));
-          writeTextFile(part, table.str());
+          writeWithSidecar(part, table.str(), e.params, e.provenance);
           e.say(fmt::format("wrote {} ({} units)", part.string(), table.cells.size()));
           return;
         }
@@ -199,8 +198,7 @@ int main(int argc, char** argv) {
                 "{},{},{},{},{},{},{}\n", c.id, r, files[r].second.filename().string(),
                 table.get(r, "departures"), table.get(r, std::string("verdict_") + c.id),
                 c.headline, table.get(r, std::string("value_") + c.id));
-        writeSidecar(e.dataPath("claims-ladder.csv"), e.params, e.provenance);
-        writeTextFile(e.dataPath("claims-ladder.csv"), ladder_csv);
+        e.writeText("claims-ladder.csv", ladder_csv);
 
         // claim x rung over the population walks
         std::string pop_csv =
@@ -231,8 +229,7 @@ int main(int argc, char** argv) {
                             row.walks, row.holds, row.partly, row.headline, row.defined,
                             cellNumber(row.min), cellNumber(row.median), cellNumber(row.max));
         }
-        writeSidecar(e.dataPath("claims-population.csv"), e.params, e.provenance);
-        writeTextFile(e.dataPath("claims-population.csv"), pop_csv);
+        e.writeText("claims-population.csv", pop_csv);
         e.say(fmt::format("wrote {} and {}", e.dataPath("claims-ladder.csv").string(),
                           e.dataPath("claims-population.csv").string()));
       });

@@ -105,12 +105,18 @@ int main(int argc, char** argv) {
             trace.addRow({s.t, s.x, s.z, s.pitch, s.roll});
           }
           const std::string file = "walk-variant-" + variants[i].name + ".csv";
-          e.writeTable(file, trace, params[i]);
+          Params variant = params[i];
+          variant.sim.duration = duration;
+          e.writeTable(file, trace, variant);
           files.push_back(file);
         }
-        writeSidecar(e.dataPath("walk-variants.csv"), e.params, e.provenance);
-        writeTextFile(e.dataPath("walk-variants.csv"), writeOutcomesCsv(outcomes));
-        writeTextFile(e.dataPath("walk-variants.json"), writeOutcomesJson(outcomes));
+        // the sidecars record the run's length (--duration), not the walk's default
+        Params run = e.params;
+        run.sim.duration = duration;
+        writeWithSidecar(e.dataPath("walk-variants.csv"), writeOutcomesCsv(outcomes), run,
+                         e.provenance);
+        writeWithSidecar(e.dataPath("walk-variants.json"), writeOutcomesJson(outcomes), run,
+                         e.provenance);
         e.say("wrote " + e.dataPath("walk-variants.csv").string() + " and .json (" +
               std::to_string(outcomes.size()) + " variants)");
         // one panel per group; a fall or divergence is a cross at its time and position

@@ -22,7 +22,7 @@ const auto& run = clitest::runCpgwalk;
 
 TEST_CASE("cpgwalk cpg writes the CSV, its parameters, and the same bytes twice") {
   fs::create_directories(kTmp);
-  const fs::path csv = kTmp / "cpg.csv", side = kTmp / "cpg.params.toml";
+  const fs::path csv = kTmp / "cpg.csv", side = kTmp / "cpg.csv.params.toml";
   REQUIRE(run("cpg --duration 2 --out " + csv.string()) == 0);
   const std::string first = slurp(csv), first_side = slurp(side);
   REQUIRE(run("cpg --duration 2 --out " + csv.string()) == 0);
@@ -59,11 +59,11 @@ TEST_CASE("a walk's sidecar reproduces the walk byte for byte, --duration and --
   const fs::path a = kTmp / "walk-a.csv", b = kTmp / "walk-b.csv";
   REQUIRE(run("walk --quiet --duration 0.3 --log-every 0.002 --set cpg.u0=4.5 --out " +
               a.string()) == 0);
-  const std::string side = slurp(kTmp / "walk-a.params.toml");
+  const std::string side = slurp(kTmp / "walk-a.csv.params.toml");
   CHECK(side.find("duration = 0.3") != std::string::npos);
   CHECK(side.find("log_every = 0.002") != std::string::npos);
   CHECK(side.find(fmt::format("k_h = {}  # [1/rad] chosen: search_walk (seed 1)", cpgwalk::defaultParams().feedback.k_h)) != std::string::npos);
-  REQUIRE(run("walk --quiet --params " + (kTmp / "walk-a.params.toml").string() + " --out " +
+  REQUIRE(run("walk --quiet --params " + (kTmp / "walk-a.csv.params.toml").string() + " --out " +
               b.string()) == 0);
   const std::string first = slurp(a);
   CHECK(std::count(first.begin(), first.end(), '\n') == 152);  // 0.3 s at 2 ms and the header

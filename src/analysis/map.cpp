@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -111,6 +113,54 @@ MapTable runMap(const std::vector<std::string>& columns, size_t n_cells,
   return t;
 }
 
+namespace {
+
+bool isNumberText(const std::string& v) {
+  if (v == "nan" || v == "-nan" || v == "inf" || v == "-inf") return true;
+  char* end = nullptr;
+  std::strtod(v.c_str(), &end);
+  return !v.empty() && end == v.c_str() + v.size() && v.find_first_of(" \t") == std::string::npos;
+}
+
+bool isLabelText(const std::string& v) {
+  if (v.empty()) return false;
+  for (char c : v)
+    if (!(std::islower(static_cast<unsigned char>(c)) ||
+          std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
+      return false;
+  return true;
+}
+
+}  // namespace
+
+void validateMapValues(const MapTable& t, const std::string& source) {
+  std::vector<bool> label(t.columns.size(), false);
+  std::vector<size_t> code_of(t.columns.size(), 0);
+  for (size_t c = 0; c < t.columns.size(); ++c) {
+    const auto it = std::find(t.columns.begin(), t.columns.end(), t.columns[c] + "_code");
+    if (it != t.columns.end()) label[c] = true, code_of[c] = size_t(it - t.columns.begin());
+  }
+  std::map<std::string, std::string> seen;  // column + code -> label
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    for (size_t c = 0; c < t.columns.size(); ++c) {
+      const std::string& v = t.rows[r][c];
+      if (label[c]) {
+        if (!isLabelText(v))
+          throw ParamError(fmt::format("{}: cell {}: {} = '{}' is not a label", source, t.cells[r],
+                                       t.columns[c], v.substr(0, 40)));
+        const std::string key = t.columns[c] + "=" + t.rows[r][code_of[c]];
+        const auto [it, fresh] = seen.emplace(key, v);
+        if (!fresh && it->second != v)
+          throw ParamError(fmt::format("{}: cell {}: {} = '{}' where {}_code {} is '{}' elsewhere",
+                                       source, t.cells[r], t.columns[c], v, t.columns[c],
+                                       t.rows[r][code_of[c]], it->second));
+      } else if (!isNumberText(v)) {
+        throw ParamError(fmt::format("{}: cell {}: {} = '{}' is not a number", source, t.cells[r],
+                                     t.columns[c], v.substr(0, 40)));
+      }
+    }
+}
+
 MapTable parseMapTable(const std::string& text, const std::string& source) {
   auto split = [](const std::string& line) {
     std::vector<std::string> f;
@@ -144,6 +194,23 @@ MapTable parseMapTable(const std::string& text, const std::string& source) {
     t.rows.emplace_back(f.begin() + 1, f.end());
   }
   return t;
+}
+
+const std::vector<std::string>& getShardOptions() {
+  static const std::vector<std::string> o = {"--shard",   "--merge",    "--jobs",
+                                             "--threads", "--data-dir", "--fig-dir"};
+  return o;
+}
+
+std::vector<MapTable> readMapParts(const std::vector<std::string>& files, const Params& p,
+                                   const Provenance& prov) {
+  std::vector<MapTable> parts;
+  for (const auto& f : files) {
+    if (const std::string d = findSidecarDifference(f, p, prov, getShardOptions()); !d.empty())
+      throw ParamError("--merge " + d);
+    parts.push_back(parseMapTable(readTextFile(f), f));
+  }
+  return parts;
 }
 
 MapTable mergeMapParts(const std::vector<MapTable>& parts, size_t n_cells) {

@@ -13,6 +13,8 @@
 
 #include <cstddef>
 #include <functional>
+
+#include "io/output.hpp"
 #include <string>
 #include <vector>
 
@@ -58,6 +60,20 @@ MapTable runMap(const std::vector<std::string>& columns, size_t n_cells,
 
 // reads a map CSV written by MapTable::str(); throws ParamError naming the file and line
 MapTable parseMapTable(const std::string& text, const std::string& source);
+
+// checks a map's values: every value a number (nan and inf included), except the labels of a
+// column X that has a column X_code: a lowercase word, one label for each code throughout the
+// table; throws ParamError naming the source, cell, column and value
+void validateMapValues(const MapTable& t, const std::string& source);
+
+// the options that may differ between a shard and the merge that joins it
+const std::vector<std::string>& getShardOptions();
+
+// reads the partial CSVs of a shard run for a merge: each one's sidecar must name this version,
+// the run's resolved parameters and its options (getShardOptions() aside); throws ParamError
+// naming the part and the first difference
+std::vector<MapTable> readMapParts(const std::vector<std::string>& files, const Params& p,
+                                   const Provenance& prov);
 
 // joins partial tables of a map of n_cells: the same columns, every cell exactly once;
 // throws ParamError naming the first missing or repeated cell

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
+#include "io/input.hpp"
 #include "plot/figure.hpp"
 
 namespace cpgwalk {
@@ -44,21 +46,76 @@ const CLI::Validator kFinite(
     },
     "FINITE");
 
+namespace {
+
+// the words of one (sub)command's options: given values, else captured defaults
+void appendOptionWords(const CLI::App& app, std::vector<std::string>& words) {
+  std::vector<std::string> positionals;
+  for (const CLI::Option* o : app.get_options()) {
+    const std::string name = o->get_name();
+    if (name == "--help" || name == "--version" || name == "--params" || name == "--set") continue;
+    const bool flag = o->get_items_expected_max() == 0;  // a flag: given or not
+    if (o->get_positional() && !o->nonpositional()) {
+      for (const auto& r : o->results()) positionals.push_back(r);
+    } else if (flag) {
+      if (o->count() > 0) words.push_back(name);
+    } else if (o->count() > 0) {
+      for (const auto& r : o->results()) words.insert(words.end(), {name, r});
+    } else if (!o->get_default_str().empty()) {
+      words.insert(words.end(), {name, o->get_default_str()});
+    }
+  }
+  words.insert(words.end(), positionals.begin(), positionals.end());
+}
+
+}  // namespace
+
+Provenance makeProvenance(const CLI::App& app, int argc, char** argv) {
+  Provenance prov;
+  prov.command = joinCommand(argc, argv);
+  prov.rerun = {argc > 0 ? std::filesystem::path(argv[0]).filename().string() : app.get_name()};
+  std::vector<std::string> options;
+  appendOptionWords(app, options);
+  const CLI::App* level = &app;
+  for (;;) {
+    const auto subs = level->get_subcommands();
+    if (subs.empty()) break;
+    level = subs.front();
+    prov.rerun.push_back(level->get_name());
+    appendOptionWords(*level, options);
+  }
+  prov.rerun_command_words = prov.rerun.size();
+  prov.rerun.insert(prov.rerun.end(), options.begin(), options.end());
+  return prov;
+}
+
 int runGuarded(const std::string& program, const std::function<int()>& fn) {
   try {
     return fn();
   } catch (const ParamError& e) {
     fmt::print(stderr, "{}: {}\n", program, e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const OutputError& e) {
     fmt::print(stderr, "{}: {}\n", program, e.what());
-    return 2;
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "{}: {}\n", program, e.what());
+    return kExitBadInput;
   } catch (const PlotError& e) {
     fmt::print(stderr, "{}: {}\n", program, e.what());
-    return 1;
+    return kExitFailure;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr,
+               "{}: out of memory (the run needs more memory than the machine gives; try a "
+               "shorter --duration, a larger --log-every or fewer --jobs)\n",
+               program);
+    return kExitFailure;
   } catch (const std::exception& e) {
     fmt::print(stderr, "{}: error: {}\n", program, e.what());
-    return 1;
+    return kExitFailure;
+  } catch (...) {
+    fmt::print(stderr, "{}: error: an unknown exception\n", program);
+    return kExitFailure;
   }
 }
 
@@ -100,13 +157,13 @@ int parseAndRun(CLI::App& app, int argc, char** argv, const std::function<int()>
   if (argc > 1)
     if (const std::string m = unknownSubcommandMessage(app, argv[1]); !m.empty()) {
       fmt::print(stderr, "{}: {}\n", app.get_name(), m);
-      return 2;
+      return kExitBadInput;
     }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);  // prints help or the one-line error
-    return code == 0 ? 0 : 2;
+    return code == 0 ? kExitOk : kExitBadInput;
   }
   return runGuarded(app.get_name(), body);
 }

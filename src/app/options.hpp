@@ -42,6 +42,17 @@ CLI::Option* addRangeOption(CLI::App& app, const std::string& name, T& value,
       ->capture_default_str();
 }
 
+// The provenance of a parsed command: the command line as typed and, for the sidecars' rerun
+// line, the program, its subcommand and every option with its value (given or default), without
+// --params and --set (the sidecar holds the resolved parameters instead)
+Provenance makeProvenance(const CLI::App& app, int argc, char** argv);
+
+// Exit statuses of every program (README "Exit status"):
+constexpr int kExitOk = 0;        // done (a walk that falls is a result: 0 too)
+constexpr int kExitFailure = 1;   // the run could not be done: resources, a tool, an error
+constexpr int kExitBadInput = 2;  // bad input or a refused output: nothing was written
+constexpr int kExitDiverged = 3;  // a CPG run left the finite range: written up to then
+
 // Runs fn, printing "<program>: <message>" for errors; returns the exit status.
 int runGuarded(const std::string& program, const std::function<int()>& fn);
 

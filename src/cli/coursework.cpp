@@ -151,9 +151,9 @@ int runJoint(const Params& p, double period) {
   return 0;
 }
 
-int runExercise(const Params& p, const std::string& params_name, const std::string& which,
-                const std::string& check, const std::string& templ, const std::string& reference,
-                const std::string& solutions) {
+int runExercise(const Params& p, const Provenance& prov, const std::string& params_name,
+                const std::string& which, const std::string& check, const std::string& templ,
+                const std::string& reference, const std::string& solutions) {
   std::vector<int> numbers;
   if (which == "all") {
     if (solutions.empty())
@@ -167,6 +167,14 @@ int runExercise(const Params& p, const std::string& params_name, const std::stri
           fmt::format("exercise: '{}' is not an exercise (1 .. {} or all)", which, kNumExercises));
     numbers.push_back(int(n));
   }
+  // the answers read are never one of the files written (a --reference over them would grade
+  // the package's answers as the student's)
+  RunFiles files;
+  files.addInput(check, "--check")
+      .addOutput(templ, "--template", false)
+      .addOutput(reference, "--reference")
+      .addOutput(solutions, "--solutions");
+  files.check();
   for (const auto& f : {templ, reference, solutions})
     if (!f.empty()) ensureWritableDir(fs::path(f).parent_path());
   if (!check.empty() && !fs::exists(check))
@@ -182,7 +190,7 @@ int runExercise(const Params& p, const std::string& params_name, const std::stri
       fmt::print("wrote {}: fill in the answers and run cpgwalk exercise {} --check {}\n", templ, n,
                  templ);
     }
-    if (!reference.empty()) writeTextFile(reference, formatAnswerFile(e, true));
+    if (!reference.empty()) writeWithSidecar(reference, formatAnswerFile(e, true), p, prov);
     if (!check.empty()) {
       int right = 0, wrong = 0, missing = 0;
       for (const auto& c : checkAnswers(e, readAnswerFile(check, e))) {
@@ -198,7 +206,7 @@ int runExercise(const Params& p, const std::string& params_name, const std::stri
       fmt::print("{}", formatAnswerFile(e, false));
   }
   if (!solutions.empty()) {
-    writeTextFile(solutions, formatSolutions(done, params_name));
+    writeWithSidecar(solutions, formatSolutions(done, params_name), p, prov);
     fmt::print("wrote {}\n", solutions);
   }
   return status;
@@ -206,11 +214,25 @@ int runExercise(const Params& p, const std::string& params_name, const std::stri
 
 }  // namespace
 
-int CourseworkCommands::run(const Params& p, const Provenance&) const {
+int CourseworkCommands::run(const Params& p, const Provenance& prov) const {
   if (joint_->parsed()) return runJoint(p, joint_period_);
   if (exercise_->parsed())
-    return runExercise(p, describeParamSource(*popts_), exercise_arg_, check_file_, template_file_,
-                       reference_file_, solutions_file_);
+    return runExercise(p, prov, describeParamSource(*popts_), exercise_arg_, check_file_,
+                       template_file_, reference_file_, solutions_file_);
+  // the logs read and the figure, GIF or page written are different files
+  const std::string out_suffix = plot_->parsed()      ? "-plot.png"
+                                 : animate_->parsed() ? ".gif"
+                                 : view_->parsed()    ? ".html"
+                                 : runs_.size() > 1
+                                     ? "-vs-" + fs::path(runs_[1]).stem().string() + ".png"
+                                     : "";
+  if (!runs_.empty()) {
+    RunFiles files;
+    for (size_t i = 0; i < runs_.size(); ++i)
+      files.addInput(runs_[i], runs_.size() > 1 ? fmt::format("run {}", i + 1) : "run");
+    files.addOutput(outputPath(out_, runs_[0], out_suffix), "--out", false);
+    files.check();
+  }
   if (plot_->parsed()) {
     const RunLog log = RunLog::read(runs_[0]);
     const fs::path file = outputPath(out_, runs_[0], "-plot.png");

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
       ->check(kFinite & CLI::Range(1e-3, 3600.0))
       ->capture_default_str();
   bool cpg_summary = false, cpg_single = false;
-  cpg->add_option("--out", out, "CSV file to write (a .params.toml is written beside it)");
+  cpg->add_option("--out", out, "CSV file to write (FILE.params.toml is written beside it)");
   cpg->add_flag("--summary", cpg_summary,
                 "print period, amplitude and phase lags of the four NOs beside Matsuoka's "
                 "prediction");
@@ -95,8 +95,8 @@ int main(int argc, char** argv) {
   addParamOptions(*walk, popts);
   walk->add_option("--duration", walk_duration, "simulated time [s] (default: sim.duration)")
       ->check(kFinite & CLI::Range(1e-3, 3600.0));
-  walk->add_option("--out", walk_out, "log CSV (a .params.toml is written beside it)");
-  walk->add_option("--summary", walk_summary, "summary JSON");
+  walk->add_option("--out", walk_out, "log CSV (FILE.params.toml is written beside it)");
+  walk->add_option("--summary", walk_summary, "summary JSON (with its own FILE.params.toml)");
   walk->add_option("--log-every", walk_log_every,
                    "time between log rows [s] (a multiple of sim.ts; default: sim.log_every)")
       ->check(kFinite & CLI::Range(1e-4, 10.0));
@@ -108,15 +108,25 @@ int main(int argc, char** argv) {
   CourseworkCommands coursework;
   coursework.add(app, popts);
 
-  const std::string command = joinCommand(argc, argv);
   return parseAndRun(app, argc, argv, [&]() -> int {
+    const Provenance prov = makeProvenance(app, argc, argv);
     Params p = resolveParams(popts);
     // --duration and --log-every are sim.duration and sim.log_every: the sidecar records them
-    setRunLength(p, *walk ? walk_duration : -1.0, *walk ? walk_log_every : log_every);
-    const Provenance prov{command};
+    setRunLength(p,
+                 *walk  ? walk_duration
+                 : *cpg ? duration
+                        : -1.0,
+                 *walk ? walk_log_every : log_every);
+    RunFiles files;
+    files.addInput(popts.params_file, "--params");
+    if (*cpg) files.addOutput(out, "--out");
+    if (*walk) files.addOutput(walk_out, "--out").addOutput(walk_summary, "--summary");
+    if (*params) files.addOutput(params_out, "--out", false);
+    files.check();
     if (*cpg) {
       if (out.empty() && !cpg_summary && !cpg_single)
         throw ParamError("cpg: --out FILE.csv, --summary or --single is required");
+      bool diverged = false;
       if (!out.empty()) {
         const fs::path path(out);
         ensureWritableDir(path.parent_path());
@@ -124,12 +134,24 @@ int main(int argc, char** argv) {
         const CpgParams cp = cpg_single ? isolateOscillators(p.cpg) : p.cpg;
         const auto trace = simulateCpg(cp, duration, p.sim.cpg_dt, p.sim.log_every, st);
         makeCpgTable(trace, cpg_single).write(path, p, prov);
-        fmt::print("cpg: {} rows, {} s simulated -> {}\n", trace.t.size(), duration, path.string());
+        fmt::print("cpg: {} rows, {} s simulated -> {}\n", trace.t.size(),
+                   trace.diverged() ? trace.diverged_at : duration, path.string());
+        if (trace.diverged()) {
+          fmt::print(stderr, "cpg: {}; the log ends there\n",
+                     formatCpgDivergence(trace.diverged_at, cp));
+          diverged = true;
+        }
       }
-      if (cpg_single)
-        fmt::print("{}", formatSingleNo(calcSingleNo(p.cpg, duration, p.sim.cpg_dt), p.cpg));
-      else if (cpg_summary)
-        fmt::print("{}", formatCpgSummary(calcCpgSummary(p.cpg, duration, p.sim.cpg_dt), p.cpg));
+      if (cpg_single) {
+        const auto s = calcSingleNo(p.cpg, duration, p.sim.cpg_dt);
+        fmt::print("{}", formatSingleNo(s, p.cpg));
+        diverged = diverged || std::isfinite(s.diverged_at);
+      } else if (cpg_summary) {
+        const auto s = calcCpgSummary(p.cpg, duration, p.sim.cpg_dt);
+        fmt::print("{}", formatCpgSummary(s, p.cpg));
+        diverged = diverged || std::isfinite(s.diverged_at) || std::isfinite(s.single.diverged_at);
+      }
+      return diverged ? kExitDiverged : kExitOk;
     } else if (coursework.parsed()) {
       return coursework.run(p, prov);
     } else if (*walk) {
@@ -145,10 +167,7 @@ int main(int argc, char** argv) {
         };
       const WalkResult r = walker.run(opts);
       if (!walk_out.empty()) r.log.write(walk_out, p, prov);
-      if (!walk_summary.empty()) {
-        writeTextFile(walk_summary, r.summaryJson());
-        writeSidecar(walk_summary, p, prov);
-      }
+      if (!walk_summary.empty()) writeWithSidecar(walk_summary, r.summaryJson(), p, prov);
       fmt::print(
           "walk: {} at t = {:.3f} s{}: distance {:.3f} m, speed {:.3f} m/s, {} steps, "
           "stride {:.3f} s, flight {:.1f} %, {:.1f}x real time\n",
@@ -159,12 +178,14 @@ int main(int argc, char** argv) {
       const RobotModel model(p);
       std::cout << model.calcInfoJson();
     } else if (*params) {
+      Provenance file_prov = prov;  // the file is the parameters themselves: no sidecar to rerun
+      file_prov.rerun.clear();
       if (params_out.empty()) {
-        std::cout << formatParams(p, prov.header("stdout"));
+        std::cout << formatParams(p, file_prov.header("stdout"));
       } else {
         const fs::path path(params_out);
         ensureWritableDir(path.parent_path());
-        writeTextFile(path, formatParams(p, prov.header(path)));
+        writeTextFile(path, formatParams(p, file_prov.header(path)));
       }
     }
     return 0;

@@ -86,6 +86,16 @@ std::vector<double> CpgTrace::thetaHat(int osc) const {
   return out;
 }
 
+namespace {
+
+bool isFiniteState(const CpgNetwork::State& x) {
+  for (double v : x)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+}  // namespace
+
 CpgTrace simulateCpg(const CpgParams& p, double duration, double dt, double sample_every,
                      Stepper stepper, double tol) {
   const CpgNetwork net(p);
@@ -104,6 +114,10 @@ CpgTrace simulateCpg(const CpgParams& p, double duration, double dt, double samp
           sample_every, dt));
     const double h = sample_every / per_sample;
     for (long k = 0; k <= n_samples; ++k) {
+      if (!isFiniteState(x)) {
+        trace.diverged_at = k * sample_every;
+        break;
+      }
       trace.t.push_back(k * sample_every);
       trace.x.push_back(x);
       if (k == n_samples) break;
@@ -115,13 +129,21 @@ CpgTrace simulateCpg(const CpgParams& p, double duration, double dt, double samp
     auto sys = [&](const CpgNetwork::State& s, CpgNetwork::State& ds, double) {
       net.calcDerivative(s, zero, ds);
     };
+    struct Diverged {
+      double t;
+    };
     auto obs = [&](const CpgNetwork::State& s, double t) {
+      if (!isFiniteState(s)) throw Diverged{t};  // odeint would go on with NaN
       trace.t.push_back(t);
       trace.x.push_back(s);
     };
     auto dense =
         odeint::make_dense_output(tol, tol, odeint::runge_kutta_dopri5<CpgNetwork::State>());
-    odeint::integrate_times(dense, sys, x, times.begin(), times.end(), dt, obs);
+    try {
+      odeint::integrate_times(dense, sys, x, times.begin(), times.end(), dt, obs);
+    } catch (const Diverged& d) {
+      trace.diverged_at = d.t;
+    }
   }
   return trace;
 }

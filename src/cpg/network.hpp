@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -73,13 +74,19 @@ Eigen::Matrix4d calcWeightMatrix(const CpgParams& p);
 // A run of the network alone (zero feedback): samples every `sample_every` seconds.
 struct CpgTrace {
   std::vector<double> t;                        // [s]
-  std::vector<CpgNetwork::State> x;             // state at t
+  std::vector<CpgNetwork::State> x;             // state at t (every value finite)
   std::vector<double> thetaHat(int osc) const;  // y_e - y_f of one oscillator over time
+  // the first sample time at which the state was no longer finite (the trace ends before it);
+  // NaN when the run stayed finite to its end
+  double diverged_at = std::numeric_limits<double>::quiet_NaN();
+  bool diverged() const { return diverged_at == diverged_at; }
 };
 
 // Integrates the network with zero feedback from its initial state for `duration` s.
 // kRk4: fixed step dt. kDopri5: Dormand-Prince 5(4) with dense output, abs/rel tolerance
 // `tol`, first step dt. Samples are taken every `sample_every` s (a multiple of dt for kRk4).
+// A state that leaves the finite range (e.g. an RK4 step dt far above the time constants)
+// ends the trace there: diverged_at says when.
 CpgTrace simulateCpg(const CpgParams& p, double duration, double dt, double sample_every,
                      Stepper stepper = Stepper::kRk4, double tol = 1e-10);
 

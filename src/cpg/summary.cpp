@@ -37,7 +37,9 @@ SingleNoSummary calcSingleNo(const CpgParams& p, double duration, double dt) {
   s.duration = duration;
   s.t_from = measureFrom(duration);
   s.matsuoka = calcMatsuokaPrediction(p);
-  s.stats = measureOscillation(isolateOscillators(p), kLeftHip, duration, s.t_from, dt);
+  const auto trace = simulateCpg(isolateOscillators(p), duration, dt, dt);
+  s.diverged_at = trace.diverged_at;
+  s.stats = calcOscillationStats(trace.t, trace.thetaHat(kLeftHip), s.t_from);
   return s;
 }
 
@@ -46,8 +48,9 @@ CpgSummary calcCpgSummary(const CpgParams& p, double duration, double dt) {
   s.duration = duration;
   s.t_from = measureFrom(duration);
   const auto trace = simulateCpg(p, duration, dt, dt);
+  s.diverged_at = trace.diverged_at;
   std::array<std::vector<double>, 4> th;
-  s.oscillating = true;
+  s.oscillating = !trace.diverged();
   for (int i = 0; i < 4; ++i) {
     th[i] = trace.thetaHat(i);
     s.osc[i] = calcOscillationStats(trace.t, th[i], s.t_from);
@@ -58,6 +61,13 @@ CpgSummary calcCpgSummary(const CpgParams& p, double duration, double dt) {
                              : calcPhaseLag(trace.t, th[kLeftHip], th[i], s.t_from);
   s.single = calcSingleNo(p, duration, dt);
   return s;
+}
+
+std::string formatCpgDivergence(double t, const CpgParams& p) {
+  return fmt::format(
+      "diverged at t = {:.6g} s: the state left the finite range (tau = {} s, tau' = {} s; an "
+      "integration step sim.cpg_dt far above them is unstable)",
+      t, p.tau, p.tau_adapt);
 }
 
 std::string formatSingleNo(const SingleNoSummary& s, const CpgParams& p) {
@@ -78,6 +88,7 @@ std::string formatSingleNo(const SingleNoSummary& s, const CpgParams& p) {
     out +=
         fmt::format(" ({:+.1f} % from Matsuoka's)", 100 * (s.stats.period - m.period) / m.period);
   out += fmt::format(", amplitude of theta_hat = {:.4f}\n", s.stats.amplitude);
+  if (std::isfinite(s.diverged_at)) out += formatCpgDivergence(s.diverged_at, p) + "\n";
   return out;
 }
 
@@ -85,6 +96,7 @@ std::string formatCpgSummary(const CpgSummary& s, const CpgParams& p) {
   std::string out = fmt::format(
       "four-NO network (Fig. 4, zero feedback), {} s, measured from {} s: oscillating = {}\n",
       s.duration, s.t_from, s.oscillating ? "yes" : "no");
+  if (std::isfinite(s.diverged_at)) out += formatCpgDivergence(s.diverged_at, p) + "\n";
   out += "NO  oscillating  period [s]  amplitude [-]  lag behind lh [cycles]\n";
   for (int i = 0; i < 4; ++i) {
     const auto& o = s.osc[i];

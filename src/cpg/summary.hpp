@@ -8,6 +8,7 @@
 // Both measure theta_hat = y_e - y_f (eqs. 8-9) over the second half of the run.
 
 #include <array>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,7 +31,9 @@ struct SingleNoSummary {
   double duration = 0.0;  // simulated [s]
   double t_from = 0.0;    // start of the measured window [s]
   MatsuokaPrediction matsuoka;
-  OscillationStats stats;  // theta_hat of the NO
+  OscillationStats stats;                                         // theta_hat of the NO
+  double diverged_at = std::numeric_limits<double>::quiet_NaN();  // when its state left the finite
+                                                                  // range [s]; NaN: it did not
 };
 SingleNoSummary calcSingleNo(const CpgParams& p, double duration, double dt);
 
@@ -41,6 +44,8 @@ struct CpgSummary {
   std::array<double, 4> lag{};          // lag behind the left hip NO [cycles], NaN if none
   bool oscillating = false;             // all four NOs oscillate
   SingleNoSummary single;               // one NO alone with the same parameters
+  double diverged_at = std::numeric_limits<double>::quiet_NaN();  // when the network's state left
+                                                                  // the finite range [s]
 };
 CpgSummary calcCpgSummary(const CpgParams& p, double duration, double dt);
 
@@ -60,5 +65,7 @@ std::vector<std::map<std::string, double>> calcTimeConstantReadings(const CpgPar
 // plain-text reports, one quantity a line ("name: value unit")
 std::string formatSingleNo(const SingleNoSummary& s, const CpgParams& p);
 std::string formatCpgSummary(const CpgSummary& s, const CpgParams& p);
+// "diverged at t = 0.0105 s: the state left the finite range (...)"
+std::string formatCpgDivergence(double t, const CpgParams& p);
 
 }  // namespace cpgwalk

@@ -1,51 +1,248 @@
 #include "io/output.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <future>
+#include <memory>
 #include <sstream>
 #include <system_error>
 
 #include "cpgwalk/version.hpp"
+#include "io/input.hpp"
 #include "io/memory.hpp"
 
 namespace cpgwalk {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// the errno text of the last failed call, or what the folder says when errno says nothing
+std::string describeWriteFailure(const fs::path& path, int err) {
+  if (err != 0) return std::strerror(err);
+  struct statvfs vfs {};
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (::statvfs(dir.c_str(), &vfs) == 0 && vfs.f_bavail == 0) return std::strerror(ENOSPC);
+  return "input/output error";
+}
+
+const char* describeMode(mode_t m) {
+  if (S_ISDIR(m)) return "a folder";
+  if (S_ISCHR(m)) return "a character device";
+  if (S_ISBLK(m)) return "a block device";
+  if (S_ISFIFO(m)) return "a FIFO";
+  if (S_ISSOCK(m)) return "a socket";
+  if (S_ISLNK(m)) return "a symbolic link";
+  return "not a regular file";
+}
+
+// an exclusive lock of a folder (flock on the folder itself: no lock file is left behind)
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir) {
+    fd_ = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0) {
+      ::close(fd_);
+      fd_ = -1;  // a folder that cannot be locked (some network file systems): rename unlocked
+    }
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
+
+std::string describeNonRegularFile(const fs::path& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return "";  // a new name
+  return S_ISREG(st.st_mode) ? "" : describeMode(st.st_mode);
+}
+
+void checkOutputPath(const fs::path& path, const std::string& option) {
+  if (path.empty()) throw OutputError(fmt::format("{}: empty file name", option));
+  if (const std::string kind = describeNonRegularFile(path); !kind.empty())
+    throw OutputError(fmt::format("{}: '{}' is {}; give a new file name or a regular file", option,
+                                  path.string(), kind));
+}
+
+RunFiles& RunFiles::addInput(const fs::path& path, const std::string& option) {
+  if (!path.empty()) files_.push_back({path, option, false});
+  return *this;
+}
+
+RunFiles& RunFiles::addOutput(const fs::path& path, const std::string& option, bool with_sidecar) {
+  if (path.empty()) return *this;
+  files_.push_back({path, option, true});
+  if (with_sidecar) files_.push_back({sidecarPath(path), "the sidecar of " + option, true});
+  return *this;
+}
+
+void RunFiles::check() const {
+  // one identity per file: (device, inode) when it exists (hard links too), else the full path
+  auto identity = [](const fs::path& p) {
+    struct stat st {};
+    if (::stat(p.c_str(), &st) == 0) return fmt::format("inode {}:{}", st.st_dev, st.st_ino);
+    std::error_code ec;
+    const fs::path full = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    return "path " + (ec ? p.lexically_normal().string() : full.string());
+  };
+  std::vector<std::string> ids;
+  for (const auto& f : files_) {
+    if (f.output) checkOutputPath(f.path, f.role);
+    ids.push_back(identity(f.path));
+  }
+  for (size_t i = 0; i < files_.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (ids[i] == ids[j] && (files_[i].output || files_[j].output))  // one input read twice: fine
+        throw OutputError(fmt::format("{} '{}' is the same file as {} '{}'; give another name",
+                                      files_[i].role, files_[i].path.string(), files_[j].role,
+                                      files_[j].path.string()));
+}
+
+FdBuffer::~FdBuffer() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+bool FdBuffer::open(const fs::path& path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  return fd_ >= 0;
+}
+
+bool FdBuffer::writeAll(const char* s, size_t n) {
+  while (n > 0 && error_ == 0) {
+    const ssize_t w = ::write(fd_, s, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      error_ = errno;
+    } else {
+      s += w;
+      n -= size_t(w);
+    }
+  }
+  return error_ == 0;
+}
+
+bool FdBuffer::flushBuffer() {
+  const bool ok = writeAll(pbase(), size_t(pptr() - pbase()));
+  setp(buf_, buf_ + sizeof buf_);
+  return ok;
+}
+
+FdBuffer::int_type FdBuffer::overflow(int_type c) {
+  if (!flushBuffer()) return traits_type::eof();
+  if (!traits_type::eq_int_type(c, traits_type::eof())) {
+    *pptr() = traits_type::to_char_type(c);
+    pbump(1);
+  }
+  return traits_type::not_eof(c);
+}
+
+std::streamsize FdBuffer::xsputn(const char* s, std::streamsize n) {
+  if (n <= epptr() - pptr()) {
+    std::memcpy(pptr(), s, size_t(n));
+    pbump(int(n));
+    return n;
+  }
+  if (!flushBuffer() || !writeAll(s, size_t(n))) return 0;
+  return n;
+}
+
+int FdBuffer::sync() {
+  return flushBuffer() ? 0 : -1;
+}
+
+bool FdBuffer::close() {
+  if (fd_ < 0) return error_ == 0;
+  flushBuffer();
+  if (::close(fd_) != 0 && error_ == 0) error_ = errno;
+  fd_ = -1;
+  return error_ == 0;
+}
+
 AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)) {
-  tmp_ = path_;
-  tmp_ += fmt::format(".tmp.{}", ::getpid());
-  out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_)
+  checkOutputPath(path_, "output");
+  fs::path tmp = path_;
+  // the pid and a count: two outputs of one process never share a temporary
+  static std::atomic<unsigned> count{0};
+  tmp += fmt::format(".tmp.{}.{}", ::getpid(), count++);
+  tmp_ = TempPath(tmp);
+  if (!buf_.open(tmp))
     throw OutputError(fmt::format("{}: cannot write ({})", path_.string(), std::strerror(errno)));
 }
 
-AtomicFile::~AtomicFile() {
-  if (!committed_) {
-    out_.close();
-    std::error_code ec;
-    fs::remove(tmp_, ec);
-  }
+AtomicFile::~AtomicFile() = default;  // tmp_ removes the temporary unless it was renamed
+
+void AtomicFile::finish() {
+  if (finished_) return;
+  out_.flush();
+  if (!buf_.close() || !out_)
+    throw OutputError(fmt::format("{}: write failed ({})", path_.string(),
+                                  describeWriteFailure(path_, buf_.error())));
+  finished_ = true;
 }
 
 void AtomicFile::commit() {
-  out_.flush();
-  const bool ok = bool(out_);
-  out_.close();
-  if (!ok) throw OutputError(fmt::format("{}: write failed", path_.string()));
-  std::error_code ec;
-  fs::rename(tmp_, path_, ec);
-  if (ec)
-    throw OutputError(
-        fmt::format("{}: cannot rename into place ({})", path_.string(), ec.message()));
-  committed_ = true;
+  commitTogether({this});
 }
+
+void commitTogether(const std::vector<AtomicFile*>& files) {
+  for (AtomicFile* f : files) f->finish();
+  // lock every folder involved (sorted, so that two runs lock in the same order)
+  std::vector<std::string> dirs;
+  for (AtomicFile* f : files) {
+    std::error_code ec;
+    const fs::path d = fs::absolute(f->path_, ec).parent_path();
+    dirs.push_back(d.string());
+  }
+  std::sort(dirs.begin(), dirs.end());
+  dirs.erase(std::unique(dirs.begin(), dirs.end()), dirs.end());
+  std::vector<std::unique_ptr<FolderLock>> locks;
+  for (const auto& d : dirs) locks.push_back(std::make_unique<FolderLock>(d));
+  // a hard link to every target that exists, to restore it if a later rename fails
+  std::vector<TempPath> backups(files.size());
+  for (size_t i = 0; i < files.size(); ++i) {
+    fs::path b = files[i]->path_;
+    b += fmt::format(".old.{}", ::getpid());
+    TempPath guard(b);
+    if (::link(files[i]->path_.c_str(), b.c_str()) == 0)
+      backups[i] = std::move(guard);
+    else
+      guard.release();  // no old file (or no hard links here): nothing to restore
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    // the target may have become something else since the run started
+    checkOutputPath(files[i]->path_, "output");
+    if (::rename(files[i]->tmp_.path().c_str(), files[i]->path_.c_str()) != 0) {
+      const int err = errno;
+      for (size_t j = 0; j < i; ++j) {  // undo the renames before this one
+        if (!backups[j].path().empty() &&
+            ::rename(backups[j].path().c_str(), files[j]->path_.c_str()) == 0)
+          backups[j].release();
+        else if (backups[j].path().empty())
+          ::unlink(files[j]->path_.c_str());
+      }
+      throw OutputError(fmt::format("{}: cannot rename into place ({})", files[i]->path_.string(),
+                                    std::strerror(err)));
+    }
+    files[i]->tmp_.release();
+  }
+}  // the backups are removed here
 
 void ensureWritableDir(const fs::path& dir_in) {
   const fs::path dir = dir_in.empty() ? fs::path(".") : dir_in;
@@ -56,29 +253,46 @@ void ensureWritableDir(const fs::path& dir_in) {
   if (ec)
     throw OutputError(
         fmt::format("{}: cannot create output folder ({})", dir.string(), ec.message()));
-  const fs::path probe = dir / fmt::format(".cpgwalk-write-probe.{}", ::getpid());
-  {
-    std::ofstream f(probe);
-    if (!f)
-      throw OutputError(fmt::format("{}: output folder is not writable ({})", dir.string(),
-                                    std::strerror(errno)));
-  }
-  fs::remove(probe, ec);
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw OutputError(
+        fmt::format("{}: output folder is not writable ({})", dir.string(), std::strerror(errno)));
 }
 
 fs::path sidecarPath(const fs::path& data_file) {
   fs::path p = data_file;
-  p.replace_extension(".params.toml");
+  p += ".params.toml";
   return p;
 }
 
+std::string Provenance::calcRerunLine(const fs::path& output) const {
+  if (rerun.empty()) return "";
+  std::vector<std::string> words;
+  const size_t head = std::min(rerun_command_words, rerun.size());
+  words.insert(words.end(), rerun.begin(), rerun.begin() + long(head));
+  words.push_back("--params");
+  words.push_back(sidecarPath(output).string());
+  words.insert(words.end(), rerun.begin() + long(head), rerun.end());
+  return joinWords(words);
+}
+
 std::string Provenance::header(const fs::path& output) const {
-  return fmt::format("written by cpgwalk {}\ncommand: {}\noutput: {}\n", kVersion, command,
-                     output.filename().string());
+  std::string h = fmt::format("written by cpgwalk {}\ncommand: {}\noutput: {}\n", kVersion, command,
+                              output.filename().string());
+  const std::string again = calcRerunLine(output);
+  if (!again.empty()) h += "rerun: " + again + "\n";
+  return h;
 }
 
 void writeSidecar(const fs::path& data_file, const Params& p, const Provenance& prov) {
   writeTextFile(sidecarPath(data_file), formatParams(p, prov.header(data_file)));
+}
+
+void writeWithSidecar(const fs::path& path, const std::string& text, const Params& p,
+                      const Provenance& prov) {
+  AtomicFile data(path), side(sidecarPath(path));
+  data.stream() << text;
+  side.stream() << formatParams(p, prov.header(path));
+  commitTogether({&data, &side});
 }
 
 void writeTextFile(const fs::path& path, const std::string& text) {
@@ -88,22 +302,119 @@ void writeTextFile(const fs::path& path, const std::string& text) {
 }
 
 std::string readTextFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw OutputError(fmt::format("{}: cannot open", path.string()));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  try {
+    return readInputText(path, "file");
+  } catch (const InputError& e) {
+    throw OutputError(e.what());
+  }
 }
 
-std::string joinCommand(int argc, char** argv) {
+std::vector<std::string> splitWords(const std::string& line) {
+  std::vector<std::string> words;
+  std::string w;
+  bool in_word = false, quoted = false;
+  for (char c : line) {
+    if (quoted) {
+      if (c == '\'')
+        quoted = false;
+      else
+        w += c;
+    } else if (c == '\'') {
+      quoted = in_word = true;
+    } else if (c == ' ' || c == '\t') {
+      if (in_word) words.push_back(w);
+      w.clear();
+      in_word = false;
+    } else if (c == '\\') {
+      in_word = true;  // joinWords writes only the \' of '\''
+    } else {
+      w += c;
+      in_word = true;
+    }
+  }
+  if (in_word) words.push_back(w);
+  return words;
+}
+
+namespace {
+
+// the words after the command, without --params and the ignored options (each with its values:
+// the words up to the next option)
+std::vector<std::string> filterOptions(const std::vector<std::string>& words, size_t head,
+                                       std::vector<std::string> ignored) {
+  ignored.push_back("--params");
+  std::vector<std::string> out;
+  for (size_t i = head; i < words.size(); ++i) {
+    if (std::find(ignored.begin(), ignored.end(), words[i]) != ignored.end()) {
+      while (i + 1 < words.size() && words[i + 1].rfind("--", 0) != 0) ++i;
+      continue;
+    }
+    out.push_back(words[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string findSidecarDifference(const fs::path& part, const Params& p, const Provenance& prov,
+                                  const std::vector<std::string>& ignored) {
+  const fs::path side = sidecarPath(part);
+  if (!fs::is_regular_file(side))
+    return fmt::format("{}: its sidecar {} is missing", part.string(), side.string());
+  const std::string text = readTextFile(side);
+  std::string version, rerun, body;
+  std::istringstream in(text);
+  bool header = true;
+  for (std::string line; std::getline(in, line);) {
+    if (header && line.rfind("# ", 0) == 0) {
+      if (line.rfind("# written by cpgwalk ", 0) == 0) version = line.substr(21);
+      if (line.rfind("# rerun: ", 0) == 0) rerun = line.substr(9);
+      continue;
+    }
+    header = false;
+    body += line + "\n";
+  }
+  if (version != kVersion)
+    return fmt::format("{}: made by cpgwalk {}, this is {}", part.string(),
+                       version.empty() ? "(unknown)" : version, kVersion);
+  // the parameters: the first line that differs
+  std::istringstream mine(formatParams(p, "")), theirs(body);
+  for (std::string a, b;;) {
+    const bool more_a = bool(std::getline(mine, a)), more_b = bool(std::getline(theirs, b));
+    if (!more_a && !more_b) break;
+    if (a != b)
+      return fmt::format("{}: its parameters differ: '{}' where this run has '{}'", part.string(),
+                         b.substr(0, b.find("  #")), a.substr(0, a.find("  #")));
+  }
+  if (rerun.empty()) return fmt::format("{}: its sidecar has no rerun line", part.string());
+  const std::vector<std::string> theirs_opt = filterOptions(splitWords(rerun),
+                                                            prov.rerun_command_words, ignored),
+                                 mine_opt =
+                                     filterOptions(prov.rerun, prov.rerun_command_words, ignored);
+  if (theirs_opt != mine_opt)
+    return fmt::format("{}: made with the options '{}', this run has '{}'", part.string(),
+                       joinWords(theirs_opt), joinWords(mine_opt));
+  return "";
+}
+
+std::string joinWords(const std::vector<std::string>& words) {
   std::string out;
-  for (int i = 0; i < argc; ++i) {
-    std::string a = argv[i];
-    if (i == 0) a = fs::path(a).filename().string();
-    if (a.find_first_of(" \t\"'") != std::string::npos) a = "'" + a + "'";
+  for (size_t i = 0; i < words.size(); ++i) {
+    std::string a = words[i];
+    if (a.empty() || a.find_first_of(" \t\"'\\$`*?[]{}()<>|&;#~!") != std::string::npos) {
+      std::string q = "'";
+      for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      a = q + "'";
+    }
     out += (i ? " " : "") + a;
   }
   return out;
+}
+
+std::string joinCommand(int argc, char** argv) {
+  std::vector<std::string> words(argv, argv + argc);
+  if (!words.empty()) words[0] = fs::path(words[0]).filename().string();
+  return joinWords(words);
 }
 
 namespace {
@@ -199,8 +510,7 @@ void CsvTable::write(const fs::path& path, const Params& p, const Provenance& pr
   AtomicFile data(path), side(sidecarPath(path));
   writeTo(data.stream());
   side.stream() << formatParams(p, prov.header(path));
-  data.commit();
-  side.commit();
+  commitTogether({&data, &side});
 }
 
 }  // namespace cpgwalk

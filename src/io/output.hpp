@@ -2,9 +2,15 @@
 // Output files that are never half-written, each with the parameters that produced it.
 //
 // AtomicFile writes to "<path>.tmp.<pid>" and renames onto <path> in commit(); if it is
-// destroyed uncommitted (an exception, a failed run) the temporary is removed. Every data file
-// gets a sidecar "<stem>.params.toml" with the program version, the command and the fully
-// resolved parameters.
+// destroyed uncommitted (an exception, a failed run, SIGINT or SIGTERM: io/temp_file.hpp) the
+// temporary is removed. Every data file gets a sidecar "<file>.params.toml" (walk.csv ->
+// walk.csv.params.toml: two outputs never share one) with the program version, the command,
+// the command that reruns it from the sidecar alone and the fully resolved parameters. A file
+// and its sidecar are renamed into place together (commitTogether): both or neither.
+//
+// An output path must be a regular file or a new name (never a device, FIFO, folder or
+// symbolic link: renaming onto one would replace it), and no two files of one run (inputs,
+// outputs, sidecars) may be the same file: RunFiles checks both before any work starts.
 
 #include <filesystem>
 #include <fstream>
@@ -12,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "io/temp_file.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {
@@ -21,46 +28,138 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A stream buffer over a file descriptor that keeps the errno of its first failed write, so
+// that a failure names its cause ("No space left on device"), which std::ofstream loses.
+class FdBuffer : public std::streambuf {
+ public:
+  FdBuffer() { setp(buf_, buf_ + sizeof buf_); }
+  ~FdBuffer() override;
+  bool open(const std::filesystem::path& path);  // creates or truncates; false: see errno
+  bool close();                                  // flushes and closes; false: error() says why
+  int error() const { return error_; }           // errno of the first failure, 0 if none
+
+ protected:
+  int_type overflow(int_type c) override;
+  std::streamsize xsputn(const char* s, std::streamsize n) override;
+  int sync() override;
+
+ private:
+  bool writeAll(const char* s, size_t n);
+  bool flushBuffer();
+  int fd_ = -1;
+  int error_ = 0;
+  char buf_[1 << 16];
+};
+
 class AtomicFile {
  public:
+  // checks the target (checkOutputPath) and opens the temporary; throws OutputError
   explicit AtomicFile(std::filesystem::path path);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ostream& stream() { return out_; }
+  const std::filesystem::path& path() const { return path_; }
   // flushes, checks the stream and renames the temporary onto the target; throws OutputError
+  // naming the cause (e.g. "No space left on device")
   void commit();
+  // flushes and closes the temporary; throws OutputError when it could not be written whole
+  void finish();
 
  private:
-  std::filesystem::path path_, tmp_;
-  std::ofstream out_;
-  bool committed_ = false;
+  friend void commitTogether(const std::vector<AtomicFile*>& files);
+  std::filesystem::path path_;
+  TempPath tmp_;
+  FdBuffer buf_;
+  std::ostream out_{&buf_};
+  bool finished_ = false;
+};
+
+// Renames the finished temporaries of several outputs into place as one step: every file is
+// first written whole (finish()); the renames run under an exclusive lock of each folder, so
+// that two runs writing the same outputs at once leave one run's pair, never a mix; if a rename
+// fails the files renamed before it are restored. Throws OutputError.
+void commitTogether(const std::vector<AtomicFile*>& files);
+
+// "" when `path` is a regular file or does not exist, else what it is ("a character device",
+// "a FIFO", "a folder", "a symbolic link", "a socket", "a block device")
+std::string describeNonRegularFile(const std::filesystem::path& path);
+
+// throws OutputError "<option>: '<path>' is a character device; give a new file name or a
+// regular file" unless describeNonRegularFile(path) is ""
+void checkOutputPath(const std::filesystem::path& path, const std::string& option);
+
+// The files one run reads and writes, checked before the run: every output a regular file or a
+// new name, and no output (or its sidecar) the same file as another file of the run (an input
+// may be read twice: `compare A.csv A.csv`).
+class RunFiles {
+ public:
+  RunFiles& addInput(const std::filesystem::path& path, const std::string& option);
+  // an output; with_sidecar: its "<file>.params.toml" is one of the run's files too
+  RunFiles& addOutput(const std::filesystem::path& path, const std::string& option,
+                      bool with_sidecar = true);
+  // throws OutputError naming the first two files that are one, or the first bad output
+  void check() const;
+
+ private:
+  struct Entry {
+    std::filesystem::path path;
+    std::string role;  // e.g. "--out", "the sidecar of --out", "--params"
+    bool output;
+  };
+  std::vector<Entry> files_;
 };
 
 // Makes sure `dir` exists (creating it) and that a file can be created in it; throws
 // OutputError naming the folder. Call before a long run so that it fails early.
 void ensureWritableDir(const std::filesystem::path& dir);
 
-// "<dir>/<stem>.params.toml" for "<dir>/<stem>.<ext>"
+// "<dir>/<file>.params.toml" for "<dir>/<file>" (walk.csv -> walk.csv.params.toml)
 std::filesystem::path sidecarPath(const std::filesystem::path& data_file);
 
-// Provenance of an output: the version and the command that made it.
+// Provenance of an output: the version, the command that made it and the command that makes
+// it again from its sidecar alone.
 struct Provenance {
   std::string command;  // e.g. "cpgwalk cpg --duration 10 --out x.csv"
+  // the command's words without --params and --set, every option with its value (given or
+  // default), the program (and subcommand) first; empty: no rerun line (the file's parameters
+  // are not the run's: e.g. one walk variant's trace)
+  std::vector<std::string> rerun;
+  size_t rerun_command_words = 1;  // words of `rerun` that name the program (and subcommand)
+  // the sidecar's header: "written by", "command:", "output:" and "rerun:" lines
   std::string header(const std::filesystem::path& output) const;
+  // the rerun line for `output`: `rerun` with "--params <sidecar>" after the command words
+  std::string calcRerunLine(const std::filesystem::path& output) const;
 };
 
-// Writes the resolved parameters next to `data_file` (atomically).
+// The first difference between the sidecar of a part made by another run (a shard) and the
+// run that merges it: the version, the resolved parameters, then the options of the rerun line
+// other than `ignored` (e.g. --shard, --merge, --jobs, --data-dir); "" when they agree.
+std::string findSidecarDifference(const std::filesystem::path& part, const Params& p,
+                                  const Provenance& prov, const std::vector<std::string>& ignored);
+
+// Splits a line made by joinWords back into its words.
+std::vector<std::string> splitWords(const std::string& line);
+
+// Writes the resolved parameters next to `data_file` (atomically). Prefer writeWithSidecar,
+// which renames the data file and its sidecar into place together.
 void writeSidecar(const std::filesystem::path& data_file, const Params& p, const Provenance& prov);
+
+// writes `text` as `path` and its sidecar as one pair (commitTogether); throws OutputError
+void writeWithSidecar(const std::filesystem::path& path, const std::string& text, const Params& p,
+                      const Provenance& prov);
 
 // writes a whole text file atomically; throws OutputError
 void writeTextFile(const std::filesystem::path& path, const std::string& text);
-// reads a whole text file; throws OutputError naming it
+// reads a whole text file (io/input.hpp's readInputText, capped at kMaxInputBytes); throws
+// OutputError naming it
 std::string readTextFile(const std::filesystem::path& path);
 
-// Rejoins argv as a command line for the provenance (arguments with spaces are quoted).
+// Rejoins argv as a command line for the provenance (words a shell would split or expand are
+// single-quoted, so that the line can be pasted into a shell).
 std::string joinCommand(int argc, char** argv);
+std::string joinWords(const std::vector<std::string>& words);
 
 // Formats a number for data files: shortest text that reads back as the same double.
 std::string formatNumber(double x);

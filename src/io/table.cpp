@@ -5,16 +5,17 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/input.hpp"
 #include "io/output.hpp"
 
 namespace cpgwalk {
 
 DataTable DataTable::read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw OutputError(fmt::format("{}: cannot open data file", path.string()));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path.string());
+  try {
+    return parse(readInputText(path, "data file"), path.string());
+  } catch (const InputError& e) {
+    throw OutputError(e.what());
+  }
 }
 
 DataTable DataTable::parse(const std::string& text, const std::string& name) {

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "cpgwalk/paper_toml.hpp"
+#include "io/input.hpp"
 #include "params/toml_text.hpp"
 
 namespace cpgwalk {
@@ -267,6 +268,9 @@ void validateRelations(const Params& p) {
   if (!multiple(s.ts, s.cpg_dt))
     throw ParamError(fmt::format(
         "sim.cpg_dt = {}: must divide sim.ts = {} s into a whole number of steps", s.cpg_dt, s.ts));
+  if (s.duration < s.ts)
+    throw ParamError(fmt::format("sim.duration = {}: must be at least one sample sim.ts = {} s",
+                                 s.duration, s.ts));
   if (!multiple(s.log_every, s.ts))
     throw ParamError(fmt::format("sim.log_every = {}: must be a whole multiple of sim.ts = {} s",
                                  s.log_every, s.ts));
@@ -358,16 +362,38 @@ Params defaultParams() {
 }
 
 Params loadParams(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParamError(fmt::format("{}: cannot open parameter file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  try {
+    text = readInputText(path, "parameter file", kMaxParamFileBytes);
+  } catch (const InputError& e) {
+    throw ParamError(e.what());
+  }
   const Params base = defaultParams();
-  return parseParamText(text.str(), path, &base);
+  return parseParamText(text, path, &base);
 }
+
+namespace {
+
+// the text with every control character as \xNN (for a one-line message)
+std::string escapeControl(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    else
+      out += c;
+  return out;
+}
+
+}  // namespace
 
 void applyOverrides(Params& p, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) {
+    for (size_t i = 0; i < o.size(); ++i)
+      if (static_cast<unsigned char>(o[i]) < 0x20 || o[i] == 0x7f)
+        throw ParamError(fmt::format(
+            "--set {}: control character 0x{:02x} after '{}'; one key=value per --set",
+            escapeControl(o), static_cast<unsigned char>(o[i]), escapeControl(o.substr(0, i))));
     const auto eq = o.find('=');
     if (eq == std::string::npos)
       throw ParamError(fmt::format("--set {}: expected section.key=value", o));

@@ -10,6 +10,7 @@
 // validation and the resolved-parameter sidecar files all walk it.
 
 #include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -362,7 +363,7 @@ void visitParams(P& p, F&& f) {
   f("sim.cpg_dt", positive(0.1), s.cpg_dt);
   f("sim.integrator", oneOf("symplectic-euler", "rk4", "rkmerson"), s.integrator);
   f("sim.substeps", range(1, 1000), s.substeps);
-  f("sim.accuracy", positive(0.1), s.accuracy);
+  f("sim.accuracy", range(1e-12, 0.1), s.accuracy);  // below 1e-12: round-off, no progress
   f("sim.duration", positive(3600.0), s.duration);
   f("sim.log_every", positive(10.0), s.log_every);
   f("sim.gravity", positive(100.0), s.gravity);
@@ -423,6 +424,8 @@ Params defaultParams();
 Params parseParamText(const std::string& text, const std::string& source, const Params* base);
 
 // load a parameter file on top of the defaults; throws ParamError
+// the largest parameter file read (paper.toml is about 20 kB)
+constexpr std::uintmax_t kMaxParamFileBytes = std::uintmax_t(16) << 20;  // [byte] 16 MiB
 Params loadParams(const std::string& path);
 
 // apply `section.key=value` overrides in order, each value parsed as the TOML value it would

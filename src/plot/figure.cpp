@@ -9,6 +9,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/output.hpp"
+#include "io/temp_file.hpp"
+
 namespace cpgwalk {
 
 namespace fs = std::filesystem;
@@ -42,11 +45,14 @@ namespace {
 
 // runs one gnuplot process writing `target`; throws PlotError with gnuplot's errors
 void renderOne(const fs::path& target, const std::string& terminal, const Figure& f) {
+  checkOutputPath(target, "figure");
   fs::path tmp = target, log = target;
   tmp += fmt::format(".tmp.{}", ::getpid());
   log += fmt::format(".log.{}", ::getpid());
   fs::path status = target;
   status += fmt::format(".status.{}", ::getpid());
+  // removed on every way out, a signal included (io/temp_file.hpp)
+  TempPath tmp_guard(tmp), log_guard(log), status_guard(status);
   {
     // the shell records gnuplot's exit status: gnuplot-iostream does not report it
     Gnuplot gp("gnuplot 2>" + gpQuote(log) + "; echo $? >" + gpQuote(status));
@@ -74,6 +80,7 @@ void renderOne(const fs::path& target, const std::string& terminal, const Figure
   if (ec)
     throw PlotError(
         fmt::format("{}: cannot rename into place ({})", target.string(), ec.message()));
+  tmp_guard.release();
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "io/output.hpp"
+#include "io/temp_file.hpp"
 #include "plot/figure.hpp"
 #include "tools/run_log.hpp"
 
@@ -53,8 +54,10 @@ std::vector<double> renderWalkAnimation(const DataTable& log, const fs::path& fi
                                         const AnimationOptions& o) {
   const auto& t = log.col(logcol::kTime);
   std::vector<double> times;
-  std::vector<fs::path> files;
-  std::string frames;
+  // every frame's stick figures in one data file (8 index blocks a frame), removed on every way
+  // out (a signal included: io/temp_file.hpp)
+  const TempPath dat(work_dir / fmt::format("{}-frames.dat.{}", stem, ::getpid()));
+  std::string frames, data;
   const double t_max = std::min(o.t_max, t.back());
   for (double tf = 0; tf <= t_max + 1e-9; tf += o.frame_dt) {
     const size_t k = std::min<size_t>(std::lower_bound(t.begin(), t.end(), tf - 1e-9) - t.begin(),
@@ -62,10 +65,9 @@ std::vector<double> renderWalkAnimation(const DataTable& log, const fs::path& fi
     // the world frame: the view follows the trunk, the robot is drawn where it is
     const double x0 = log.col(logcol::kTrunkX)[k];
     const double y0 = log.col(logcol::point("trunk_bottom", 'y'))[k];
-    const fs::path dat =
-        work_dir / fmt::format("{}-{:03d}.dat.{}", stem, int(times.size()), ::getpid());
-    writeTextFile(dat, calcStickFigure(log, k, true) + "\n\n" + calcStickFigure(log, k, false));
-    files.push_back(dat);
+    const int first = 8 * int(times.size());
+    data += (data.empty() ? "" : "\n\n") + calcStickFigure(log, k, true) + "\n\n" +
+            calcStickFigure(log, k, false);
     times.push_back(t[k]);
     frames += fmt::format(
         "set multiplot layout 1,2 title 't = {0:.2f} s, trunk at x = {1:.3f} m'\n"
@@ -73,26 +75,18 @@ std::vector<double> renderWalkAnimation(const DataTable& log, const fs::path& fi
         "set xrange [{2:.4f}:{3:.4f}]\nset key top left font ',7'\nplot {4}\n"
         "set title 'front (y-z)'\nset xlabel 'y [m] (world)'\nunset ylabel\nunset key\n"
         "set xrange [{5:.4f}:{6:.4f}]\nplot {7}\nunset multiplot\n",
-        t[k], x0, x0 - 0.2, x0 + 0.2, getStickFigurePlot(gpQuote(dat)), y0 - 0.2, y0 + 0.2,
-        getStickFigurePlot(gpQuote(dat), 4, false));  // the front view's sets follow the side's
+        t[k], x0, x0 - 0.2, x0 + 0.2, getStickFigurePlot(gpQuote(dat.path()), first), y0 - 0.2,
+        y0 + 0.2,
+        getStickFigurePlot(gpQuote(dat.path()), first + 4,
+                           false));  // the front's follow the side's
   }
-  auto cleanup = [&] {
-    std::error_code ec;
-    for (const auto& f : files) fs::remove(f, ec);
-  };
-  try {
-    renderAnimation(
-        fig_dir,
-        {stem,
-         "set size ratio -1\nset yrange [-0.03:0.3]\nset ytics 0.1\n" + getGroundCommands() +
-             frames,
-         6.4, 3.2},
-        o.delay_cs);
-  } catch (...) {
-    cleanup();
-    throw;
-  }
-  cleanup();
+  writeTextFile(dat.path(), data);
+  renderAnimation(
+      fig_dir,
+      {stem,
+       "set size ratio -1\nset yrange [-0.03:0.3]\nset ytics 0.1\n" + getGroundCommands() + frames,
+       6.4, 3.2},
+      o.delay_cs);
   return times;
 }
 

@@ -1313,7 +1313,7 @@ ClaimContext makeClaimContext(const Params& p, const DataTable& walk, const Walk
                               const std::vector<WalkOutcome>& variants,
                               std::vector<std::map<std::string, double>> cpg_readings,
                               SampleGait sample) {
-  ClaimContext c{p, &walk, main, {}, {}, {}, {}, std::move(cpg_readings), std::move(sample)};
+  ClaimContext c{p, &walk, main, {}, {}, {}, {}, std::move(cpg_readings), std::move(sample), {}, {}};
   for (const auto& v : variants) c.variants[v.name] = v;
   const auto alone = simulateCpg(p.cpg, 20.0, p.sim.cpg_dt, 0.005);
   c.cpg_alone.zero_periods = zeroCrossingPeriods(alone.t, alone.thetaHat(kLeftHip));

@@ -1,5 +1,7 @@
 #include "sim/integrator.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <stdexcept>
 
@@ -22,6 +24,7 @@ void RobotIntegrator::initialize(const SimTK::State& s) {
   merson_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(model_.system());
   merson_->setAccuracy(sim_.accuracy);
   merson_->setAllowInterpolation(false);
+  merson_->setInternalStepLimit(kMaxInternalSteps);
   merson_->initialize(s);
 }
 
@@ -31,7 +34,12 @@ void RobotIntegrator::advance(SimTK::State& s, double t_next) {
     // the held torques and anchors set in s: into the integrator's own State
     model_.forces().copyRunState(s, merson_->updAdvancedState());
     merson_->reinitialize(Stage::Dynamics, false);
-    while (merson_->getTime() < t_next - 1e-12) merson_->stepTo(t_next, t_next);
+    while (merson_->getTime() < t_next - 1e-12)
+      if (merson_->stepTo(t_next, t_next) == SimTK::Integrator::ReachedStepLimit)
+        throw std::runtime_error(fmt::format(
+            "rkmerson took {} steps within one sample at t = {:.4f} s without reaching its end: "
+            "sim.accuracy = {} cannot be met (raise it)",
+            kMaxInternalSteps, merson_->getTime(), sim_.accuracy));
     s = merson_->getState();
     sys.realize(s, Stage::Velocity);
     return;

@@ -26,6 +26,10 @@ struct StageSeconds {
 
 class RobotIntegrator {
  public:
+  // rkmerson's internal steps within one sample before the run ends with an error (at the
+  // default accuracy it takes 1-3; an accuracy that cannot be met would never finish)
+  static constexpr int kMaxInternalSteps = 100000;
+
   RobotIntegrator(const RobotModel& model, const SimParams& sim);
   ~RobotIntegrator();
 

@@ -33,7 +33,8 @@ std::string formatGaitComparison(const RunLog& a, const GaitSummary& ga, const R
       {"speed (second half) [m/s]", ga.speed_mps, gb.speed_mps},
       {"stride period [s]", ga.stride_period_s, gb.stride_period_s},
       {"steps", double(ga.steps), double(gb.steps)},
-      {"entrainment step", double(ga.entrainment_step), double(gb.entrainment_step)},
+      {"entrainment step", ga.entrainment_step >= 0 ? double(ga.entrainment_step) : NAN,
+       gb.entrainment_step >= 0 ? double(gb.entrainment_step) : NAN},
       {"flight fraction", ga.flight_fraction, gb.flight_fraction},
       {"double support fraction", ga.double_support_fraction, gb.double_support_fraction},
       {"swing fraction left", ga.swing_fraction[0], gb.swing_fraction[0]},
@@ -48,12 +49,17 @@ std::string formatGaitComparison(const RunLog& a, const GaitSummary& ga, const R
   std::string out =
       fmt::format("A = {}\nB = {}\n{:<28} {:>12} {:>12} {:>12} {:>9}\n", a.path().string(),
                   b.path().string(), "quantity", "A", "B", "B - A", "B/A - 1");
+  // a missing value (no entrainment, no stride period: NaN or a negative count) is "-"
+  auto num = [](double v, const char* f) {
+    return std::isfinite(v) ? fmt::format(f, v) : std::string("-");
+  };
   for (const auto& r : rows) {
-    const std::string rel = std::fabs(r.va) > 1e-12 && std::isfinite(r.vb)
+    const bool both = std::isfinite(r.va) && std::isfinite(r.vb);
+    const std::string rel = both && std::fabs(r.va) > 1e-12
                                 ? fmt::format("{:+.1f} %", 100 * (r.vb / r.va - 1))
                                 : std::string("-");
-    out += fmt::format("{:<28} {:>12.4f} {:>12.4f} {:>+12.4f} {:>9}\n", r.name, r.va, r.vb,
-                       r.vb - r.va, rel);
+    out += fmt::format("{:<28} {:>12} {:>12} {:>12} {:>9}\n", r.name, num(r.va, "{:.4f}"),
+                       num(r.vb, "{:.4f}"), both ? fmt::format("{:+.4f}", r.vb - r.va) : "-", rel);
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "io/output.hpp"
 
@@ -15,6 +16,14 @@ RunLog RunLog::read(const std::filesystem::path& path) {
   if (!r.table_.has(logcol::kTime))
     throw OutputError(fmt::format("{}: not a cpgwalk log (no column 't')", path.string()));
   if (r.table_.rows() == 0) throw OutputError(fmt::format("{}: no rows", path.string()));
+  // every measure (periods, rows at a time) needs a time that is finite and increases
+  const auto& t = r.table_.col(logcol::kTime);
+  for (size_t k = 0; k < t.size(); ++k)
+    if (!std::isfinite(t[k]) || (k > 0 && !(t[k] > t[k - 1])))
+      throw OutputError(fmt::format(
+          "{}: line {}: t = {} {}; a log's time must increase from row to row", path.string(),
+          k + 2, t[k],
+          std::isfinite(t[k]) ? fmt::format("is not after {}", t[k - 1]) : "is not finite"));
   return r;
 }
 

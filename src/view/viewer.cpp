@@ -131,7 +131,7 @@ speed <select id="speed"><option>0.1</option><option>0.25</option><option>0.5</o
 
   // the ground: a plane and a 10 cm grid over the walked distance
   var xs = RUN.pts['trunk_bottom'], xmin = 0, xmax = 0;
-  for (var k = 0; k < N; ++k) { xmin = Math.min(xmin, xs[3 * k]); xmax = Math.max(xmax, xs[3 * k]); }
+  for (var k = 0; k < N; ++k) if (xs[3 * k] !== null) { xmin = Math.min(xmin, xs[3 * k]); xmax = Math.max(xmax, xs[3 * k]); }
   var size = Math.ceil(Math.max(2, xmax - xmin + 1.5));
   var grid = new THREE.GridHelper(size, size * 10, 0x888888, 0xc8c8c8);
   grid.position.set(0.5 * (xmin + xmax), 0, 0);
@@ -205,7 +205,13 @@ speed <select id="speed"><option>0.1</option><option>0.25</option><option>0.5</o
     p.series.forEach(function (s, i) {
       var a = RUN[s[0]];
       g.strokeStyle = s[1]; g.lineWidth = 1; g.beginPath();
-      for (var k = 0; k < N; ++k) { var X = p.x(RUN.t[k]), Y = p.y(a[k]); if (k) g.lineTo(X, Y); else g.moveTo(X, Y); }
+      // a value that is not finite (null) leaves a gap
+      for (var k = 0, pen = false; k < N; ++k) {
+        if (a[k] === null) { pen = false; continue; }
+        var X = p.x(RUN.t[k]), Y = p.y(a[k]);
+        if (pen) g.lineTo(X, Y); else g.moveTo(X, Y);
+        pen = true;
+      }
       g.stroke();
       g.fillStyle = s[1]; g.fillText(s[2], L + W - 30 * (p.series.length - i), 12);
     });
@@ -238,8 +244,26 @@ speed <select id="speed"><option>0.1</option><option>0.25</option><option>0.5</o
   }
   window.addEventListener('resize', function () { resize(); draw(); });
 
+  // a frame with a point that is not finite (null in RUN) is a gap: the robot is hidden
+  var names = Object.keys(RUN.pts);
+  function isFiniteFrame(k) {
+    return names.every(function (n) { var a = RUN.pts[n]; return a[3 * k] !== null && a[3 * k + 1] !== null && a[3 * k + 2] !== null; });
+  }
+  var meshes = [];
+  chains.forEach(function (c) { meshes.push(c.m); });
+  joints.forEach(function (j) { meshes.push(j.m); });
+
   function draw() {
     var k = frameAt(state.t);
+    if (!isFiniteFrame(k)) {
+      meshes.concat(arrows).forEach(function (m) { m.visible = false; });
+      contacts.forEach(function (c) { c.heel.visible = c.toe.visible = false; });
+      renderer.render(scene, camera);
+      slider.value = String(k);
+      document.getElementById('time').textContent = 't = ' + RUN.t[k].toFixed(3) + ' s: no finite state (a gap in the log)';
+      return;
+    }
+    meshes.forEach(function (m) { m.visible = true; });
     chains.forEach(function (c) { place(c.m, P(c.a, k), P(c.b, k)); });
     joints.forEach(function (j) { j.m.position.copy(P(j.n, k)); });
     contacts.forEach(function (c, i) {
@@ -284,7 +308,7 @@ speed <select id="speed"><option>0.1</option><option>0.25</option><option>0.5</o
     requestAnimationFrame(loop);
   }
 
-  var x0 = P('trunk_bottom', frameAt(state.t)).x;
+  var x0 = isFiniteFrame(frameAt(state.t)) ? P('trunk_bottom', frameAt(state.t)).x : 0;
   camera.position.set(x0 + 0.35, 0.32, 0.75);
   controls.target.set(x0, 0.13, 0);
   resize();
@@ -337,8 +361,9 @@ std::string makeViewerHtml(const RunLog& log, const ViewerOptions& o) {
                &z = log.col(logcol::point(pts[i], 'z'));
     run += (i ? ",\"" : "\"") + pts[i] + "\":[";
     for (size_t r = 0; r < rows.size(); ++r)
-      run +=
-          fmt::format("{}{:.4f},{:.4f},{:.4f}", r ? "," : "", x[rows[r]], y[rows[r]], z[rows[r]]);
+      for (const auto* c : {&x, &y, &z})  // JSON has no NaN: a value that is not finite is null
+        run += (r || c != &x ? "," : "") +
+               (std::isfinite((*c)[rows[r]]) ? fmt::format("{:.4f}", (*c)[rows[r]]) : "null");
     run += "]";
   }
   const double deg = 180 / M_PI;
