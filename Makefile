@@ -119,7 +119,8 @@ figure-files: $(FIGURES)
 # the main walk: simulated once, read by figures 5-13 and the animation
 $(WALK): $(BUILD)/cpgwalk $(PARAMS)
 	@echo "==> the main walk (60 s from standing; figures 5-13 read it)"
-	$(BUILD)/cpgwalk walk --params $(PARAMS) --duration 60 --out $(WALK) --summary data/walk-summary.json
+	$(BUILD)/cpgwalk walk --params $(PARAMS) --duration 60 --out $(WALK) --summary data/walk-summary.json \
+	  --samples data/walk-samples.csv
 
 # one rule per paper figure: $(1) number, $(2) name, $(3) extra input
 define paper_figure
@@ -174,6 +175,7 @@ data/limit-sweep.csv: $(EXP)/limit_sweep $(PARAMS)
 paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figures/cpg-time-constants.png $(LADDER_CLAIMS) $(CLAIM_MAPS) data/limit-sweep.csv
 	@echo "==> the claims: paper/claims.md, paper/report.md, README's verdict table"
 	@$(EXP)/claims --params $(PARAMS) --walk $(WALK) --walk-summary data/walk-summary.json \
+	  --walk-samples data/walk-samples.csv \
 	  --variants data/walk-variants.json --cpg-summary data/cpg-time-constants-summary.csv \
 	  --ladder data/claims-ladder.csv --population data/claims-population.csv --maps data/analysis \
 	  --limit-sweep data/limit-sweep.csv \

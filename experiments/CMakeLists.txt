@@ -88,7 +88,7 @@ endforeach()
 set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/claims)
 add_test(NAME experiment.claims.walk
          COMMAND cpgwalk walk --duration 12 --quiet --out ${tmp}/data/walk.csv
-                 --summary ${tmp}/data/walk-summary.json)
+                 --summary ${tmp}/data/walk-summary.json --samples ${tmp}/data/walk-samples.csv)
 add_test(NAME experiment.claims.variants
          COMMAND walk_variants --quick --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
 add_test(NAME experiment.claims.cpg
@@ -98,6 +98,7 @@ set_tests_properties(experiment.claims.walk experiment.claims.variants experimen
 add_test(NAME experiment.claims
          COMMAND claims --quick --walk ${tmp}/data/walk.csv
                  --walk-summary ${tmp}/data/walk-summary.json
+                 --walk-samples ${tmp}/data/walk-samples.csv
                  --variants ${tmp}/data/walk-variants.json
                  --cpg-summary ${tmp}/data/cpg-time-constants-summary.csv
                  --report-dir ${tmp}/paper --data-dir ${tmp}/data --fig-dir ${tmp}/figures)

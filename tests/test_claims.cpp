@@ -705,3 +705,36 @@ TEST_CASE("every robustness friction other than the file's has its walk variant"
     CHECK(v->sets.size() == 1);
   }
 }
+
+TEST_CASE("with the gait record the claims' gait is the walk summary's, and names its measure") {
+  const Params p = defaultParams();
+  Walker w(p);
+  WalkOptions o(p);
+  o.duration = 6.0;
+  WalkResult r = w.run(o);
+  const DataTable log = DataTable::parse(r.log.str(), "walk");
+  const WalkOutcome main = outcome("main", outcomeName(r.outcome), r.t_end, true);
+  std::vector<WalkOutcome> variants;
+  for (const auto& [name, v] : baseContext(baseLog()).variants) variants.push_back(v);
+  SampleGait sample;
+  sample.present = true;
+  sample.no_up_crossings = r.no_up_crossings;
+  sample.samples = r.samples;
+  const ClaimContext every =
+      makeClaimContext(p, log, main, variants, baseContext(baseLog()).cpg_readings, sample);
+  const ClaimContext rows =
+      makeClaimContext(p, log, main, variants, baseContext(baseLog()).cpg_readings);
+  CHECK(every.gait.speed_mps == r.gait.speed_mps);
+  CHECK(every.gait.footfall.slide_p90 == r.gait.footfall.slide_p90);
+  CHECK(every.sample.gait.footfall.max_contacts == r.gait.footfall.max_contacts);
+  CHECK(rows.gait.footfall.slide_p90 != r.gait.footfall.slide_p90);  // the log's rows differ
+  const auto c1 = [](const ClaimContext& c) { return evaluateClaims(c).front().measured; };
+  CHECK_THAT(c1(every), Catch::Contains("gait measured on every 0.5 ms sample"));
+  CHECK_THAT(c1(rows), Catch::Contains("gait measured on the log's rows"));
+  // the robustness re-analysis measures the samples again with its thresholds
+  Params other = p;
+  other.analysis.contact_force = 60.0;  // a foot counts as loaded only above 60 N
+  const ClaimContext again = calcReanalysedContext(every, other);
+  CHECK(again.gait.swing_fraction[0] != every.gait.swing_fraction[0]);
+  CHECK(again.sample.gait.swing_fraction[0] == again.gait.swing_fraction[0]);
+}

@@ -132,6 +132,31 @@ TEST_CASE("the walk log reads back as the samples it was written from (one schem
   CHECK(g.distance_m == r.gait.distance_m);
 }
 
+TEST_CASE("the gait record reads back as every sample, and gives the summary's gait exactly") {
+  const Params p = defaultParams();
+  const WalkResult r = walk(p, 6.0);
+  const std::vector<GaitSample> back = readGaitSampleTable(
+      DataTable::parse(calcGaitSampleTable(r.samples).str(), "the gait record"));
+  REQUIRE(back.size() == r.samples.size());
+  for (size_t k = 0; k < back.size(); ++k) {
+    const GaitSample &a = back[k], &b = r.samples[k];
+    REQUIRE((a.t == b.t && a.x == b.x && a.y == b.y && a.z == b.z && a.pitch == b.pitch &&
+             a.roll == b.roll && a.fn == b.fn && a.power == b.power && a.slip == b.slip &&
+             a.sole_z == b.sole_z && a.foot_x == b.foot_x && a.foot_y == b.foot_y &&
+             a.slide == b.slide));
+  }
+  // the gait from it is the walk's own (the summary's), to the bit; the log's 5 ms rows are not
+  const GaitSummary g = calcGaitSummary(back, calcGaitOptions(p));
+  const GaitSummary from_log =
+      calcGaitSummary(calcGaitSamplesFromLog(DataTable::parse(r.log.str(), "log")),
+                      calcGaitOptions(p));
+  CHECK(g.speed_mps == r.gait.speed_mps);
+  CHECK(g.footfall.slide_p90 == r.gait.footfall.slide_p90);
+  CHECK(g.footfall.max_contacts == r.gait.footfall.max_contacts);
+  CHECK(g.slip_distance_m == r.gait.slip_distance_m);
+  CHECK(from_log.footfall.slide_p90 != r.gait.footfall.slide_p90);
+}
+
 TEST_CASE("the footfall measures from a log with 1 row in 10 equal those from every sample") {
   Params p = defaultParams();
   const WalkResult r = walk(p, 12.0, 10 * p.sim.ts);

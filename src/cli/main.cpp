@@ -90,13 +90,16 @@ int main(int argc, char** argv) {
 
   auto* walk = app.add_subcommand("walk", "walk the robot from standing (Sec. IV)");
   double walk_duration = -1.0, walk_log_every = -1.0;
-  std::string walk_out, walk_summary;
+  std::string walk_out, walk_summary, walk_samples;
   bool walk_quiet = false;
   addParamOptions(*walk, popts);
   walk->add_option("--duration", walk_duration, "simulated time [s] (default: sim.duration)")
       ->check(kFinite & CLI::Range(1e-3, 3600.0));
   walk->add_option("--out", walk_out, "log CSV (FILE.params.toml is written beside it)");
   walk->add_option("--summary", walk_summary, "summary JSON (with its own FILE.params.toml)");
+  walk->add_option("--samples", walk_samples,
+                   "the gait record: every sample's gait quantities as CSV (what the summary and "
+                   "the claims measure the gait on)");
   walk->add_option("--log-every", walk_log_every,
                    "time between log rows [s] (a multiple of sim.ts; default: sim.log_every)")
       ->check(kFinite & CLI::Range(1e-4, 10.0));
@@ -120,7 +123,10 @@ int main(int argc, char** argv) {
     RunFiles files;
     files.addInput(popts.params_file, "--params");
     if (*cpg) files.addOutput(out, "--out");
-    if (*walk) files.addOutput(walk_out, "--out").addOutput(walk_summary, "--summary");
+    if (*walk)
+      files.addOutput(walk_out, "--out")
+          .addOutput(walk_summary, "--summary")
+          .addOutput(walk_samples, "--samples");
     if (*params) files.addOutput(params_out, "--out", false);
     files.check();
     if (*cpg) {
@@ -155,7 +161,7 @@ int main(int argc, char** argv) {
     } else if (coursework.parsed()) {
       return coursework.run(p, prov);
     } else if (*walk) {
-      for (const auto& f : {walk_out, walk_summary})
+      for (const auto& f : {walk_out, walk_summary, walk_samples})
         if (!f.empty()) ensureWritableDir(fs::path(f).parent_path());
       const double duration = p.sim.duration;
       Walker walker(p);
@@ -168,6 +174,7 @@ int main(int argc, char** argv) {
       const WalkResult r = walker.run(opts);
       if (!walk_out.empty()) r.log.write(walk_out, p, prov);
       if (!walk_summary.empty()) writeWithSidecar(walk_summary, r.summaryJson(), p, prov);
+      if (!walk_samples.empty()) calcGaitSampleTable(r.samples).write(walk_samples, p, prov);
       fmt::print(
           "walk: {} at t = {:.3f} s{}: distance {:.3f} m, speed {:.3f} m/s, {} steps, "
           "stride {:.3f} s, flight {:.1f} %, {:.1f}x real time\n",

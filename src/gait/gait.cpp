@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gait/stats.hpp"
 #include "io/table.hpp"
 #include "io/walk_log.hpp"
-#include "gait/stats.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {
@@ -40,6 +40,53 @@ std::vector<GaitSample> calcGaitSamplesFromLog(const DataTable& log) {
                    {(*ankle_x[kLeft])[k], (*ankle_x[kRight])[k]},
                    {(*ankle_y[kLeft])[k], (*ankle_y[kRight])[k]},
                    {log.col(wl::slide(kLeft))[k], log.col(wl::slide(kRight))[k]}});
+  }
+  return out;
+}
+
+const std::vector<std::string>& getGaitSampleColumns() {
+  namespace wl = walklog;
+  static const std::vector<std::string> cols = {wl::time(),
+                                                wl::trunk(wl::kX),
+                                                wl::trunk(wl::kY),
+                                                wl::trunk(wl::kZ),
+                                                wl::trunk(wl::kPitch),
+                                                wl::trunk(wl::kRoll),
+                                                wl::fn(kLeft),
+                                                wl::fn(kRight),
+                                                "power_w",
+                                                wl::slip(kLeft),
+                                                wl::slip(kRight),
+                                                wl::soleHeight(kLeft),
+                                                wl::soleHeight(kRight),
+                                                wl::point("l_ankle", 0),
+                                                wl::point("r_ankle", 0),
+                                                wl::point("l_ankle", 1),
+                                                wl::point("r_ankle", 1),
+                                                wl::slide(kLeft),
+                                                wl::slide(kRight)};
+  return cols;
+}
+
+CsvTable calcGaitSampleTable(const std::vector<GaitSample>& samples) {
+  CsvTable t(getGaitSampleColumns());
+  t.reserveRows(samples.size());
+  for (const GaitSample& s : samples)
+    t.addRow({s.t, s.x, s.y, s.z, s.pitch, s.roll, s.fn[0], s.fn[1], s.power, s.slip[0], s.slip[1],
+              s.sole_z[0], s.sole_z[1], s.foot_x[0], s.foot_x[1], s.foot_y[0], s.foot_y[1],
+              s.slide[0], s.slide[1]});
+  return t;
+}
+
+std::vector<GaitSample> readGaitSampleTable(const DataTable& table) {
+  std::vector<const std::vector<double>*> c;
+  for (const auto& name : getGaitSampleColumns()) c.push_back(&table.col(name));
+  std::vector<GaitSample> out(table.rows());
+  for (size_t k = 0; k < out.size(); ++k) {
+    auto v = [&](size_t i) { return (*c[i])[k]; };
+    out[k] = {v(0),           v(1),           v(2),          v(3),          v(4),
+              v(5),           {v(6), v(7)},   v(8),          {v(9), v(10)}, {v(11), v(12)},
+              {v(13), v(14)}, {v(15), v(16)}, {v(17), v(18)}};
   }
   return out;
 }

@@ -22,21 +22,23 @@
 //                       counts little, the stance foot sliding counts fully)
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "gait/footfall.hpp"
+#include "io/output.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {
 
 struct GaitSample {
-  double t;                      // [s]
-  double x, y, z;                // trunk centre [m]
-  double pitch, roll;            // trunk [rad]
-  std::array<double, 2> fn;      // normal force under left, right foot [N]
-  double power;                  // sum over joints of |tau * qdot| [W]
-  std::array<double, 2> slip{};  // force-weighted slip speed under each foot [m/s]
-  std::array<double, 2> sole_z{};  // height of each foot's lowest sole corner [m]
+  double t;                                  // [s]
+  double x, y, z;                            // trunk centre [m]
+  double pitch, roll;                        // trunk [rad]
+  std::array<double, 2> fn;                  // normal force under left, right foot [N]
+  double power;                              // sum over joints of |tau * qdot| [W]
+  std::array<double, 2> slip{};              // force-weighted slip speed under each foot [m/s]
+  std::array<double, 2> sole_z{};            // height of each foot's lowest sole corner [m]
   std::array<double, 2> foot_x{}, foot_y{};  // each ankle's position [m]
   std::array<double, 2> slide{};  // integral of slip since t = 0: the loaded sole's travel [m]
 };
@@ -54,8 +56,8 @@ struct GaitSummary {
   int entrainment_step = -1;
   double max_abs_roll_rad = 0, max_abs_pitch_rad = 0;
   double mechanical_work_j = 0, cost_of_transport = 0;
-  std::array<double, 2> swing_fraction{};  // fraction of samples each foot is unloaded
-  double slip_distance_m = 0;              // weight-weighted sliding of the feet [m]
+  std::array<double, 2> swing_fraction{};        // fraction of samples each foot is unloaded
+  double slip_distance_m = 0;                    // weight-weighted sliding of the feet [m]
   double half_distance_m = 0, half_drift_m = 0;  // second half: forward, |lateral| travel [m]
   std::vector<Touchdown> touchdowns;
   std::array<FootGait, 2> feet;  // stances and swings of each foot (footfall.hpp)
@@ -66,6 +68,16 @@ class DataTable;
 
 // the gait samples of a walk log written by `cpgwalk walk` (its rows, not every sample)
 std::vector<GaitSample> calcGaitSamplesFromLog(const DataTable& log);
+
+// The walk's gait record (`cpgwalk walk --samples`, data/walk-samples.csv): every GaitSample
+// of the walk (every 0.5 ms sample, not the log's 5 ms rows) as one row, its columns named as
+// the walk log names the same quantities (io/walk_log.hpp) plus "power_w", each number
+// written so that it reads back as the same double. The claims measure the gait on it: the
+// gait numbers of the claims and of the walk's summary are then one measure.
+const std::vector<std::string>& getGaitSampleColumns();
+CsvTable calcGaitSampleTable(const std::vector<GaitSample>& samples);
+// the samples of such a table; throws OutputError naming a missing column
+std::vector<GaitSample> readGaitSampleTable(const DataTable& table);
 
 // what the gait measures depend on, in SI units
 struct GaitOptions {

@@ -352,6 +352,14 @@ Claim checkNeeded(const ClaimContext& ctx, Claim c, const std::string& variant_n
   return c;
 }
 
+// what the gait numbers of a claim are measured on (calcReanalysedContext chooses)
+std::string calcGaitSourceText(const ClaimContext& ctx) {
+  return ctx.sample.samples.empty()
+             ? "gait measured on the log's rows"
+             : fmt::format("gait measured on every {} ms sample, as the walk's summary",
+                           1000 * ctx.params.sim.ts);
+}
+
 Claim checkC1(const ClaimContext& ctx) {
   Claim c = makeClaim("C1", ctx);
   const GaitSummary& g = ctx.gait;
@@ -371,7 +379,8 @@ Claim checkC1(const ClaimContext& ctx) {
     checks.push_back(k.text);
     if (!k.pass) failed.push_back(k.text);
   }
-  c.measured = calcOutcomeText(ctx.main) + "; " + joined(checks, ", ");
+  c.measured = calcOutcomeText(ctx.main) + "; " + joined(checks, ", ") + " (" +
+               calcGaitSourceText(ctx) + ")";
   c.verdict = v.walks()              ? Verdict::kReproduced
               : ctx.main.completed() ? Verdict::kPartly
                                      : Verdict::kNotReproduced;
@@ -403,11 +412,11 @@ Claim checkC1p(const ClaimContext& ctx) {
       calcRhythmPeriod(column(ctx, walklog::time()), column(ctx, walklog::thetaHat(kLeftHip)));
   c.measured = fmt::format(
       "{}; {} m at {} m/s, flight {}, drift {} of the distance, max roll {} deg, swing {} / {}; "
-      "the feet slide {} m (weight-weighted); stride period {} s, hip rhythm {} s",
+      "the feet slide {} m (weight-weighted); stride period {} s, hip rhythm {} s ({})",
       calcOutcomeText(ctx.main), num(g.distance_m, "{:.2f}"), num(g.speed_mps),
       pct(g.flight_fraction), pct(drift), num(g.max_abs_roll_rad * kDeg, "{:.1f}"),
       pct(g.swing_fraction[0]), pct(g.swing_fraction[1]), num(g.slip_distance_m, "{:.2f}"),
-      num(g.stride_period_s), num(hip_period));
+      num(g.stride_period_s), num(hip_period), calcGaitSourceText(ctx));
   c.numbers = {{"t_end_s", ctx.main.t_end},
                {"distance_m", g.distance_m},
                {"speed_mps", g.speed_mps},
@@ -1301,7 +1310,14 @@ ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis
   out.params.analysis = analysis.analysis;
   const Params& p = out.params;
   try {
-    out.gait = calcLogGait(*c.walk, p);
+    // one gait measure: every sample when the gait record is there (then the claims' numbers
+    // are the walk summary's), else the log's rows
+    if (!c.sample.samples.empty()) {
+      out.gait = calcGaitSummary(c.sample.samples, calcGaitOptions(p));
+      out.sample.gait = out.gait;
+    } else {
+      out.gait = calcLogGait(*c.walk, p);
+    }
   } catch (const OutputError& e) {
     throw ClaimError(std::string("claim check not computable: ") + e.what());
   }
@@ -1313,7 +1329,8 @@ ClaimContext makeClaimContext(const Params& p, const DataTable& walk, const Walk
                               const std::vector<WalkOutcome>& variants,
                               std::vector<std::map<std::string, double>> cpg_readings,
                               SampleGait sample) {
-  ClaimContext c{p, &walk, main, {}, {}, {}, {}, std::move(cpg_readings), std::move(sample), {}, {}};
+  ClaimContext c{p,  &walk, main, {}, {}, {}, {}, std::move(cpg_readings), std::move(sample),
+                 {}, {}};
   for (const auto& v : variants) c.variants[v.name] = v;
   const auto alone = simulateCpg(p.cpg, 20.0, p.sim.cpg_dt, 0.005);
   c.cpg_alone.zero_periods = zeroCrossingPeriods(alone.t, alone.thetaHat(kLeftHip));

@@ -32,6 +32,7 @@ Judgement judgeClaims(const Params& p, const JudgeOptions& o) {
   sample.present = true;
   sample.no_up_crossings = r.no_up_crossings;
   sample.gait = r.gait;
+  sample.samples = std::move(r.samples);  // the gait record: the claims measure on every sample
   r = WalkResult{};
 
   std::vector<Variant> variants;

@@ -47,8 +47,12 @@ WalkOutcome readWalkSummaryJson(const std::string& text, const std::string& name
 struct SampleGait {
   bool present = false;                 // the summary had them
   std::vector<double> no_up_crossings;  // [s] the left hip NO's upward zero crossings
-  // touchdowns, stride_period_s, entrainment_step, footfall.max_contacts and .stances only
+  // from the summary: touchdowns, stride_period_s, entrainment_step, footfall.max_contacts and
+  // .stances only; the whole gait summary when `samples` are there (calcReanalysedContext)
   GaitSummary gait;
+  // the walk's gait record (gait/gait.hpp): every sample, when given; the claims measure the
+  // gait on it (the summary's own measure), else on the log's rows
+  std::vector<GaitSample> samples;
 };
 // throws OutputError naming `name` on malformed text; present = false when a summary lacks them
 SampleGait readSampleGaitJson(const std::string& text, const std::string& name);
