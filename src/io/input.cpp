@@ -10,18 +10,15 @@
 
 namespace cpgwalk {
 
-namespace {
-
-const char* describeMode(mode_t m) {
-  if (S_ISDIR(m)) return "a folder";
-  if (S_ISCHR(m)) return "a character device";
-  if (S_ISBLK(m)) return "a block device";
-  if (S_ISFIFO(m)) return "a FIFO";
-  if (S_ISSOCK(m)) return "a socket";
+const char* describeFileMode(unsigned mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISLNK(mode)) return "a symbolic link";
   return "not a regular file";
 }
-
-}  // namespace
 
 std::string readInputText(const std::filesystem::path& path, const std::string& what,
                           std::uintmax_t max_bytes) {
@@ -31,7 +28,7 @@ std::string readInputText(const std::filesystem::path& path, const std::string& 
         fmt::format("{}: cannot open {} ({})", path.string(), what, std::strerror(errno)));
   if (!S_ISREG(st.st_mode))
     throw InputError(fmt::format("{}: is {}, not a {} (give a regular file)", path.string(),
-                                 describeMode(st.st_mode), what));
+                                 describeFileMode(st.st_mode), what));
   if (std::uintmax_t(st.st_size) > max_bytes)
     throw InputError(fmt::format("{}: is {} bytes; a {} is at most {} bytes", path.string(),
                                  st.st_size, what, max_bytes));

@@ -18,6 +18,10 @@ class InputError : public std::runtime_error {
 // about 0.5 GB
 constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t(2) << 30;  // [byte] 2 GiB
 
+// what a file of this st_mode is, for a message: "a folder", "a character device", "a FIFO",
+// "a block device", "a socket", "a symbolic link" (a regular file: "not a regular file")
+const char* describeFileMode(unsigned mode);
+
 // Reads `path` whole. Throws InputError "<path>: cannot open <what> (No such file or
 // directory)", "... is a folder, not a <what>", "... is <n> bytes; a <what> is at most <max>".
 std::string readInputText(const std::filesystem::path& path, const std::string& what,

@@ -36,16 +36,6 @@ std::string describeWriteFailure(const fs::path& path, int err) {
   return "input/output error";
 }
 
-const char* describeMode(mode_t m) {
-  if (S_ISDIR(m)) return "a folder";
-  if (S_ISCHR(m)) return "a character device";
-  if (S_ISBLK(m)) return "a block device";
-  if (S_ISFIFO(m)) return "a FIFO";
-  if (S_ISSOCK(m)) return "a socket";
-  if (S_ISLNK(m)) return "a symbolic link";
-  return "not a regular file";
-}
-
 // an exclusive lock of a folder (flock on the folder itself: no lock file is left behind)
 class FolderLock {
  public:
@@ -71,7 +61,7 @@ class FolderLock {
 std::string describeNonRegularFile(const fs::path& path) {
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) return "";  // a new name
-  return S_ISREG(st.st_mode) ? "" : describeMode(st.st_mode);
+  return S_ISREG(st.st_mode) ? "" : describeFileMode(st.st_mode);
 }
 
 void checkOutputPath(const fs::path& path, const std::string& option) {
