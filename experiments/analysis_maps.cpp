@@ -15,9 +15,12 @@
 //   friction     ground.mu from 0.3 to 3
 //   u0-kh        cpg.u0 x feedback.k_h                         colour: speed
 //   tau-beta     cpg.tau x cpg.beta (tau' held)                colour: speed
-//   kh-kk        feedback.k_h x feedback.k_k                   colour: the entrainment step (C2)
-// Every walk map reports the walk's outcome, speed, stride, entrainment step (C2's measure),
-// whether C2's "within about three steps" holds and the cost of transport (C12's measure).
+//   kh-kk        feedback.k_h x feedback.k_k                   colour: the stride's settling step
+//   (C2's third measure)
+// Every walk map reports the walk's outcome, speed, stride, the step from which the stride
+// period settles (C2's third measure), whether C2 holds on its own measure (the CPG entrained:
+// NO period and touchdown phase settled by step 4, on every sample) and the cost of transport
+// (C12's measure).
 //
 // Outputs (data dir, e.g. data/analysis; fig dir):
 //   <map>.csv + .csv.params.toml  one row per cell, in cell order (any --jobs: the same bytes)
@@ -77,16 +80,15 @@ std::vector<std::string> calcWalkRow(const Params& p, double duration) {
   const bool walks = r.verdict.walks();  // by the parameters' criteria
   const int code = !completed ? kFalls : walks ? kWalks : kCompletes;
   const char* word = code == kWalks ? "walks" : code == kCompletes ? "completes" : "falls";
-  return {word,
-          std::to_string(code),
-          num(r.t_end),
-          walks ? "1" : "0",
-          num(g.speed_mps),
-          num(g.footfall.stride_length),
-          num(g.stride_period_s),
-          g.entrainment_step > 0 ? std::to_string(g.entrainment_step) : "nan",
-          isStrideSettledAsPaper(g) ? "1" : "0",
-          num(calcClaimCostOfTransport(g))};
+  return {
+      word, std::to_string(code), num(r.t_end), walks ? "1" : "0", num(g.speed_mps),
+      num(g.footfall.stride_length), num(g.stride_period_s),
+      g.entrainment_step > 0 ? std::to_string(g.entrainment_step) : "nan",
+      // C2's own measure on every sample: the CPG locked to the body by step 4
+      isEntrainedAsPaper(calcEntrainment(r.no_up_crossings, g, r.t_end, calcEntrainmentOptions(p)))
+          ? "1"
+          : "0",
+      num(calcClaimCostOfTransport(g))};
 }
 
 // one axis of a walk map: a parameter key and its values (file units)
@@ -177,9 +179,11 @@ std::vector<WalkMap> makeWalkMaps(const Params& p, bool quick) {
        Axis{"feedback.k_k", "knee feedback gain k_k [1/rad]", gains(p.feedback.k_k),
             p.feedback.k_k},
        Colour::kEntrainment,
-       "The entrainment step (C2's measure: the first step after which every stride period "
-       "stays within analysis.stride_tolerance of the final one) over the hip and knee feedback "
-       "gains, as multiples 0-2 of the file's (0, 0: no feedback, C8)."},
+       "The stride period's settling step (C2's third measure: the first step after which every "
+       "stride period stays within analysis.stride_tolerance of the final one) over the hip and "
+       "knee feedback gains, as multiples 0-2 of the file's (0, 0: no feedback, C8); a cross "
+       "marks the cells where C2 holds on its own measure (the CPG entrained: its NO period and "
+       "the touchdowns' phase in its cycle settled by step 4)."},
   };
 }
 
@@ -254,7 +258,7 @@ unset multiplot
   }
   const bool entrain = m.colour == Colour::kEntrainment;
   const std::string measure = entrain ? "entrainment_step" : "speed_mps";
-  const std::string cb = entrain ? "entrainment step (C2; blank: never entrained)"
+  const std::string cb = entrain ? "stride settling step (C2's third measure; blank: never)"
                                  : "forward speed [m/s] (blank: does not complete)";
   const std::string script = fmt::format(
       R"gp(set multiplot layout 1,2 title {title}
@@ -271,7 +275,7 @@ set title {t1}
 plot {f} using "ia":"ib":(0.5):(0.5):(column("outcome_code")>0 ? column("{m}") : NaN) with boxxyerror fs solid 1.0 noborder lc palette notitle, \
      {f} using (column("outcome_code")==2 ? column("ia") : NaN):"ib" with points pt 6 ps 1.6 lc rgb '#000000' title 'walks (issue 8 criteria)', \
      {f} using (column("outcome_code")==0 ? column("ia") : NaN):"ib" with points pt 2 ps 1.6 lw 2 lc rgb '#d55e00' title 'falls', \
-     {f} using (column("entrained_as_c2")==1 ? column("ia") : NaN):"ib" with points pt 1 ps 1.2 lw 2 lc rgb '#cc79a7' title 'entrained as C2 asks (by step {c2})', \
+     {f} using (column("entrained_as_c2")==1 ? column("ia") : NaN):"ib" with points pt 1 ps 1.2 lw 2 lc rgb '#cc79a7' title 'C2 holds: the CPG entrained by step {c2}', \
      '+' using ({fa}):({fb}) every ::0::0 with points pt 4 ps 2.6 lw 2 lc rgb '#000000' title 'the parameter file'
 set cblabel 'cost of transport (C12) [-]'
 set title 'cost of transport (walks that complete)'
@@ -283,8 +287,8 @@ unset multiplot
       fmt::arg("yl", gpQuote(m.b->label)), fmt::arg("xt", indexTics(m.a.values)),
       fmt::arg("yt", indexTics(m.b->values)), fmt::arg("xmax", m.a.values.size() - 0.5),
       fmt::arg("ymax", m.b->values.size() - 0.5), fmt::arg("cb", gpQuote(cb)),
-      fmt::arg("t1", gpQuote(entrain ? "entrainment step" : "forward speed")), fmt::arg("f", file),
-      fmt::arg("m", measure), fmt::arg("c2", getEntrainedByStep()),
+      fmt::arg("t1", gpQuote(entrain ? "stride settling step" : "forward speed")),
+      fmt::arg("f", file), fmt::arg("m", measure), fmt::arg("c2", getEntrainedByStep()),
       fmt::arg("fa", calcFileIndex(m.a)), fmt::arg("fb", calcFileIndex(*m.b)));
   return {"analysis-" + m.name, script, 13.0, 5.6};
 }
@@ -349,13 +353,15 @@ std::string walkMapFragment(const WalkMap& m, const MapTable& t, const Params& p
     md += fmt::format(" It falls at {}.", fmt::join(fell, "; "));
   }
   if (m.colour == Colour::kEntrainment || m.b) {
-    md += fmt::format(" The gait entrains in {} of the cells that do not fall", entrained);
+    md += fmt::format(" The stride period settles in {} of the cells that do not fall", entrained);
     if (entrained > 0) md += fmt::format(" (from step {} to {})", e_lo, e_hi);
-    md += fmt::format("; C2's \"entrained after about three steps\" (by step {}) holds in {}.",
-                      getEntrainedByStep(),
-                      c2_cells.empty()
-                          ? std::string("none")
-                          : fmt::format("{} ({})", c2_cells.size(), fmt::join(c2_cells, "; ")));
+    md += fmt::format(
+        "; C2's \"fully entrained after three steps\" on its own measure (the CPG's "
+        "NO period and the touchdowns' phase in its cycle settled by step {}) holds "
+        "in {}.",
+        getEntrainedByStep(),
+        c2_cells.empty() ? std::string("none")
+                         : fmt::format("{} ({})", c2_cells.size(), fmt::join(c2_cells, "; ")));
   }
   if (m.colour == Colour::kEntrainment) {
     // the no-feedback cell (both gains 0) and the file's gains: C8

@@ -7,6 +7,10 @@
 
 namespace cpgwalk {
 
+EntrainmentOptions calcEntrainmentOptions(const Params& p) {
+  return {p.analysis.entrain_period_tolerance, p.analysis.entrain_phase_tolerance};
+}
+
 namespace {
 
 // a phase difference wrapped to [-0.5, 0.5)

@@ -41,6 +41,8 @@ struct EntrainmentOptions {
   double period_tolerance = 0.0;  // [-] NO cycles within this fraction of the final period
   double phase_tolerance = 0.0;   // [cycle] touchdown phases within this of the final phase
 };
+// the options of a walk with parameters p (analysis.entrain_*): the one way to make them
+EntrainmentOptions calcEntrainmentOptions(const Params& p);
 
 struct Entrainment {
   std::vector<double> no_starts;          // [s] the NO's upward zero crossings c_i

@@ -1201,8 +1201,7 @@ Claim checkC16(const ClaimContext& ctx) {
 }  // namespace
 
 Entrainment calcClaimEntrainment(const ClaimContext& ctx, std::string* source) {
-  const EntrainmentOptions o{ctx.params.analysis.entrain_period_tolerance,
-                             ctx.params.analysis.entrain_phase_tolerance};
+  const EntrainmentOptions o = calcEntrainmentOptions(ctx.params);
   if (ctx.sample.present) {
     if (source) *source = "every 0.5 ms sample";
     return calcEntrainment(ctx.sample.no_up_crossings, ctx.sample.gait, ctx.main.t_end, o);
