@@ -84,8 +84,11 @@ TEST_CASE("an exception in a worker thread reaches the caller, after every threa
     if (i == 3) throw ParamError("job 3 failed");
     ++done;
   };
-  CHECK_THROWS_WITH(runParallel(8, 2, job), "job 3 failed");
-  CHECK(done < 8);
+  CHECK_THROWS_WITH(runParallel(1000, 2, job), "job 3 failed");
+  // the workers stop starting jobs after the failure: of 999 that could run, only those begun
+  // before it (0-2) or beside it on the other thread; without the stop all 999 would run
+  CHECK(done >= 3);
+  CHECK(done < 10);
   std::vector<int> out(50);
   runParallel(out.size(), 3, [&](size_t i) { out[i] = int(i) * 2; });
   for (size_t i = 0; i < out.size(); ++i) CHECK(out[i] == int(i) * 2);

@@ -1,6 +1,8 @@
 #pragma once
-// The ground of Sec. IV: a linear spring-damper under each contact point, with a regularised
-// Coulomb friction (the paper gives no friction model: chosen, paper/ambiguities.md A6).
+// The ground of Sec. IV: a linear spring-damper under each contact point, with one of two
+// friction laws (the paper gives none: chosen, paper/ambiguities.md A6 and A12): the default
+// `ground.friction = spring`, a tangential spring to the touchdown point, or a regularised
+// Coulomb friction.
 //
 // For a point at height z with velocity v (ground frame, the ground plane is z = 0):
 //   penetration d = -z;  normal force  f_n = max(0, k d - c v_z)  when d > 0, else 0

@@ -12,7 +12,8 @@
 //
 // Model (CpgNetwork: constants) and data (CpgNetwork::State: 16 numbers, oscillator i's
 // variables at 4*i + NeuronVar) are kept apart. Integration uses Boost.Odeint; the loop of the
-// robot calls step() once per sample with the feedback of that sample.
+// robot (Controller::update) calls step() sim.ts / sim.cpg_dt times per sample (once with the
+// parameter file's equal steps), with the feedback of that sample held.
 
 #include <Eigen/Core>
 #include <array>

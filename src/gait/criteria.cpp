@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "params/units.hpp"
+
 namespace cpgwalk {
 
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
+constexpr double kDeg = kDegPerRad;  // [deg/rad]
 
 // NaN-safe: a measure that could not be taken fails its check
 CriterionCheck atLeast(std::string name, double x, double lo, const std::string& fmt_text) {

@@ -14,6 +14,7 @@
 #include "cpgwalk/paper_toml.hpp"
 #include "io/input.hpp"
 #include "params/toml_text.hpp"
+#include "params/units.hpp"
 
 namespace cpgwalk {
 namespace {
@@ -274,7 +275,7 @@ void validateRelations(const Params& p) {
   if (!multiple(s.log_every, s.ts))
     throw ParamError(fmt::format("sim.log_every = {}: must be a whole multiple of sim.ts = {} s",
                                  s.log_every, s.ts));
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  constexpr double kDeg = kRadPerDeg;  // [rad/deg]
   if (std::fabs(p.init.hip_pitch) > p.limits.hip)
     throw ParamError(
         fmt::format("init.hip_pitch_deg = {:.15g}: must be within +-limits.hip_deg = "

@@ -137,8 +137,9 @@ inline double calcTotalMass(const BodyParams& b) {
   return b.trunk.mass + 2 * (b.thigh.mass + b.shank.mass + b.foot.mass);
 }
 
-// Spring-damper ground of Sec. IV and a regularised Coulomb friction (chosen).
-// how the ground resists tangential motion of a contact point (A12)
+// Spring-damper ground of Sec. IV; how it resists the tangential motion of a contact point is
+// chosen (A12): a spring to the touchdown point (the parameter file's) or a regularised Coulomb
+// friction.
 enum class FrictionModel {
   kRegularised,  // f_t = -mu f_n v_t / max(|v_t|, v_slip): every loaded point creeps
   kSpring,       // a tangential spring-damper to the touchdown point, sliding at mu f_n

@@ -16,6 +16,7 @@
 #include "gait/stats.hpp"
 #include "io/output.hpp"
 #include "io/walk_log.hpp"
+#include "params/units.hpp"
 #include "report/limit_use.hpp"
 #include "report/log_access.hpp"
 #include "report/variants.hpp"
@@ -24,7 +25,7 @@ namespace cpgwalk {
 
 namespace {
 
-constexpr double kDeg = 180 / M_PI;
+constexpr double kDeg = kDegPerRad;  // [deg/rad]
 
 // thresholds fixed in advance (stated in each check's text)
 constexpr int kEntrainedBy = 4;             // C2: reproduced if entrained by this step
