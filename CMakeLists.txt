@@ -74,7 +74,7 @@ file(GLOB CPGWALK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp
 list(FILTER CPGWALK_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
 # the code that runs at every sample of a walk at -O3: on x86-64 without -march (no FMA) and
 # without -ffast-math it keeps every floating-point result of -O2 (the outputs are
-# byte-identical) and the walk takes 2.4 % fewer instructions (issue 11); elsewhere -O3 only
+# byte-identical) and the walk takes 2.4 % fewer instructions (the speed work); elsewhere -O3 only
 # brings GCC's false -Wstringop-overflow
 set(CPGWALK_HOT_SOURCES ${CPGWALK_CORE_SOURCES})
 list(FILTER CPGWALK_HOT_SOURCES INCLUDE REGEX "/src/(contact|control|cpg|io|robot|sim)/")

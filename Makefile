@@ -192,7 +192,7 @@ solutions: build paper/solutions.md
 exercise-%: build
 	$(BUILD)/cpgwalk exercise $* --params $(PARAMS) --check $(or $(ANSWERS),run/exercise-$*.toml)
 
-# beyond the paper (issue 12): the limit cycle's stability and the basin and robustness maps,
+# beyond the paper: the limit cycle's stability and the basin and robustness maps,
 # sized for this 2-core machine (under 10 minutes); not part of `make figures`. Writes
 # data/analysis/ (CSV + CSV.params.toml + a markdown fragment per map), figures/analysis-*, and
 # the analysis section of paper/report.md, then updates make figures' checksum of the report.

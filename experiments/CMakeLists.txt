@@ -128,7 +128,7 @@ foreach(kind fall back)
                        PASS_REGULAR_EXPRESSION "${claims_${kind}_expect}")
 endforeach()
 
-# the maps of issue 12: each map short; a map in 3 shards merged gives the single run's bytes
+# the analysis maps: each map short; a map in 3 shards merged gives the single run's bytes
 set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/analysis_maps)
 foreach(map push slope friction u0-kh tau-beta kh-kk)
   add_test(NAME experiment.analysis_maps.${map}

@@ -1,4 +1,4 @@
-// The reproduction report: every claim of the paper checked against the data (issue 5, 9).
+// The reproduction report: every claim of the paper checked against the data.
 //
 //   claims --walk data/walk.csv --walk-summary data/walk-summary.json
 //          --variants data/walk-variants.json --cpg-summary data/cpg-time-constants-summary.csv

@@ -17,10 +17,10 @@
 #include <sstream>
 
 #include "cpg/network.hpp"
+#include "gait/cadence.hpp"
 #include "gait/gait.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
-#include "gait/cadence.hpp"
 #include "io/walk_log.hpp"
 #include "plot/walk_animation.hpp"
 #include "robot/model.hpp"
@@ -105,11 +105,11 @@ std::string leftRightScript(const std::string& file, const std::string& left,
                             const std::string& title, double scale = 1.0,
                             const StartUp& start = {}) {
   const std::string range =
-      start.label.empty()
-          ? std::string()
-          : fmt::format("set yrange [{}:{}]\nset label 1 \"{}\" at graph 0.01, graph 0.93 "
-                        "font ',9'\n",
-                        start.lo, start.hi, start.label);
+      start.label.empty() ? std::string()
+                          : fmt::format(
+                                "set yrange [{}:{}]\nset label 1 \"{}\" at graph 0.01, graph 0.93 "
+                                "font ',9'\n",
+                                start.lo, start.hi, start.label);
   return fmt::format(
       "set multiplot layout 2,1 title \"{0}\"\nset ylabel \"{1}\"\nset key top right\n{8}"
       "set xrange [0:{2}]\nplot {3} using \"{7}\":(column(\"{4}\")*{6}) with lines ls 1 title "
@@ -338,15 +338,15 @@ void plotSnapshots(const FigureContext& ctx) {
   std::string panels;
   for (int i = 0; i < n; ++i) {
     const double ti = t_end * i / (n - 1);
-    const size_t k =
-        std::min<size_t>(std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin(), log.rows() - 1);
+    const size_t k = std::min<size_t>(std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin(),
+                                      log.rows() - 1);
     const std::string dat = fmt::format("{}-{}.dat", stem, i);
     writeTextFile(e.dataPath(dat), calcStickFigure(log, k, true));
     tab.addRow({t[k], x[k]});
-    panels += fmt::format(
-        "set title 't = {:.2f} s' font ',8'\nset xrange [{:.4f}:{:.4f}]\n{}plot {}\n", t[k],
-        x[k] - 0.1, x[k] + 0.1, i == 0 ? "" : "unset ylabel\nset format y ''\n",
-        getStickFigurePlot(gpQuote(e.dataPath(dat)), 0, false));
+    panels +=
+        fmt::format("set title 't = {:.2f} s' font ',8'\nset xrange [{:.4f}:{:.4f}]\n{}plot {}\n",
+                    t[k], x[k] - 0.1, x[k] + 0.1, i == 0 ? "" : "unset ylabel\nset format y ''\n",
+                    getStickFigurePlot(gpQuote(e.dataPath(dat)), 0, false));
   }
   e.writeTable(stem + ".csv", tab);
   const std::string script = fmt::format(

@@ -1,4 +1,4 @@
-// The limit cycle's stability (issue 12): the Floquet multipliers of the stride map at the
+// The limit cycle's stability: the Floquet multipliers of the stride map at the
 // walk's fixed point (analysis/stability.hpp), at three perturbation sizes a decade apart, for
 // the parameter file's walk and with the feedback gains k_h, k_k scaled by 0, 0.5, 1 and 2
 // (a quantitative C8), and the decay of a perturbation along the dominant eigenvector.

@@ -2,8 +2,9 @@
 //
 // Each variant is a [[variant]] of data/params/variants.toml: the parameter file plus a few
 // overrides (its comments group them: the readings of paper/ambiguities.md, the ablations of
-// issue 5, the C9 walks with and without the limits, the frictions of A11 and issue 8); each
-// walks `--duration` s from standing (in parallel, one Walker per thread).
+// the ablations, the C9 walks with and without the limits, the frictions of A11 and of the
+// planted-walk criteria); each walks `--duration` s from standing (in parallel, one Walker per
+// thread).
 //
 // data/walk-variants.csv               one row per variant: name, outcome word, reason, measures
 // data/walk-variants.json              the same, read by claims (report/outcomes.hpp)
@@ -51,7 +52,7 @@ std::vector<Panel> makePanels() {
        {"no-feedback", "no-ankle-controller", "no-cross-inhibition", "no-lateral-pd"}},
       {"friction (A11, A12)",
        {"friction-0.6", "friction-1.5", "friction-2", "friction-3", "friction-regularised"}},
-      {"readings of issue 8 (A13-A16)",
+      {"readings of the planted walk (A13-A16)",
        {"gains-as-printed", "trunk-inertia-box", "standing-straight", "one-output-scale"}},
   };
 }

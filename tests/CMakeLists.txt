@@ -34,3 +34,14 @@ target_compile_definitions(bench_walk PRIVATE
   CPGWALK_SIMBODY_BUILD="${CPGWALK_SIMBODY_BUILD}"
   CPGWALK_SIMBODY_SOURCE=${simbody_source}
   CPGWALK_PROJECT_FLAGS="${project_flags}")
+
+# style: every C++ file as .clang-format has it (when the machine has clang-format)
+find_program(CLANG_FORMAT_PROGRAM clang-format)
+if(CLANG_FORMAT_PROGRAM)
+  file(GLOB_RECURSE CPGWALK_STYLE_SOURCES CONFIGURE_DEPENDS
+       ${CMAKE_SOURCE_DIR}/src/*.cpp ${CMAKE_SOURCE_DIR}/src/*.hpp
+       ${CMAKE_SOURCE_DIR}/experiments/*.cpp ${CMAKE_SOURCE_DIR}/experiments/*.hpp
+       ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp)
+  add_test(NAME style.clang-format
+           COMMAND ${CLANG_FORMAT_PROGRAM} --dry-run -Werror ${CPGWALK_STYLE_SOURCES})
+endif()

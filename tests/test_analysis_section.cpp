@@ -1,4 +1,4 @@
-// The report's analysis section (issue 12): written by make analysis, kept by make figures.
+// The report's analysis section: written by make analysis, kept by make figures.
 #include <catch2/catch.hpp>
 
 #include "report/analysis_section.hpp"

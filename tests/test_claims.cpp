@@ -137,8 +137,17 @@ WalkOutcome outcome(const std::string& name, const std::string& word, double t_e
 
 // a context in which every claim reproduces; `log` must outlive it
 ClaimContext baseContext(const DataTable& log) {
-  ClaimContext c{
-      defaultParams(), &log, outcome("main", "completed", 20.0, true), {}, {}, {}, {}, {}, {}, {}, {}};
+  ClaimContext c{defaultParams(),
+                 &log,
+                 outcome("main", "completed", 20.0, true),
+                 {},
+                 {},
+                 {},
+                 {},
+                 {},
+                 {},
+                 {},
+                 {}};
   const double T = 0.6;
   c.gait.distance_m = 4.0;
   c.gait.lateral_drift_m = 0.1;

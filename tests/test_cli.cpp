@@ -62,7 +62,8 @@ TEST_CASE("a walk's sidecar reproduces the walk byte for byte, --duration and --
   const std::string side = slurp(kTmp / "walk-a.csv.params.toml");
   CHECK(side.find("duration = 0.3") != std::string::npos);
   CHECK(side.find("log_every = 0.002") != std::string::npos);
-  CHECK(side.find(fmt::format("k_h = {}  # [1/rad] chosen: search_walk (seed 1)", cpgwalk::defaultParams().feedback.k_h)) != std::string::npos);
+  CHECK(side.find(fmt::format("k_h = {}  # [1/rad] chosen: search_walk (seed 1)",
+                              cpgwalk::defaultParams().feedback.k_h)) != std::string::npos);
   REQUIRE(run("walk --quiet --params " + (kTmp / "walk-a.csv.params.toml").string() + " --out " +
               b.string()) == 0);
   const std::string first = slurp(a);

@@ -17,7 +17,7 @@ TEST_CASE("eqs. 6-7: PD torque generators") {
 TEST_CASE("eqs. 8-9 with the output scale and the Sec. III-E limits") {
   TorqueParams t = defaultParams().torque;
   t.output_scale = 0.5;
-  t.knee_scale_ratio = 1.0;  // one scale (A16)
+  t.knee_scale_ratio = 1.0;                  // one scale (A16)
   LimitParams lim = defaultParams().limits;  // hip 30 deg, knee 50 deg, mode both
   const auto ref = calcJointReferences(t, lim, {0.4, 2.0, -2.0, -0.3});
   CHECK(ref[kLeftHip] == Approx(0.2));

@@ -1,4 +1,4 @@
-// The disturbances of the maps (issue 12): a push on the trunk and an inclined ground.
+// The disturbances of the maps: a push on the trunk and an inclined ground.
 #include <catch2/catch.hpp>
 #include <cmath>
 

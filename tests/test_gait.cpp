@@ -1,4 +1,4 @@
-// Footfall measures on synthetic traces (issue 8): exact touchdowns, stance counts, hops,
+// Footfall measures on synthetic traces (the planted-walk criteria): exact touchdowns, stance counts, hops,
 // scuffs, slide and clearance; and the walking criteria rejecting a skate, a shuffle, a hop.
 
 #include <catch2/catch.hpp>

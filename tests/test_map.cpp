@@ -1,4 +1,4 @@
-// The map runner (issue 12): cell order whatever the jobs, shards that merge into the same bytes.
+// The map runner: cell order whatever the jobs, shards that merge into the same bytes.
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>

@@ -147,9 +147,8 @@ TEST_CASE("the gait record reads back as every sample, and gives the summary's g
   }
   // the gait from it is the walk's own (the summary's), to the bit; the log's 5 ms rows are not
   const GaitSummary g = calcGaitSummary(back, calcGaitOptions(p));
-  const GaitSummary from_log =
-      calcGaitSummary(calcGaitSamplesFromLog(DataTable::parse(r.log.str(), "log")),
-                      calcGaitOptions(p));
+  const GaitSummary from_log = calcGaitSummary(
+      calcGaitSamplesFromLog(DataTable::parse(r.log.str(), "log")), calcGaitOptions(p));
   CHECK(g.speed_mps == r.gait.speed_mps);
   CHECK(g.footfall.slide_p90 == r.gait.footfall.slide_p90);
   CHECK(g.footfall.max_contacts == r.gait.footfall.max_contacts);
@@ -172,7 +171,7 @@ TEST_CASE("the footfall measures from a log with 1 row in 10 equal those from ev
   CHECK(b.stride_length == Approx(a.stride_length).margin(0.002));
 }
 
-// Issue 8's robustness: the same parameters meet the criteria over criteria.robust_duration at
+// The planted-walk criteria's robustness: the same parameters meet the criteria over criteria.robust_duration at
 // every friction of criteria.robust_mu_* (slide up to criteria.robust_slide of the stride).
 TEST_CASE("the parameter file's walk meets the criteria at every robustness friction") {
   const Params file = defaultParams();

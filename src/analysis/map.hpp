@@ -1,6 +1,6 @@
 #pragma once
 // A map: a list of cells (each a set of parameter values or a disturbance), each computed by
-// one function into one row of a CSV, run in parallel, in shards and merged (issue 12).
+// one function into one row of a CSV, run in parallel, in shards and merged.
 //
 // The rows come out in cell order whatever the number of jobs; a cell's row depends on its
 // index only, so one run, a run on any number of jobs and the merge of the shards of any
@@ -13,10 +13,10 @@
 
 #include <cstddef>
 #include <functional>
-
-#include "io/output.hpp"
 #include <string>
 #include <vector>
+
+#include "io/output.hpp"
 
 namespace cpgwalk {
 

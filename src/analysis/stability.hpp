@@ -1,6 +1,6 @@
 #pragma once
 // The walk's limit cycle as a fixed point of a stride map, and its Floquet multipliers
-// (issue 12; beyond the paper, which shows the cycle in Fig. 13 but does not measure it).
+// (beyond the paper, which shows the cycle in Fig. 13 but does not measure it).
 //
 // Poincare section: the downward zero crossing of the left hip NO output theta_hat_lh
 // (eqs. 8-9; the left hip's reference turning from flexion to extension). It comes once per

@@ -1,5 +1,5 @@
 #pragma once
-// The subcommands for looking at runs and for the exercises (issue 13):
+// The subcommands for looking at runs and for the exercises:
 //   cpgwalk plot RUN.csv --columns a,b [--x col] [--out run/F.png|pdf] [--stats]
 //   cpgwalk compare A.csv B.csv [--columns a,b] [--out run/F.png|pdf]
 //   cpgwalk animate RUN.csv [--out run/F.gif] [--t-max S]

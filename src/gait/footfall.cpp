@@ -29,8 +29,7 @@ std::vector<std::pair<size_t, size_t>> calcLoadedContacts(const std::vector<Gait
 
 }  // namespace
 
-FootGait calcFootGait(const std::vector<GaitSample>& samples, int side,
-                      const FootfallOptions& o) {
+FootGait calcFootGait(const std::vector<GaitSample>& samples, int side, const FootfallOptions& o) {
   FootGait g;
   if (samples.size() < 2) return g;
   const auto contacts = calcLoadedContacts(samples, side, o.contact_force);

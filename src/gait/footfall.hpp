@@ -1,6 +1,6 @@
 #pragma once
 // Footfalls: each foot's stances and swings, measured so that nothing hides a hop or a slide
-// (issue 8).
+// (the planted-walk criteria).
 //
 // Input: every sample of a walk (GaitSample), per foot its normal force f_n, its slip speed
 // (the tangential speed of its loaded sole corners, weighted by their normal force), the
@@ -61,29 +61,28 @@ struct FootGait {
 };
 
 // the footfalls of one foot (side 0 left, 1 right)
-FootGait calcFootGait(const std::vector<GaitSample>& samples, int side,
-                      const FootfallOptions& o);
+FootGait calcFootGait(const std::vector<GaitSample>& samples, int side, const FootfallOptions& o);
 
 // Footfall measures over the samples from t_from on, both feet (stances and swings that start
 // there); NaN where there is nothing to measure.
 struct FootfallSummary {
-  int stances = 0;             // not scuffs, not cut
-  int scuffs = 0;              // scuffs of the swing feet
-  int max_contacts = 0;        // most loaded contacts in one stance
-  double mean_contacts = 0;    // loaded contacts per stance
-  int hops = 0;                // in-stance airborne gaps longer than max_gap, all stances
-  double longest_gap = 0;      // longest airborne gap inside a stance [s]
-  double stance_time = 0;      // mean [s]
-  double swing_time = 0;       // mean [s]
-  double duty_factor = 0;      // stance time / (stance + swing time)
-  double stride_length = 0;    // median distance between a foot's touchdowns [m]
-  double step_length = 0;      // median distance between consecutive touchdowns of the feet [m]
-  double slide_median = 0;     // per stance [m]
-  double slide_p90 = 0;        // 90th percentile per stance [m]
-  double slide_max = 0;        // [m]
-  double peak_slip_speed = 0;  // over the stances [m/s]
-  double clearance_min = 0;    // over the swings [m]
-  double clearance_p10 = 0;    // 10th percentile [m]
+  int stances = 0;              // not scuffs, not cut
+  int scuffs = 0;               // scuffs of the swing feet
+  int max_contacts = 0;         // most loaded contacts in one stance
+  double mean_contacts = 0;     // loaded contacts per stance
+  int hops = 0;                 // in-stance airborne gaps longer than max_gap, all stances
+  double longest_gap = 0;       // longest airborne gap inside a stance [s]
+  double stance_time = 0;       // mean [s]
+  double swing_time = 0;        // mean [s]
+  double duty_factor = 0;       // stance time / (stance + swing time)
+  double stride_length = 0;     // median distance between a foot's touchdowns [m]
+  double step_length = 0;       // median distance between consecutive touchdowns of the feet [m]
+  double slide_median = 0;      // per stance [m]
+  double slide_p90 = 0;         // 90th percentile per stance [m]
+  double slide_max = 0;         // [m]
+  double peak_slip_speed = 0;   // over the stances [m/s]
+  double clearance_min = 0;     // over the swings [m]
+  double clearance_p10 = 0;     // 10th percentile [m]
   double clearance_median = 0;  // [m]
 };
 

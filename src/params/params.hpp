@@ -193,7 +193,7 @@ struct InitParams {
 // Gait measures (gait/gait.hpp): what counts as a step, when a gait is entrained.
 struct AnalysisParams {
   double contact_force;             // a foot is loaded above this normal force [N], chosen
-  double max_gap;                   // longer airborne gaps inside a stance are hops [s], issue 8
+  double max_gap;                   // longer airborne gaps inside a stance are hops [s], the planted-walk criteria
   double min_swing;                 // shorter lifts of a foot are bounces, not swings [s], chosen
   double min_stance;                // shorter contacts are scuffs, not steps [s], chosen
   double stride_tolerance;          // entrained: stride periods within this fraction [-]
@@ -202,7 +202,7 @@ struct AnalysisParams {
   double entrain_phase_tolerance;   // C2: touchdown phases within this of the final [cycle], chosen
 };
 
-// What "walks" means (issue 8; gait/criteria.hpp judges a walk by these).
+// What "walks" means: the planted-walk criteria (gait/criteria.hpp judges a walk by these).
 struct WalkCriteria {
   double min_speed_mps;             // forward speed over the second half [m/s]
   double max_flight_fraction;       // both feet unloaded, fraction of the samples [-]

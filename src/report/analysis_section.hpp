@@ -1,5 +1,5 @@
 #pragma once
-// The report's section "Beyond the paper: stability and robustness" (issue 12): written by
+// The report's section "Beyond the paper: stability and robustness": written by
 // `make analysis` from the fragments in data/analysis/, kept as it is when the claims program
 // rewrites paper/report.md (`make figures`). It lives between two marker lines.
 

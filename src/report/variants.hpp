@@ -1,6 +1,6 @@
 #pragma once
 // The variants of the walk run by walk_variants and judged by claims: the parameter file plus a
-// few overrides each (paper/ambiguities.md for the readings, issue 5 for the ablations). The
+// few overrides each (paper/ambiguities.md for the readings, the ablations' list). The
 // list lives in data/params/variants.toml, embedded at build time and parsed by getVariants().
 
 #include <string>

@@ -27,7 +27,7 @@ namespace cpgwalk {
 enum class Outcome { kCompleted, kFell, kDiverged };
 const char* outcomeName(Outcome o);
 
-// a force pulse on the trunk's centre of mass (issue 12's push recovery), held over the
+// a force pulse on the trunk's centre of mass (the push-recovery map's), held over the
 // samples from t_start on for duration, like the torques (both rounded to whole samples)
 struct TrunkPush {
   double t_start = 0.0;    // [s]

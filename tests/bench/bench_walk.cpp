@@ -1,7 +1,7 @@
 // make bench: the 60 s walk's real-time factor (the whole `cpgwalk walk` process), where the
 // time of one sample goes (each Simbody stage, the project's own code), and the floor: one
 // Simbody realize from Stage::Position to Stage::Acceleration per sample. The targets are
-// issue 11's: >= 32x with Debian's Simbody; >= 80x and within 15 % of the floor with the
+// the speed targets: >= 32x with Debian's Simbody; >= 80x and within 15 % of the floor with the
 // source build of `make simbody-release`.
 #include <fmt/format.h>
 #include <sys/resource.h>
