@@ -1,5 +1,6 @@
-// Footfall measures on synthetic traces (the planted-walk criteria): exact touchdowns, stance counts, hops,
-// scuffs, slide and clearance; and the walking criteria rejecting a skate, a shuffle, a hop.
+// Footfall measures on synthetic traces (the planted-walk criteria): exact touchdowns, stance
+// counts, hops, scuffs, slide and clearance; and the walking criteria rejecting a skate, a shuffle,
+// a hop.
 
 #include <catch2/catch.hpp>
 

@@ -171,8 +171,9 @@ TEST_CASE("the footfall measures from a log with 1 row in 10 equal those from ev
   CHECK(b.stride_length == Approx(a.stride_length).margin(0.002));
 }
 
-// The planted-walk criteria's robustness: the same parameters meet the criteria over criteria.robust_duration at
-// every friction of criteria.robust_mu_* (slide up to criteria.robust_slide of the stride).
+// The planted-walk criteria's robustness: the same parameters meet the criteria over
+// criteria.robust_duration at every friction of criteria.robust_mu_* (slide up to
+// criteria.robust_slide of the stride).
 TEST_CASE("the parameter file's walk meets the criteria at every robustness friction") {
   const Params file = defaultParams();
   const WalkCriteria& c = file.criteria;

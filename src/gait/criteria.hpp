@@ -6,14 +6,14 @@
 //   forward speed >= [min_speed]; both feet unloaded in < [max_flight] of the samples (no
 //   hopping, running); lateral drift < [max_drift] of the distance; |trunk roll| < [max_roll_deg];
 //   planted: no airborne gap over analysis.max_gap inside any stance and no scuff of a swing
-//     foot (the planted-walk criteria's "one loaded contact per stance": shorter flickers of the contact are
-//     counted as loaded contacts and reported, not judged);
+//     foot (the planted-walk criteria's "one loaded contact per stance": shorter flickers of the
+//     contact are counted as loaded contacts and reported, not judged);
 //   slide: the 90th percentile of the per-stance loaded slide <= [max_slide] of the stride;
 //   clearance: the 10th percentile of the swing clearance >= [min_clearance];
 //   at least [min_stances] stances (a robot that stands still has none).
-// Robustness (the planted-walk criteria): the same parameters meet these over robust_duration_s at each friction
-// of robust_mu, with slide <= robust_slide_ratio of the stride there (search_walk checks its
-// finalists so; tests/test_walk.cpp checks the chosen walk at every one). A gait that
+// Robustness (the planted-walk criteria): the same parameters meet these over robust_duration_s at
+// each friction of robust_mu, with slide <= robust_slide_ratio of the stride there (search_walk
+// checks its finalists so; tests/test_walk.cpp checks the chosen walk at every one). A gait that
 // meets them at one friction value only is not a walk. Every limit is a key of the parameter
 // file's [criteria] section (Params::criteria).
 

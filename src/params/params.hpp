@@ -192,9 +192,9 @@ struct InitParams {
 
 // Gait measures (gait/gait.hpp): what counts as a step, when a gait is entrained.
 struct AnalysisParams {
-  double contact_force;             // a foot is loaded above this normal force [N], chosen
-  double max_gap;                   // longer airborne gaps inside a stance are hops [s], the planted-walk criteria
-  double min_swing;                 // shorter lifts of a foot are bounces, not swings [s], chosen
+  double contact_force;  // a foot is loaded above this normal force [N], chosen
+  double max_gap;    // longer airborne gaps inside a stance are hops [s], the planted-walk criteria
+  double min_swing;  // shorter lifts of a foot are bounces, not swings [s], chosen
   double min_stance;                // shorter contacts are scuffs, not steps [s], chosen
   double stride_tolerance;          // entrained: stride periods within this fraction [-]
   double stride_spread;             // steps cleanly: late strides within this fraction [-], chosen
