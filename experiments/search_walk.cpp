@@ -1,4 +1,5 @@
-// The seeded search that chose the values the paper does not give (issues 3 and 8; A6, A13).
+// The seeded search that chose the values the paper does not give (with the planted-walk criteria;
+// A6, A13).
 //
 // Searched: the stretch-reflex gains k_h, k_k (eqs. 4-5, from 0), the output scale of eqs. 8-9
 // (A7, up to 1 = as printed), a common scale of the printed torque-generator gains (A13, up to

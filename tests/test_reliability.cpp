@@ -288,7 +288,7 @@ TEST_CASE("a CPG whose state leaves the finite range is an outcome: diverged at 
   const CpgTrace tr = simulateCpg(cp, 2.0, 5e-4, 5e-3);
   REQUIRE(tr.diverged());
   CHECK(tr.diverged_at > 0.0);
-  CHECK(tr.diverged_at < 0.5);
+  CHECK(tr.diverged_at < 0.5);  // it blows up within a few dozen steps (0.07 s here)
   CHECK(tr.t.size() == tr.x.size());
   for (const auto& x : tr.x)
     for (double v : x) REQUIRE(std::isfinite(v));
@@ -296,8 +296,12 @@ TEST_CASE("a CPG whose state leaves the finite range is an outcome: diverged at 
   CHECK(std::isfinite(s.diverged_at));
   CHECK_FALSE(s.oscillating);
   CHECK(formatCpgSummary(s, cp).find("diverged at t = ") != std::string::npos);
-  // the adaptive stepper stops too, where odeint would go on with NaN
-  CHECK(simulateCpg(cp, 2.0, 5e-4, 5e-3, Stepper::kDopri5).t.size() > 0);
+  // the adaptive stepper ends too: at the end, or where the state stops being finite (odeint
+  // would go on with NaN)
+  const CpgTrace ad = simulateCpg(cp, 2.0, 5e-4, 5e-3, Stepper::kDopri5);
+  CHECK((ad.diverged() || ad.t.back() == Approx(2.0)));
+  for (const auto& x : ad.x)
+    for (double v : x) REQUIRE(std::isfinite(v));
   // the paper's CPG does not diverge
   CHECK_FALSE(simulateCpg(defaultParams().cpg, 2.0, 5e-4, 5e-3).diverged());
 

@@ -273,10 +273,6 @@ std::string Provenance::header(const fs::path& output) const {
   return h;
 }
 
-void writeSidecar(const fs::path& data_file, const Params& p, const Provenance& prov) {
-  writeTextFile(sidecarPath(data_file), formatParams(p, prov.header(data_file)));
-}
-
 void writeWithSidecar(const fs::path& path, const std::string& text, const Params& p,
                       const Provenance& prov) {
   AtomicFile data(path), side(sidecarPath(path));

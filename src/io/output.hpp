@@ -142,10 +142,6 @@ std::string findSidecarDifference(const std::filesystem::path& part, const Param
 // Splits a line made by joinWords back into its words.
 std::vector<std::string> splitWords(const std::string& line);
 
-// Writes the resolved parameters next to `data_file` (atomically). Prefer writeWithSidecar,
-// which renames the data file and its sidecar into place together.
-void writeSidecar(const std::filesystem::path& data_file, const Params& p, const Provenance& prov);
-
 // writes `text` as `path` and its sidecar as one pair (commitTogether); throws OutputError
 void writeWithSidecar(const std::filesystem::path& path, const std::string& text, const Params& p,
                       const Provenance& prov);
