@@ -70,23 +70,68 @@ cpgwalk_embed(data/params/paper.toml kPaperTomlText paper_toml.hpp)
 cpgwalk_embed(data/params/variants.toml kVariantsTomlText variants_toml.hpp)
 cpgwalk_embed(data/params/ladder.toml kLadderTomlText ladder_toml.hpp)
 
-file(GLOB CPGWALK_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
-list(FILTER CPGWALK_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+# The layers, as link targets (src/README.md, "Layers"); a layer's sources include its own and
+# lower layers' headers only (the ctest style.layers checks every #include):
+#   cpgwalk_util      src/util                    header-only helpers (parallel jobs)
+#   cpgwalk_model     params cpg contact robot control io sim
+#                     the paper's model and its loop; a walk's record, never its verdict
+#   cpgwalk_analysis  gait analysis report ladder optim
+#                     the gait measures, the one rule that judges a walk, maps, claims, searches
+#   cpgwalk_app       plot view exercise tools app
+#                     figures, the viewer, coursework, the command-line tools and options
+set(CPGWALK_LAYER_MODEL params cpg contact robot control io sim)
+set(CPGWALK_LAYER_ANALYSIS gait analysis report ladder optim)
+set(CPGWALK_LAYER_APP plot view exercise tools app)
+function(cpgwalk_layer_sources out)
+  set(files "")
+  foreach(dir ${ARGN})
+    file(GLOB dir_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${dir}/*.cpp)
+    list(APPEND files ${dir_files})
+  endforeach()
+  set(${out} ${files} PARENT_SCOPE)
+endfunction()
+cpgwalk_layer_sources(CPGWALK_MODEL_SOURCES ${CPGWALK_LAYER_MODEL})
+cpgwalk_layer_sources(CPGWALK_ANALYSIS_SOURCES ${CPGWALK_LAYER_ANALYSIS})
+cpgwalk_layer_sources(CPGWALK_APP_SOURCES ${CPGWALK_LAYER_APP})
+# every folder of src/ is in one layer (or is src/cli, the program)
+file(GLOB CPGWALK_SRC_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/src/*)
+foreach(dir ${CPGWALK_SRC_DIRS})
+  get_filename_component(name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND NOT name IN_LIST CPGWALK_LAYER_MODEL
+     AND NOT name IN_LIST CPGWALK_LAYER_ANALYSIS AND NOT name IN_LIST CPGWALK_LAYER_APP
+     AND NOT name STREQUAL "util" AND NOT name STREQUAL "cli")
+    message(FATAL_ERROR "src/${name}: in no layer; add it to one of CPGWALK_LAYER_* in CMakeLists.txt")
+  endif()
+endforeach()
+
 # the code that runs at every sample of a walk at -O3: on x86-64 without -march (no FMA) and
 # without -ffast-math it keeps every floating-point result of -O2 (the outputs are
 # byte-identical) and the walk takes 2.4 % fewer instructions (the speed work); elsewhere -O3 only
 # brings GCC's false -Wstringop-overflow
-set(CPGWALK_HOT_SOURCES ${CPGWALK_CORE_SOURCES})
-list(FILTER CPGWALK_HOT_SOURCES INCLUDE REGEX "/src/(contact|control|cpg|io|robot|sim)/")
-set_source_files_properties(${CPGWALK_HOT_SOURCES} PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
-add_library(cpgwalk_core STATIC ${CPGWALK_CORE_SOURCES} ${CPGWALK_EMBEDDED})
-add_dependencies(cpgwalk_core cpgwalk_version)
-target_include_directories(cpgwalk_core PUBLIC ${CMAKE_SOURCE_DIR}/src
-                                              ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(cpgwalk_core PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen
+set_source_files_properties(${CPGWALK_MODEL_SOURCES} PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
+
+add_library(cpgwalk_util INTERFACE)
+target_include_directories(cpgwalk_util INTERFACE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(cpgwalk_util INTERFACE Threads::Threads)
+
+add_library(cpgwalk_model STATIC ${CPGWALK_MODEL_SOURCES} ${CPGWALK_EMBEDDED})
+add_dependencies(cpgwalk_model cpgwalk_version)
+target_include_directories(cpgwalk_model PUBLIC ${CMAKE_SOURCE_DIR}/src
+                                               ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(cpgwalk_model SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
+target_link_libraries(cpgwalk_model PUBLIC cpgwalk_util ${Simbody_LIBRARIES} Eigen3::Eigen
                       Boost::iostreams Boost::filesystem Boost::system
-                      tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt Threads::Threads)
-target_include_directories(cpgwalk_core SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
+                      tomlplusplus::tomlplusplus fmt::fmt Threads::Threads)
+
+add_library(cpgwalk_analysis STATIC ${CPGWALK_ANALYSIS_SOURCES})
+target_link_libraries(cpgwalk_analysis PUBLIC cpgwalk_model cpgwalk_util)
+
+add_library(cpgwalk_app STATIC ${CPGWALK_APP_SOURCES})
+target_link_libraries(cpgwalk_app PUBLIC cpgwalk_analysis CLI11::CLI11)
+
+# everything, for the program, the experiments and the tests
+add_library(cpgwalk_core INTERFACE)
+target_link_libraries(cpgwalk_core INTERFACE cpgwalk_app)
 
 file(GLOB CPGWALK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(cpgwalk ${CPGWALK_CLI_SOURCES})

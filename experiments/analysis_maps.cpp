@@ -39,183 +39,18 @@
 #include <sstream>
 
 #include "analysis/map.hpp"
+#include "analysis/push.hpp"
+#include "analysis/walk_maps.hpp"
 #include "gait/criteria.hpp"
 #include "gait/stats.hpp"
 #include "harness.hpp"
 #include "report/analysis_section.hpp"
 #include "report/claims.hpp"
-#include "sim/walker.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
 
 namespace {
-
-// the walk measures of every walk map, in this order after the map's own columns
-const std::vector<std::string> kWalkColumns = {
-    "outcome",         "outcome_code",     "t_end_s",         "walks",
-    "speed_mps",       "stride_length_m",  "stride_period_s", "entrainment_step",
-    "entrained_as_c2", "cost_of_transport"};
-// outcome words and their codes (the colour of the figures)
-constexpr int kFalls = 0, kCompletes = 1, kWalks = 2;
-constexpr int kRecovers = 2, kWalksOn = 1;
-
-std::string num(double x) {
-  return std::isfinite(x) ? formatNumber(x) : "nan";
-}
-// a time or a difference of sample times, rounded to 1 ns (no float noise in the CSV)
-std::string numTime(double t) {
-  return num(std::round(t * 1e9) / 1e9);
-}
-
-// one walk with parameters p for `duration` s, measured (kWalkColumns)
-std::vector<std::string> calcWalkRow(const Params& p, double duration) {
-  Walker w(p);
-  WalkOptions o(p);
-  o.duration = duration;
-  o.log_every = duration;  // the maps need no log
-  const WalkResult r = w.run(o);
-  const GaitSummary& g = r.gait;
-  const bool completed = r.outcome == Outcome::kCompleted;
-  const bool walks = r.verdict.walks();  // by the parameters' criteria
-  const int code = !completed ? kFalls : walks ? kWalks : kCompletes;
-  const char* word = code == kWalks ? "walks" : code == kCompletes ? "completes" : "falls";
-  return {
-      word, std::to_string(code), num(r.t_end), walks ? "1" : "0", num(g.speed_mps),
-      num(g.footfall.stride_length), num(g.stride_period_s),
-      g.entrainment_step > 0 ? std::to_string(g.entrainment_step) : "nan",
-      // C2's own measure on every sample: the CPG locked to the body by step 4
-      isEntrainedAsPaper(calcEntrainment(r.no_up_crossings, g, r.t_end, calcEntrainmentOptions(p)))
-          ? "1"
-          : "0",
-      num(calcClaimCostOfTransport(g))};
-}
-
-// one axis of a walk map: a parameter key and its values (file units)
-struct Axis {
-  std::string key;    // "cpg.u0"
-  std::string label;  // for the figure (gnuplot enhanced text)
-  std::vector<double> values;
-  double file = NAN;  // the parameter file's value (file units), marked in the figure
-};
-
-// the index of the file's value on an axis, -10 (off the plot) when it is not a cell
-double calcFileIndex(const Axis& x) {
-  for (size_t i = 0; i < x.values.size(); ++i)
-    if (std::fabs(x.values[i] - x.file) <= 1e-9 * std::max(1.0, std::fabs(x.file))) return i;
-  return -10;
-}
-
-// what a map's figure and fragment show
-enum class Colour { kSpeed, kEntrainment };
-
-struct WalkMap {
-  std::string name, title;
-  Axis a;
-  std::optional<Axis> b;  // none: a one-dimensional map
-  Colour colour = Colour::kSpeed;
-  std::string about;  // the fragment's first sentence
-};
-
-// the column of an axis: its key's last part ("u0", "k_h", "slope_deg")
-std::string axisColumn(const Axis& x) {
-  return x.key.substr(x.key.find('.') + 1);
-}
-
-std::vector<double> calcSteps(double from, double to, double step) {
-  std::vector<double> v;
-  for (int i = 0; from + i * step <= to + 1e-9; ++i) v.push_back(from + i * step);
-  return v;
-}
-
-// the walk maps of the parameter file p; quick: a few cells of each
-std::vector<WalkMap> makeWalkMaps(const Params& p, bool quick) {
-  auto pick = [&](std::vector<double> v) {
-    if (!quick) return v;
-    return std::vector<double>{v.front(), v.back()};
-  };
-  // feedback gains as multiples of the file's (0: no feedback, C8)
-  auto gains = [&](double g) {
-    std::vector<double> v;
-    for (double f : {0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0}) v.push_back(f * g);
-    return pick(v);
-  };
-  const Axis kh{"feedback.k_h", "hip feedback gain k_h [1/rad]", gains(p.feedback.k_h),
-                p.feedback.k_h};
-  return {
-      {"slope",
-       "Slopes",
-       {"ground.slope_deg", "ground slope [deg] (> 0 uphill)", pick(calcSteps(-10, 10, 1))},
-       std::nullopt,
-       Colour::kSpeed,
-       "The walk from standing on a ground inclined about the lateral axis (ground.slope_deg, "
-       "gravity tilted in the ground frame; > 0 uphill). The robot starts in the standing "
-       "posture of the parameter file square to the ground, so it starts leaning back by the "
-       "slope on an uphill and forward on a downhill one."},
-      {"friction",
-       "Friction",
-       {"ground.mu", "friction coefficient {/Symbol m} [-]",
-        pick({0.3, 0.4, 0.5, 0.6, 0.8, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0})},
-       std::nullopt,
-       Colour::kSpeed,
-       "The walk from standing at friction coefficients from 0.3 to 3 (ground.mu)."},
-      {"u0-kh",
-       "Tonic input and hip feedback",
-       {"cpg.u0", "tonic input u_0 [-]", pick({2, 3, 4, 5, 6, 7, 8}), p.cpg.u0},
-       kh,
-       Colour::kSpeed,
-       "The walk over the CPG's tonic input u0 (Table II: 5) and the hip feedback gain k_h "
-       "(chosen; 0 is no hip feedback)."},
-      {"tau-beta",
-       "Time constant and self-adaptation",
-       {"cpg.tau", "membrane time constant {/Symbol t} [s]",
-        pick({0.05, 0.075, 0.1, 0.125, 0.15, 0.175, 0.2}), p.cpg.tau},
-       Axis{"cpg.beta", "self-adaptation rate {/Symbol b} [-]", pick({1, 1.5, 2, 2.5, 3, 4, 5}),
-            p.cpg.beta},
-       Colour::kSpeed,
-       "The walk over the membrane time constant tau (Table II: 0.1 s, reading A1; tau' held at "
-       "the file's value) and the self-adaptation rate beta (Table II: 3)."},
-      {"kh-kk", "Feedback gains and entrainment", kh,
-       Axis{"feedback.k_k", "knee feedback gain k_k [1/rad]", gains(p.feedback.k_k),
-            p.feedback.k_k},
-       Colour::kEntrainment,
-       "The stride period's settling step (C2's third measure: the first step after which every "
-       "stride period stays within analysis.stride_tolerance of the final one) over the hip and "
-       "knee feedback gains, as multiples 0-2 of the file's (0, 0: no feedback, C8); a cross "
-       "marks the cells where C2 holds on its own measure (the CPG entrained: its NO period and "
-       "the touchdowns' phase in its cycle settled by step 4)."},
-  };
-}
-
-size_t cellCount(const WalkMap& m) {
-  return m.a.values.size() * (m.b ? m.b->values.size() : 1);
-}
-
-std::vector<std::string> walkMapColumns(const WalkMap& m) {
-  std::vector<std::string> c = {axisColumn(m.a)};
-  if (m.b) c.push_back(axisColumn(*m.b));
-  c.insert(c.end(), {"ia", "ib"});
-  c.insert(c.end(), kWalkColumns.begin(), kWalkColumns.end());
-  return c;
-}
-
-std::vector<std::string> calcWalkMapRow(const WalkMap& m, const Params& base, double duration,
-                                        size_t cell) {
-  const size_t na = m.a.values.size(), ia = cell % na, ib = cell / na;
-  Params p = base;
-  std::vector<std::string> row = {num(m.a.values[ia])};
-  std::vector<std::string> sets = {m.a.key + "=" + fmt::format("{}", m.a.values[ia])};
-  if (m.b) {
-    row.push_back(num(m.b->values[ib]));
-    sets.push_back(m.b->key + "=" + fmt::format("{}", m.b->values[ib]));
-  }
-  applyOverrides(p, sets);
-  row.push_back(std::to_string(ia));
-  row.push_back(std::to_string(ib));
-  const auto walk = calcWalkRow(p, duration);
-  row.insert(row.end(), walk.begin(), walk.end());
-  return row;
-}
 
 // gnuplot tics at the cell indices, labelled with the values
 std::string indexTics(const std::vector<double>& v) {
@@ -375,105 +210,7 @@ std::string walkMapFragment(const WalkMap& m, const MapTable& t, const Params& p
   return md + fmt::format("\n\n![{}](../figures/analysis-{}.png)\n\n", m.title, m.name);
 }
 
-// --- push recovery ---
-
-struct PushDirection {
-  const char* name;
-  SimTK::Vec3 unit;  // ground frame
-};
-const PushDirection kDirections[] = {
-    {"forward", {1, 0, 0}}, {"backward", {-1, 0, 0}}, {"sideways", {0, 1, 0}}};
-constexpr double kPushDuration = 0.05;      // [s] chosen for the push map
-constexpr double kRecoverTolerance = 0.01;  // stride period within 1 % of the limit cycle's
-constexpr int kRecoverStrides = 10;         // ... within 10 strides of the push
-constexpr int kConfirmStrides = 5;          // strides walked after that window
-
-struct PushMap {
-  int phases = 12, magnitudes = 10;
-  double max_impulse = 1.5;  // [N s]
-  double converge = 10.0;    // [s] before the first push
-};
-
-// the unpushed walk: its stride period and its first left touchdown after `converge`
-struct PushReference {
-  double stride_s = NAN;  // median stride period after converge [s]
-  double t_left = NAN;    // the first left touchdown at or after converge [s]
-  double spread = NAN;    // largest |stride / stride_s - 1| after converge
-  std::string outcome;    // of the unpushed walk
-};
-
-PushReference calcPushReference(const Params& p, const PushMap& pm) {
-  Walker w(p);
-  WalkOptions o(p);
-  o.duration = pm.converge + 3.0 + (kRecoverStrides + kConfirmStrides) * 1.2;
-  o.log_every = o.duration;
-  const WalkResult r = w.run(o);
-  PushReference ref;
-  ref.outcome = r.outcome == Outcome::kCompleted ? "completed" : outcomeName(r.outcome);
-  std::vector<double> strides;
-  for (const auto& td : r.gait.touchdowns) {
-    if (td.t < pm.converge) continue;
-    if (td.side == 0 && !std::isfinite(ref.t_left)) ref.t_left = td.t;
-    if (td.stride_period > 0) strides.push_back(td.stride_period);
-  }
-  if (strides.empty() || !std::isfinite(ref.t_left)) return ref;
-  ref.stride_s = calcMedian(strides);
-  ref.spread = 0;
-  for (double s : strides) ref.spread = std::max(ref.spread, std::fabs(s / ref.stride_s - 1));
-  return ref;
-}
-
-const std::vector<std::string> kPushColumns = {
-    "direction",    "direction_code",    "phase",          "impulse_Ns",
-    "force_N",      "t_push_s",          "outcome",        "outcome_code",
-    "fall_after_s", "recovered_after_s", "limit_stride_s", "limit_spread"};
-
-std::vector<std::string> calcPushRow(const Params& p, const PushMap& pm, const PushReference& ref,
-                                     size_t cell) {
-  const size_t per_dir = size_t(pm.phases * pm.magnitudes);
-  const int d = int(cell / per_dir), phase_i = int(cell % per_dir) / pm.magnitudes,
-            mag_i = int(cell % per_dir) % pm.magnitudes;
-  const double phase = double(phase_i) / pm.phases;
-  const double impulse = pm.max_impulse * (mag_i + 1) / pm.magnitudes;
-  const double force = impulse / kPushDuration;
-  std::vector<std::string> row = {kDirections[d].name, std::to_string(d), num(phase), num(impulse),
-                                  num(force)};
-  if (!std::isfinite(ref.stride_s)) {  // the unpushed walk has no stride to return to
-    row.insert(row.end(), {"nan", "no-limit-cycle", "nan", "nan", "nan", "nan", "nan"});
-    return row;
-  }
-  // the push at a sample time (the walker rounds it so too)
-  const double t_push = std::round((ref.t_left + phase * ref.stride_s) / p.sim.ts) * p.sim.ts;
-  Walker w(p);
-  WalkOptions o(p);
-  o.duration = t_push + (kRecoverStrides + kConfirmStrides) * ref.stride_s;
-  o.log_every = o.duration;
-  o.push = {t_push, kPushDuration, force * kDirections[d].unit};
-  const WalkResult r = w.run(o);
-  row.push_back(num(t_push));
-  if (r.outcome != Outcome::kCompleted) {
-    row.insert(row.end(), {"falls", std::to_string(kFalls), numTime(r.t_end - t_push), "nan"});
-  } else {
-    // the first touchdown after the push from which every stride stays within the tolerance
-    double back = NAN;
-    for (const auto& td : r.gait.touchdowns) {
-      if (td.t <= t_push) continue;
-      const bool in = td.stride_period > 0 &&
-                      std::fabs(td.stride_period / ref.stride_s - 1) <= kRecoverTolerance;
-      if (!in)
-        back = NAN;
-      else if (!std::isfinite(back))
-        back = td.t;
-    }
-    const bool recovers = std::isfinite(back) && back <= t_push + kRecoverStrides * ref.stride_s;
-    row.insert(row.end(),
-               {recovers ? "recovers" : "walks-on", std::to_string(recovers ? kRecovers : kWalksOn),
-                "nan", recovers ? numTime(back - t_push) : "nan"});
-  }
-  row.push_back(numTime(ref.stride_s));
-  row.push_back(num(ref.spread));
-  return row;
-}
+// --- push recovery (analysis/push.hpp) ---
 
 Figure pushFigure(const Experiment& e, const PushMap& pm) {
   const std::string file = gpQuote(e.dataPath("push.csv"));
@@ -495,7 +232,7 @@ Figure pushFigure(const Experiment& e, const PushMap& pm) {
         "set title '{}'\nplot {} using (column(\"direction_code\")=={} ? column(\"phase\") : "
         "NaN):\"impulse_Ns\":({}):({}):\"outcome_code\" with boxxyerror fs solid 1.0 noborder "
         "lc palette notitle\n",
-        kDirections[d].name, file, d, 0.5 / pm.phases, 0.5 * pm.max_impulse / pm.magnitudes);
+        getPushDirections()[d].name, file, d, 0.5 / pm.phases, 0.5 * pm.max_impulse / pm.magnitudes);
   }
   script += "unset multiplot\n";
   return {"analysis-push", script, 15.0, 5.0};
@@ -534,8 +271,8 @@ std::string pushFragment(const MapTable& t, const PushMap& pm) {
     const int code = int(t.getNumber(c, "outcome_code"));
     ++counts[size_t(code)];
     const double j = t.getNumber(c, "impulse_Ns");
-    b.fell = b.fell || code == kFalls;
-    b.missed = b.missed || code != kRecovers;
+    b.fell = b.fell || code == kPushFalls;
+    b.missed = b.missed || code != kPushRecovers;
     if (!b.fell) b.survived = j;
     if (!b.missed) b.recovered = j;
   }
@@ -544,8 +281,8 @@ std::string pushFragment(const MapTable& t, const PushMap& pm) {
       "which no push falls / all recover, at each phase [N s] (0: the smallest "
       "already fails; {} N s, the largest pushed: the limit lies beyond the map):\n\n"
       "| phase [stride] |",
-      t.cells.size(), counts[kRecovers], counts[kWalksOn], counts[kFalls], pm.max_impulse);
-  for (const auto& dir : kDirections) md += fmt::format(" {} |", dir.name);
+      t.cells.size(), counts[kPushRecovers], counts[kPushWalksOn], counts[kPushFalls], pm.max_impulse);
+  for (const auto& dir : getPushDirections()) md += fmt::format(" {} |", dir.name);
   md += "\n| --- | --- | --- | --- |\n";
   for (int ph = 0; ph < pm.phases; ++ph) {
     md += fmt::format("| {:.3f} |", double(ph) / pm.phases);
@@ -656,8 +393,8 @@ int main(int argc, char** argv) {
         PushReference ref;
         const std::vector<WalkMap> walk_maps = makeWalkMaps(e.params, e.quick);
         if (map_name == "push") {
-          columns = kPushColumns;
-          n_cells = size_t(3 * pm.phases * pm.magnitudes);
+          columns = getPushColumns();
+          n_cells = pm.cellCount();
           cell = [&](size_t c) { return calcPushRow(e.params, pm, ref, c); };
           finish = [&](const MapTable& t) {
             e.render(pushFigure(e, pm));

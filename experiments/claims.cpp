@@ -24,6 +24,7 @@
 #include "report/ladder_section.hpp"
 #include "report/outcomes.hpp"
 #include "report/variants.hpp"
+#include "params/units.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
@@ -241,8 +242,8 @@ int main(int argc, char** argv) {
             "- Readings and deviations in effect in the main walk: {}.\n\n",
             p.body.trunk.mass, p.body.thigh.mass, p.body.foot.mass, calcTotalMass(p.body), p.cpg.u0,
             p.cpg.beta, p.cpg.tau, p.cpg.tau_adapt, p.cpg.w_ef, p.cpg.w_hk, p.cpg.w_lr,
-            p.torque.kp_h, p.torque.kd_h, p.torque.kp_k, p.torque.kd_k, p.limits.hip * 180 / M_PI,
-            p.limits.knee * 180 / M_PI, p.limits.knee_min * 180 / M_PI, p.ground.stiffness,
+            p.torque.kp_h, p.torque.kd_h, p.torque.kp_k, p.torque.kd_k, toDeg(p.limits.hip),
+            toDeg(p.limits.knee), toDeg(p.limits.knee_min), p.ground.stiffness,
             p.ground.damping, p.sim.ts,
             calcReadings(p).empty() ? std::string("none")
                                     : fmt::format("{}", fmt::join(calcReadings(p), ", ")));

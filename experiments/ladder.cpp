@@ -50,14 +50,15 @@
 #include <sstream>
 
 #include "analysis/map.hpp"
-#include "app/parallel.hpp"
+#include "util/parallel.hpp"
 #include "cpgwalk/version.hpp"
 #include "gait/criteria.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
 #include "ladder/population.hpp"
 #include "ladder/search.hpp"
-#include "sim/walker.hpp"
+#include "gait/measures.hpp"
+#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
@@ -69,18 +70,7 @@ const std::vector<std::string> kMeasures = {
     "slide_percent", "clearance_mm", "hops",           "scuffs",  "drift_percent"};
 
 std::vector<double> calcMeasures(const WalkResult& r) {
-  const auto& g = r.gait;
-  const auto& f = g.footfall;
-  return {r.t_end,
-          g.speed_mps,
-          100 * g.flight_fraction,
-          double(f.stances),
-          g.stride_period_s,
-          f.stride_length > 0 ? 100 * f.slide_p90 / f.stride_length : NAN,
-          1000 * f.clearance_p10,
-          double(f.hops),
-          double(f.scuffs),
-          g.half_distance_m > 0 ? 100 * g.half_drift_m / g.half_distance_m : NAN};
+  return calcWalkMeasures(kMeasures, {r.gait, r.t_end, r.outcome == Outcome::kCompleted});
 }
 
 // a search table (the record or a part) as a record; a part's sidecar must name this version,
@@ -329,10 +319,10 @@ int main(int argc, char** argv) {
                                         size_t first) {
           runParallel(evals.size() - first, threads, [&](size_t k) {
             LadderEval& ev = evals[first + k];
-            const WalkResult res =
-                runGaitWalk(calcRungParams(printed, spec, t.admitted, ev.u), s.eval_duration);
+            const Params rp = calcRungParams(printed, spec, t.admitted, ev.u);
+            const WalkResult res = runGaitWalk(rp, s.eval_duration);
             ev.score = calcLadderScore(res.gait, res.outcome == Outcome::kCompleted, res.t_end,
-                                       s.eval_duration, printed.criteria);
+                                       s.eval_duration, calcJudgingCriteria(rp));
             ev.measures = calcMeasures(res);
           });
         };

@@ -24,6 +24,7 @@
 #include "io/walk_log.hpp"
 #include "plot/walk_animation.hpp"
 #include "robot/model.hpp"
+#include "params/units.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
@@ -253,7 +254,7 @@ void drawRobotStructure(const FigureContext& ctx) {
     if (j < 5) {
       const std::string lim =
           std::isfinite(ji.upper)
-              ? fmt::format("{:.0f} .. {:.0f} deg", ji.lower * 180 / M_PI, ji.upper * 180 / M_PI)
+              ? fmt::format("{:.0f} .. {:.0f} deg", toDeg(ji.lower), toDeg(ji.upper))
               : "no limit";
       const double dz = ji.name.find("roll") != std::string::npos ? -0.012 : 0.006;
       front_marks += fmt::format("set label {} '{} ({})' at {},{} font ',7' noenhanced front\n",
@@ -445,7 +446,7 @@ void plotLeftRight(const FigureContext& ctx) {
   e.render({stem,
             pn.torque ? leftRightScript(file, l, r, "torque [N m]", pn.what, 1.0,
                                         calcStartUp(log, l, r, 1.0))
-                      : leftRightScript(file, l, r, "angle [deg]", pn.what, 180 / M_PI),
+                      : leftRightScript(file, l, r, "angle [deg]", pn.what, kDegPerRad),
             8.0, 5.0});
 }
 

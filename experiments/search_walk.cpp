@@ -37,11 +37,12 @@
 #include <sstream>
 #include <thread>
 
-#include "app/parallel.hpp"
+#include "util/parallel.hpp"
 #include "gait/criteria.hpp"
 #include "harness.hpp"
 #include "io/output.hpp"
-#include "sim/walker.hpp"
+#include "gait/measures.hpp"
+#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 
@@ -120,17 +121,19 @@ Params applyCandidate(const Params& base, const std::vector<double>& x, double m
 }
 
 // each candidate walks at every friction of `mus`; its score is the lowest, its result that
-// walk's. At the parameter file's friction it is judged by the criteria `c`, elsewhere by the
-// robustness criteria (slide up to c.robust_slide_ratio).
+// walk's. Each walk is scored by the criteria that judge it (calcJudgingCriteria: at a
+// robustness friction other than the file's the robustness criteria, slide up to
+// criteria.robust_slide).
 void evaluateAll(const Params& base, std::vector<Evaluation>& batch, double duration, int threads,
-                 const WalkCriteria& c, const std::vector<double>& mus) {
+                 const std::vector<double>& mus) {
   runParallel(batch.size(), threads, [&](size_t i) {
     Evaluation& e = batch[i];
     e.score = 1e9;
     for (double mu : mus) {
-      WalkResult r = runGaitWalk(applyCandidate(base, e.x, mu), duration);
+      const Params p = applyCandidate(base, e.x, mu);
+      WalkResult r = runGaitWalk(p, duration);
       const double score = calcWalkScore(r.gait, r.outcome == Outcome::kCompleted, r.t_end,
-                                         duration, calcCriteriaAt(c, mu, base.ground.mu));
+                                         duration, calcJudgingCriteria(p));
       if (score < e.score) {
         e.score = score;
         e.result = std::move(r);
@@ -244,7 +247,7 @@ int main(int argc, char** argv) {
             }
             batch.push_back(std::move(c));
           }
-          evaluateAll(e.params, batch, eval_duration, threads, crit,
+          evaluateAll(e.params, batch, eval_duration, threads,
                       phase == 3 ? eval_mu : file_mu);
           for (auto& c : batch) all.push_back(std::move(c));
           batch.clear();
@@ -257,27 +260,19 @@ int main(int argc, char** argv) {
 
         std::vector<std::string> cols = {"evaluation", "phase"};
         for (const auto& d : kBox) cols.push_back(d.key);
-        const std::vector<const char*> measures = {
-            "score",          "completed",     "t_end",       "speed_mps",
-            "flight_percent", "drift_percent", "hops",        "scuffs",
-            "slide_percent",  "clearance_mm",  "duty_factor", "stride_length_m"};
-        for (const char* c : measures) cols.push_back(c);
+        // the score, then the walk's measures (gait/measures.hpp)
+        const std::vector<std::string> measures = {
+            "completed",     "t_end_s", "speed_mps",     "flight_percent",
+            "drift_percent", "hops",    "scuffs",        "slide_percent",
+            "clearance_mm",  "duty_factor", "stride_length_m"};
+        cols.push_back("score");
+        cols.insert(cols.end(), measures.begin(), measures.end());
         auto measureRow = [&](const WalkResult& r, double score) {
-          const auto& g = r.gait;
-          const auto& f = g.footfall;
-          return std::vector<double>{
-              score,
-              double(r.outcome == Outcome::kCompleted),
-              r.t_end,
-              g.speed_mps,
-              100 * g.flight_fraction,
-              g.half_distance_m > 0 ? 100 * g.half_drift_m / g.half_distance_m : NAN,
-              double(f.hops),
-              double(f.scuffs),
-              f.stride_length > 0 ? 100 * f.slide_p90 / f.stride_length : NAN,
-              1000 * f.clearance_p10,
-              f.duty_factor,
-              f.stride_length};
+          std::vector<double> row = {score};
+          for (double v : calcWalkMeasures(
+                   measures, {r.gait, r.t_end, r.outcome == Outcome::kCompleted}))
+            row.push_back(v);
+          return row;
         };
         CsvTable table(cols);
         for (size_t i = 0; i < all.size(); ++i) {
@@ -299,20 +294,20 @@ int main(int argc, char** argv) {
         order.resize(std::min<size_t>(order.size(), n_finalists));
         const size_t n_mu = crit.robust_mu.size();
         std::vector<RobustRun> robust(order.size() * n_mu);
-        const WalkCriteria rc = calcRobustCriteria(crit);
         e.say(fmt::format("robustness: {} finalists at {} frictions", order.size(), n_mu));
         runParallel(robust.size(), threads, [&](size_t k) {
           RobustRun& rr = robust[k];
           rr.mu = crit.robust_mu[k % n_mu];
-          rr.result = runGaitWalk(applyCandidate(e.params, all[order[k / n_mu]].x, rr.mu),
-                                  crit.robust_duration_s);
+          const Params p = applyCandidate(e.params, all[order[k / n_mu]].x, rr.mu);
+          rr.result = runGaitWalk(p, crit.robust_duration_s);
           const bool done = rr.result.outcome == Outcome::kCompleted;
-          rr.score =
-              calcWalkScore(rr.result.gait, done, rr.result.t_end, crit.robust_duration_s, rc);
-          rr.walks = calcWalkVerdict(rr.result.gait, done, rc).walks();
+          rr.score = calcWalkScore(rr.result.gait, done, rr.result.t_end, crit.robust_duration_s,
+                                   calcJudgingCriteria(p));
+          rr.walks = rr.result.verdict.walks();
         });
         std::vector<std::string> rcols = {"finalist", "evaluation", "mu"};
-        for (const char* c : measures) rcols.push_back(c);
+        rcols.push_back("score");
+        rcols.insert(rcols.end(), measures.begin(), measures.end());
         rcols.push_back("walks");
         CsvTable rtable(rcols);
         std::vector<double> worst(order.size(), 1e9);  // the lowest score over the frictions
@@ -334,8 +329,7 @@ int main(int argc, char** argv) {
         for (size_t f = 0; f < order.size() && pick < 0; ++f) {
           if (!all_walk[f]) continue;
           verified = runGaitWalk(applyCandidate(e.params, all[order[f]].x), verify_duration);
-          const bool ok =
-              calcWalkVerdict(verified.gait, verified.outcome == Outcome::kCompleted, crit).walks();
+          const bool ok = verified.verdict.walks();
           e.say(fmt::format("finalist {} (candidate {}): robust; {} s verification: {}", f,
                             order[f], verify_duration, ok ? "walks" : "does not walk"));
           if (ok) pick = long(f);
@@ -355,8 +349,7 @@ int main(int argc, char** argv) {
         const size_t best = order[pick];
         const double search_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const WalkVerdict v =
-            calcWalkVerdict(verified.gait, verified.outcome == Outcome::kCompleted, crit);
+        const WalkVerdict& v = verified.verdict;
         const std::string run = fmt::format(
             "seed {}, {} candidates of {} s at mu = {} and {} at mu = {}, {} finalists at mu = "
             "{}, {:.0f} s on {} threads: candidate {} (score {:.4f}, lowest robust score "

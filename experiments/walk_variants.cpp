@@ -21,7 +21,7 @@
 #include "report/outcomes.hpp"
 #include "report/variant_runs.hpp"
 #include "report/variants.hpp"
-#include "sim/walker.hpp"
+#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 

@@ -45,3 +45,9 @@ if(CLANG_FORMAT_PROGRAM)
   add_test(NAME style.clang-format
            COMMAND ${CLANG_FORMAT_PROGRAM} --dry-run -Werror ${CPGWALK_STYLE_SOURCES})
 endif()
+
+# the layers: no file includes a header of a layer above its own (CMakeLists.txt)
+add_test(NAME style.layers
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 "-DMODEL=${CPGWALK_LAYER_MODEL}" "-DANALYSIS=${CPGWALK_LAYER_ANALYSIS}"
+                 "-DAPP=${CPGWALK_LAYER_APP}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)

@@ -11,7 +11,7 @@
 #include "report/limit_use.hpp"
 #include "report/variants.hpp"
 #include "sim/fall.hpp"
-#include "sim/walker.hpp"
+#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 
@@ -519,7 +519,7 @@ TEST_CASE("without the lateral PD the robot falls (legs splayed) before its stat
   Walker w(p);
   WalkOptions o(p);
   o.duration = 3.0;
-  const WalkResult r = w.run(o);
+  const WalkRecord r = w.run(o);
   CHECK(r.outcome == Outcome::kFell);
   CHECK_THAT(r.reason, Catch::Contains("legs splayed"));
   CHECK(r.t_end < 1.5);
@@ -535,7 +535,7 @@ TEST_CASE("claims are judged on a walk that falls and on one that goes backwards
     Walker w(*p);
     WalkOptions o(*p);
     o.duration = 12.0;
-    const WalkResult r = w.run(o);
+    const WalkRecord r = w.run(o);
     const DataTable log = DataTable::parse(r.log.str(), "walk");
     WalkOutcome main = outcome("main", outcomeName(r.outcome), r.t_end, false);
     main.reason = r.reason;
@@ -720,7 +720,7 @@ TEST_CASE("with the gait record the claims' gait is the walk summary's, and name
   Walker w(p);
   WalkOptions o(p);
   o.duration = 6.0;
-  WalkResult r = w.run(o);
+  WalkResult r = judgeWalk(w.run(o), p);
   const DataTable log = DataTable::parse(r.log.str(), "walk");
   const WalkOutcome main = outcome("main", outcomeName(r.outcome), r.t_end, true);
   std::vector<WalkOutcome> variants;

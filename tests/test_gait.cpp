@@ -177,12 +177,30 @@ TEST_CASE("the search score orders falls, completed misses and walks") {
   CHECK(walk >= 2.0);
 }
 
-TEST_CASE("a walk at the file's friction is judged by the criteria, elsewhere by the robust ones") {
-  const Params p = defaultParams();
-  const WalkCriteria& c = p.criteria;
+TEST_CASE("a walk at the file's friction is judged by the criteria, at a robustness one by the "
+          "robust ones") {
+  const Params file = defaultParams();
+  const WalkCriteria& c = file.criteria;
   REQUIRE(c.robust_slide_ratio != c.max_slide_ratio);  // else the check below tells nothing
-  CHECK(calcCriteriaAt(c, p.ground.mu, p.ground.mu).max_slide_ratio == c.max_slide_ratio);
-  for (double mu : c.robust_mu)
-    if (mu != p.ground.mu)
-      CHECK(calcCriteriaAt(c, mu, p.ground.mu).max_slide_ratio == c.robust_slide_ratio);
+  CHECK(calcJudgingCriteria(file).max_slide_ratio == c.max_slide_ratio);
+  int robust = 0;
+  for (double mu : c.robust_mu) {
+    Params p = file;
+    p.ground.mu = mu;
+    const bool other = mu != file.ground.mu;
+    CHECK(isRobustnessFriction(p) == other);
+    CHECK(calcJudgingCriteria(p).max_slide_ratio ==
+          (other ? c.robust_slide_ratio : c.max_slide_ratio));
+    robust += other;
+  }
+  CHECK(robust == 3);
+  // a friction that is not a robustness friction: the file's criteria
+  Params far = file;
+  far.ground.mu = 3.0;
+  CHECK(calcJudgingCriteria(far).max_slide_ratio == c.max_slide_ratio);
+  // the rule reads p's robustness frictions: moved off mu, it judges mu by the file's criteria
+  Params moved = file;
+  moved.ground.mu = c.robust_mu[0] == file.ground.mu ? c.robust_mu[1] : c.robust_mu[0];
+  moved.criteria.robust_mu.fill(file.ground.mu);
+  CHECK(calcJudgingCriteria(moved).max_slide_ratio == c.max_slide_ratio);
 }

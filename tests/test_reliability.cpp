@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "analysis/map.hpp"
-#include "app/parallel.hpp"
+#include "util/parallel.hpp"
 #include "cli_runner.hpp"
 #include "cpg/network.hpp"
 #include "cpg/summary.hpp"

@@ -107,7 +107,7 @@ TEST_CASE("standing still settles at the penetration that k and the weight predi
   WalkOptions o(p);
   o.duration = 1.5;
   o.log_every = 0.5;
-  const WalkResult r = w.run(o);
+  const WalkRecord r = w.run(o);
   REQUIRE(r.outcome == Outcome::kCompleted);
   const double weight = w.model().calcTotalMass() * p.sim.gravity;
   // after 1.5 s the feet carry the weight (the trunk is at rest; 0.5 % for residual motion) ...
@@ -170,7 +170,7 @@ TEST_CASE("the joint limits hold when the CPG asks for more") {
   WalkOptions o(p);
   o.duration = 0.6;
   o.log_every = p.sim.ts;
-  const WalkResult r = w.run(o);
+  const WalkRecord r = w.run(o);
   const DataTable log = DataTable::parse(r.log.str(), "limits log");
   auto maxAbs = [&](const char* c) {
     double m = 0.0;

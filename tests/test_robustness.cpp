@@ -7,7 +7,7 @@
 #include <random>
 #include <type_traits>
 
-#include "app/parallel.hpp"
+#include "util/parallel.hpp"
 #include "params/params.hpp"
 #include "sim/walker.hpp"
 
@@ -66,7 +66,7 @@ TEST_CASE("random parameter sets end in a clean rejection or an outcome, never a
     try {
       p.sim.duration = 0.2;
       WalkOptions o(p);
-      const WalkResult r = Walker(p).run(o);
+      const WalkRecord r = Walker(p).run(o);
       ++(r.outcome == Outcome::kCompleted ? completed : ended);
     } catch (const std::exception& e) {
       FAIL("the walk threw " << e.what());

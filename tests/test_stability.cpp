@@ -9,7 +9,7 @@
 #include "cpg/network.hpp"
 #include "robot/model.hpp"
 #include "sim/walk_run.hpp"
-#include "sim/walker.hpp"
+#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 
@@ -96,7 +96,7 @@ TEST_CASE("the walk's stride map returns to its section and contracts towards a 
   Walker walker(p);
   WalkOptions o(p);
   o.duration = 20.0;
-  const WalkResult w = walker.run(o);
+  const WalkResult w = judgeWalk(walker.run(o), p);
   REQUIRE(w.gait.stride_period_s > 0);
   // 1 %: the median touchdown-to-touchdown time over the second half includes the strides'
   // spread (up to 0.5 %) and rounds each touchdown to a 0.5 ms sample

@@ -8,7 +8,7 @@
 #include "gait/gait.hpp"
 #include "io/output.hpp"
 #include "io/table.hpp"
-#include "sim/walker.hpp"
+#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 
@@ -20,7 +20,7 @@ WalkResult walk(const Params& p, double duration, double log_every = 0.005, bool
   o.duration = duration;
   o.log_every = log_every;
   o.timing = timing;
-  return w.run(o);
+  return judgeWalk(w.run(o), p);
 }
 
 }  // namespace
@@ -181,9 +181,8 @@ TEST_CASE("the parameter file's walk meets the criteria at every robustness fric
     Params p = file;
     p.ground.mu = mu;
     const WalkResult r = walk(p, c.robust_duration_s, 1.0);
-    // the file's own friction by the criteria, the others by the robustness criteria
-    const WalkVerdict v = calcWalkVerdict(r.gait, r.outcome == Outcome::kCompleted,
-                                          calcCriteriaAt(c, mu, file.ground.mu));
+    // the file's own friction by the criteria, the others by the robustness criteria (judgeWalk)
+    const WalkVerdict& v = r.verdict;
     INFO("mu = " << mu << ": " << outcomeName(r.outcome) << " at " << r.t_end << " s");
     CHECK(v.completed);
     for (const auto& k : v.checks) {

@@ -21,7 +21,7 @@ TEST_CASE("stepping a WalkRun is the Walker's walk, sample for sample") {
   Walker w(p);
   WalkOptions o(p);
   o.duration = 1.0;
-  const WalkResult r = w.run(o);
+  const WalkRecord r = w.run(o);
   REQUIRE(r.outcome == Outcome::kCompleted);
   WalkRun run(w.model(), {});
   for (const GaitSample& g : r.samples) {
@@ -74,4 +74,54 @@ TEST_CASE("a wrong-sized run state is refused") {
   std::vector<double> x = run.calcStateVector();
   x.pop_back();
   CHECK_THROWS_AS(run.setStateVector(x), std::invalid_argument);
+}
+
+TEST_CASE("calcSample reads the run without changing it; the control updates once a sample") {
+  const Params p = defaultParams();
+  const RobotModel m(p);
+  WalkRun run(m, {});
+  REQUIRE(stateAfter(run, 400).size() > 0);  // 0.2 s in: moving, feet loaded
+  const std::vector<double> before = run.calcStateVector();
+  const WalkSample a = run.calcSample(), b = run.calcSample();
+  CHECK(run.calcStateVector() == before);  // two reads changed nothing
+  CHECK(a.robot.q == b.robot.q);
+  CHECK(a.robot.fn == b.robot.fn);
+  CHECK(a.out.tau == Controller::Output{}.tau);  // no control decided by a read
+  // sample() controls once: a second call returns the first result, the CPG advanced once
+  const WalkSample& s1 = run.sample();
+  const std::vector<double> after_one = run.calcStateVector();
+  CHECK(after_one != before);  // the CPG and the held torques moved
+  const HeldTorques tau = s1.out.tau;
+  CHECK(run.sample().out.tau == tau);
+  CHECK(run.calcStateVector() == after_one);
+  WalkSample again = run.calcSample();
+  CHECK_THROWS_WITH(run.updateControl(again), Catch::Contains("twice"));
+  // after advance() the next sample is controlled again
+  run.advance();
+  WalkSample next = run.calcSample();
+  run.updateControl(next);
+  CHECK(run.calcStateVector() != after_one);
+}
+
+TEST_CASE("one model, many runs: a run leaves nothing in the model, its timer is its own") {
+  const Params p = defaultParams();
+  const RobotModel m(p);
+  const long n = 1000;  // 0.5 s
+  std::vector<double> first;
+  {
+    WalkRun run(m, {ForceSwitches{}, true, true});  // timed: the force timer is the run's
+    first = stateAfter(run, n);
+    CHECK(run.getForceSeconds() > 0);
+  }
+  // a second run on the same model after the first, and one interleaved with a third
+  WalkRun a(m, {}), b(m, {});
+  for (long k = 0; k < n; ++k) {
+    REQUIRE(a.step());
+    REQUIRE(b.step());
+  }
+  CHECK(a.calcStateVector() == first);
+  CHECK(b.calcStateVector() == first);
+  CHECK(a.getForceSeconds() == 0);  // untimed runs time nothing
+  // Simbody 3.7 does not realize two States of one System at once safely: two such runs on two
+  // threads end elsewhere than one run alone (measured), so parallel jobs build a model each
 }

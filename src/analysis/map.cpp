@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "app/parallel.hpp"
+#include "util/parallel.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {

@@ -9,7 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "app/parallel.hpp"
+#include "util/parallel.hpp"
 #include "sim/walk_run.hpp"
 
 namespace cpgwalk {

@@ -17,7 +17,7 @@
 #include "cpg/summary.hpp"
 #include "cpgwalk/version.hpp"
 #include "io/output.hpp"
-#include "sim/walker.hpp"
+#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
@@ -164,14 +164,13 @@ int main(int argc, char** argv) {
       for (const auto& f : {walk_out, walk_summary, walk_samples})
         if (!f.empty()) ensureWritableDir(fs::path(f).parent_path());
       const double duration = p.sim.duration;
-      Walker walker(p);
       WalkOptions opts(p);
       if (!walk_quiet)
         opts.progress = [&](double t) {
           if (std::fmod(t + 1e-9, 10.0) < 1e-6 || t < 1.0 + 1e-9)
             fmt::print(stderr, "walk: {:.0f} / {:.0f} s simulated\n", t, duration);
         };
-      const WalkResult r = walker.run(opts);
+      const WalkResult r = runWalk(p, opts);
       if (!walk_out.empty()) r.log.write(walk_out, p, prov);
       if (!walk_summary.empty()) writeWithSidecar(walk_summary, r.summaryJson(), p, prov);
       if (!walk_samples.empty()) calcGaitSampleTable(r.samples).write(walk_samples, p, prov);

@@ -9,8 +9,9 @@
 #include "cpg/summary.hpp"
 #include "exercise/single_joint.hpp"
 #include "io/table.hpp"
-#include "sim/walker.hpp"
+#include "gait/walk_result.hpp"
 #include "tools/run_log.hpp"
+#include "params/units.hpp"
 
 namespace cpgwalk {
 
@@ -72,10 +73,9 @@ struct WalkRun {
 
 WalkRun walk(const Params& p, const std::vector<std::string>& sets, double duration) {
   const Params q = with(p, sets);
-  Walker w(q);
   WalkOptions o(q);
   o.duration = duration;
-  WalkRun r{w.run(o), {}};
+  WalkRun r{runWalk(q, o), {}};
   r.log = DataTable::parse(r.result.log.str(), "walk");
   return r;
 }
@@ -88,7 +88,7 @@ std::string walkLine(const WalkRun& w) {
 }
 
 double deg(double rad) {
-  return rad * 180 / M_PI;
+  return toDeg(rad);
 }
 
 Exercise oneOscillator(const Params& p) {

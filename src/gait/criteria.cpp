@@ -29,8 +29,14 @@ WalkCriteria calcRobustCriteria(const WalkCriteria& c) {
   return r;
 }
 
-WalkCriteria calcCriteriaAt(const WalkCriteria& c, double mu, double file_mu) {
-  return mu == file_mu ? c : calcRobustCriteria(c);
+bool isRobustnessFriction(const Params& p) {
+  static const double file_mu = defaultParams().ground.mu;
+  const auto& mus = p.criteria.robust_mu;
+  return p.ground.mu != file_mu && std::find(mus.begin(), mus.end(), p.ground.mu) != mus.end();
+}
+
+WalkCriteria calcJudgingCriteria(const Params& p) {
+  return isRobustnessFriction(p) ? calcRobustCriteria(p.criteria) : p.criteria;
 }
 
 bool WalkVerdict::walks() const {

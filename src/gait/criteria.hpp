@@ -27,9 +27,13 @@ namespace cpgwalk {
 
 // the criteria at a robustness friction: slide up to robust_slide_ratio
 WalkCriteria calcRobustCriteria(const WalkCriteria& c);
-// the criteria a walk at friction mu is judged by: c itself at the parameter file's friction
-// file_mu, the robustness criteria at any other
-WalkCriteria calcCriteriaAt(const WalkCriteria& c, double mu, double file_mu);
+// The one rule of which criteria judge a walk with parameters p (judgeWalk, every caller):
+// p.criteria, except at a robustness friction (criteria.robust_mu_*) other than the package
+// parameter file's ground.mu, where they are calcRobustCriteria(p.criteria) (slide up to
+// criteria.robust_slide). A friction outside robust_mu_* is judged by p.criteria.
+WalkCriteria calcJudgingCriteria(const Params& p);
+// whether p's friction is one of the robustness frictions other than the package file's
+bool isRobustnessFriction(const Params& p);
 
 // one criterion: what was measured, against what, and whether it holds
 struct CriterionCheck {

@@ -28,20 +28,9 @@
 #include "gait/footfall.hpp"
 #include "io/output.hpp"
 #include "params/params.hpp"
+#include "sim/gait_sample.hpp"
 
 namespace cpgwalk {
-
-struct GaitSample {
-  double t;                                  // [s]
-  double x, y, z;                            // trunk centre [m]
-  double pitch, roll;                        // trunk [rad]
-  std::array<double, 2> fn;                  // normal force under left, right foot [N]
-  double power;                              // sum over joints of |tau * qdot| [W]
-  std::array<double, 2> slip{};              // force-weighted slip speed under each foot [m/s]
-  std::array<double, 2> sole_z{};            // height of each foot's lowest sole corner [m]
-  std::array<double, 2> foot_x{}, foot_y{};  // each ankle's position [m]
-  std::array<double, 2> slide{};  // integral of slip since t = 0: the loaded sole's travel [m]
-};
 
 struct Touchdown {
   double t;              // [s]

@@ -9,6 +9,7 @@
 #include "cpgwalk/ladder_toml.hpp"
 #include "params/toml_reader.hpp"
 #include "params/toml_text.hpp"
+#include "params/units.hpp"
 
 namespace cpgwalk {
 namespace {
@@ -200,7 +201,7 @@ std::vector<std::string> calcRungSets(const Params& printed, const LadderSpec& s
     sets.insert(sets.end(), d.sets.begin(), d.sets.end());
   }
   // the standing posture in degrees, as written: the printed one unless searched
-  double hip = printed.init.hip_pitch * 180.0 / M_PI, knee = printed.init.knee * 180.0 / M_PI;
+  double hip = toDeg(printed.init.hip_pitch), knee = toDeg(printed.init.knee);
   bool posture = false;
   for (size_t i = 0; i < box.size(); ++i) {
     const double v = std::stod(fmt::format("{:.6g}", calcBoxValue(box[i], u[i])));

@@ -13,6 +13,7 @@
 #include "gait/cadence.hpp"
 #include "gait/criteria.hpp"
 #include "gait/entrainment.hpp"
+#include "gait/measures.hpp"
 #include "gait/stats.hpp"
 #include "io/output.hpp"
 #include "io/walk_log.hpp"
@@ -923,7 +924,7 @@ Claim checkC11(const ClaimContext& ctx) {
 Claim checkC12(const ClaimContext& ctx) {
   Claim c = makeClaim("C12", ctx);
   const GaitSummary& g = ctx.gait;
-  const double cot = calcClaimCostOfTransport(g);
+  const double cot = calcWalkMeasure("cost_of_transport", {g, ctx.main.t_end, ctx.main.completed()});
   c.measured = fmt::format(
       "{} J of positive and negative joint work over {} m ({}): cost of transport {}",
       num(g.mechanical_work_j, "{:.1f}"), num(g.distance_m, "{:.2f}"), calcOutcomeText(ctx.main),
@@ -1224,10 +1225,6 @@ bool isStrideSettledAsPaper(const GaitSummary& g) {
 
 int getEntrainedByStep() {
   return kEntrainedBy;
-}
-
-double calcClaimCostOfTransport(const GaitSummary& g) {
-  return g.distance_m > 0 ? g.cost_of_transport : NAN;
 }
 
 ReadingKind getReadingKind(const std::string& id) {

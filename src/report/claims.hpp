@@ -119,8 +119,6 @@ bool isEntrainedAsPaper(const Entrainment& e);
 int getEntrainedByStep();
 // the stride period settled (GaitSummary::entrainment_step, C2's third measure) by that step
 bool isStrideSettledAsPaper(const GaitSummary& g);
-// C12's measure: the cost of transport, NaN without forward progress
-double calcClaimCostOfTransport(const GaitSummary& g);
 
 // the entries of ambiguities.md in effect for a run with these parameters (kVerdictRule)
 std::vector<std::string> calcReadings(const Params& p);

@@ -6,7 +6,7 @@
 #include "gait/criteria.hpp"
 #include "io/table.hpp"
 #include "report/variant_runs.hpp"
-#include "sim/walker.hpp"
+#include "gait/walk_result.hpp"
 
 namespace cpgwalk {
 
@@ -21,10 +21,9 @@ Judgement judgeClaims(const Params& p, const JudgeOptions& o) {
   Judgement j;
   WalkResult r;
   {
-    Walker w(p);
     WalkOptions wo(p);
     wo.duration = o.walk_duration;
-    r = w.run(wo);
+    r = runWalk(p, wo);
   }
   j.main = WalkOutcome{"main", "", {}, "", outcomeName(r.outcome), r.reason, r.t_end, false, {}};
   const DataTable log = DataTable::parse(r.log.str(), "main walk");

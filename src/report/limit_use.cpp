@@ -5,6 +5,7 @@
 
 #include "io/walk_log.hpp"
 #include "report/log_access.hpp"
+#include "params/units.hpp"
 
 namespace cpgwalk {
 
@@ -12,7 +13,7 @@ LimitUse calcLimitUse(const DataTable& log, const LimitParams& paper, double out
   LimitUse u;
   const auto& t = getLogColumn(log, walklog::time());
   if (t.size() < 2) return u;
-  const double dt = t[1] - t[0], near = kNearLimitDeg * M_PI / 180, deg = 180 / M_PI;
+  const double dt = t[1] - t[0], near = toRad(kNearLimitDeg), deg = kDegPerRad;
   std::vector<bool> engaged(t.size(), false), stopped(t.size(), false);
   for (int side : {kLeft, kRight}) {
     const auto& hip = getLogColumn(log, walklog::q(legJoint(side, 0)));

@@ -12,7 +12,7 @@
 
 #include "report/outcomes.hpp"
 #include "report/variants.hpp"
-#include "sim/walker.hpp"
+#include "gait/walk_result.hpp"
 
 namespace cpgwalk {
 

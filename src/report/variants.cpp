@@ -100,9 +100,5 @@ std::vector<std::string> getFrictionVariants() {
   return out;
 }
 
-bool isFrictionVariant(const std::string& name) {
-  const auto f = getFrictionVariants();
-  return std::find(f.begin(), f.end(), name) != f.end();
-}
 
 }  // namespace cpgwalk

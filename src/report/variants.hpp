@@ -48,6 +48,5 @@ const Variant& getVariant(const std::string& name);
 // robustness criteria (slide up to criteria.robust_slide of the stride), C1 needs them all to
 // walk.
 std::vector<std::string> getFrictionVariants();
-bool isFrictionVariant(const std::string& name);
 
 }  // namespace cpgwalk

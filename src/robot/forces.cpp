@@ -93,6 +93,9 @@ const FrictionAnchors& RobotForces::getAnchors(const SimTK::State& s) const {
 void RobotForces::setAnchors(SimTK::State& s, const FrictionAnchors& a) const {
   updHeld(s).anchors = a;
 }
+void RobotForces::setForceTimer(SimTK::State& s, ForceTimer* timer) const {
+  updHeld(s).timer = timer;
+}
 
 void RobotForces::copyRunState(const SimTK::State& from, SimTK::State& to) const {
   if (getSwitches(to) != getSwitches(from)) setSwitches(to, getSwitches(from));
@@ -179,13 +182,16 @@ double RobotForces::calcGravityPotential(const SimTK::State& s) const {
 
 void RobotForces::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                             SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const {
-  if (!timing_) return addForces(s, body_forces, mobility_forces);
+  const Held& held = getHeld(s);
+  if (!held.timer) return addForces(s, held, body_forces, mobility_forces);
   const auto t0 = std::chrono::steady_clock::now();
-  addForces(s, body_forces, mobility_forces);
-  force_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  addForces(s, held, body_forces, mobility_forces);
+  held.timer->seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void RobotForces::addForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+void RobotForces::addForces(const SimTK::State& s, const Held& held,
+                            SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                             SimTK::Vector& mobility_forces) const {
   // a force f at a point r from a body's origin (ground frame) adds (r x f, f) to the body
   // (what SimbodyMatterSubsystem::addInStationForce does)
@@ -194,7 +200,6 @@ void RobotForces::addForces(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
   if (sw.gravity)
     for (const LinkWeight& w : weights_)
       F[w.index] += SimTK::SpatialVec((w.body->getBodyRotation(s) * w.com) % w.weight, w.weight);
-  const Held& held = getHeld(s);
   if (sw.contact) {
     for (int side : {kLeft, kRight}) {
       SimTK::SpatialVec& foot_force = F[foot_index_[side]];

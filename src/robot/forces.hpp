@@ -14,7 +14,10 @@
 // with their anchored flags and the push, together in one variable (it invalidates
 // Stage::Dynamics; one look-up per force evaluation). A SimTK::State plus the CPG's
 // state (control/controllers.hpp) is therefore the whole run state of a walk (sim/walk_run.hpp).
-// The one mutable member is make bench's force timer, a diagnostic and not part of any run.
+// The force holds no mutable member (the discrete variables' indices aside, set once when the
+// system's topology is realized at construction): runs on one RobotModel, each with its own
+// State, may be interleaved (not run on two threads at once: Simbody 3.7's System is not safe
+// for that). make bench's force timer is a ForceTimer of the run, named in its State.
 
 #include <SimTKsimbody.h>
 
@@ -47,6 +50,11 @@ struct FootContact {
   int points = 0;                // sole corners below the ground
   double max_penetration = 0.0;  // [m]
   double slip_speed = 0.0;  // tangential speed of the corners, weighted by their normal force [m/s]
+};
+
+// the seconds a run spends in the force's calcForce (make bench; owned by the run, e.g. WalkRun)
+struct ForceTimer {
+  double seconds = 0.0;  // [s]
 };
 
 // joint torques held over a sample [N m], order of Joint
@@ -89,12 +97,9 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   // potential energy of gravity alone [J]; needs Stage::Position
   double calcGravityPotential(const SimTK::State& s) const;
 
-  // times calcForce from now on (make bench; a diagnostic, hence const)
-  void setTiming(bool on) const {
-    timing_ = on;
-    force_s_ = 0.0;
-  }
-  double getForceSeconds() const { return force_s_; }  // [s] spent in calcForce
+  // times calcForce in s's run from now on into *timer (make bench; nullptr: no timing); the
+  // timer must outlive every evaluation of s and of its copies
+  void setForceTimer(SimTK::State& s, ForceTimer* timer) const;
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces,
@@ -107,7 +112,8 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   struct Held {
     HeldTorques tau{};
     FrictionAnchors anchors;
-    SimTK::Vec3 push{0.0};  // [N]
+    SimTK::Vec3 push{0.0};        // [N]
+    ForceTimer* timer = nullptr;  // make bench's, or none
   };
   const Held& getHeld(const SimTK::State& s) const;
   Held& updHeld(SimTK::State& s) const;  // invalidates Stage::Dynamics
@@ -121,7 +127,8 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   // the stop torque for angle q and rate qd at joint j [N m]
   double calcStopTorque(int j, double q, double qd) const;
   // calcForce's work: gravity, contact, held torques and stops
-  void addForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+  void addForces(const SimTK::State& s, const Held& held,
+                 SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector& mobility_forces) const;
   // the anchors of one foot's corners (nullptr: none yet, A12)
   static std::array<const SimTK::Vec3*, 4> anchorsOf(const FrictionAnchors& a, int side);
@@ -138,8 +145,6 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   std::array<const SimTK::MobilizedBody*, 2> feet_;
   std::array<SimTK::MobilizedBodyIndex, 2> foot_index_;
   std::vector<LinkWeight> weights_;
-  mutable bool timing_ = false;
-  mutable double force_s_ = 0.0;
 };
 
 }  // namespace cpgwalk

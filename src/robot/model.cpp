@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <tuple>
 #include <limits>
 #include <stdexcept>
 
@@ -142,7 +143,9 @@ RobotModel::RobotModel(const Params& p) : p_(p), matter_(system_), force_subsyst
   trunk_u0_ = trunk_body_->getFirstUIndex(layout);
   if (trunk_body_->getNumQ(layout) != 6)
     throw std::logic_error("RobotModel: the trunk's Free mobilizer must use Euler angles");
-  standing_height_ = buildInitialState().second;
+  // the standing state, built once: a run copies it (no realizeModel after construction, so
+  // threads may share the model)
+  std::tie(initial_state_, standing_height_) = buildInitialState();
 }
 
 RobotModel::~RobotModel() = default;
@@ -175,7 +178,7 @@ void RobotModel::setJointAngle(SimTK::State& s, int j, double q) const {
 }
 
 SimTK::State RobotModel::makeInitialState() const {
-  SimTK::State s = buildInitialState().first;
+  SimTK::State s = initial_state_;
   s.invalidateAll(SimTK::Stage::Position);  // a copied State's cache is not to be trusted
   system_.realize(s, SimTK::Stage::Acceleration);
   return s;

@@ -141,6 +141,7 @@ class RobotModel {
   std::vector<std::string> skeleton_names_;
   std::vector<std::pair<SimTK::MobilizedBodyIndex, SimTK::Vec3>> skeleton_;
   double standing_height_ = 0.0;
+  SimTK::State initial_state_;  // buildInitialState()'s, realized to Stage::Acceleration
 };
 
 }  // namespace cpgwalk

@@ -5,11 +5,11 @@
 #include <cmath>
 
 #include "robot/model.hpp"
+#include "params/units.hpp"
 
 namespace cpgwalk {
 
 namespace {
-constexpr double kDegPerRad = 180.0 / M_PI;
 const char* sideName(int side) {
   return side == kLeft ? "left" : "right";
 }

@@ -51,7 +51,7 @@ double calcMaxAbs(const SimTK::Vector& v) {
 
 // what the controllers see in a state realized to Stage::Velocity, with the trunk pose of
 // that state; each foot's pose and velocity read once for its contact, sole and origin
-void calcSample(const RobotModel& m, const SimTK::State& s, WalkSample& ws) {
+void readSample(const RobotModel& m, const SimTK::State& s, WalkSample& ws) {
   RobotSample& r = ws.robot;
   const double *q = getData(s.getQ()), *u = getData(s.getU());
   for (int j = 0; j < kNumJoints; ++j) {
@@ -85,9 +85,9 @@ WalkRun::WalkRun(const RobotModel& m, const RunSwitches& sw)
     : m_(m), p_(m.params()), ctrl_(m.params()), integ_(m, m.params().sim) {
   ctrl_.setFeedbackEnabled(sw.feedback);
   integ_.setTiming(sw.timing);
-  m.forces().setTiming(sw.timing);
   s_ = m.makeInitialState();
   m.forces().setSwitches(s_, sw.forces);
+  if (sw.timing) m.forces().setForceTimer(s_, &force_timer_);
   m.system().realize(s_, SimTK::Stage::Acceleration);
   integ_.initialize(s_);
 }
@@ -97,15 +97,29 @@ double WalkRun::getTime() const {
   return std::round(k_ * p_.sim.ts * 1e9) / 1e9;
 }
 
-const WalkSample& WalkRun::sample() {
-  last_.t = getTime();
-  last_.pose = calcTrunkPose(m_, s_);
-  last_.diverged =
+WalkSample WalkRun::calcSample() const {
+  WalkSample ws;
+  ws.t = getTime();
+  ws.pose = calcTrunkPose(m_, s_);
+  ws.diverged =
       !isFinite(s_.getQ()) || !isFinite(s_.getU()) || calcMaxAbs(s_.getU()) > p_.sim.max_rate;
-  if (last_.diverged) return last_;
-  calcSample(m_, s_, last_);
-  last_.out = ctrl_.update(last_.robot);
-  m_.forces().setHeldTorques(s_, last_.out.tau);
+  if (!ws.diverged) readSample(m_, s_, ws);
+  return ws;
+}
+
+void WalkRun::updateControl(WalkSample& smp) {
+  if (controlled_k_ == k_)
+    throw std::logic_error(fmt::format("WalkRun: control updated twice at sample {}", k_));
+  controlled_k_ = k_;
+  smp.out = ctrl_.update(smp.robot);
+  m_.forces().setHeldTorques(s_, smp.out.tau);
+  if (&smp != &last_) last_ = smp;  // for calcFallReason
+}
+
+const WalkSample& WalkRun::sample() {
+  if (controlled_k_ == k_) return last_;
+  last_ = calcSample();
+  if (!last_.diverged) updateControl(last_);
   return last_;
 }
 
@@ -170,11 +184,13 @@ void WalkRun::setStateVector(const std::vector<double>& x) {
   for (int side : {kLeft, kRight})
     for (int i = 0; i < 4; ++i) a.on[side][i] = x[at++] != 0.0;
   m_.forces().setAnchors(s_, a);
+  controlled_k_ = -1;  // a new state: its sample is not controlled yet
   realizeForSample();
 }
 
 void WalkRun::setSampleIndex(long k) {
   k_ = k;
+  controlled_k_ = -1;
   s_.updTime() = k * p_.sim.ts;
   realizeForSample();
 }

@@ -4,12 +4,16 @@
 //
 // The run state is a SimTK::State (robot q and u; the held torques, the spring friction's
 // anchors and the force switches as discrete variables of robot/forces.hpp) plus the CPG's
-// neuron states in the Controller; the model stays constant. Per sample:
-//   sample()   (1) the joints, the trunk pose (computed once here) and the foot forces;
-//              (2) the CPG fed and advanced over Ts, the new torques held (in the State)
-//   advance()  (3) the robot integrated to the next sample under those torques, then the
-//              friction anchors updated
-// step() is the two. calcStateVector() / setStateVector() read and write everything that
+// neuron states in the Controller; the model stays constant (runs on one RobotModel may be
+// interleaved; parallel jobs build a model each, Simbody's System not being safe for concurrent
+// realizes). Per sample:
+//   calcSample()     (1) reads the joints, the trunk pose and the foot forces; changes nothing
+//   updateControl()  (2) feeds that sample to the CPG, advances it over Ts and holds the new
+//                    torques (in the State); once per sample
+//   advance()        (3) the robot integrated to the next sample under those torques, then the
+//                    friction anchors updated
+// sample() is (1) and (2) once per sample (a second call at the same sample returns the first's
+// result), step() is sample() then advance(). calcStateVector() / setStateVector() read and write everything that
 // carries over from one sample to the next, so a walk can be stopped, copied, perturbed and
 // resumed (setStateVector(calcStateVector()) resumes bit-identically at the same sample index
 // with the fixed-step integrators; rkmerson restarts its step-size control there).
@@ -67,13 +71,22 @@ class WalkRun {
   long getSampleIndex() const { return k_; }
   double getTime() const;  // k Ts, rounded to 1 ns [s]
 
-  // (1) and (2) at the current sample; the result is valid until the next call
+  WalkRun(const WalkRun&) = delete;  // the State names this run's force timer
+  WalkRun& operator=(const WalkRun&) = delete;
+
+  // (1): what the robot is at the current sample (out left empty); no change to the run
+  WalkSample calcSample() const;
+  // (2): the controllers fed with smp (calcSample's at this sample), the torques held; sets
+  // smp.out. Throws std::logic_error when called twice at one sample.
+  void updateControl(WalkSample& smp);
+  // (1) and (2) at the current sample, once (a second call returns the same sample); the result
+  // is valid until the next call
   const WalkSample& sample();
   // (3): to the next sample
   void advance();
   // sample() then, unless the state diverged, advance(); false when it diverged
   bool step();
-  // why the robot is down at the last sample ("" while it stands; sim/fall.hpp)
+  // why the robot is down at the last controlled sample ("" while it stands; sim/fall.hpp)
   std::string calcFallReason() const;
 
   // the run state: robot q, u; CPG u, v; held torques; anchors (x, y, z) and anchored flags
@@ -87,6 +100,8 @@ class WalkRun {
   std::vector<std::string> getStateNames() const;
   // a force on the trunk's centre of mass [N], ground frame, held from now until changed (pushes)
   void setTrunkForce(const SimTK::Vec3& f);
+  // with RunSwitches::timing: the seconds spent in the robot's force so far [s]
+  double getForceSeconds() const { return force_timer_.seconds; }
 
  private:
   void realizeForSample();
@@ -97,7 +112,9 @@ class WalkRun {
   RobotIntegrator integ_;
   SimTK::State s_;
   long k_ = 0;
+  long controlled_k_ = -1;  // the sample whose control update is done
   WalkSample last_;
+  ForceTimer force_timer_;
 };
 
 }  // namespace cpgwalk

@@ -4,11 +4,7 @@
 
 #include <chrono>
 #include <cmath>
-#include <nlohmann/json.hpp>
 
-#include "cpgwalk/version.hpp"
-#include "gait/cadence.hpp"
-#include "gait/criteria.hpp"
 #include "io/memory.hpp"
 #include "io/walk_log.hpp"
 
@@ -109,11 +105,11 @@ std::vector<std::string> walkLogColumns(const RobotModel& m) {
 Walker::Walker(const Params& p) : p_(p), model_(std::make_unique<RobotModel>(p)) {}
 Walker::~Walker() = default;
 
-WalkResult Walker::run(const WalkOptions& opts) {
+WalkRecord Walker::run(const WalkOptions& opts) {
   const auto t_start = clock_type::now();
   WalkRun run(*model_, {opts.switches, opts.feedback, opts.timing});
 
-  WalkResult res;
+  WalkRecord res;
   const std::vector<LogColumn> schema = walkLogSchema(*model_);
   std::array<double, 2> slide{};  // running integral of each foot's slip speed [m]
   res.log = CsvTable(walkLogColumns(*model_));
@@ -166,19 +162,20 @@ WalkResult Walker::run(const WalkOptions& opts) {
     // the running slide integral (rectangle rule at the loop's sample time)
     if (k > 0)
       for (int side : {kLeft, kRight}) slide[side] += smp.slip[side] * ts;
-    res.samples.push_back({t,
-                           pose.p[0],
-                           pose.p[1],
-                           pose.p[2],
-                           pose.pitch,
-                           pose.roll,
-                           smp.fn,
-                           opts.switches.actuation ? power : 0.0,
-                           smp.slip,
-                           sole_z,
-                           {al[0], ar[0]},
-                           {al[1], ar[1]},
-                           slide});
+    GaitSample& gs = res.samples.emplace_back();
+    gs.t = t;
+    gs.x = pose.p[0];
+    gs.y = pose.p[1];
+    gs.z = pose.p[2];
+    gs.pitch = pose.pitch;
+    gs.roll = pose.roll;
+    gs.fn = smp.fn;
+    gs.power = opts.switches.actuation ? power : 0.0;
+    gs.slip = smp.slip;
+    gs.sole_z = sole_z;
+    gs.foot_x = {al[0], ar[0]};
+    gs.foot_y = {al[1], ar[1]};
+    gs.slide = slide;
     if (k % log_stride == 0) {
       const std::vector<SimTK::Vec3> skeleton = model_->calcSkeleton(s);
       const LogInputs in{t, pose, smp, out, skeleton, sole_z, slide};
@@ -202,95 +199,10 @@ WalkResult Walker::run(const WalkOptions& opts) {
     run.advance();
     ++res.samples_run;
   }
-  // no stride period for a gait that does not step cleanly (gait/cadence.hpp)
-  res.gait = calcSteppingGait(calcGaitSummary(res.samples, calcGaitOptions(p_)),
-                              p_.analysis.stride_spread);
-  res.verdict = calcWalkVerdict(res.gait, res.outcome == Outcome::kCompleted, p_.criteria);
   res.wall_stages = run.integrator().getStageSeconds();
-  res.wall_force_s = model_->forces().getForceSeconds();
+  res.wall_force_s = run.getForceSeconds();
   res.wall_s = seconds(clock_type::now() - t_start);
   return res;
-}
-
-std::string WalkResult::summaryJson() const {
-  // non-finite numbers are null
-  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
-  const double rtf = wall_s > 0 ? t_end / wall_s : 0.0;
-  nlohmann::ordered_json j;
-  j["version"] = std::string("cpgwalk ") + kVersion;
-  j["outcome"] = outcomeName(outcome);
-  j["reason"] = reason;
-  j["t_end"] = num(t_end);
-  j["distance_m"] = num(gait.distance_m);
-  j["lateral_drift_m"] = num(gait.lateral_drift_m);
-  j["steps"] = gait.steps;
-  j["stride_period_s"] = num(gait.stride_period_s);
-  j["speed_mps"] = num(gait.speed_mps);
-  j["flight_fraction"] = num(gait.flight_fraction);
-  j["double_support_fraction"] = num(gait.double_support_fraction);
-  j["entrainment_step"] =
-      gait.entrainment_step >= 0 ? nlohmann::json(gait.entrainment_step) : nlohmann::json();
-  j["max_abs_trunk_roll_deg"] = num(gait.max_abs_roll_rad * 180 / M_PI);
-  j["max_abs_trunk_pitch_deg"] = num(gait.max_abs_pitch_rad * 180 / M_PI);
-  j["swing_fraction_l"] = num(gait.swing_fraction[0]);
-  j["swing_fraction_r"] = num(gait.swing_fraction[1]);
-  j["slip_distance_m"] = num(gait.slip_distance_m);
-  j["mechanical_work_j"] = num(gait.mechanical_work_j);
-  j["cost_of_transport"] = num(gait.cost_of_transport);
-  // the footfalls of the second half (gait/footfall.hpp) and the walking criteria
-  const FootfallSummary& f = gait.footfall;
-  nlohmann::ordered_json ff;
-  for (const auto& [name, n] : {std::pair<const char*, int>{"stances", f.stances},
-                                {"scuffs", f.scuffs},
-                                {"max_contacts_per_stance", f.max_contacts},
-                                {"in_stance_hops", f.hops}})
-    ff[name] = n;
-  // clang-format off
-  const std::pair<const char*, double> measures[] = {
-      {"mean_contacts_per_stance", f.mean_contacts}, {"longest_in_stance_gap_s", f.longest_gap},
-      {"stance_time_s", f.stance_time},              {"swing_time_s", f.swing_time},
-      {"duty_factor", f.duty_factor},                {"stride_length_m", f.stride_length},
-      {"step_length_m", f.step_length},              {"slide_median_m", f.slide_median},
-      {"slide_p90_m", f.slide_p90},                  {"slide_max_m", f.slide_max},
-      {"peak_slip_speed_mps", f.peak_slip_speed},    {"clearance_min_m", f.clearance_min},
-      {"clearance_p10_m", f.clearance_p10},          {"clearance_median_m", f.clearance_median}};
-  // clang-format on
-  for (const auto& [name, x] : measures) ff[name] = num(x);
-  j["footfall"] = ff;
-  j["walks"] = verdict.walks();
-  // what the claims measure on every sample rather than on the log (report/outcomes.hpp)
-  nlohmann::ordered_json es;
-  es["left_hip_no_up_crossings_s"] = no_up_crossings;
-  std::vector<double> td_t, td_period;
-  std::vector<int> td_side;
-  for (const Touchdown& d : gait.touchdowns) {
-    td_t.push_back(d.t);
-    td_side.push_back(d.side);
-    td_period.push_back(d.stride_period);
-  }
-  es["touchdown_t_s"] = td_t;
-  es["touchdown_side"] = td_side;
-  es["touchdown_stride_period_s"] = td_period;
-  j["every_sample"] = es;
-  nlohmann::ordered_json checks = nlohmann::ordered_json::array();
-  for (const auto& c : verdict.checks)
-    checks.push_back({{"name", c.name}, {"pass", c.pass}, {"text", c.text}});
-  j["criteria"] = checks;
-  j["wall_s"] = num(wall_s);
-  j["realtime_factor"] = num(rtf);
-  return j.dump(2) + "\n";
-}
-
-WalkResult runGaitWalk(const Params& p, double duration) {
-  Walker w(p);
-  WalkOptions o(p);
-  o.duration = duration;
-  o.log_every = duration;  // the log is not needed
-  WalkResult r = w.run(o);
-  r.log = CsvTable({});
-  r.samples.clear();
-  for (auto& f : r.gait.feet) f = {};
-  return r;
 }
 
 }  // namespace cpgwalk

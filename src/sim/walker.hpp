@@ -4,21 +4,21 @@
 // Every Ts: (1) sample the joints, the trunk and the foot forces; (2) feed the CPG and update
 // it (Controller::update); (3) hold the new torques while the robot is integrated to the next
 // sample (RobotIntegrator). The loop and its run state are sim/walk_run.hpp's WalkRun; the
-// Walker adds the log, the gait samples and the fall detector. Every sample goes into the gait
-// summary; every log_every seconds a row goes into the log. A fall (trunk too low or tilted, a knee
-// on the ground) or a divergence (a non-finite or runaway state) ends the walk as an outcome, not
-// an error: the log is complete up to that time.
+// Walker adds the log, the gait samples and the fall detector. Every sample's GaitSample is
+// recorded; every log_every seconds a row goes into the log. A fall (trunk too low or tilted, a
+// knee on the ground) or a divergence (a non-finite or runaway state) ends the walk as an
+// outcome, not an error: the log is complete up to that time. The Walker does not judge the
+// walk: its gait and verdict are the analysis layer's (judgeWalk, gait/walk_result.hpp).
 
 #include <functional>
 #include <memory>
 #include <string>
 
 #include "control/controllers.hpp"
-#include "gait/criteria.hpp"
-#include "gait/gait.hpp"
 #include "io/output.hpp"
 #include "robot/forces.hpp"
 #include "robot/model.hpp"
+#include "sim/gait_sample.hpp"
 #include "sim/integrator.hpp"
 #include "sim/walk_run.hpp"
 
@@ -47,21 +47,18 @@ struct WalkOptions {
   std::function<void(double t)> progress;  // called about every simulated second
 };
 
-struct WalkResult {
+// what a walk did: its outcome, its log and its every-sample record (not judged)
+struct WalkRecord {
   Outcome outcome = Outcome::kCompleted;
   double t_end = 0.0;  // [s]
   std::string reason;  // why the walk ended early
   CsvTable log{{}};
   std::vector<GaitSample> samples;      // every sample
   std::vector<double> no_up_crossings;  // [s] the left hip NO's upward zero crossings, every sample
-  GaitSummary gait;
-  WalkVerdict verdict;        // gait judged by the parameters' criteria
-  double wall_s = 0.0;        // [s]
-  StageSeconds wall_stages;   // with WalkOptions::timing: each Simbody stage [s]
-  double wall_force_s = 0.0;  // with WalkOptions::timing: the robot's Force::Custom [s]
+  double wall_s = 0.0;                  // [s]
+  StageSeconds wall_stages;             // with WalkOptions::timing: each Simbody stage [s]
+  double wall_force_s = 0.0;            // with WalkOptions::timing: the robot's Force::Custom [s]
   long samples_run = 0;
-  // summary.json text
-  std::string summaryJson() const;
 };
 
 class Walker {
@@ -70,16 +67,12 @@ class Walker {
   ~Walker();
 
   const RobotModel& model() const { return *model_; }
-  WalkResult run(const WalkOptions& opts);
+  WalkRecord run(const WalkOptions& opts);
 
  private:
   Params p_;
   std::unique_ptr<RobotModel> model_;
 };
-
-// A walk judged by its outcome and gait summary only (searches): `duration` s from standing,
-// one log row, the samples and each foot's stance list dropped to keep the memory small.
-WalkResult runGaitWalk(const Params& p, double duration);
 
 // the log's column names (see README)
 std::vector<std::string> walkLogColumns(const RobotModel& m);

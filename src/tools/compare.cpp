@@ -7,6 +7,7 @@
 
 #include "gait/cadence.hpp"
 #include "io/output.hpp"
+#include "params/units.hpp"
 
 namespace cpgwalk {
 
@@ -26,7 +27,7 @@ std::string formatGaitComparison(const RunLog& a, const GaitSummary& ga, const R
     const char* name;
     double va, vb;
   };
-  const double deg = 180 / M_PI;
+  const double deg = kDegPerRad;
   const Row rows[] = {
       {"t_end [s]", a.time().back(), b.time().back()},
       {"distance [m]", ga.distance_m, gb.distance_m},

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "io/output.hpp"
+#include "params/units.hpp"
 
 namespace cpgwalk {
 
@@ -366,7 +367,7 @@ std::string makeViewerHtml(const RunLog& log, const ViewerOptions& o) {
                (std::isfinite((*c)[rows[r]]) ? fmt::format("{:.4f}", (*c)[rows[r]]) : "null");
     run += "]";
   }
-  const double deg = 180 / M_PI;
+  const double deg = kDegPerRad;
   run += "},\"hip_l\":" + jsonArray(log.col(logcol::q("l_hip_pitch")), rows, 2, deg) +
          ",\"hip_r\":" + jsonArray(log.col(logcol::q("r_hip_pitch")), rows, 2, deg) +
          ",\"fn_l\":" + jsonArray(log.col(logcol::normalForce("l")), rows, 2) +

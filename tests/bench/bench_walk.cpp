@@ -92,9 +92,9 @@ int main() {
   // one sample in the process: untimed for the total, timed stage by stage for the split
   WalkOptions o(p);
   o.duration = duration;
-  const WalkResult plain = w.run(o);
+  const WalkRecord plain = w.run(o);
   o.timing = true;
-  const WalkResult timed = w.run(o);
+  const WalkRecord timed = w.run(o);
   const double n = double(std::max(1L, plain.samples_run));
   const double sample_us = 1e6 * plain.wall_s / n;
   const StageSeconds& st = timed.wall_stages;
