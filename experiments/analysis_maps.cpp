@@ -52,6 +52,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// the robustness frictions other than the file's, "0.6, 1.5, 2"
+std::string calcRobustFrictionText(const Params& p) {
+  std::vector<std::string> mus;
+  for (double mu : p.criteria.robust_mu) {
+    Params q = p;
+    q.ground.mu = mu;
+    if (isRobustnessFriction(q)) mus.push_back(fmt::format("{:g}", mu));
+  }
+  return fmt::format("{}", fmt::join(mus, ", "));
+}
+
 // gnuplot tics at the cell indices, labelled with the values
 std::string indexTics(const std::vector<double>& v) {
   std::string t;
@@ -168,11 +179,11 @@ std::string walkMapFragment(const WalkMap& m, const MapTable& t, const Params& p
       "`figures/analysis-{}.png`).\n\n",
       m.title, m.about, duration, m.name, m.name);
   md += fmt::format(
-      "Of {} cells, {} walk (the walking criteria of the parameter file, criteria.*, in every "
-      "cell: slide up to {:g} % of the stride, where C1's robustness check allows {:g} % away "
-      "from the file's friction), {} complete without walking and {} fall.",
+      "Of {} cells, {} walk (the planted-walk criteria by the rule that judges every walk of the "
+      "package: slide up to {:g} % of the stride, {:g} % at a robustness friction other than the "
+      "file's, mu = {}), {} complete without walking and {} fall.",
       t.cells.size(), walks, 100 * p.criteria.max_slide_ratio, 100 * p.criteria.robust_slide_ratio,
-      t.cells.size() - walks - falls, falls);
+      calcRobustFrictionText(p), t.cells.size() - walks - falls, falls);
   if (walks > 0)
     md += fmt::format(
         " The fastest walk is {:.3f} m/s at {}; the cost of transport of the "
@@ -232,7 +243,8 @@ Figure pushFigure(const Experiment& e, const PushMap& pm) {
         "set title '{}'\nplot {} using (column(\"direction_code\")=={} ? column(\"phase\") : "
         "NaN):\"impulse_Ns\":({}):({}):\"outcome_code\" with boxxyerror fs solid 1.0 noborder "
         "lc palette notitle\n",
-        getPushDirections()[d].name, file, d, 0.5 / pm.phases, 0.5 * pm.max_impulse / pm.magnitudes);
+        getPushDirections()[d].name, file, d, 0.5 / pm.phases,
+        0.5 * pm.max_impulse / pm.magnitudes);
   }
   script += "unset multiplot\n";
   return {"analysis-push", script, 15.0, 5.0};
@@ -281,7 +293,8 @@ std::string pushFragment(const MapTable& t, const PushMap& pm) {
       "which no push falls / all recover, at each phase [N s] (0: the smallest "
       "already fails; {} N s, the largest pushed: the limit lies beyond the map):\n\n"
       "| phase [stride] |",
-      t.cells.size(), counts[kPushRecovers], counts[kPushWalksOn], counts[kPushFalls], pm.max_impulse);
+      t.cells.size(), counts[kPushRecovers], counts[kPushWalksOn], counts[kPushFalls],
+      pm.max_impulse);
   for (const auto& dir : getPushDirections()) md += fmt::format(" {} |", dir.name);
   md += "\n| --- | --- | --- | --- |\n";
   for (int ph = 0; ph < pm.phases; ++ph) {

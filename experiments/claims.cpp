@@ -20,11 +20,11 @@
 #include <sstream>
 
 #include "harness.hpp"
+#include "params/units.hpp"
 #include "report/analysis_section.hpp"
 #include "report/ladder_section.hpp"
 #include "report/outcomes.hpp"
 #include "report/variants.hpp"
-#include "params/units.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
@@ -243,8 +243,8 @@ int main(int argc, char** argv) {
             p.body.trunk.mass, p.body.thigh.mass, p.body.foot.mass, calcTotalMass(p.body), p.cpg.u0,
             p.cpg.beta, p.cpg.tau, p.cpg.tau_adapt, p.cpg.w_ef, p.cpg.w_hk, p.cpg.w_lr,
             p.torque.kp_h, p.torque.kd_h, p.torque.kp_k, p.torque.kd_k, toDeg(p.limits.hip),
-            toDeg(p.limits.knee), toDeg(p.limits.knee_min), p.ground.stiffness,
-            p.ground.damping, p.sim.ts,
+            toDeg(p.limits.knee), toDeg(p.limits.knee_min), p.ground.stiffness, p.ground.damping,
+            p.sim.ts,
             calcReadings(p).empty() ? std::string("none")
                                     : fmt::format("{}", fmt::join(calcReadings(p), ", ")));
         r += "## The rule for verdicts\n\n" + std::string(kVerdictRule) +

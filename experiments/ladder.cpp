@@ -50,15 +50,15 @@
 #include <sstream>
 
 #include "analysis/map.hpp"
-#include "util/parallel.hpp"
 #include "cpgwalk/version.hpp"
 #include "gait/criteria.hpp"
+#include "gait/measures.hpp"
+#include "gait/walk_result.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
 #include "ladder/population.hpp"
 #include "ladder/search.hpp"
-#include "gait/measures.hpp"
-#include "gait/walk_result.hpp"
+#include "util/parallel.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;

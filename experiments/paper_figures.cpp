@@ -22,9 +22,9 @@
 #include "harness.hpp"
 #include "io/table.hpp"
 #include "io/walk_log.hpp"
+#include "params/units.hpp"
 #include "plot/walk_animation.hpp"
 #include "robot/model.hpp"
-#include "params/units.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;

@@ -37,12 +37,12 @@
 #include <sstream>
 #include <thread>
 
-#include "util/parallel.hpp"
 #include "gait/criteria.hpp"
-#include "harness.hpp"
-#include "io/output.hpp"
 #include "gait/measures.hpp"
 #include "gait/walk_result.hpp"
+#include "harness.hpp"
+#include "io/output.hpp"
+#include "util/parallel.hpp"
 
 using namespace cpgwalk;
 
@@ -247,8 +247,7 @@ int main(int argc, char** argv) {
             }
             batch.push_back(std::move(c));
           }
-          evaluateAll(e.params, batch, eval_duration, threads,
-                      phase == 3 ? eval_mu : file_mu);
+          evaluateAll(e.params, batch, eval_duration, threads, phase == 3 ? eval_mu : file_mu);
           for (auto& c : batch) all.push_back(std::move(c));
           batch.clear();
           double top = 0;
@@ -262,15 +261,15 @@ int main(int argc, char** argv) {
         for (const auto& d : kBox) cols.push_back(d.key);
         // the score, then the walk's measures (gait/measures.hpp)
         const std::vector<std::string> measures = {
-            "completed",     "t_end_s", "speed_mps",     "flight_percent",
-            "drift_percent", "hops",    "scuffs",        "slide_percent",
+            "completed",     "t_end_s",     "speed_mps",      "flight_percent",
+            "drift_percent", "hops",        "scuffs",         "slide_percent",
             "clearance_mm",  "duty_factor", "stride_length_m"};
         cols.push_back("score");
         cols.insert(cols.end(), measures.begin(), measures.end());
         auto measureRow = [&](const WalkResult& r, double score) {
           std::vector<double> row = {score};
-          for (double v : calcWalkMeasures(
-                   measures, {r.gait, r.t_end, r.outcome == Outcome::kCompleted}))
+          for (double v :
+               calcWalkMeasures(measures, {r.gait, r.t_end, r.outcome == Outcome::kCompleted}))
             row.push_back(v);
           return row;
         };

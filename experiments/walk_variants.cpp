@@ -17,11 +17,11 @@
 #include <fmt/format.h>
 
 #include "gait/gait.hpp"
+#include "gait/walk_result.hpp"
 #include "harness.hpp"
 #include "report/outcomes.hpp"
 #include "report/variant_runs.hpp"
 #include "report/variants.hpp"
-#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 

@@ -12,7 +12,8 @@ foreach(src ${TEST_SOURCES})
     CPGWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CPGWALK_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
   add_dependencies(${name} cpgwalk)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  # --warn NoTests: a test name that matches no test case (a ";" in a name splits it) fails
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
 endforeach()
 
 # benchmarks: built with the tests, run by `make bench`, never by ctest

@@ -7,11 +7,11 @@
 
 #include "control/controllers.hpp"
 #include "gait/cadence.hpp"
+#include "gait/walk_result.hpp"
 #include "report/claims.hpp"
 #include "report/limit_use.hpp"
 #include "report/variants.hpp"
 #include "sim/fall.hpp"
-#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 
@@ -265,7 +265,7 @@ TEST_CASE("the synthetic context reproduces every claim (C12 is reported)") {
   }
 }
 
-TEST_CASE("C1: walks as the paper says it; a skate walks, a hop, a shuffle and a stand do not") {
+TEST_CASE("C1: walks as the paper says it - a skate walks, a hop, a shuffle and a stand do not") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C1") == Verdict::kReproduced);
   // a skate: the loaded feet slide a fifth of the stride; the paper's words do not exclude it
@@ -352,7 +352,7 @@ TEST_CASE("C2: the CPG locked by step 4 reproduced, by 8 partly, later, never or
   CHECK_THAT(run(logged, "C2").measured, Catch::Contains("the log"));
 }
 
-TEST_CASE("C3: jerky then steady by feedback reproduced; steady only partly; too short not") {
+TEST_CASE("C3: jerky then steady by feedback reproduced - steady only partly - too short not") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C3") == Verdict::kReproduced);
   c.cpg_alone.zero_periods = {0.5, 0.7, 0.9, 0.878, 0.878};  // the CPG alone as irregular
@@ -368,7 +368,8 @@ TEST_CASE("C3: jerky then steady by feedback reproduced; steady only partly; too
   CHECK(verdictOf(baseContext(short_log), "C3") == Verdict::kNotReproduced);
 }
 
-TEST_CASE("C4: hip and knee torques from the NO outputs reproduced; one of them partly; none not") {
+TEST_CASE(
+    "C4: hip and knee torques from the NO outputs reproduced - one of them partly - none not") {
   CHECK(verdictOf(baseContext(baseLog()), "C4") == Verdict::kReproduced);
   LogShape loose;
   loose.track = false;  // joints that do not follow: reported, not judged
@@ -419,7 +420,7 @@ TEST_CASE("C6, C8: a part is needed when the walk without it fails while the mai
   CHECK_THAT(run(c, "C8").measured, Catch::Contains("stride period n/a"));
 }
 
-TEST_CASE("C7: every joint on a cycle reproduced; the hips only partly; a fallen walk not") {
+TEST_CASE("C7: every joint on a cycle reproduced - the hips only partly - a fallen walk not") {
   CHECK(verdictOf(baseContext(baseLog()), "C7") == Verdict::kReproduced);
   LogShape shape;
   shape.periodic_knees = false;
@@ -430,7 +431,8 @@ TEST_CASE("C7: every joint on a cycle reproduced; the hips only partly; a fallen
   CHECK(verdictOf(c, "C7") == Verdict::kNotReproduced);
 }
 
-TEST_CASE("C10: inside the region and oscillating reproduced; oscillating only partly; else not") {
+TEST_CASE(
+    "C10: inside the region and oscillating reproduced - oscillating only partly - else not") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C10") == Verdict::kReproduced);
   CHECK_THAT(run(c, "C10").measured, Catch::Contains("does not oscillate"));
@@ -580,7 +582,8 @@ TEST_CASE("C9: the paper's limits judged on pairs of walks where they engage") {
   CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
 }
 
-TEST_CASE("C9 over the sweep: more walks survive with the limits reproduced; as many or none not") {
+TEST_CASE(
+    "C9 over the sweep: more walks survive with the limits reproduced - as many or none not") {
   ClaimContext c = baseContext(baseLog());
   const auto cell = [](double engaged, double with, double without) {
     return std::map<std::string, double>{{"engaged", engaged},
@@ -601,7 +604,7 @@ TEST_CASE("C9 over the sweep: more walks survive with the limits reproduced; as 
   CHECK_THAT(run(c, "C9").why, Catch::Contains("never engage"));
 }
 
-TEST_CASE("C13: every map cell that keeps its posture periodic reproduced; one that stands not") {
+TEST_CASE("C13: every map cell that keeps its posture periodic reproduced - one that stands not") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C13") == Verdict::kReproduced);
   c.maps["kh-kk"] = parseMapTable(
@@ -614,7 +617,7 @@ TEST_CASE("C13: every map cell that keeps its posture periodic reproduced; one t
   CHECK(verdictOf(c, "C13") == Verdict::kReported);
 }
 
-TEST_CASE("C14: smooth repeating joint angles reproduced; noisy ones not") {
+TEST_CASE("C14: smooth repeating joint angles reproduced - noisy ones not") {
   {
     const Claim cl = run(baseContext(baseLog()), "C14");
     INFO(cl.measured);
@@ -626,7 +629,7 @@ TEST_CASE("C14: smooth repeating joint angles reproduced; noisy ones not") {
   CHECK(verdictOf(baseContext(noisy), "C14") != Verdict::kReproduced);
 }
 
-TEST_CASE("C15: a stride period that follows the slope reproduced; a flat or erratic one not") {
+TEST_CASE("C15: a stride period that follows the slope reproduced - a flat or erratic one not") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C15") == Verdict::kReproduced);
   const std::string head = "cell,slope_deg,ia,ib,outcome,outcome_code,speed_mps,stride_period_s\n";
@@ -642,7 +645,7 @@ TEST_CASE("C15: a stride period that follows the slope reproduced; a flat or err
   CHECK(verdictOf(c, "C15") == Verdict::kReported);
 }
 
-TEST_CASE("C16: NOs of fixed period and phase reproduced; a drifting phase or no crossing not") {
+TEST_CASE("C16: NOs of fixed period and phase reproduced - a drifting phase or no crossing not") {
   CHECK(verdictOf(baseContext(baseLog()), "C16") == Verdict::kReproduced);
   LogShape above;
   above.knee_hat_mean = 0.6;  // the knee NOs never cross zero: no phase to fix
@@ -677,7 +680,7 @@ TEST_CASE("robustness: a verdict that rests on a threshold says where it flips")
   CHECK_THAT(byId("C10").robustness, Catch::StartsWith("holds"));  // C10: the CPG alone
 }
 
-TEST_CASE("a gait that does not alternate its feet has no stride period; the rhythm is measured") {
+TEST_CASE("a gait that does not alternate its feet has no stride period - the rhythm is measured") {
   GaitSummary g;
   g.stride_period_s = 0.6;
   for (int k = 0; k < 20; ++k) g.touchdowns.push_back({0.3 * k, k % 2, k >= 2 ? 0.6 : 0.0});

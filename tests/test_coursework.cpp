@@ -60,7 +60,7 @@ TEST_CASE("compare: a walk against itself differs by zero, against no feedback i
   CHECK(fs::file_size(kTmp / "same.png") > 10000);
 }
 
-TEST_CASE("plot and animate any run; a missing column or a wrong extension writes nothing") {
+TEST_CASE("plot and animate any run - a missing column or a wrong extension writes nothing") {
   const fs::path log = shortWalk();
   const fs::path png = kTmp / "hips.png", pdf = kTmp / "phase.pdf", gif = kTmp / "walk.gif";
   for (const auto& f : {png, pdf, gif}) fs::remove(f);

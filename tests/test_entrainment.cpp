@@ -74,7 +74,7 @@ TEST_CASE("a touchdown phase near 0 and 1 is compared modulo 1") {
   CHECK(e.phase_step == 1);
 }
 
-TEST_CASE("a NO whose first cycles are long settles later; one at its own period is not locked") {
+TEST_CASE("a NO whose first cycles are long settles later - one at its own period is not locked") {
   std::vector<double> c = crossings(0.6, 0.2, 20.0);
   for (size_t i = 0; i < c.size(); ++i) c[i] += 0.03 * std::min<double>(double(i), 5.0);
   const GaitSummary g = madeUpGait(0.6, 0.3, 20.0);

@@ -177,8 +177,9 @@ TEST_CASE("the search score orders falls, completed misses and walks") {
   CHECK(walk >= 2.0);
 }
 
-TEST_CASE("a walk at the file's friction is judged by the criteria, at a robustness one by the "
-          "robust ones") {
+TEST_CASE(
+    "a walk at the file's friction is judged by the criteria, at a robustness one by the "
+    "robust ones") {
   const Params file = defaultParams();
   const WalkCriteria& c = file.criteria;
   REQUIRE(c.robust_slide_ratio != c.max_slide_ratio);  // else the check below tells nothing

@@ -56,7 +56,7 @@ std::vector<std::string> valuesOf(const Params& p) {
 
 }  // namespace
 
-TEST_CASE("the built-in defaults are paper.toml; every key has a value, a unit and a source") {
+TEST_CASE("the built-in defaults are paper.toml - every key has a value, a unit and a source") {
   // the embedded copy is the file as built (a stale build would differ)
   CHECK(std::string(getPaperToml()) == readTextFile(kPaperToml));
   CHECK(valuesOf(loadParams(kPaperToml)) == valuesOf(defaultParams()));

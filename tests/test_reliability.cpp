@@ -16,7 +16,6 @@
 #include <thread>
 
 #include "analysis/map.hpp"
-#include "util/parallel.hpp"
 #include "cli_runner.hpp"
 #include "cpg/network.hpp"
 #include "cpg/summary.hpp"
@@ -24,6 +23,7 @@
 #include "io/output.hpp"
 #include "io/temp_file.hpp"
 #include "params/params.hpp"
+#include "util/parallel.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;

@@ -7,9 +7,9 @@
 #include <random>
 #include <type_traits>
 
-#include "util/parallel.hpp"
 #include "params/params.hpp"
 #include "sim/walker.hpp"
+#include "util/parallel.hpp"
 
 using namespace cpgwalk;
 

@@ -7,9 +7,9 @@
 
 #include "analysis/stability.hpp"
 #include "cpg/network.hpp"
+#include "gait/walk_result.hpp"
 #include "robot/model.hpp"
 #include "sim/walk_run.hpp"
-#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 

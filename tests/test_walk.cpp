@@ -6,9 +6,9 @@
 
 #include "gait/criteria.hpp"
 #include "gait/gait.hpp"
+#include "gait/walk_result.hpp"
 #include "io/output.hpp"
 #include "io/table.hpp"
-#include "gait/walk_result.hpp"
 
 using namespace cpgwalk;
 

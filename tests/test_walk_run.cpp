@@ -76,7 +76,7 @@ TEST_CASE("a wrong-sized run state is refused") {
   CHECK_THROWS_AS(run.setStateVector(x), std::invalid_argument);
 }
 
-TEST_CASE("calcSample reads the run without changing it; the control updates once a sample") {
+TEST_CASE("calcSample reads the run without changing it - the control updates once a sample") {
   const Params p = defaultParams();
   const RobotModel m(p);
   WalkRun run(m, {});

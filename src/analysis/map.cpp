@@ -13,8 +13,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "util/parallel.hpp"
 #include "params/params.hpp"
+#include "util/parallel.hpp"
 
 namespace cpgwalk {
 

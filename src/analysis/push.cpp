@@ -48,8 +48,8 @@ PushOutcome classifyPushedWalk(const std::vector<Touchdown>& touchdowns, bool co
   double back = NAN;
   for (const auto& td : touchdowns) {
     if (td.t <= t_push) continue;
-    const bool in = td.stride_period > 0 &&
-                    std::fabs(td.stride_period / ref_stride_s - 1) <= kRecoverTolerance;
+    const bool in =
+        td.stride_period > 0 && std::fabs(td.stride_period / ref_stride_s - 1) <= kRecoverTolerance;
     if (!in)
       back = NAN;
     else if (!std::isfinite(back))
@@ -63,10 +63,10 @@ PushOutcome classifyPushedWalk(const std::vector<Touchdown>& touchdowns, bool co
 }
 
 const std::vector<std::string>& getPushColumns() {
-  static const std::vector<std::string> k = {
-      "direction",    "direction_code",    "phase",          "impulse_Ns",
-      "force_N",      "t_push_s",          "outcome",        "outcome_code",
-      "fall_after_s", "recovered_after_s", "limit_stride_s", "limit_spread"};
+  static const std::vector<std::string> k = {"direction",         "direction_code", "phase",
+                                             "impulse_Ns",        "force_N",        "t_push_s",
+                                             "outcome",           "outcome_code",   "fall_after_s",
+                                             "recovered_after_s", "limit_stride_s", "limit_spread"};
   return k;
 }
 
@@ -94,11 +94,11 @@ std::vector<std::string> calcPushRow(const Params& p, const PushMap& pm, const P
   const WalkResult r = runWalk(p, o);
   const PushOutcome po = classifyPushedWalk(r.gait.touchdowns, r.outcome == Outcome::kCompleted,
                                             r.t_end, t_push, ref.stride_s);
-  row.insert(row.end(), {formatMapNumber(t_push), po.word, std::to_string(po.code),
-                         std::isfinite(po.fall_after_s) ? formatMapTime(po.fall_after_s) : "nan",
-                         std::isfinite(po.recovered_after_s) ? formatMapTime(po.recovered_after_s)
-                                                             : "nan",
-                         formatMapTime(ref.stride_s), formatMapNumber(ref.spread)});
+  row.insert(row.end(),
+             {formatMapNumber(t_push), po.word, std::to_string(po.code),
+              std::isfinite(po.fall_after_s) ? formatMapTime(po.fall_after_s) : "nan",
+              std::isfinite(po.recovered_after_s) ? formatMapTime(po.recovered_after_s) : "nan",
+              formatMapTime(ref.stride_s), formatMapNumber(ref.spread)});
   return row;
 }
 

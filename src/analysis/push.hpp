@@ -54,9 +54,9 @@ PushReference calcPushReference(const Params& p, const PushMap& pm);
 
 // what a pushed walk did
 struct PushOutcome {
-  int code = kPushFalls;          // kPushFalls, kPushWalksOn, kPushRecovers
-  std::string word;               // "falls", "walks-on", "recovers"
-  double fall_after_s = NAN;      // t_end - t_push of a fall [s]
+  int code = kPushFalls;           // kPushFalls, kPushWalksOn, kPushRecovers
+  std::string word;                // "falls", "walks-on", "recovers"
+  double fall_after_s = NAN;       // t_end - t_push of a fall [s]
   double recovered_after_s = NAN;  // from the push to the first touchdown of the recovered run
 };
 

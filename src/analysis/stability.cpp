@@ -9,8 +9,8 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "util/parallel.hpp"
 #include "sim/walk_run.hpp"
+#include "util/parallel.hpp"
 
 namespace cpgwalk {
 

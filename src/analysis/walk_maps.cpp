@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "gait/entrainment.hpp"
+#include "gait/measures.hpp"
 #include "gait/walk_result.hpp"
 #include "io/output.hpp"
-#include "gait/measures.hpp"
 #include "report/claims.hpp"
 
 namespace cpgwalk {
@@ -65,8 +65,6 @@ double calcFileIndex(const Axis& x) {
     if (std::fabs(x.values[i] - x.file) <= 1e-9 * std::max(1.0, std::fabs(x.file))) return i;
   return -10;
 }
-
-
 
 // the column of an axis: its key's last part ("u0", "k_h", "slope_deg")
 std::string axisColumn(const Axis& x) {

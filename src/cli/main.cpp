@@ -16,8 +16,8 @@
 #include "cpg/network.hpp"
 #include "cpg/summary.hpp"
 #include "cpgwalk/version.hpp"
-#include "io/output.hpp"
 #include "gait/walk_result.hpp"
+#include "io/output.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;

@@ -7,11 +7,6 @@
 
 namespace cpgwalk {
 
-namespace {
-// CPG oscillator -> the pitch joint it drives
-constexpr std::array<int, 4> kOscJoint = {kLHipPitch, kLKnee, kRHipPitch, kRKnee};
-}  // namespace
-
 std::array<double, 4> calcJointReferences(const TorqueParams& t, const LimitParams& lim,
                                           const std::array<double, 4>& theta_hat) {
   const bool clip = lim.mode == LimitMode::kReference || lim.mode == LimitMode::kBoth;
@@ -68,7 +63,7 @@ Controller::Controller(const Params& p) : p_(p), net_(p.cpg), x_(net_.initialSta
 Controller::Output Controller::update(const RobotSample& s) {
   // step 3 of Sec. IV: joint information fed back to the CPG (eqs. 4-5)
   std::array<double, 4> theta;
-  for (int i = 0; i < 4; ++i) theta[i] = s.q[kOscJoint[i]];
+  for (int i = 0; i < 4; ++i) theta[i] = s.q[kOscillatorJoints[i]];
   const Feed feed = feedback_on_ ? calcStretchReflex(p_.feedback, theta, theta0_) : Feed{};
   // step 4: the CPG recalculated over one sample
   const double h = p_.sim.ts / cpg_steps_;
@@ -78,9 +73,9 @@ Controller::Output Controller::update(const RobotSample& s) {
   out.theta_hat = CpgNetwork::calcThetaHat(x_);
   out.theta_ref = calcJointReferences(p_.torque, p_.limits, out.theta_hat);
   std::array<double, 4> rate;
-  for (int i = 0; i < 4; ++i) rate[i] = s.qd[kOscJoint[i]];
+  for (int i = 0; i < 4; ++i) rate[i] = s.qd[kOscillatorJoints[i]];
   const auto tau4 = calcCpgJointTorques(p_.torque, out.theta_ref, theta, rate);
-  for (int i = 0; i < 4; ++i) out.tau[kOscJoint[i]] = tau4[i];
+  for (int i = 0; i < 4; ++i) out.tau[kOscillatorJoints[i]] = tau4[i];
   // the support feet of eq. 10's trunk terms (A18)
   std::array<bool, 2> loaded{};
   for (int side : {kLeft, kRight}) loaded[side] = s.fn[side] > p_.ankle.contact_force;

@@ -33,6 +33,9 @@
 
 namespace cpgwalk {
 
+// the pitch joint each CPG oscillator drives (eqs. 6-9), oscillators in the order lh lk rh rk
+constexpr std::array<int, 4> kOscillatorJoints = {kLHipPitch, kLKnee, kRHipPitch, kRKnee};
+
 // what the controllers read at one sample
 struct RobotSample {
   std::array<double, kNumJoints> q{};                // joint angles, order of Joint [rad]

@@ -8,10 +8,10 @@
 #include "cpg/network.hpp"
 #include "cpg/summary.hpp"
 #include "exercise/single_joint.hpp"
-#include "io/table.hpp"
 #include "gait/walk_result.hpp"
-#include "tools/run_log.hpp"
+#include "io/table.hpp"
 #include "params/units.hpp"
+#include "tools/run_log.hpp"
 
 namespace cpgwalk {
 

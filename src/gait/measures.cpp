@@ -117,7 +117,8 @@ const WalkMeasure& getWalkMeasure(const std::string& name) {
   for (const WalkMeasure& m : getWalkMeasures())
     if (name == m.name) return m;
   std::string known;
-  for (const WalkMeasure& m : getWalkMeasures()) known += (known.empty() ? "" : ", ") + std::string(m.name);
+  for (const WalkMeasure& m : getWalkMeasures())
+    known += (known.empty() ? "" : ", ") + std::string(m.name);
   throw std::invalid_argument(fmt::format("no walk measure '{}' (measures: {})", name, known));
 }
 

@@ -39,7 +39,6 @@ const WalkMeasure& getWalkMeasure(const std::string& name);
 // its value
 double calcWalkMeasure(const std::string& name, const MeasureInput& in);
 // the values of several, in the order of names
-std::vector<double> calcWalkMeasures(const std::vector<std::string>& names,
-                                     const MeasureInput& in);
+std::vector<double> calcWalkMeasures(const std::vector<std::string>& names, const MeasureInput& in);
 
 }  // namespace cpgwalk

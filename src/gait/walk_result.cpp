@@ -12,8 +12,8 @@ namespace cpgwalk {
 WalkResult judgeWalk(WalkRecord record, const Params& p) {
   WalkResult r;
   static_cast<WalkRecord&>(r) = std::move(record);
-  r.gait = calcSteppingGait(calcGaitSummary(r.samples, calcGaitOptions(p)),
-                            p.analysis.stride_spread);
+  r.gait =
+      calcSteppingGait(calcGaitSummary(r.samples, calcGaitOptions(p)), p.analysis.stride_spread);
   r.verdict = calcWalkVerdict(r.gait, r.outcome == Outcome::kCompleted, calcJudgingCriteria(p));
   return r;
 }

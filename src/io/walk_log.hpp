@@ -5,6 +5,7 @@
 // renamed or added column is one change.
 
 #include <string>
+#include <vector>
 
 #include "params/params.hpp"
 #include "robot/joints.hpp"
@@ -39,6 +40,14 @@ inline std::string slide(int side) { return "slide" + sideSuffix(side); }
 // height of the foot's lowest sole corner above the ground [m]
 inline std::string soleHeight(int side) { return "sole_z" + sideSuffix(side); }
 // clang-format on
+// the stick figure's points (RobotModel::skeletonNames), in drawing order per chain: the trunk's,
+// then each leg's with the prefix "l_" or "r_"
+inline const std::vector<std::string> kTrunkPoints = {"trunk_top", "trunk_bottom"};
+inline const std::vector<std::string> kLegPoints = {"hip", "knee", "ankle", "heel", "toe"};
+inline std::string legPoint(int side, const std::string& name) {
+  return (side == kLeft ? "l_" : "r_") + name;
+}
+
 // a skeleton point (RobotModel::skeletonNames) [m]; axis 0, 1, 2 = x, y, z
 inline std::string point(const std::string& name, int axis) {
   static const char* const axes[] = {"_x", "_y", "_z"};

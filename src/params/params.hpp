@@ -16,6 +16,8 @@
 #include <string_view>
 #include <vector>
 
+#include "params/units.hpp"
+
 namespace cpgwalk {
 
 // index of an oscillator in the four-oscillator network (paper Fig. 4)
@@ -35,6 +37,11 @@ enum class LimitMode {
   kBoth,       // both of the above
   kOff,        // neither (ablation)
 };
+// limits.mode's words, in the order of LimitMode
+constexpr std::array<std::string_view, 4> kLimitModeNames = {"reference", "stop", "both", "off"};
+inline const char* getLimitModeName(LimitMode m) {
+  return kLimitModeNames[int(m)].data();
+}
 
 // Matsuoka neuron and network constants, Table II and eqs. 1-3.
 struct CpgParams {
@@ -264,7 +271,7 @@ constexpr Bounds positive(double hi) {
   return {0.0, hi, true};
 }
 constexpr Bounds degrees(double lo, double hi, bool lo_open) {
-  return {lo, hi, lo_open, 3.14159265358979323846 / 180.0};
+  return {lo, hi, lo_open, kRadPerDeg};
 }
 constexpr Bounds anyBool() {
   return {};
@@ -338,7 +345,9 @@ void visitParams(P& p, F&& f) {
   f("limits.hip_deg", degrees(0.0, 180.0, true), lim.hip);
   f("limits.knee_deg", degrees(0.0, 180.0, true), lim.knee);
   f("limits.knee_min_deg", degrees(-180.0, 0.0, false), lim.knee_min);
-  f("limits.mode", oneOf("reference", "stop", "both", "off"), lim.mode);
+  f("limits.mode",
+    oneOf(kLimitModeNames[0], kLimitModeNames[1], kLimitModeNames[2], kLimitModeNames[3]),
+    lim.mode);
   f("limits.stop_stiffness", range(0.0, 1e5), lim.stop_stiffness);
   f("limits.stop_damping", range(0.0, 1e3), lim.stop_damping);
   auto& b = p.body;

@@ -9,7 +9,11 @@ constexpr double kDegPerRad = 180.0 / kPi;  // [deg/rad]: angle_deg = angle_rad 
 constexpr double kRadPerDeg = kPi / 180.0;  // [rad/deg]: angle_rad = angle_deg * kRadPerDeg
 // the same conversions of one angle, rounded as rad * 180 / pi and deg * pi / 180 are (the
 // outputs' digits were written so)
-constexpr double toDeg(double rad) { return rad * 180.0 / kPi; }  // [rad] -> [deg]
-constexpr double toRad(double deg) { return deg * kPi / 180.0; }  // [deg] -> [rad]
+constexpr double toDeg(double rad) {
+  return rad * 180.0 / kPi;
+}  // [rad] -> [deg]
+constexpr double toRad(double deg) {
+  return deg * kPi / 180.0;
+}  // [deg] -> [rad]
 
 }  // namespace cpgwalk

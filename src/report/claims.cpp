@@ -594,7 +594,7 @@ Claim checkC4(const ClaimContext& ctx) {
   Claim c = makeClaim("C4", ctx);
   c.thresholds = {{"relative_residual", kResidual}};
   const Params& p = ctx.params;
-  static const int joint[] = {kLHipPitch, kLKnee, kRHipPitch, kRKnee};  // driven by lh lk rh rk
+  const auto& joint = kOscillatorJoints;  // driven by lh lk rh rk
   std::array<const std::vector<double>*, 4> hat, q, qd, tau;
   for (int i = 0; i < 4; ++i) {
     hat[i] = &column(ctx, walklog::thetaHat(i));
@@ -636,8 +636,7 @@ Claim checkC4(const ClaimContext& ctx) {
       res[0], peak[0], res[1], peak[1], p.torque.output_scale, knee_scale,
       scales.empty() ? std::string("directly, as eqs. 8-9 print")
                      : "not directly: departures " + joined(scales, ", ") + ", eqs. 8-9 print 1",
-      std::array<const char*, 4>{"reference", "stop", "both", "off"}[int(p.limits.mode)],
-      joined(corrs, ", "));
+      getLimitModeName(p.limits.mode), joined(corrs, ", "));
   c.numbers.push_back({"knee_scale", knee_scale});
   c.numbers.push_back({"relative_residual_hips", rel[0]});
   c.numbers.push_back({"relative_residual_knees", rel[1]});
@@ -924,7 +923,8 @@ Claim checkC11(const ClaimContext& ctx) {
 Claim checkC12(const ClaimContext& ctx) {
   Claim c = makeClaim("C12", ctx);
   const GaitSummary& g = ctx.gait;
-  const double cot = calcWalkMeasure("cost_of_transport", {g, ctx.main.t_end, ctx.main.completed()});
+  const double cot =
+      calcWalkMeasure("cost_of_transport", {g, ctx.main.t_end, ctx.main.completed()});
   c.measured = fmt::format(
       "{} J of positive and negative joint work over {} m ({}): cost of transport {}",
       num(g.mechanical_work_j, "{:.1f}"), num(g.distance_m, "{:.2f}"), calcOutcomeText(ctx.main),

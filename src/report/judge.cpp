@@ -4,9 +4,9 @@
 
 #include "cpg/summary.hpp"
 #include "gait/criteria.hpp"
+#include "gait/walk_result.hpp"
 #include "io/table.hpp"
 #include "report/variant_runs.hpp"
-#include "gait/walk_result.hpp"
 
 namespace cpgwalk {
 

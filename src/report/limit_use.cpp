@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "io/walk_log.hpp"
-#include "report/log_access.hpp"
 #include "params/units.hpp"
+#include "report/log_access.hpp"
 
 namespace cpgwalk {
 

@@ -1,11 +1,11 @@
 #include "report/variant_runs.hpp"
 
-#include "util/parallel.hpp"
 #include "gait/cadence.hpp"
 #include "gait/measures.hpp"
 #include "io/walk_log.hpp"
 #include "report/limit_use.hpp"
 #include "report/log_access.hpp"
+#include "util/parallel.hpp"
 
 namespace cpgwalk {
 

@@ -10,9 +10,9 @@
 
 #include <vector>
 
+#include "gait/walk_result.hpp"
 #include "report/outcomes.hpp"
 #include "report/variants.hpp"
-#include "gait/walk_result.hpp"
 
 namespace cpgwalk {
 

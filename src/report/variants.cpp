@@ -100,5 +100,4 @@ std::vector<std::string> getFrictionVariants() {
   return out;
 }
 
-
 }  // namespace cpgwalk

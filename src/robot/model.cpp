@@ -3,10 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <tuple>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
+#include "io/walk_log.hpp"
 #include "robot/forces.hpp"
 
 namespace cpgwalk {
@@ -106,18 +107,21 @@ RobotModel::RobotModel(const Params& p) : p_(p), matter_(system_), force_subsyst
                                   -kInf,
                                   kInf};
   }
-  skeleton_names_ = {"trunk_top", "trunk_bottom"};
+  // the points of walklog::kTrunkPoints and kLegPoints, in their order
+  skeleton_names_ = walklog::kTrunkPoints;
   skeleton_ = {{trunk_, Vec3(0, 0, lt / 2)}, {trunk_, Vec3(0, 0, -lt / 2)}};
   for (int side : {kLeft, kRight}) {
-    const std::string sd = side == kLeft ? "l_" : "r_";
     const auto th = joints_[legJoint(side, 0)].body, sh = joints_[legJoint(side, 2)].body;
-    for (auto [name, mb, p] :
-         {std::tuple{"hip", th, Vec3(0)}, std::tuple{"knee", sh, Vec3(0)},
-          std::tuple{"ankle", foot_[side], Vec3(0)},
-          std::tuple{"heel", foot_[side], Vec3(-b.heel_length, 0, -b.ankle_height)},
-          std::tuple{"toe", foot_[side], Vec3(toe, 0, -b.ankle_height)}}) {
-      skeleton_names_.push_back(sd + name);
-      skeleton_.push_back({mb, p});
+    const std::pair<SimTK::MobilizedBodyIndex, Vec3> leg[] = {
+        {th, Vec3(0)},                                            // hip
+        {sh, Vec3(0)},                                            // knee
+        {foot_[side], Vec3(0)},                                   // ankle
+        {foot_[side], Vec3(-b.heel_length, 0, -b.ankle_height)},  // heel
+        {foot_[side], Vec3(toe, 0, -b.ankle_height)}};            // toe
+    static_assert(std::size(leg) == 5, "one position per walklog::kLegPoints name");
+    for (size_t i = 0; i < walklog::kLegPoints.size(); ++i) {
+      skeleton_names_.push_back(walklog::legPoint(side, walklog::kLegPoints[i]));
+      skeleton_.push_back(leg[i]);
     }
   }
   corners_ = {Vec3(-b.heel_length, b.foot_width / 2, -b.ankle_height),
@@ -257,9 +261,8 @@ std::string RobotModel::calcInfoJson() const {
   out += fmt::format(
       "  ],\n  \"limit_mode\": \"{}\",\n  \"sole_corners_in_foot_m\": [{}, {}, {}, {}],\n"
       "  \"standing_trunk_height_m\": {:.9g}\n}}\n",
-      std::array<const char*, 4>{"reference", "stop", "both", "off"}[int(p_.limits.mode)],
-      vecJson(corners_[0]), vecJson(corners_[1]), vecJson(corners_[2]), vecJson(corners_[3]),
-      standing_height_);
+      getLimitModeName(p_.limits.mode), vecJson(corners_[0]), vecJson(corners_[1]),
+      vecJson(corners_[2]), vecJson(corners_[3]), standing_height_);
   return out;
 }
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "robot/model.hpp"
 #include "params/units.hpp"
+#include "robot/model.hpp"
 
 namespace cpgwalk {
 

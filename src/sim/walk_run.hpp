@@ -13,10 +13,10 @@
 //   advance()        (3) the robot integrated to the next sample under those torques, then the
 //                    friction anchors updated
 // sample() is (1) and (2) once per sample (a second call at the same sample returns the first's
-// result), step() is sample() then advance(). calcStateVector() / setStateVector() read and write everything that
-// carries over from one sample to the next, so a walk can be stopped, copied, perturbed and
-// resumed (setStateVector(calcStateVector()) resumes bit-identically at the same sample index
-// with the fixed-step integrators; rkmerson restarts its step-size control there).
+// result), step() is sample() then advance(). calcStateVector() / setStateVector() read and write
+// everything that carries over from one sample to the next, so a walk can be stopped, copied,
+// perturbed and resumed (setStateVector(calcStateVector()) resumes bit-identically at the same
+// sample index with the fixed-step integrators; rkmerson restarts its step-size control there).
 
 #include <SimTKsimbody.h>
 

@@ -102,6 +102,80 @@ std::vector<std::string> walkLogColumns(const RobotModel& m) {
   return names;
 }
 
+namespace {
+
+// what every sample adds to the record: its GaitSample (with the running slide integral) and
+// the left hip NO's upward zero crossings (gait/entrainment.hpp)
+class SampleRecorder {
+ public:
+  SampleRecorder(WalkRecord& rec, double ts, bool actuation)
+      : rec_(rec), ts_(ts), actuation_(actuation) {}
+
+  void record(long k, const WalkSample& ws) {
+    const RobotSample& smp = ws.robot;
+    const Controller::Output& out = ws.out;
+    const double t = ws.t, theta = out.theta_hat[kLeftHip];
+    if (k > 0 && prev_theta_ < 0 && theta >= 0)
+      rec_.no_up_crossings.push_back(prev_t_ +
+                                     (t - prev_t_) * -prev_theta_ / (theta - prev_theta_));
+    prev_theta_ = theta;
+    prev_t_ = t;
+    // the running slide integral (rectangle rule at the loop's sample time)
+    if (k > 0)
+      for (int side : {kLeft, kRight}) slide_[side] += smp.slip[side] * ts_;
+    double power = 0.0;
+    for (int j = 0; j < kNumJoints; ++j) power += std::fabs(out.tau[j] * smp.qd[j]);
+    const SimTK::Vec3 &al = ws.foot_p[kLeft], &ar = ws.foot_p[kRight];
+    GaitSample& gs = rec_.samples.emplace_back();
+    gs.t = t;
+    gs.x = ws.pose.p[0];
+    gs.y = ws.pose.p[1];
+    gs.z = ws.pose.p[2];
+    gs.pitch = ws.pose.pitch;
+    gs.roll = ws.pose.roll;
+    gs.fn = smp.fn;
+    gs.power = actuation_ ? power : 0.0;
+    gs.slip = smp.slip;
+    gs.sole_z = ws.sole_z;
+    gs.foot_x = {al[0], ar[0]};
+    gs.foot_y = {al[1], ar[1]};
+    gs.slide = slide_;
+  }
+  const std::array<double, 2>& getSlide() const { return slide_; }
+
+ private:
+  WalkRecord& rec_;
+  double ts_;
+  bool actuation_;
+  std::array<double, 2> slide_{};           // running integral of each foot's slip speed [m]
+  double prev_theta_ = 0.0, prev_t_ = 0.0;  // the left hip NO's output at the previous sample
+};
+
+// one log row every `stride` samples, its columns from walkLogSchema
+class LogRecorder {
+ public:
+  LogRecorder(const RobotModel& m, CsvTable& log, long stride)
+      : m_(m), log_(log), schema_(walkLogSchema(m)), stride_(stride), row_(schema_.size()) {}
+
+  void record(long k, const WalkSample& ws, const SimTK::State& s,
+              const std::array<double, 2>& slide) {
+    if (k % stride_ != 0) return;
+    const std::vector<SimTK::Vec3> skeleton = m_.calcSkeleton(s);
+    const LogInputs in{ws.t, ws.pose, ws.robot, ws.out, skeleton, ws.sole_z, slide};
+    for (size_t c = 0; c < schema_.size(); ++c) row_[c] = schema_[c].get(in, schema_[c].index);
+    log_.addRow(row_);
+  }
+
+ private:
+  const RobotModel& m_;
+  CsvTable& log_;
+  std::vector<LogColumn> schema_;
+  long stride_;
+  std::vector<double> row_;
+};
+
+}  // namespace
+
 Walker::Walker(const Params& p) : p_(p), model_(std::make_unique<RobotModel>(p)) {}
 Walker::~Walker() = default;
 
@@ -110,8 +184,6 @@ WalkRecord Walker::run(const WalkOptions& opts) {
   WalkRun run(*model_, {opts.switches, opts.feedback, opts.timing});
 
   WalkRecord res;
-  const std::vector<LogColumn> schema = walkLogSchema(*model_);
-  std::array<double, 2> slide{};  // running integral of each foot's slip speed [m]
   res.log = CsvTable(walkLogColumns(*model_));
   const double ts = p_.sim.ts;
   const long n_samples = std::lround(opts.duration / ts);
@@ -123,18 +195,17 @@ WalkRecord Walker::run(const WalkOptions& opts) {
   res.samples.reserve(n_samples + 1);
   adviseHugePages(res.samples);
   res.log.reserveRows(n_samples / log_stride + 1);
-  std::vector<double> row(res.log.columns().size());
-  double prev_theta = 0.0, prev_t = 0.0;  // the left hip NO's output at the previous sample
+  SampleRecorder samples(res, ts, opts.switches.actuation);
+  LogRecorder log(*model_, res.log, log_stride);
 
   for (long k = 0;; ++k) {
-    const SimTK::State& s = run.state();
-    // (1) sample, (2) update the CPG and the controllers, hold the torques
     if (k % progress_stride == 0) {
       // the pages of the next simulated second of samples and log rows, mapped in one call
       // each (io/memory.hpp): a walk that falls early maps no more than it fills
       populateElements(res.samples, k, k + progress_stride);
       res.log.prepareRows((k + progress_stride) / log_stride + 1);
     }
+    // (1) sample, (2) update the CPG and the controllers, hold the torques
     const WalkSample& ws = run.sample();
     const double t = ws.t;
     if (ws.diverged) {
@@ -143,45 +214,10 @@ WalkRecord Walker::run(const WalkOptions& opts) {
       res.t_end = t;
       break;
     }
-    const TrunkPose& pose = ws.pose;
-    const RobotSample& smp = ws.robot;
-    const Controller::Output& out = ws.out;
-    // the left hip NO's upward zero crossings, from every sample (gait/entrainment.hpp)
-    const double theta = out.theta_hat[kLeftHip];
-    if (k > 0 && prev_theta < 0 && theta >= 0)
-      res.no_up_crossings.push_back(prev_t + (t - prev_t) * -prev_theta / (theta - prev_theta));
-    prev_theta = theta;
-    prev_t = t;
     if (push_to > push_from && (k == push_from || k == push_to))  // the push starts or ends
       run.setTrunkForce(k == push_from ? opts.push.force : SimTK::Vec3(0.0));
-
-    double power = 0.0;
-    for (int j = 0; j < kNumJoints; ++j) power += std::fabs(out.tau[j] * smp.qd[j]);
-    const std::array<double, 2>& sole_z = ws.sole_z;
-    const SimTK::Vec3 &al = ws.foot_p[kLeft], &ar = ws.foot_p[kRight];
-    // the running slide integral (rectangle rule at the loop's sample time)
-    if (k > 0)
-      for (int side : {kLeft, kRight}) slide[side] += smp.slip[side] * ts;
-    GaitSample& gs = res.samples.emplace_back();
-    gs.t = t;
-    gs.x = pose.p[0];
-    gs.y = pose.p[1];
-    gs.z = pose.p[2];
-    gs.pitch = pose.pitch;
-    gs.roll = pose.roll;
-    gs.fn = smp.fn;
-    gs.power = opts.switches.actuation ? power : 0.0;
-    gs.slip = smp.slip;
-    gs.sole_z = sole_z;
-    gs.foot_x = {al[0], ar[0]};
-    gs.foot_y = {al[1], ar[1]};
-    gs.slide = slide;
-    if (k % log_stride == 0) {
-      const std::vector<SimTK::Vec3> skeleton = model_->calcSkeleton(s);
-      const LogInputs in{t, pose, smp, out, skeleton, sole_z, slide};
-      for (size_t c = 0; c < schema.size(); ++c) row[c] = schema[c].get(in, schema[c].index);
-      res.log.addRow(row);
-    }
+    samples.record(k, ws);
+    log.record(k, ws, run.state(), samples.getSlide());
     // falls end the walk after their sample is logged (sim/fall.hpp)
     const std::string fall = run.calcFallReason();
     if (!fall.empty()) {

@@ -39,9 +39,9 @@ inline std::string normalForce(const std::string& side) {
 inline std::string point(const std::string& name, char axis) {
   return walklog::point(name, axis - 'x');
 }
-// the stick-figure points, in drawing order per chain
-inline const std::vector<std::string> kTrunkPoints = {"trunk_top", "trunk_bottom"};
-inline const std::vector<std::string> kLegPoints = {"hip", "knee", "ankle", "heel", "toe"};
+// the stick-figure points, in drawing order per chain (io/walk_log.hpp)
+using walklog::kLegPoints;
+using walklog::kTrunkPoints;
 }  // namespace logcol
 
 class RunLog {
