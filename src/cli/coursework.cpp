@@ -105,6 +105,10 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
   addParamOptions(*exercise_, popts);
   exercise_->add_option("number", exercise_arg_, "1 .. 9, or all (with --solutions)")->required();
   exercise_->add_option("--check", check_file_, "a TOML file of `key = number` answers");
+  exercise_->add_flag("--reveal", reveal_,
+                      "with --check: print each answer's accepted range and how far off a wrong "
+                      "one is (for the lecturer; without it a wrong answer says only too high or "
+                      "too low, and a hint)");
   exercise_->add_option("--template", template_file_,
                         "write an answer file with every key of the exercise, to fill in");
   exercise_->add_option("--reference", reference_file_,
@@ -153,7 +157,7 @@ int runJoint(const Params& p, double period) {
 
 int runExercise(const Params& p, const Provenance& prov, const std::string& params_name,
                 const std::string& which, const std::string& check, const std::string& templ,
-                const std::string& reference, const std::string& solutions) {
+                const std::string& reference, const std::string& solutions, bool reveal) {
   std::vector<int> numbers;
   if (which == "all") {
     if (solutions.empty())
@@ -177,6 +181,8 @@ int runExercise(const Params& p, const Provenance& prov, const std::string& para
   files.check();
   for (const auto& f : {templ, reference, solutions})
     if (!f.empty()) ensureWritableDir(fs::path(f).parent_path());
+  if (reveal && check.empty())
+    throw ParamError("exercise: --reveal only with --check ANSWERS (it shows the accepted ranges)");
   if (!check.empty() && !fs::exists(check))
     throw ParamError(fmt::format("--check: {}: no such answer file", check));
   std::vector<Exercise> done;
@@ -193,7 +199,7 @@ int runExercise(const Params& p, const Provenance& prov, const std::string& para
     if (!reference.empty()) writeWithSidecar(reference, formatAnswerFile(e, true), p, prov);
     if (!check.empty()) {
       int right = 0, wrong = 0, missing = 0;
-      for (const auto& c : checkAnswers(e, readAnswerFile(check, e))) {
+      for (const auto& c : checkAnswers(e, readAnswerFile(check, e), reveal)) {
         fmt::print("{}\n", c.message);
         right += c.status == AnswerStatus::kRight;
         wrong += c.status == AnswerStatus::kWrong;
@@ -218,7 +224,7 @@ int CourseworkCommands::run(const Params& p, const Provenance& prov) const {
   if (joint_->parsed()) return runJoint(p, joint_period_);
   if (exercise_->parsed())
     return runExercise(p, prov, describeParamSource(*popts_), exercise_arg_, check_file_,
-                       template_file_, reference_file_, solutions_file_);
+                       template_file_, reference_file_, solutions_file_, reveal_);
   // the logs read and the figure, GIF or page written are different files
   const std::string out_suffix = plot_->parsed()      ? "-plot.png"
                                  : animate_->parsed() ? ".gif"

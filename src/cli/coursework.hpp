@@ -5,7 +5,7 @@
 //   cpgwalk animate RUN.csv [--out run/F.gif] [--t-max S]
 //   cpgwalk view RUN.csv [--out run/F.html]
 //   cpgwalk joint                                  the single joint of Fig. 2 (exercise 4)
-//   cpgwalk exercise N [--check answers.toml | --template F | --reference F]
+//   cpgwalk exercise N [--check answers.toml [--reveal] | --template F | --reference F]
 //   cpgwalk exercise all --solutions paper/solutions.md
 // Outputs go to the scratch folder run/ unless --out says otherwise.
 
@@ -33,7 +33,7 @@ class CourseworkCommands {
   double t_max_ = 8.0;
   std::string exercise_arg_, template_file_, reference_file_, solutions_file_;
   double joint_period_ = 0.0;
-  bool stats_ = false;
+  bool stats_ = false, reveal_ = false;
   const ParamOptions* popts_ = nullptr;
 };
 

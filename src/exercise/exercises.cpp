@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <limits>
 
 #include "cpg/network.hpp"
 #include "cpg/summary.hpp"
@@ -17,40 +18,72 @@ namespace cpgwalk {
 
 namespace {
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 // every CPG exercise runs 20 s and measures the second half (as `cpgwalk cpg --duration 20`)
 constexpr double kCpgSeconds = 20.0;
 // every walking exercise walks 20 s (as `cpgwalk walk --duration 20`)
 constexpr double kWalkSeconds = 20.0;
 
-// how far an answer may be off, and why: a fraction of the reference or an absolute amount
+// how far an answer may be off, at which precision it is compared, and why: the simulation is
+// deterministic, so a tolerance is what the documented measurement resolves
 struct Tolerance {
-  double amount;  // a fraction of |reference| if relative, else in the answer's unit
-  bool relative;
+  double amount;  // in the answer's unit
+  int decimals;   // the answer's printed precision
   const char* reason;
 };
-constexpr Tolerance relative(double fraction, const char* reason) {
-  return {fraction, true, reason};
-}
-constexpr Tolerance absolute(double amount, const char* reason) {
-  return {amount, false, reason};
+
+// periods: `cpgwalk cpg --single`, `cpgwalk cpg --summary` and `plot --stats` print them to 0.1 ms
+constexpr Tolerance kPeriodTol = {0.001, 4, "printed to 0.1 ms: 1 ms admits an answer to 3 digits"};
+// a ratio of two such periods, each rounded to 1 ms: at most 0.0023 off near 1.5
+constexpr Tolerance kRatioTol = {0.003, 3,
+                                 "two periods printed to 0.1 ms: 0.003 admits both "
+                                 "rounded to 1 ms"};
+// the walk's line prints the speed to 1 mm/s
+constexpr Tolerance kSpeedTol = {0.002, 3,
+                                 "printed to 1 mm/s on the walk's line: 2 mm/s admits rounding"};
+// the walk's line prints the end time to 1 ms
+constexpr Tolerance kEndTol = {0.002, 3,
+                               "printed to 1 ms on the walk's line: 2 ms admits rounding"};
+// `cpgwalk cpg --summary` prints the lags to 0.001 cycle
+constexpr Tolerance kLagTol = {0.01, 3,
+                               "printed to 0.001 cycle by `cpgwalk cpg --summary`: 0.01 admits 2 "
+                               "digits"};
+// the summary's max_abs_trunk_pitch_deg
+constexpr Tolerance kPitchTol = {0.1, 1,
+                                 "the summary's `max_abs_trunk_pitch_deg`: 0.1 deg admits "
+                                 "3 digits"};
+// the summary's slip_distance_m
+constexpr Tolerance kSlipTol = {0.002, 3, "the summary's `slip_distance_m`: 2 mm admits 3 digits"};
+// a formula of Table II's values
+constexpr Tolerance kFormulaTol = {0.01, 2,
+                                   "a formula of Table II's values: 0.01 admits 2 decimals"};
+// weights tried in steps of 0.1
+constexpr Tolerance kWeightTol = {0.1, 1, "weights tried in steps of 0.1: one step"};
+// `cpgwalk joint` prints Ts to 0.0001 ms and kd to 0.001
+constexpr Tolerance kJointTsTol = {0.01, 3,
+                                   "printed to 0.0001 ms by `cpgwalk joint`: 0.01 ms "
+                                   "admits 3 digits"};
+
+bool isNear(const ExerciseAnswer& a, double reference, double given);
+
+ExerciseAnswer answer(std::string key, std::string what, double ref, const Tolerance& tol,
+                      std::vector<KnownWrong> wrong = {}, bool cyclic = false) {
+  ExerciseAnswer a{std::move(key), std::move(what), ref,    tol.amount,
+                   tol.reason,     tol.decimals,    cyclic, {}};
+  // a known mistake that the range accepts (another parameter file can make two quantities
+  // equal), that is not a number or that an earlier one already explains is not refused
+  for (auto& w : wrong) {
+    bool explained = !std::isfinite(w.value) || isAccepted(a, w.value);
+    for (const auto& k : a.known_wrong) explained = explained || isNear(a, k.value, w.value);
+    if (!explained) a.known_wrong.push_back(std::move(w));
+  }
+  return a;
 }
 
-constexpr Tolerance kPeriodTol = relative(0.02, "periods from zero crossings over 10 s: 2 %");
-constexpr Tolerance kSpeedTol =
-    absolute(0.02, "speed read from the walk's line (3 digits) and rounding: 0.02 m/s");
-constexpr Tolerance kRatioTol = absolute(0.03, "a ratio of two measured periods: 0.03");
-constexpr Tolerance kFormulaTol = absolute(0.01, "a formula: 0.01");
-constexpr Tolerance kEndTol = absolute(0.05, "read from the walk's line: 0.05 s");
-constexpr Tolerance kSummaryTol = relative(0.05, "read from the summary: 5 %");
-constexpr Tolerance kLagTol = absolute(0.02, "lags from zero crossings: 0.02 cycles");
-constexpr Tolerance kJointTol = relative(0.03, "read from `cpgwalk joint`: 3 %");
-constexpr Tolerance kWeightTol = absolute(0.1, "found by trying weights in steps of 0.1: 0.1");
-constexpr Tolerance kLineEndTol = absolute(0.005, "read from the walk's line: 5 ms");
-
-ExerciseAnswer answer(std::string key, std::string what, double ref, const Tolerance& tol) {
-  const double range = tol.relative ? std::fabs(ref) * tol.amount : tol.amount;
-  return {std::move(key), std::move(what), ref, range, tol.reason};
-}
+// the same lag in cycles, as the hint for a lag given the other way round
+constexpr const char* kReversedLag =
+    "the sign is reversed: that is how far the left hip NO lags behind this one";
 
 Params with(const Params& p, const std::vector<std::string>& sets) {
   Params q = p;
@@ -104,29 +137,61 @@ Exercise oneOscillator(const Params& p) {
   const auto f = calcSingleNo(fast, kCpgSeconds, dt), l = calcSingleNo(loud, kCpgSeconds, dt);
   const double ratio = l.stats.amplitude / base.stats.amplitude;
   const auto& m = base.matsuoka;
+  // the simulated period and Matsuoka's differ by 0.4 %: the question asks for the period and
+  // for that difference, which separates them
+  const double error_pct = 100 * (base.stats.period - m.period) / m.period;
   e.answers = {
       answer("period_s", "simulated period of one NO with the parameter file [s]",
-             base.stats.period, kPeriodTol),
-      answer("matsuoka_period_s", "Matsuoka's predicted period 2 pi / omega [s]", m.period,
-             relative(0.01, "a formula: 1 %")),
+             base.stats.period, kPeriodTol,
+             {{m.period, "that is Matsuoka's prediction, not the simulated period"},
+              {0.5 * base.stats.period, "that is the period with both time constants halved"}}),
+      answer("period_error_pct",
+             "the simulated period's departure from Matsuoka's prediction, (simulated - "
+             "Matsuoka) / Matsuoka [%]",
+             error_pct,
+             {0.1, 1,
+              "printed to 0.1 % by `cpgwalk cpg --single` (and from two periods printed "
+              "to 0.1 ms)"},
+             {{-error_pct,
+               "the sign is reversed: is the simulated period longer or shorter than "
+               "Matsuoka's?"},
+              {0.0,
+               "Matsuoka's formula is an approximation: compare its period with the "
+               "simulated one to 0.1 ms"}}),
       answer("period_half_tau_s", "simulated period with tau and tau' both halved [s]",
-             f.stats.period, kPeriodTol),
+             f.stats.period, kPeriodTol,
+             {{base.stats.period, "that is the period with the parameter file's time constants"},
+              {0.5 * m.period, "that is half Matsuoka's prediction, not the simulated period"}}),
       answer("amplitude_ratio_double_u0", "amplitude with 2 u0 over amplitude with u0 [-]", ratio,
-             absolute(0.02, "the ratio is exact (eqs. 1-3 are homogeneous); 0.02 for reading")),
+             {0.02, 2,
+              "the ratio is exact (eqs. 1-3 are homogeneous); 0.02 admits amplitudes read off a "
+              "plot to 1 %"},
+             {{1.0,
+               "u0 does change the amplitude (only the period stays): look at eqs. 1-3 with "
+               "u, v and u0 all doubled"},
+              {1 / ratio, "the ratio is inverted: the amplitude with 2 u0 over the one with u0"},
+              {std::sqrt(ratio),
+               "the amplitude scales linearly with u0, not with its square "
+               "root"}}),
       answer("w_ef_min", "smallest w_ef that oscillates, 1 + tau/tau' [-]", m.region.w_ef_min,
-             kFormulaTol),
+             kFormulaTol,
+             {{1 + p.cpg.tau_adapt / p.cpg.tau,
+               "tau and tau' are swapped: 1 + tau/tau', the "
+               "membrane's time constant over the adaptation's"},
+              {p.cpg.tau / p.cpg.tau_adapt, "the bound is 1 + tau/tau'"}}),
       answer("w_ef_max", "largest w_ef that oscillates, 1 + beta [-]", m.region.w_ef_max,
-             kFormulaTol),
+             kFormulaTol, {{p.cpg.beta, "that is beta: the bound is 1 + beta"}}),
   };
   e.solution = fmt::format(
       "`cpgwalk cpg --single --duration 20` prints Matsuoka's region {:.4f} < w_ef < {:.4f}, so "
       "w_ef = {} oscillates; Matsuoka's frequency {:.4f} rad/s gives a period of {:.4f} s, the "
-      "simulation {:.4f} s. Halving both time constants halves the period ({:.4f} s): the "
+      "simulation {:.4f} s ({:+.1f} %). Halving both time constants halves the period ({:.4f} s): "
+      "the "
       "equations have only tau and tau' as time scales. Doubling u0 multiplies the amplitude "
       "by {:.3f}: eqs. 1-3 are homogeneous of degree one in (u, v, u0), so the whole solution "
       "scales with u0 and the period does not change.",
       m.region.w_ef_min, m.region.w_ef_max, p.cpg.w_ef, m.omega, m.period, base.stats.period,
-      f.stats.period, ratio);
+      error_pct, f.stats.period, ratio);
   return e;
 }
 
@@ -154,12 +219,22 @@ Exercise twoOscillators(const Params& p) {
     const double mid = 0.5 * (lo + hi);
     (both(mid) ? lo : hi) = mid;
   }
+  const double network = calcCpgSummary(p.cpg, kCpgSeconds, dt).osc[kLeftHip].period;
+  const double matsuoka = pair.single.matsuoka.period;
   e.answers = {
-      answer("lag_cycles", "lag of the right hip NO behind the left, w_lr = w_rl = 1 [cycles]",
-             pair.lag[kRightHip], kLagTol),
-      answer("period_pair_s", "period of the pair with w_lr = w_rl = 1 [s]", period, kPeriodTol),
+      answer("lag_cycles",
+             "lag of the right hip NO behind the left, w_lr = w_rl = 1 [cycles, modulo 1]",
+             pair.lag[kRightHip], kLagTol, {}, true),
+      answer("period_pair_s", "period of the pair with w_lr = w_rl = 1 [s]", period, kPeriodTol,
+             {{single, "that is one NO alone: the pair's period is not one NO's"},
+              {matsuoka, "that is Matsuoka's prediction for one NO alone"},
+              {network, "that is the four-NO network: zero the knee couplings w_hk and w_kh"}}),
       answer("period_ratio_pair_single", "that period over one NO's simulated period [-]",
-             period / single, kRatioTol),
+             period / single, kRatioTol,
+             {{single / period, "the ratio is inverted: the pair's period over one NO's"},
+              {period / matsuoka,
+               "that divides by Matsuoka's prediction: use one NO's simulated "
+               "period (like with like)"}}),
       answer("w_max", "largest w_lr = w_rl at which both hip NOs still oscillate [-]", lo,
              kWeightTol),
   };
@@ -179,16 +254,28 @@ Exercise network(const Params& p) {
       3, "The four-NO network: phase lags, and why its period differs from one NO's", {}, {}};
   const auto s = calcCpgSummary(p.cpg, kCpgSeconds, p.sim.cpg_dt);
   const double period = s.osc[kLeftHip].period, single = s.single.stats.period;
+  const double matsuoka = s.single.matsuoka.period;
   e.answers = {
-      answer("period_s", "network period [s]", period, kPeriodTol),
-      answer("lag_lk", "lag of the left knee NO behind the left hip NO [cycles]", s.lag[kLeftKnee],
-             kLagTol),
-      answer("lag_rh", "lag of the right hip NO behind the left hip NO [cycles]", s.lag[kRightHip],
-             kLagTol),
-      answer("lag_rk", "lag of the right knee NO behind the left hip NO [cycles]",
-             s.lag[kRightKnee], kLagTol),
+      answer("period_s", "network period [s]", period, kPeriodTol,
+             {{single, "that is one NO alone, not the network"},
+              {matsuoka, "that is Matsuoka's prediction for one NO alone, not the network"}}),
+      answer("lag_lk", "lag of the left knee NO behind the left hip NO [cycles, modulo 1]",
+             s.lag[kLeftKnee], kLagTol, {{-s.lag[kLeftKnee], kReversedLag}}, true),
+      answer("lag_rh", "lag of the right hip NO behind the left hip NO [cycles, modulo 1]",
+             s.lag[kRightHip], kLagTol, {}, true),
+      answer("lag_rk", "lag of the right knee NO behind the left hip NO [cycles, modulo 1]",
+             s.lag[kRightKnee], kLagTol,
+             {{-s.lag[kRightKnee], kReversedLag},
+              {s.lag[kRightKnee] - s.lag[kRightHip],
+               "that is the right knee behind the right hip: the question asks behind the left "
+               "hip"}},
+             true),
       answer("period_ratio_network_single", "network period over one NO's simulated period [-]",
-             period / single, kRatioTol),
+             period / single, kRatioTol,
+             {{single / period, "the ratio is inverted: the network's period over one NO's"},
+              {period / matsuoka,
+               "that divides by Matsuoka's prediction: use one NO's simulated period (like "
+               "with like)"}}),
   };
   e.solution = fmt::format(
       "`cpgwalk cpg --summary --duration 20`: all four NOs oscillate at {:.4f} s; the right "
@@ -210,19 +297,31 @@ Exercise singleJoint(const Params& p) {
   const double ts_max = calcMaxStableTs(inertia, kp, kd), kd_max = calcMaxStableKd(inertia, kp, ts);
   const double cpg_period = calcCpgSummary(p.cpg, kCpgSeconds, p.sim.cpg_dt).osc[kLeftHip].period;
   const auto tr = calcSineTracking(inertia, kp, kd, ts, cpg_period);
+  const double i_com = p.body.thigh.inertia[1],
+               m_l2 = p.body.thigh.mass * p.body.thigh.length * p.body.thigh.length;
+  constexpr const char* kInSeconds = "that is in seconds: Ts is in ms in the answer keys";
   e.answers = {
       answer("inertia_kg_m2", "the thigh's inertia about the hip, Iyy + m (l/2)^2 [kg m^2]",
-             inertia, relative(0.02, "arithmetic: 2 %")),
+             inertia,
+             {0.00005, 5, "arithmetic with Table I's values: 0.00005 admits 3 significant digits"},
+             {{i_com, "that is the inertia about the thigh's centre of mass: add m (l/2)^2"},
+              {i_com + m_l2, "that adds m l^2: the hip is l/2 from the centre of mass"}}),
       answer("ts_max_estimate_ms", "the estimate 2 I / kd of the largest stable Ts [ms]",
-             2e3 * inertia / kd, relative(0.03, "arithmetic: 3 %")),
+             2e3 * inertia / kd, {0.01, 3, "arithmetic, 2 I / kd: 0.01 ms admits 3 digits"},
+             {{2 * inertia / kd, kInSeconds},
+              {2e3 * i_com / kd, "that uses the inertia about the centre of mass, not the hip"}}),
       answer("ts_max_ms", "the largest stable Ts of the sample-and-hold loop [ms]", 1e3 * ts_max,
-             kJointTol),
+             kJointTsTol, {{ts_max, kInSeconds}}),
       answer("kd_max", "the largest stable kd at the parameter file's Ts [N m s/rad]", kd_max,
-             kJointTol),
+             {0.05, 2, "printed to 0.001 by `cpgwalk joint`: 0.05 admits 3 digits"},
+             {{kd, "that is the parameter file's kd_h, not the largest stable kd"}}),
       answer("tracking_lag_ms", "lag of the joint behind a sine at the CPG period [ms]",
              1e3 * tr.lag_s,
-             absolute(std::max(1.0, std::fabs(1e3 * tr.lag_s) * 0.1),
-                      "lag from crossings: 10 % (at least 1 ms)")),
+             {0.1, 1, "printed to 0.01 ms by `cpgwalk joint`: 0.1 ms admits 3 digits"},
+             {{1e3 * kd / kp,
+               "that is kd/kp, the estimate: the question asks for the lag "
+               "`cpgwalk joint` prints"},
+              {tr.lag_s, "that is in seconds: the answer is in ms"}}),
   };
   e.solution = fmt::format(
       "The thigh about the hip: I = {:.3g} + {:.3g} x ({:.3g}/2)^2 = {:.4g} kg m^2. Held "
@@ -249,18 +348,31 @@ Exercise feedback(const Params& p) {
              weak = walk(p, half, kWalkSeconds);
   const double cpg_period = calcCpgSummary(p.cpg, kCpgSeconds, p.sim.cpg_dt).osc[kLeftHip].period;
   const auto& g = base.result.gait;
+  const double single = calcSingleNo(p.cpg, kCpgSeconds, p.sim.cpg_dt).stats.period;
+  const double v = g.speed_mps, v_none = none.result.gait.speed_mps,
+               v_half = weak.result.gait.speed_mps;
+  constexpr const char* kSwapped = "those are the half-gain and no-feedback speeds swapped";
   e.answers = {
-      answer("cpg_period_s", "period of the CPG alone (`cpgwalk cpg --summary`) [s]", cpg_period,
-             kPeriodTol),
+      answer(
+          "cpg_period_s", "period of the CPG alone (`cpgwalk cpg --summary`) [s]", cpg_period,
+          kPeriodTol,
+          {{single, "that is one NO alone: the CPG is the four-NO network"},
+           {base.hipPeriod(), "that is the hip's period in the walk, with the body's feedback"}}),
       answer("hip_period_s", "period of the left hip angle in the walk [s]", base.hipPeriod(),
-             kPeriodTol),
+             kPeriodTol,
+             {{cpg_period, "that is the CPG alone: in the walk the feedback changes the rhythm"}}),
       answer("hip_period_no_feedback_s", "period of the left hip angle without feedback [s]",
-             none.hipPeriod(), kPeriodTol),
-      answer("speed_mps", "speed of the walk [m/s]", g.speed_mps, kSpeedTol),
-      answer("speed_no_feedback_mps", "speed without feedback [m/s]", none.result.gait.speed_mps,
-             kSpeedTol),
-      answer("speed_half_gain_mps", "speed with both gains halved [m/s]",
-             weak.result.gait.speed_mps, kSpeedTol),
+             none.hipPeriod(), kPeriodTol,
+             {{base.hipPeriod(), "that is the walk with feedback: zero both gains"},
+              {none.result.gait.stride_period_s,
+               "that is the summary's stride period: measure the hip angle with `plot --stats`"}}),
+      answer("speed_mps", "speed of the walk [m/s]", v, kSpeedTol,
+             {{v_none, "that is the speed without feedback"},
+              {v_half, "that is the speed with half the gains"}}),
+      answer("speed_no_feedback_mps", "speed without feedback [m/s]", v_none, kSpeedTol,
+             {{v_half, kSwapped}, {v, "that is the walk with feedback"}}),
+      answer("speed_half_gain_mps", "speed with both gains halved [m/s]", v_half, kSpeedTol,
+             {{v_none, kSwapped}, {v, "that is the walk with the full gains"}}),
   };
   e.solution = fmt::format(
       "The CPG alone oscillates at {:.4f} s. In the walk the hips swing at {:.4f} s (stride "
@@ -268,15 +380,18 @@ Exercise feedback(const Params& p) {
       "(eqs. 4-5) pulls the CPG onto the rhythm of the body. Without it the hips follow the CPG "
       "({:.4f} s; from straight legs, since the parameter file's flexed-hip start falls without "
       "feedback) at {:.3f} m/s (walk: {}). Do not read the "
-      "rhythm from the summary's stride period without feedback ({:.3f} s): the feet then "
-      "scuff and bounce, and every extra touchdown shortens the median stride; the hip angle "
+      "rhythm from the summary's stride period without feedback ({}): the feet then "
+      "scuff and bounce, there is no clean stride to time; the hip angle "
       "is the honest clock. Half the gains: {:.3f} m/s ({}). The sign: eq. 1 subtracts feed_e = +k "
       "(theta - theta0), so a hip flexed "
       "beyond theta0 inhibits its NO's extensor neuron and excites the flexor; the NO is "
       "pushed into the phase that brings the joint back, so the body's motion resets the "
       "CPG's phase: that is the entrainment (the parameter file accepts only k >= 0).",
       cpg_period, base.hipPeriod(), g.stride_period_s, g.entrainment_step, none.hipPeriod(),
-      none.result.gait.speed_mps, walkLine(none), none.result.gait.stride_period_s,
+      none.result.gait.speed_mps, walkLine(none),
+      std::isfinite(none.result.gait.stride_period_s)
+          ? fmt::format("{:.3f} s", none.result.gait.stride_period_s)
+          : std::string("none"),
       weak.result.gait.speed_mps, walkLine(weak));
   return e;
 }
@@ -286,15 +401,23 @@ Exercise ankle(const Params& p) {
   const std::vector<std::string> off = {"ankle.kp1=0", "ankle.kd=0", "ankle.kp2=0", "ankle.kd2=0"};
   const auto base = walk(p, {}, kWalkSeconds), none = walk(p, off, kWalkSeconds);
   const auto &g = base.result.gait, &h = none.result.gait;
+  constexpr const char* kRadians = "that is in radians: the answer is in degrees";
   e.answers = {
       answer("max_pitch_deg", "largest trunk pitch of the walk [deg]", deg(g.max_abs_pitch_rad),
-             kSummaryTol),
+             kPitchTol,
+             {{g.max_abs_pitch_rad, kRadians},
+              {deg(h.max_abs_pitch_rad), "that is the walk without the ankle controller"}}),
       answer("max_pitch_no_ankle_deg", "largest trunk pitch without the ankle controller [deg]",
-             deg(h.max_abs_pitch_rad), kSummaryTol),
+             deg(h.max_abs_pitch_rad), kPitchTol,
+             {{h.max_abs_pitch_rad, kRadians},
+              {deg(g.max_abs_pitch_rad), "that is the walk with the ankle controller"}}),
       answer("t_end_no_ankle_s", "how long the walk without the ankle controller lasts [s]",
-             none.result.t_end, kEndTol),
+             none.result.t_end, kEndTol,
+             {{kWalkSeconds, "that is the run's duration: the walk's line says when it ended"}}),
       answer("speed_no_ankle_mps", "speed without the ankle controller [m/s]", h.speed_mps,
-             kSpeedTol),
+             kSpeedTol,
+             {{-h.speed_mps, "the sign: which way does the trunk move before the walk ends?"},
+              {g.speed_mps, "that is the walk with the ankle controller"}}),
   };
   e.solution = fmt::format(
       "With the controller: {} (max pitch {:.2f} deg). Without it ({}): {} (max pitch "
@@ -311,13 +434,16 @@ Exercise friction(const Params& p) {
   Exercise e{7, "Friction, slip and the gait", {}, {}};
   const auto base = walk(p, {}, kWalkSeconds), mid = walk(p, {"ground.mu=1.5"}, kWalkSeconds),
              high = walk(p, {"ground.mu=3"}, kWalkSeconds);
+  const double slip = base.result.gait.slip_distance_m, slip_mid = mid.result.gait.slip_distance_m;
+  constexpr const char* kSlipSwapped = "those are the slips at the two frictions swapped";
   e.answers = {
-      answer("slip_m", "weight-weighted slip of the feet in the walk [m]",
-             base.result.gait.slip_distance_m, kSummaryTol),
-      answer("slip_mu_1_5_m", "the same with mu = 1.5 [m]", mid.result.gait.slip_distance_m,
-             kSummaryTol),
+      answer("slip_m", "weight-weighted slip of the feet in the walk [m]", slip, kSlipTol,
+             {{slip_mid, kSlipSwapped}}),
+      answer("slip_mu_1_5_m", "the same with mu = 1.5 [m]", slip_mid, kSlipTol,
+             {{slip, kSlipSwapped}}),
       answer("speed_mu_1_5_mps", "speed with mu = 1.5 [m/s]", mid.result.gait.speed_mps, kSpeedTol),
-      answer("t_end_mu_3_s", "how long the walk lasts with mu = 3 [s]", high.result.t_end, kEndTol),
+      answer("speed_mu_3_mps", "speed with mu = 3 [m/s]", high.result.gait.speed_mps, kSpeedTol,
+             {{0.0, "the walk with mu = 3 does not stop: read its speed from the walk's line"}}),
   };
   e.solution = fmt::format(
       "mu = {}: {}, slip {:.3f} m. mu = 1.5: {}, slip {:.3f} m. mu = 3: {}. The gait was "
@@ -330,45 +456,61 @@ Exercise friction(const Params& p) {
   return e;
 }
 
+// the Ts bound of the full robot, one definition for the text, the check and teaching.md: the
+// smallest Ts, in steps of 0.1 ms from 0.5 ms, at which the 5 s walk's line says "diverged"
 Exercise sampleTime(const Params& p) {
   Exercise e{8, "The sample time Ts of the loop", {}, {}};
-  const std::vector<double> grid_ms = {0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0};
   constexpr double kSeconds = 5.0;
-  double last_ok = 0.0, first_bad = 0.0;
+  double bound = kNaN, last_stable = kNaN, last_completed = kNaN, t_end_2ms = kNaN;
   std::string table = "| Ts [ms] | walk of 5 s |\n| --- | --- |\n";
-  double t_end_2ms = 0.0;
-  for (double ms : grid_ms) {
+  for (int tenths = 5; tenths <= 20; ++tenths) {
+    const double ms = 0.1 * tenths;
     const auto w = walk(
         p,
         {fmt::format("sim.ts={}", ms / 1e3), fmt::format("sim.cpg_dt={}", ms / 1e3),
          fmt::format("sim.log_every={}", 10 * ms / 1e3)},  // the log interval: a multiple of Ts
         kSeconds);
-    table += fmt::format("| {} | {} |\n", ms, walkLine(w));
+    table += fmt::format("| {:.1f} | {} |\n", ms, walkLine(w));
     const bool diverged = w.result.outcome == Outcome::kDiverged;
-    if (!diverged && first_bad == 0.0) last_ok = ms;
-    if (diverged && first_bad == 0.0) first_bad = ms;
-    if (ms == 2.0) t_end_2ms = w.result.t_end;
+    if (std::isnan(bound)) {
+      if (diverged)
+        bound = ms;
+      else
+        last_stable = ms;
+      if (w.result.outcome == Outcome::kCompleted) last_completed = ms;
+    }
+    if (tenths == 20) t_end_2ms = w.result.t_end;
   }
-  if (first_bad == 0.0) first_bad = grid_ms.back();
-  const double bound = 0.5 * (last_ok + first_bad);
   const double joint =
       1e3 * calcMaxStableTs(calcThighInertia(p.body), p.torque.kp_h, p.torque.kd_h);
   e.answers = {
-      answer("ts_bound_ms", "the sample time at which the walk starts to diverge [ms]", bound,
-             absolute(0.5 * (first_bad - last_ok) + 0.05,
-                      "between the last Ts that walks and the first that diverges")),
-      answer("t_end_ts_2ms_s", "when the walk with Ts = 2 ms diverges [s]", t_end_2ms, kLineEndTol),
+      answer("ts_bound_ms",
+             "the smallest Ts, in steps of 0.1 ms from 0.5 ms, at which the 5 s walk diverges [ms]",
+             bound, {0.04, 2, "found on the question's 0.1 ms grid: the grid value"},
+             {{last_stable,
+               "that is the last Ts that does not diverge: the bound is the first "
+               "that does"},
+              {last_completed,
+               "that is the last Ts whose walk completes: the bound is the first "
+               "Ts whose walk diverges (a fall is not a divergence)"},
+              {0.5 * (last_stable + bound),
+               "the bound is not between two grid values: it is the "
+               "first Ts whose walk diverges"},
+              {joint, "that is the single joint's bound of exercise 4, not the robot's"},
+              {bound / 1e3, "that is in seconds: Ts is in ms in the answer keys"}}),
+      answer("t_end_ts_2ms_s", "when the walk with Ts = 2 ms diverges [s]", t_end_2ms, kEndTol,
+             {{kSeconds, "that is the run's duration: the walk's line says when it diverged"}}),
   };
   e.solution = fmt::format(
       "Walks of 5 s with `--set sim.ts=T --set sim.cpg_dt=T --set sim.log_every=10T`:\n\n{}\nThe "
-      "loop diverges "
-      "between {} and {} ms (look at the stride and speed just below it: the gait breaks down "
-      "before the loop diverges). The single-joint bound of exercise 4 (the thigh alone) is "
-      "{:.3f} ms: the same order, lower in the robot because a joint's inertia is smaller "
-      "than the thigh's where a light link (foot, shank) is driven, and the ground springs "
-      "and stops add their own stiffness. Ts = 2 ms diverges after {:.3f} s: within a few "
-      "samples.",
-      table, last_ok, first_bad, joint, t_end_2ms);
+      "bound is the first Ts whose walk diverges: {:.1f} ms. Below it the loop is stable but the "
+      "gait is not bound to be: the last Ts that does not diverge is {:.1f} ms, the last whose "
+      "walk completes {:.1f} ms (look at the walk's line just below the bound). The "
+      "single-joint bound of exercise 4 (the thigh alone) is {:.3f} ms: the same order, lower "
+      "in the robot because a joint's inertia is smaller than the thigh's where a light link "
+      "(foot, shank) is driven, and the ground springs and stops add their own stiffness. "
+      "Ts = 2 ms diverges after {:.3f} s: within a few samples.",
+      table, bound, last_stable, last_completed, joint, t_end_2ms);
   return e;
 }
 
@@ -378,15 +520,20 @@ Exercise trunkInertia(const Params& p) {
   const auto small = walk(p, {fmt::format("body.trunk_iyy={}", 0.2 * iyy)}, kWalkSeconds),
              large = walk(p, {fmt::format("body.trunk_iyy={}", 5 * iyy)}, kWalkSeconds);
   const auto &gs = small.result.gait, &gl = large.result.gait;
+  constexpr const char* kIyySwapped = "those are the values for Iyy / 5 and 5 Iyy swapped";
+  constexpr const char* kSign = "the sign: which way does the robot go? (the summary's speed_mps)";
+  constexpr const char* kRadians = "that is in radians: the answer is in degrees";
   e.answers = {
       answer("speed_small_iyy_mps", "speed with the trunk's Iyy divided by 5 [m/s]", gs.speed_mps,
-             kSpeedTol),
+             kSpeedTol, {{gl.speed_mps, kIyySwapped}, {-gs.speed_mps, kSign}}),
       answer("speed_large_iyy_mps", "speed with the trunk's Iyy multiplied by 5 [m/s]",
-             gl.speed_mps, kSpeedTol),
+             gl.speed_mps, kSpeedTol, {{gs.speed_mps, kIyySwapped}, {-gl.speed_mps, kSign}}),
       answer("max_pitch_small_iyy_deg", "largest trunk pitch with Iyy / 5 [deg]",
-             deg(gs.max_abs_pitch_rad), kSummaryTol),
+             deg(gs.max_abs_pitch_rad), kPitchTol,
+             {{deg(gl.max_abs_pitch_rad), kIyySwapped}, {gs.max_abs_pitch_rad, kRadians}}),
       answer("max_pitch_large_iyy_deg", "largest trunk pitch with 5 Iyy [deg]",
-             deg(gl.max_abs_pitch_rad), kSummaryTol),
+             deg(gl.max_abs_pitch_rad), kPitchTol,
+             {{deg(gs.max_abs_pitch_rad), kIyySwapped}, {gl.max_abs_pitch_rad, kRadians}}),
   };
   e.solution = fmt::format(
       "Table I gives the trunk Iyy = {} kg m^2 for a 1 kg, 0.12 m trunk: a uniform rod would "
@@ -443,8 +590,45 @@ std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, 
   return out;
 }
 
-std::vector<AnswerCheck> checkAnswers(const Exercise& e,
-                                      const std::map<std::string, double>& given) {
+namespace {
+
+double scaleOf(int decimals) {
+  return std::pow(10.0, decimals);
+}
+
+// the given value as compared: for a phase, the one of given + k (k whole) nearest the reference
+double comparedValue(const ExerciseAnswer& a, double reference, double given) {
+  return a.cyclic ? given - std::round(given - reference) : given;
+}
+
+// whether `given` is within tolerance of `reference`, everything rounded to a.decimals
+bool isNear(const ExerciseAnswer& a, double reference, double given) {
+  const double k = scaleOf(a.decimals);
+  const long long g = std::llround(comparedValue(a, reference, given) * k);
+  return std::llround((reference - a.tolerance) * k) <= g &&
+         g <= std::llround((reference + a.tolerance) * k);
+}
+
+std::string fixed(double x, int decimals) {
+  return fmt::format("{:.{}f}", x, decimals);
+}
+
+}  // namespace
+
+bool isAccepted(const ExerciseAnswer& a, double given) {
+  return isNear(a, a.reference, given);
+}
+
+std::string formatAcceptedRange(const ExerciseAnswer& a) {
+  const double k = scaleOf(a.decimals);
+  return fmt::format("{} .. {}{}",
+                     fixed(double(std::llround((a.reference - a.tolerance) * k)) / k, a.decimals),
+                     fixed(double(std::llround((a.reference + a.tolerance) * k)) / k, a.decimals),
+                     a.cyclic ? " (modulo 1)" : "");
+}
+
+std::vector<AnswerCheck> checkAnswers(const Exercise& e, const std::map<std::string, double>& given,
+                                      bool reveal) {
   std::vector<AnswerCheck> out;
   for (const auto& a : e.answers) {
     AnswerCheck c;
@@ -452,19 +636,45 @@ std::vector<AnswerCheck> checkAnswers(const Exercise& e,
     auto it = given.find(a.key);
     if (it == given.end()) {
       c.message = fmt::format("{}: missing ({})", a.key, a.what);
+      out.push_back(c);
+      continue;
+    }
+    c.given = it->second;
+    if (isAccepted(a, c.given)) {
+      c.status = AnswerStatus::kRight;
+      c.message = fmt::format("{}: right ({}{})", a.key, num(c.given),
+                              reveal ? "; accepted " + formatAcceptedRange(a) : "");
+      out.push_back(c);
+      continue;
+    }
+    c.status = AnswerStatus::kWrong;
+    // a lag given in degrees or seconds, before it is taken modulo 1; else the known mistake
+    // nearest to the answer, if the answer is within tolerance of it
+    if (a.cyclic && std::fabs(c.given) > 1.5) {
+      c.hint =
+          "a lag is in cycles, a fraction of the period (0.25 is a quarter of a cycle), not "
+          "degrees or seconds";
     } else {
-      c.given = it->second;
-      const double off = c.given - a.reference;
-      c.status = std::fabs(off) <= a.tolerance ? AnswerStatus::kRight : AnswerStatus::kWrong;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& w : a.known_wrong) {
+        const double d = std::fabs(comparedValue(a, w.value, c.given) - w.value);
+        if (isNear(a, w.value, c.given) && d < nearest) {
+          nearest = d;
+          c.hint = w.hint;
+        }
+      }
+    }
+    const double off = comparedValue(a, a.reference, c.given) - a.reference;
+    std::string verdict =
+        fmt::format("{}: wrong: {} is too {}", a.key, num(c.given), off > 0 ? "high" : "low");
+    if (a.cyclic) verdict += " (a lag counts modulo 1: -0.1 and 0.9 are the same)";
+    if (reveal) {
       const std::string rel_off =
           std::fabs(a.reference) > 1e-12 ? fmt::format(", {:+.1f} %", 100 * off / a.reference) : "";
-      c.message = c.status == AnswerStatus::kRight
-                      ? fmt::format("{}: right ({} is within {} of the package's value)", a.key,
-                                    num(c.given), num(a.tolerance))
-                      : fmt::format("{}: wrong: {} is off by {:+.4g}{} (accepted: {} .. {})", a.key,
-                                    num(c.given), off, rel_off, num(a.reference - a.tolerance),
-                                    num(a.reference + a.tolerance));
+      verdict += fmt::format(", off by {:+.4g}{} (accepted {}: {})", off, rel_off,
+                             formatAcceptedRange(a), a.tolerance_reason);
     }
+    c.message = c.hint.empty() ? verdict : verdict + "; hint: " + c.hint;
     out.push_back(c);
   }
   return out;
@@ -492,9 +702,8 @@ std::string formatSolutions(const std::vector<Exercise>& exercises,
         "| --- | --- | --- |\n",
         e.number, e.title, e.solution);
     for (const auto& a : e.answers)
-      out += fmt::format("| `{}` | {} | {} .. {} | {} |\n", a.key, num(a.reference),
-                         num(a.reference - a.tolerance), num(a.reference + a.tolerance),
-                         a.tolerance_reason);
+      out += fmt::format("| `{}` | {} | {} | {} |\n", a.key, fixed(a.reference, a.decimals),
+                         formatAcceptedRange(a), a.tolerance_reason);
   }
   return out;
 }

@@ -6,7 +6,8 @@
 //
 //   calcExercise       the reference answers and the worked solution of exercise n (1..9)
 //   readAnswerFile     a student's answers: a TOML file of `key = number`
-//   checkAnswers       right (inside the range), wrong (how far off), missing, per key
+//   checkAnswers       right (inside the range), wrong (with a hint when it is a known
+//                      mistake), missing, per key; the ranges only when revealed
 //   formatSolutions    paper/solutions.md, from the same computations
 
 #include <filesystem>
@@ -20,12 +21,22 @@ namespace cpgwalk {
 
 inline constexpr int kNumExercises = 9;
 
+// a plausible wrong answer and what it tells the student
+struct KnownWrong {
+  double value = 0;
+  std::string hint;  // one line, e.g. "that is Matsuoka's prediction, not the simulated period"
+};
+
 struct ExerciseAnswer {
   std::string key;               // in the answer file, e.g. "period_s"
   std::string what;              // what is asked, one line
   double reference = 0;          // the package's value
-  double tolerance = 0;          // accepted: |given - reference| <= tolerance
-  std::string tolerance_reason;  // why that much
+  double tolerance = 0;          // accepted: |given - reference| <= tolerance, both rounded
+  std::string tolerance_reason;  // why that much: what the documented measurement resolves
+  int decimals = 3;              // the answer's printed precision; given, reference - tolerance
+                                 // and reference + tolerance are compared rounded to it
+  bool cyclic = false;           // a phase in cycles: compared modulo 1 (-0.1 is 0.9)
+  std::vector<KnownWrong> known_wrong;  // refused with their hint (none is within the range)
 };
 
 struct Exercise {
@@ -49,11 +60,22 @@ struct AnswerCheck {
   const ExerciseAnswer* answer = nullptr;
   AnswerStatus status = AnswerStatus::kMissing;
   double given = 0;
-  std::string message;  // one line: the verdict and, if wrong, how far off
+  std::string hint;     // the known mistake's hint, if the wrong answer is one
+  std::string message;  // one line: the verdict, too high or too low, the hint; with `reveal`
+                        // also how far off and the accepted range
 };
 
-std::vector<AnswerCheck> checkAnswers(const Exercise& e,
-                                      const std::map<std::string, double>& given);
+// whether `given` is accepted for `a`: rounded to a.decimals (and, if cyclic, taken modulo 1
+// to the value nearest the reference) it lies in the rounded [reference -+ tolerance]
+bool isAccepted(const ExerciseAnswer& a, double given);
+
+// "lo .. hi", the accepted range at the answer's precision
+std::string formatAcceptedRange(const ExerciseAnswer& a);
+
+// `reveal`: print the accepted ranges and how far off (for the lecturer; without it a wrong
+// line says only too high or too low, and the hint)
+std::vector<AnswerCheck> checkAnswers(const Exercise& e, const std::map<std::string, double>& given,
+                                      bool reveal = false);
 
 // an answer file with every key, commented, and the reference values if `with_reference`
 std::string formatAnswerFile(const Exercise& e, bool with_reference);
