@@ -45,14 +45,6 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// a known mistake of `key` whose hint contains `part`: its value
-double knownWrong(const Exercise& e, const std::string& key, const std::string& part) {
-  for (const auto& w : answerOf(e, key).known_wrong)
-    if (contains(w.hint, part)) return w.value;
-  FAIL("exercise " << e.number << ", " << key << ": no known mistake with '" << part << "'");
-  return 0;
-}
-
 // `cpgwalk ARGS`: exit status and what it printed
 std::pair<int, std::string> runOutput(const std::string& args, const fs::path& out) {
   const int status = clitest::shellStatus(std::string(CPGWALK_BINARY) + " " + args + " >" +
