@@ -46,13 +46,21 @@ PACKAGES += chromium
 WALK    := data/walk.csv
 PAPER_FIG = $(EXP)/paper_figures --params $(PARAMS) --walk $(WALK) --data-dir data --fig-dir figures
 
-# the paper's figures (numbered as in the paper), then the package's own
-PAPER_FIGURES := fig01-neural-oscillator fig02-single-joint fig03-robot-structure \
-                 fig04-cpg-network fig05-snapshots fig06-neural-activity fig07-hip-torques \
-                 fig08-knee-torques fig09-ankle-torques fig10-hip-angles fig11-knee-angles \
-                 fig12-ankle-angles fig13-hip-phase-portraits walk-footfalls
-FIGURES := $(PAPER_FIGURES:%=figures/%.png) \
-           figures/walk-animation.gif \
+# The lists the build writes from the programs themselves (experiments/lists.cmake): the figures
+# of `paper_figures --list` (PAPER_FIGURE_IDS, each one's PAPER_FIGURE_OUTPUT.<id>, and
+# PAPER_FIGURE_WALK: those drawn from the main walk) and the maps of `analysis_maps --list`
+# (ANALYSIS_MAPS). The targets that use them run in a second make, after the build.
+LISTS := $(BUILD)/generated/lists.mk
+-include $(LISTS)
+ifneq ($(filter figure-files figure-outputs analysis-maps,$(MAKECMDGOALS)),)
+ifeq ($(wildcard $(LISTS)),)
+$(error $(LISTS) is missing: make build writes it)
+endif
+endif
+
+# the figures of `paper_figures --list` (the paper's, numbered as in the paper, the footfalls and
+# the animation), then the package's own
+FIGURES := $(foreach f,$(PAPER_FIGURE_IDS),$(PAPER_FIGURE_OUTPUT.$(f))) \
            figures/cpg-time-constants.png \
            figures/cpg-oscillation-region.png \
            figures/cpg-period-amplitude.png \
@@ -61,8 +69,8 @@ N := $(words $(FIGURES))
 # a figure's place in FIGURES, for the progress lines: $(call place,figures/x.png)
 place = $(firstword $(foreach i,$(shell seq $(N)),$(if $(filter $(1),$(word $(i),$(FIGURES))),$(i))))
 
-.PHONY: all deps build test figures figure-files search bench simbody-release clean solutions \
-        analysis ladder
+.PHONY: all deps build test figures figure-files figure-outputs search \
+        bench simbody-release clean solutions analysis analysis-maps ladder
 
 all: build
 
@@ -110,7 +118,10 @@ figures: build
 	    echo "figures: $$f differs from what make figures made: regenerating it"; rm -f "$$f"; \
 	  done; \
 	fi
-	@$(MAKE) --no-print-directory figure-files paper/claims.md paper/solutions.md
+	@$(MAKE) --no-print-directory figure-outputs
+
+# (the second make of `make figures`, which has the build's lists)
+figure-outputs: figure-files paper/claims.md paper/solutions.md
 	@sha256sum $(OUTPUTS) > $(OUTPUTS_STAMP)
 	@echo "figures: $(words $(filter %.png,$(FIGURES))) figures (PDF + PNG) and $(words $(filter %.gif,$(FIGURES))) animation in figures/, their data in data/"
 
@@ -122,30 +133,15 @@ $(WALK): $(BUILD)/cpgwalk $(PARAMS)
 	$(BUILD)/cpgwalk walk --params $(PARAMS) --duration 60 --out $(WALK) --summary data/walk-summary.json \
 	  --samples data/walk-samples.csv
 
-# one rule per paper figure: $(1) number, $(2) name, $(3) extra input
+# one rule per figure of `paper_figures --list`: $(1) its id (the main walk an input of those
+# drawn from it)
 define paper_figure
-figures/$(2).png: $(EXP)/paper_figures $(PARAMS) $(3)
-	@echo "==> [$$(call place,$$@)/$(N)] figure $(1): $(2)"
+$(PAPER_FIGURE_OUTPUT.$(1)): $(EXP)/paper_figures $(PARAMS) \
+                             $(if $(filter $(1),$(PAPER_FIGURE_WALK)),$(WALK))
+	@echo "==> [$$(call place,$$@)/$(N)] figure $(1): $$(basename $$(notdir $$@))"
 	@$(PAPER_FIG) --figure $(1)
 endef
-$(eval $(call paper_figure,1,fig01-neural-oscillator,))
-$(eval $(call paper_figure,2,fig02-single-joint,))
-$(eval $(call paper_figure,3,fig03-robot-structure,))
-$(eval $(call paper_figure,4,fig04-cpg-network,))
-$(eval $(call paper_figure,5,fig05-snapshots,$(WALK)))
-$(eval $(call paper_figure,6,fig06-neural-activity,$(WALK)))
-$(eval $(call paper_figure,7,fig07-hip-torques,$(WALK)))
-$(eval $(call paper_figure,8,fig08-knee-torques,$(WALK)))
-$(eval $(call paper_figure,9,fig09-ankle-torques,$(WALK)))
-$(eval $(call paper_figure,10,fig10-hip-angles,$(WALK)))
-$(eval $(call paper_figure,11,fig11-knee-angles,$(WALK)))
-$(eval $(call paper_figure,12,fig12-ankle-angles,$(WALK)))
-$(eval $(call paper_figure,13,fig13-hip-phase-portraits,$(WALK)))
-$(eval $(call paper_figure,footfalls,walk-footfalls,$(WALK)))
-
-figures/walk-animation.gif: $(EXP)/paper_figures $(PARAMS) $(WALK)
-	@echo "==> [$(call place,$@)/$(N)] walking animation"
-	@$(PAPER_FIG) --figure animation
+$(foreach f,$(PAPER_FIGURE_IDS),$(eval $(call paper_figure,$(f))))
 
 figures/cpg-time-constants.png: $(EXP)/cpg_time_constants $(PARAMS)
 	@echo "==> [$(call place,$@)/$(N)] CPG under both readings of the time constants"
@@ -198,27 +194,30 @@ exercise-%: build
 # the analysis section of paper/report.md, then updates make figures' checksum of the report.
 ANALYSIS_DIR := data/analysis
 MAPS = $(EXP)/analysis_maps --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures
+# a map's options here (a map not named runs with the program's defaults: 20 s walks)
+MAP_OPTIONS.push := --converge 6
+MAP_OPTIONS.u0-kh := --duration 15
+MAP_OPTIONS.tau-beta := --duration 15
+MAP_OPTIONS.kh-kk := --duration 15
 analysis: build
 	@echo "==> stability of the limit cycle (Poincare map, Floquet multipliers)"
 	@$(EXP)/stability --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures
-	@echo "==> map: push recovery"
-	@$(MAPS) --map push --converge 6
-	@echo "==> map: slopes"
-	@$(MAPS) --map slope
-	@echo "==> map: friction"
-	@$(MAPS) --map friction
-	@echo "==> map: u0 x k_h"
-	@$(MAPS) --map u0-kh --duration 15
-	@echo "==> map: tau x beta"
-	@$(MAPS) --map tau-beta --duration 15
-	@echo "==> map: k_h x k_k (entrainment)"
-	@$(MAPS) --map kh-kk --duration 15
+	@$(MAKE) --no-print-directory analysis-maps
 	@$(MAPS) --report paper/report.md --readme README.md
 	@if [ -f $(OUTPUTS_STAMP) ]; then \
 	  grep -v '  paper/report.md$$' $(OUTPUTS_STAMP) > $(OUTPUTS_STAMP).tmp; \
 	  sha256sum paper/report.md >> $(OUTPUTS_STAMP).tmp; mv $(OUTPUTS_STAMP).tmp $(OUTPUTS_STAMP); \
 	fi
 	@echo "analysis: data in $(ANALYSIS_DIR)/, figures/analysis-*, section of paper/report.md"
+
+# every map of `analysis_maps --list`, in its order (the second make of `make analysis`)
+define run_map
+	@echo "==> map: $(1)"
+	@$(MAPS) --map $(1) $(MAP_OPTIONS.$(1))
+
+endef
+analysis-maps:
+	$(foreach m,$(ANALYSIS_MAPS),$(call run_map,$(m)))
 
 # the seeded search behind the chosen values of data/params/paper.toml (minutes; not part of
 # `make figures`: its result is already in the parameter file)

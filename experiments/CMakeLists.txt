@@ -66,23 +66,11 @@ add_test(NAME experiment.paper_figures.walk
          COMMAND cpgwalk walk --duration 4 --quiet --out ${tmp}/data/walk.csv
                  --summary ${tmp}/data/walk-summary.json)
 set_tests_properties(experiment.paper_figures.walk PROPERTIES FIXTURES_SETUP short_walk)
-# the figure ids, read from the registry in paper_figures.cpp (paperFigures): one place
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/paper_figures.cpp PAPER_FIGURE_ENTRIES
-     REGEX "^ *{\"[^\"]+\", \"[^\"]+\", (true|false), [A-Za-z]+},$")
-set(PAPER_FIGURE_IDS "")
-foreach(entry ${PAPER_FIGURE_ENTRIES})
-  string(REGEX REPLACE "^ *{\"([^\"]+)\".*" "\\1" id "${entry}")
-  list(APPEND PAPER_FIGURE_IDS ${id})
-endforeach()
+# the Makefile's dry run makes every figure of `paper_figures --list` once, with its id and
+# from the main walk when the list says so, and runs every map of `analysis_maps --list`
 add_test(NAME experiment.paper_figures.registry
-         COMMAND paper_figures --check-makefile ${CMAKE_SOURCE_DIR}/Makefile
-                 --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
-foreach(fig ${PAPER_FIGURE_IDS})
-  add_test(NAME experiment.paper_figures.${fig}
-           COMMAND paper_figures --quick --figure ${fig} --walk ${tmp}/data/walk.csv
-                   --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
-  set_tests_properties(experiment.paper_figures.${fig} PROPERTIES FIXTURES_REQUIRED short_walk)
-endforeach()
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/makefile-check.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
 
 # the claims: their inputs made short (fixtures), then every check must be computable
 set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/claims)
@@ -128,13 +116,9 @@ foreach(kind fall back)
                        PASS_REGULAR_EXPRESSION "${claims_${kind}_expect}")
 endforeach()
 
-# the analysis maps: each map short; a map in 3 shards merged gives the single run's bytes
+# the analysis maps: each map short (list_tests.cmake, below); kh-kk in 3 shards merged gives
+# the single run's bytes
 set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/analysis_maps)
-foreach(map push slope friction u0-kh tau-beta kh-kk)
-  add_test(NAME experiment.analysis_maps.${map}
-           COMMAND analysis_maps --quick --map ${map} --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
-endforeach()
-set_tests_properties(experiment.analysis_maps.kh-kk PROPERTIES FIXTURES_SETUP map_single)
 foreach(i 0 1 2)
   add_test(NAME experiment.analysis_maps.shard.${i}
            COMMAND analysis_maps --quick --map kh-kk --shard ${i}/3 --jobs 1
@@ -167,3 +151,43 @@ add_test(NAME experiment.analysis_maps.report
                  --fig-dir ${tmp}/figures)
 set_tests_properties(experiment.analysis_maps.report PROPERTIES FIXTURES_REQUIRED map_single
                      PASS_REGULAR_EXPRESSION "from [1-9][0-9]* fragments")
+
+# The lists the build takes from the programs' --list (lists.cmake): generated/lists.mk for the
+# Makefile (the figure rules, `make analysis`'s maps) and generated/lists.cmake for ctest, which
+# adds a test per figure and per map from it (list_tests.cmake, a TEST_INCLUDE_FILES file).
+set(CPGWALK_LISTS_MK ${CMAKE_BINARY_DIR}/generated/lists.mk)
+set(CPGWALK_LISTS_CTEST ${CMAKE_BINARY_DIR}/generated/lists.cmake)
+add_custom_command(OUTPUT ${CPGWALK_LISTS_MK} ${CPGWALK_LISTS_CTEST}
+  COMMAND ${CMAKE_COMMAND} -DPAPER_FIGURES=$<TARGET_FILE:paper_figures>
+          -DANALYSIS_MAPS=$<TARGET_FILE:analysis_maps> -DMAKE_OUT=${CPGWALK_LISTS_MK}
+          -DCTEST_OUT=${CPGWALK_LISTS_CTEST} -P ${CMAKE_CURRENT_SOURCE_DIR}/lists.cmake
+  DEPENDS paper_figures analysis_maps ${CMAKE_CURRENT_SOURCE_DIR}/lists.cmake
+  COMMENT "Writing the lists of paper_figures --list and analysis_maps --list")
+add_custom_target(experiment_lists ALL DEPENDS ${CPGWALK_LISTS_MK} ${CPGWALK_LISTS_CTEST})
+set(figures_tmp ${CMAKE_BINARY_DIR}/experiment-tests/paper_figures)
+set(maps_tmp ${CMAKE_BINARY_DIR}/experiment-tests/analysis_maps)
+string(CONFIGURE [=[
+# the per-figure and per-map ctests (made by experiments/CMakeLists.txt): every figure drawn
+# from the short walk, every map short
+if(NOT EXISTS "@CPGWALK_LISTS_CTEST@")
+  add_test(experiment.lists_NOT_BUILT "@CMAKE_COMMAND@" -E cat "@CPGWALK_LISTS_CTEST@")
+  return()
+endif()
+include("@CPGWALK_LISTS_CTEST@")
+foreach(fig IN LISTS CPGWALK_PAPER_FIGURE_IDS)
+  add_test(experiment.paper_figures.${fig} "$<TARGET_FILE:paper_figures>" --quick --figure ${fig}
+           --walk "@figures_tmp@/data/walk.csv" --data-dir "@figures_tmp@/data"
+           --fig-dir "@figures_tmp@/figures")
+  set_tests_properties(experiment.paper_figures.${fig} PROPERTIES FIXTURES_REQUIRED short_walk)
+endforeach()
+foreach(map IN LISTS CPGWALK_ANALYSIS_MAPS)
+  add_test(experiment.analysis_maps.${map} "$<TARGET_FILE:analysis_maps>" --quick --map ${map}
+           --data-dir "@maps_tmp@/data" --fig-dir "@maps_tmp@/figures")
+  if(map STREQUAL "kh-kk")
+    set_tests_properties(experiment.analysis_maps.kh-kk PROPERTIES FIXTURES_SETUP map_single)
+  endif()
+endforeach()
+]=] list_tests @ONLY)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/list_tests.cmake CONTENT "${list_tests}")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+             ${CMAKE_CURRENT_BINARY_DIR}/list_tests.cmake)

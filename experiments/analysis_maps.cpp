@@ -37,6 +37,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "analysis/map.hpp"
 #include "gait/criteria.hpp"
@@ -558,7 +559,8 @@ std::string pushFragment(const MapTable& t, const PushMap& pm) {
   return md + "\n![push recovery](../figures/analysis-push.png)\n\n";
 }
 
-// the maps in the report's order
+// the maps in the report's order (`--list` prints them; `make analysis` and the per-map ctests
+// run the build's list of them)
 const std::vector<std::string> kMapNames = {"push",  "slope",    "friction",
                                             "u0-kh", "tau-beta", "kh-kk"};
 
@@ -613,7 +615,7 @@ int main(int argc, char** argv) {
   return runExperiment(
       argc, argv, "analysis_maps", "basin and robustness maps of the walk",
       [&](CLI::App& app) {
-        app.add_option("--map", map_name, "push, slope, friction, u0-kh, tau-beta or kh-kk")
+        app.add_option("--map", map_name, fmt::format("{}", fmt::join(kMapNames, ", ")))
             ->check(CLI::IsMember(kMapNames));
         app.add_option("--report", report,
                        "instead of a map: write the data dir's fragments (*.md) into this "
@@ -666,6 +668,7 @@ int main(int argc, char** argv) {
         } else {
           const auto it = std::find_if(walk_maps.begin(), walk_maps.end(),
                                        [&](const WalkMap& m) { return m.name == map_name; });
+          if (it == walk_maps.end()) throw std::logic_error("map " + map_name + " is not defined");
           const WalkMap& m = *it;
           columns = walkMapColumns(m);
           n_cells = cellCount(m);
@@ -703,5 +706,7 @@ int main(int argc, char** argv) {
         e.say(fmt::format("wrote {} ({} cells)", e.dataPath(stem + ".csv").string(),
                           table.cells.size()));
         if (shard.whole()) finish(table);
-      });
+      },
+      {"print the maps' names (one per line, in the report's order), then exit",
+       [] { return kMapNames; }});
 }

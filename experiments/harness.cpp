@@ -37,17 +37,22 @@ void Experiment::render(const Figure& f) const {
 
 int runExperiment(int argc, char** argv, const std::string& name, const std::string& about,
                   const std::function<void(CLI::App&)>& add_options,
-                  const std::function<void(Experiment&)>& body) {
+                  const std::function<void(Experiment&)>& body, const ExperimentList& list) {
   CLI::App app{about, name};
   ParamOptions popts;
   std::string data_dir = "data", fig_dir = "figures";
-  bool quick = false;
+  bool quick = false, print_list = false;
   addParamOptions(app, popts);
   app.add_option("--data-dir", data_dir, "folder for data files")->capture_default_str();
   app.add_option("--fig-dir", fig_dir, "folder for figures")->capture_default_str();
   app.add_flag("--quick", quick, "a shortened run (for the test suite)");
+  if (list.lines) app.add_flag("--list", print_list, list.help);
   if (add_options) add_options(app);
   return parseAndRun(app, argc, argv, [&]() -> int {
+    if (print_list) {
+      for (const auto& line : list.lines()) fmt::print("{}\n", line);
+      return kExitOk;
+    }
     Experiment e;
     e.name = name;
     e.params = resolveParams(popts);

@@ -2,6 +2,7 @@
 // The frame every experiment program shares: flags, parameters, output folders, progress.
 //
 //   <experiment> [--params FILE] [--set k=v ...] [--data-dir DIR] [--fig-dir DIR] [--quick]
+//   <experiment> --list      (the programs that have a list: its names, one per line)
 //
 // --quick runs a shortened version (the ctest of the experiment); the output folders are
 // checked before any work starts. The body receives the context and returns normally; errors
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "app/options.hpp"
 #include "io/output.hpp"
@@ -40,9 +42,17 @@ struct Experiment {
   void render(const Figure& f) const;
 };
 
-// Parses the common flags (plus any added by add_options), then runs body.
+// What a program prints for --list: one line per name (the build makes its lists from them)
+struct ExperimentList {
+  std::string help;                                 // the flag's --help text
+  std::function<std::vector<std::string>()> lines;  // empty: the program has no --list
+};
+
+// Parses the common flags (plus any added by add_options), then runs body. With a list, the
+// program also takes --list: it prints the list's lines and exits 0 before the parameters are
+// read or a folder is made.
 int runExperiment(int argc, char** argv, const std::string& name, const std::string& about,
                   const std::function<void(CLI::App&)>& add_options,
-                  const std::function<void(Experiment&)>& body);
+                  const std::function<void(Experiment&)>& body, const ExperimentList& list = {});
 
 }  // namespace cpgwalk

@@ -12,9 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <regex>
-#include <set>
-#include <sstream>
 
 #include "cpg/network.hpp"
 #include "gait/cadence.hpp"
@@ -498,9 +495,9 @@ void drawWalkAnimation(const FigureContext& ctx) {
                     times.size()));
 }
 
-// One entry per figure, in the paper's order: its id (--figure), output stem, whether it reads
-// the main walk, and its function. The Makefile's rules and the ctest list are checked
-// against this table (--check-makefile, and the ctest experiment.paper_figures.registry).
+// One entry per figure, in the paper's order, then the package's own: its id (--figure), output
+// stem, whether it reads the main walk, and its function. `--list` prints it; the build makes
+// the Makefile's rules and the per-figure ctests from that list.
 struct PaperFigure {
   std::string id, stem;
   bool needs_walk;
@@ -522,8 +519,8 @@ const std::vector<PaperFigure>& paperFigures() {
       {"11", "fig11-knee-angles", true, plotLeftRight},
       {"12", "fig12-ankle-angles", true, plotLeftRight},
       {"13", "fig13-hip-phase-portraits", true, plotHipPhasePortraits},
-      {"animation", "walk-animation", true, drawWalkAnimation},
       {"footfalls", "walk-footfalls", true, plotFootfalls},
+      {"animation", "walk-animation", true, drawWalkAnimation},
   };
   return figures;
 }
@@ -539,74 +536,31 @@ std::string outputName(const PaperFigure& f) {
   return "figures/" + f.stem + (f.id == "animation" ? ".gif" : ".png");
 }
 
-// the Makefile must have one rule per registered figure, with its id and stem, and no other:
-// `$(eval $(call paper_figure,ID,STEM,...))` and the animation's `figures/walk-animation.gif:`
-// rule running `--figure animation`; throws naming the difference
-void checkMakefile(const std::string& path) {
-  const std::string text = readTextFile(path);
-  std::set<std::string> in_file, registered;
-  const std::regex rule(R"(\$\(call paper_figure,([^,]+),([^,]+),)");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), rule); it != std::sregex_iterator();
-       ++it)
-    in_file.insert((*it)[1].str() + " " + (*it)[2].str());
-  for (const auto& f : paperFigures()) {
-    if (f.id != "animation") {
-      registered.insert(f.id + " " + f.stem);
-    } else if (text.find(outputName(f) + ":") == std::string::npos ||
-               text.find("--figure " + f.id) == std::string::npos) {
-      throw ParamError(fmt::format("{}: no rule for {}", path, outputName(f)));
-    }
-  }
-  // the list `make figures` makes: PAPER_FIGURES := stem stem ... (continued lines)
-  std::set<std::string> listed, stems;
+// --list: "<id> <output file>", and " walk" for a figure drawn from the main walk
+std::vector<std::string> listFigures() {
+  std::vector<std::string> lines;
   for (const auto& f : paperFigures())
-    if (f.id != "animation") stems.insert(f.stem);
-  const auto at = text.find("PAPER_FIGURES :=");
-  if (at != std::string::npos) {
-    size_t end = at;
-    while ((end = text.find('\n', end + 1)) != std::string::npos && text[end - 1] == '\\') {
-    }
-    std::istringstream words(text.substr(at + 16, end - at - 16));
-    for (std::string w; words >> w;)
-      if (w != "\\") listed.insert(w);
-  }
-  std::string diff;
-  if (listed != stems) diff += "; PAPER_FIGURES does not list exactly the registered stems";
-  for (const auto& r : registered)
-    if (!in_file.count(r)) diff += fmt::format("; registered but not in the Makefile: {}", r);
-  for (const auto& r : in_file)
-    if (!registered.count(r)) diff += fmt::format("; in the Makefile but not registered: {}", r);
-  if (!diff.empty()) throw ParamError(path + ": figure rules disagree with paper_figures" + diff);
+    lines.push_back(f.id + " " + outputName(f) + (f.needs_walk ? " walk" : ""));
+  return lines;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string figure, walk_file = "data/walk.csv", check_makefile;
-  bool list = false;
+  std::string figure, walk_file = "data/walk.csv";
   return runExperiment(
       argc, argv, "paper_figures", "the figures of the paper, regenerated",
       [&](CLI::App& app) {
-        app.add_option("--figure", figure, "1 .. 13 or animation")->check(CLI::IsMember([] {
-          std::vector<std::string> k;
-          for (const auto& f : paperFigures()) k.push_back(f.id);
-          return k;
-        }()));
+        app.add_option("--figure", figure, "1 .. 13, footfalls or animation")
+            ->check(CLI::IsMember([] {
+              std::vector<std::string> k;
+              for (const auto& f : paperFigures()) k.push_back(f.id);
+              return k;
+            }()));
         app.add_option("--walk", walk_file, "log of the main walk (cpgwalk walk --out)")
             ->capture_default_str();
-        app.add_flag("--list", list, "print every figure's id and output file, then exit");
-        app.add_option("--check-makefile", check_makefile,
-                       "check that this Makefile makes exactly the registered figures");
       },
       [&](Experiment& e) {
-        if (list) {
-          for (const auto& f : paperFigures()) fmt::print("{} {}\n", f.id, outputName(f));
-          return;
-        }
-        if (!check_makefile.empty()) {
-          checkMakefile(check_makefile);
-          return;
-        }
         if (figure.empty()) throw ParamError("--figure is required (or --list)");
         const PaperFigure& f = findFigure(figure);
         const fs::path data = e.dataPath(f.stem + ".csv");
@@ -619,5 +573,8 @@ int main(int argc, char** argv) {
           if (fs::exists(side)) e.params = loadParams(side.string());
         }
         f.make({e, e.params, log, f.stem, gpQuote(data), figure});
-      });
+      },
+      {"print every figure: its id, its output file and, when it is drawn from the main walk, "
+       "'walk' (one figure per line), then exit",
+       listFigures});
 }
