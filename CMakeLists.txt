@@ -24,6 +24,14 @@ else()
   add_compile_options(-Wall -Wextra -UNDEBUG)
 endif()
 
+# Warnings are errors in the project's own code (every target here; Simbody's and the other
+# libraries' headers are system headers, whose warnings the compiler does not report). A
+# compiler that warns where GCC 12 does not: -DCPGWALK_WERROR=OFF.
+option(CPGWALK_WERROR "treat warnings in the project's code as errors" ON)
+if(CPGWALK_WERROR)
+  add_compile_options(-Werror)
+endif()
+
 # ccache, when the machine has it, makes rebuilds after a checkout cheap (optional)
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
