@@ -32,6 +32,21 @@ if(CPGWALK_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer (`make test-sanitize` builds build/sanitize
+# with this): every target at -O1, the first undefined behaviour fatal; the libraries (Simbody
+# included) are used as installed, not instrumented. -g1 (line tables: the reports' stacks name
+# file and line) compiles in half the time of -g. GCC 12 under the sanitizers warns of
+# uninitialized values that are not (libstdc++'s std::regex, in Catch2), hence
+# -Wno-maybe-uninitialized here.
+option(CPGWALK_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer, -O1" OFF)
+if(CPGWALK_SANITIZE)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g1")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # ccache, when the machine has it, makes rebuilds after a checkout cheap (optional)
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -86,7 +101,10 @@ list(FILTER CPGWALK_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
 # brings GCC's false -Wstringop-overflow
 set(CPGWALK_HOT_SOURCES ${CPGWALK_CORE_SOURCES})
 list(FILTER CPGWALK_HOT_SOURCES INCLUDE REGEX "/src/(contact|control|cpg|io|robot|sim)/")
-set_source_files_properties(${CPGWALK_HOT_SOURCES} PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
+if(NOT CPGWALK_SANITIZE)
+  set_source_files_properties(${CPGWALK_HOT_SOURCES} PROPERTIES
+                              COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
+endif()
 add_library(cpgwalk_core STATIC ${CPGWALK_CORE_SOURCES} ${CPGWALK_EMBEDDED})
 add_dependencies(cpgwalk_core cpgwalk_version)
 target_include_directories(cpgwalk_core PUBLIC ${CMAKE_SOURCE_DIR}/src

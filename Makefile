@@ -4,6 +4,7 @@
 #   make deps      check / install the Debian packages
 #   make build     configure and build into build/ (main program: build/cpgwalk)
 #   make test      the Catch2 tests and a short run of every experiment (ctest)
+#   make test-sanitize   the tests not labelled slow, built with ASan + UBSan in build/sanitize
 #   make figures   run the experiments: data/ (CSV + CSV.params.toml) and figures/ (PDF + PNG)
 #   make analysis  beyond the paper: stability and robustness maps (data/analysis/, < 10 min)
 #   make ladder    the faithfulness ladder: every claim from the printed values to the planted
@@ -69,7 +70,7 @@ N := $(words $(FIGURES))
 # a figure's place in FIGURES, for the progress lines: $(call place,figures/x.png)
 place = $(firstword $(foreach i,$(shell seq $(N)),$(if $(filter $(1),$(word $(i),$(FIGURES))),$(i))))
 
-.PHONY: all deps build test figures figure-files figure-outputs search \
+.PHONY: all deps build test test-sanitize figures figure-files figure-outputs search \
         bench simbody-release clean solutions analysis analysis-maps ladder
 
 all: build
@@ -106,6 +107,29 @@ build: deps $(BUILD)/Makefile
 
 test: build
 	cd $(BUILD) && ctest -j$(JOBS) --output-on-failure
+
+# The tests not labelled slow (tests/CMakeLists.txt, experiments/CMakeLists.txt), built with
+# AddressSanitizer and UndefinedBehaviorSanitizer (-DCPGWALK_SANITIZE=ON) in their own folder.
+# AddressSanitizer's and LeakSanitizer's reports (of a test, of a program a test runs, of the
+# build's own runs) go to files in $(SANITIZE_LOGS), and any such file fails the run, even where
+# a test expected its program to fail; an undefined behaviour stops its program (on stderr).
+# log_path is given to both: with GCC 12 the combined runtime takes UBSAN_OPTIONS' for ASan.
+SANITIZE_BUILD ?= $(BUILD)/sanitize
+SANITIZE_LOGS = $(abspath $(SANITIZE_BUILD))/sanitizer-logs
+SANITIZER_ENV = ASAN_OPTIONS=log_path=$(SANITIZE_LOGS)/report:detect_leaks=1 \
+                UBSAN_OPTIONS=log_path=$(SANITIZE_LOGS)/report:print_stacktrace=1:halt_on_error=1
+$(SANITIZE_BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Release -DCPGWALK_SANITIZE=ON $(CMAKE_SIMBODY)
+
+test-sanitize: deps $(SANITIZE_BUILD)/Makefile
+	@rm -rf $(SANITIZE_LOGS) && mkdir -p $(SANITIZE_LOGS)
+	$(SANITIZER_ENV) cmake --build $(SANITIZE_BUILD) -j$(JOBS)
+	cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest -j$(JOBS) --output-on-failure -LE slow; \
+	status=$$?; \
+	if [ -n "$$(ls -A $(SANITIZE_LOGS))" ]; then \
+	  cat $(SANITIZE_LOGS)/*; \
+	  echo "test-sanitize: sanitizer reports in $(SANITIZE_LOGS)/" >&2; exit 1; \
+	fi; exit $$status
 
 # what make figures made, with checksums: a later `make figures` regenerates any of these files
 # that was changed by hand (an exercise or an experiment run with the default output folders)

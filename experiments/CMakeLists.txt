@@ -59,6 +59,12 @@ add_test(NAME experiment.ladder_claims.merge_equals_single
                  ${tmp}/data/claims-ladder.csv)
 set_tests_properties(experiment.ladder_claims.merge_equals_single PROPERTIES
                      FIXTURES_REQUIRED "ladder_single;ladder_merged")
+# the label "slow" (left out by `make test-sanitize`): the judgement's walks, here and in its
+# fixtures (a test's fixtures would run for it), and the stability analysis
+set_tests_properties(experiment.ladder_claims experiment.ladder_claims.shard.0
+                     experiment.ladder_claims.shard.1 experiment.ladder_claims.merge
+                     experiment.ladder_claims.merge_equals_single experiment.stability
+                     PROPERTIES LABELS slow)
 
 # the paper's figures: a short walk (the fixture), then every figure from it
 set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/paper_figures)
@@ -166,6 +172,7 @@ add_custom_command(OUTPUT ${CPGWALK_LISTS_MK} ${CPGWALK_LISTS_CTEST}
 add_custom_target(experiment_lists ALL DEPENDS ${CPGWALK_LISTS_MK} ${CPGWALK_LISTS_CTEST})
 set(figures_tmp ${CMAKE_BINARY_DIR}/experiment-tests/paper_figures)
 set(maps_tmp ${CMAKE_BINARY_DIR}/experiment-tests/analysis_maps)
+set(slow_maps push)  # the maps whose short run gets the label "slow"
 string(CONFIGURE [=[
 # the per-figure and per-map ctests (made by experiments/CMakeLists.txt): every figure drawn
 # from the short walk, every map short
@@ -174,6 +181,7 @@ if(NOT EXISTS "@CPGWALK_LISTS_CTEST@")
   return()
 endif()
 include("@CPGWALK_LISTS_CTEST@")
+set(slow_maps @slow_maps@)
 foreach(fig IN LISTS CPGWALK_PAPER_FIGURE_IDS)
   add_test(experiment.paper_figures.${fig} "$<TARGET_FILE:paper_figures>" --quick --figure ${fig}
            --walk "@figures_tmp@/data/walk.csv" --data-dir "@figures_tmp@/data"
@@ -185,6 +193,10 @@ foreach(map IN LISTS CPGWALK_ANALYSIS_MAPS)
            --data-dir "@maps_tmp@/data" --fig-dir "@maps_tmp@/figures")
   if(map STREQUAL "kh-kk")
     set_tests_properties(experiment.analysis_maps.kh-kk PROPERTIES FIXTURES_SETUP map_single)
+  endif()
+  list(FIND slow_maps ${map} slow)
+  if(NOT slow EQUAL -1)
+    set_tests_properties(experiment.analysis_maps.${map} PROPERTIES LABELS slow)
   endif()
 endforeach()
 ]=] list_tests @ONLY)

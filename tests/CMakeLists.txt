@@ -13,7 +13,19 @@ foreach(src ${TEST_SOURCES})
     CPGWALK_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
   add_dependencies(${name} cpgwalk)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  # the label "slow" on its test cases tagged [slow] (slow_labels.cmake)
+  set(slow_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_slow_labels.cmake)
+  add_custom_command(TARGET ${name} POST_BUILD
+    BYPRODUCTS ${slow_file}
+    COMMAND ${CMAKE_COMMAND} -D TEST_EXECUTABLE=$<TARGET_FILE:${name}> -D "TEST_PREFIX=${name}: "
+            -D OUTPUT=${slow_file} -P ${CMAKE_CURRENT_SOURCE_DIR}/slow_labels.cmake
+    VERBATIM)
+  string(APPEND slow_includes "if(EXISTS \"${slow_file}\")\n  include(\"${slow_file}\")\nendif()\n")
 endforeach()
+# read by ctest after every program's test cases
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slow_labels_include.cmake "${slow_includes}")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+             ${CMAKE_CURRENT_BINARY_DIR}/slow_labels_include.cmake)
 
 # benchmarks: built with the tests, run by `make bench`, never by ctest
 add_executable(bench_cpg bench/bench_cpg.cpp)

@@ -24,7 +24,8 @@ int count(const std::vector<AnswerCheck>& checks, AnswerStatus s) {
 
 }  // namespace
 
-TEST_CASE("every exercise's reference answers are right and answers outside the range wrong") {
+TEST_CASE("every exercise's reference answers are right and answers outside the range wrong",
+          "[slow]") {
   const int n = GENERATE(range(1, kNumExercises + 1));
   const Exercise e = calcExercise(n, defaultParams());
   INFO("exercise " << n << ": " << e.title);

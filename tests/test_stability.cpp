@@ -111,7 +111,7 @@ TEST_CASE("the walk's stride map returns to its section and contracts towards a 
   CHECK(names[0] == "trunk_pitch");
 }
 
-TEST_CASE("the reduced state is the same for a walk turned and moved on the ground") {
+TEST_CASE("the reduced state is the same for a walk turned and moved on the ground", "[slow]") {
   // rk4 with 4 substeps: the parameter file's symplectic Euler on the trunk's Euler angles has
   // a discretization error that depends on the heading (turned by 0.6 rad, 3e-4 apart after
   // 0.3 s), so the symmetry holds there only to that; the stride map starts at heading 0
@@ -171,7 +171,8 @@ TEST_CASE("the reduced state is the same for a walk turned and moved on the grou
   CHECK((ra - x).cwiseAbs().maxCoeff() > 1e-3);  // and the state did move
 }
 
-TEST_CASE("the parameter file's walk is a stable limit cycle, whatever the perturbation size") {
+TEST_CASE("the parameter file's walk is a stable limit cycle, whatever the perturbation size",
+          "[slow]") {
   StabilityOptions o;  // eps 1e-4, 1e-5, 1e-6
   const StabilityResult r = calcStability(defaultParams(), o, [](const std::string&) {});
   REQUIRE(r.walks);

@@ -25,7 +25,7 @@ WalkResult walk(const Params& p, double duration, double log_every = 0.005, bool
 
 }  // namespace
 
-TEST_CASE("with the parameter file the robot walks for 60 s") {
+TEST_CASE("with the parameter file the robot walks for 60 s", "[slow]") {
   const WalkResult r = walk(defaultParams(), 60.0, 1.0);
   const auto& g = r.gait;
   INFO(r.summaryJson());
@@ -76,7 +76,7 @@ TEST_CASE("1 s walks with the other integrators and friction law reproduce their
   }
 }
 
-TEST_CASE("halving Ts or a 10x finer integrator step changes speed and stride by < 1 %") {
+TEST_CASE("halving Ts or a 10x finer integrator step changes speed and stride by < 1 %", "[slow]") {
   const double duration = 24.0;
   const WalkResult base = walk(defaultParams(), duration, 1.0);
   REQUIRE(base.outcome == Outcome::kCompleted);
@@ -174,7 +174,7 @@ TEST_CASE("the footfall measures from a log with 1 row in 10 equal those from ev
 // The planted-walk criteria's robustness: the same parameters meet the criteria over
 // criteria.robust_duration at every friction of criteria.robust_mu_* (slide up to
 // criteria.robust_slide of the stride).
-TEST_CASE("the parameter file's walk meets the criteria at every robustness friction") {
+TEST_CASE("the parameter file's walk meets the criteria at every robustness friction", "[slow]") {
   const Params file = defaultParams();
   const WalkCriteria& c = file.criteria;
   for (double mu : c.robust_mu) {
