@@ -1,7 +1,8 @@
-# cpgwalk: `make figures` (the main job) and `make test`. Both install missing Debian packages
-# first when run as root (`make deps`), else print the exact apt-get line.
+# cpgwalk: `make figures` (the main job) and `make test`. `make figures` installs missing Debian
+# packages first when run as root (`make deps`); every other target only checks them and, when
+# some are missing, prints the exact apt-get line and fails.
 #
-#   make deps      check / install the Debian packages
+#   make deps      check / install the Debian packages (installs only as root)
 #   make build     configure and build into build/ (main program: build/cpgwalk)
 #   make test      the Catch2 tests and a short run of every experiment (ctest)
 #   make test-sanitize   the tests not labelled slow, built with ASan + UBSan in build/sanitize
@@ -70,24 +71,38 @@ N := $(words $(FIGURES))
 # a figure's place in FIGURES, for the progress lines: $(call place,figures/x.png)
 place = $(firstword $(foreach i,$(shell seq $(N)),$(if $(filter $(1),$(word $(i),$(FIGURES))),$(i))))
 
-.PHONY: all deps build test test-sanitize figures figure-files figure-outputs search \
+.PHONY: all deps check-deps build test test-sanitize figures figure-files figure-outputs search \
         bench simbody-release clean solutions analysis analysis-maps ladder
 
 all: build
 
-deps:
-	@missing=""; \
+# the shell's $missing: the packages of PACKAGES that are not installed; $apt_line: the command
+# that installs them
+FIND_MISSING = missing=""; \
 	for p in $(PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
+	if [ "$$(id -u)" = 0 ]; then apt_line="apt-get install -y$$missing"; \
+	else apt_line="sudo apt-get install -y$$missing"; fi
+
+# the only target that installs packages (as root; `make figures` runs it first)
+deps:
+	@$(FIND_MISSING); \
 	if [ -z "$$missing" ]; then \
 	  echo "deps: all $(words $(PACKAGES)) Debian packages are installed"; \
 	elif [ "$$(id -u)" = 0 ]; then \
 	  echo "deps: installing$$missing"; \
 	  apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
 	else \
-	  echo "deps: missing Debian packages. Run:"; \
-	  echo "  sudo apt-get install -y$$missing"; \
+	  echo "deps: missing Debian packages: run $$apt_line" >&2; \
+	  exit 1; \
+	fi
+
+# make build and every target on it: the packages checked, never installed
+check-deps:
+	@$(FIND_MISSING); \
+	if [ -n "$$missing" ]; then \
+	  echo "deps: missing Debian packages: run $$apt_line (or make deps as root)" >&2; \
 	  exit 1; \
 	fi
 
@@ -99,10 +114,10 @@ $(BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
 $(SIMBODY_PREFIX)/FLAGS: tools/simbody-release.sh
 	tools/simbody-release.sh $(SIMBODY_SRC_BUILD) $(SIMBODY_OPT)
 
-simbody-release: deps
+simbody-release: check-deps
 	@$(MAKE) --no-print-directory build SIMBODY=release
 
-build: deps $(BUILD)/Makefile
+build: check-deps $(BUILD)/Makefile
 	cmake --build $(BUILD) -j$(JOBS)
 
 test: build
@@ -121,7 +136,7 @@ SANITIZER_ENV = ASAN_OPTIONS=log_path=$(SANITIZE_LOGS)/report:detect_leaks=1 \
 $(SANITIZE_BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Release -DCPGWALK_SANITIZE=ON $(CMAKE_SIMBODY)
 
-test-sanitize: deps $(SANITIZE_BUILD)/Makefile
+test-sanitize: check-deps $(SANITIZE_BUILD)/Makefile
 	@rm -rf $(SANITIZE_LOGS) && mkdir -p $(SANITIZE_LOGS)
 	$(SANITIZER_ENV) cmake --build $(SANITIZE_BUILD) -j$(JOBS)
 	cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest -j$(JOBS) --output-on-failure -LE slow; \
@@ -136,7 +151,8 @@ test-sanitize: deps $(SANITIZE_BUILD)/Makefile
 OUTPUTS_STAMP := $(BUILD)/figures.sha256
 OUTPUTS = $(FIGURES) $(WALK) paper/claims.md paper/report.md paper/solutions.md
 
-figures: build
+figures: deps
+	@$(MAKE) --no-print-directory build
 	@if [ -f $(OUTPUTS_STAMP) ]; then \
 	  sha256sum -c $(OUTPUTS_STAMP) 2>/dev/null | sed -n 's/: FAILED.*$$//p' | while read -r f; do \
 	    echo "figures: $$f differs from what make figures made: regenerating it"; rm -f "$$f"; \
