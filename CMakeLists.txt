@@ -24,6 +24,29 @@ else()
   add_compile_options(-Wall -Wextra -UNDEBUG)
 endif()
 
+# Warnings are errors in the project's own code (every target here; Simbody's and the other
+# libraries' headers are system headers, whose warnings the compiler does not report). A
+# compiler that warns where GCC 12 does not: -DCPGWALK_WERROR=OFF.
+option(CPGWALK_WERROR "treat warnings in the project's code as errors" ON)
+if(CPGWALK_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# AddressSanitizer and UndefinedBehaviorSanitizer (`make test-sanitize` builds build/sanitize
+# with this): every target at -O1, the first undefined behaviour fatal; the libraries (Simbody
+# included) are used as installed, not instrumented. -g1 (line tables: the reports' stacks name
+# file and line) compiles in half the time of -g. GCC 12 under the sanitizers warns of
+# uninitialized values that are not (libstdc++'s std::regex, in Catch2), hence
+# -Wno-maybe-uninitialized here.
+option(CPGWALK_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer, -O1" OFF)
+if(CPGWALK_SANITIZE)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g1")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # ccache, when the machine has it, makes rebuilds after a checkout cheap (optional)
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -108,7 +131,10 @@ endforeach()
 # without -ffast-math it keeps every floating-point result of -O2 (the outputs are
 # byte-identical) and the walk takes 2.4 % fewer instructions (the speed work); elsewhere -O3 only
 # brings GCC's false -Wstringop-overflow
-set_source_files_properties(${CPGWALK_MODEL_SOURCES} PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
+if(NOT CPGWALK_SANITIZE)
+  set_source_files_properties(${CPGWALK_MODEL_SOURCES} PROPERTIES
+                              COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
+endif()
 
 add_library(cpgwalk_util INTERFACE)
 target_include_directories(cpgwalk_util INTERFACE ${CMAKE_SOURCE_DIR}/src)

@@ -1,9 +1,11 @@
-# cpgwalk: `make figures` (the main job) and `make test`. Both install missing Debian packages
-# first when run as root (`make deps`), else print the exact apt-get line.
+# cpgwalk: `make figures` (the main job) and `make test`. `make figures` installs missing Debian
+# packages first when run as root (`make deps`); every other target only checks them and, when
+# some are missing, prints the exact apt-get line and fails.
 #
-#   make deps      check / install the Debian packages
+#   make deps      check / install the Debian packages (installs only as root)
 #   make build     configure and build into build/ (main program: build/cpgwalk)
 #   make test      the Catch2 tests and a short run of every experiment (ctest)
+#   make test-sanitize   the tests not labelled slow, built with ASan + UBSan in build/sanitize
 #   make figures   run the experiments: data/ (CSV + CSV.params.toml) and figures/ (PDF + PNG)
 #   make analysis  beyond the paper: stability and robustness maps (data/analysis/, < 10 min)
 #   make ladder    the faithfulness ladder: every claim from the printed values to the planted
@@ -46,13 +48,21 @@ PACKAGES += chromium
 WALK    := data/walk.csv
 PAPER_FIG = $(EXP)/paper_figures --params $(PARAMS) --walk $(WALK) --data-dir data --fig-dir figures
 
-# the paper's figures (numbered as in the paper), then the package's own
-PAPER_FIGURES := fig01-neural-oscillator fig02-single-joint fig03-robot-structure \
-                 fig04-cpg-network fig05-snapshots fig06-neural-activity fig07-hip-torques \
-                 fig08-knee-torques fig09-ankle-torques fig10-hip-angles fig11-knee-angles \
-                 fig12-ankle-angles fig13-hip-phase-portraits walk-footfalls
-FIGURES := $(PAPER_FIGURES:%=figures/%.png) \
-           figures/walk-animation.gif \
+# The lists the build writes from the programs themselves (experiments/lists.cmake): the figures
+# of `paper_figures --list` (PAPER_FIGURE_IDS, each one's PAPER_FIGURE_OUTPUT.<id>, and
+# PAPER_FIGURE_WALK: those drawn from the main walk) and the maps of `analysis_maps --list`
+# (ANALYSIS_MAPS). The targets that use them run in a second make, after the build.
+LISTS := $(BUILD)/generated/lists.mk
+-include $(LISTS)
+ifneq ($(filter figure-files figure-outputs analysis-maps,$(MAKECMDGOALS)),)
+ifeq ($(wildcard $(LISTS)),)
+$(error $(LISTS) is missing: make build writes it)
+endif
+endif
+
+# the figures of `paper_figures --list` (the paper's, numbered as in the paper, the footfalls and
+# the animation), then the package's own
+FIGURES := $(foreach f,$(PAPER_FIGURE_IDS),$(PAPER_FIGURE_OUTPUT.$(f))) \
            figures/cpg-time-constants.png \
            figures/cpg-oscillation-region.png \
            figures/cpg-period-amplitude.png \
@@ -61,24 +71,38 @@ N := $(words $(FIGURES))
 # a figure's place in FIGURES, for the progress lines: $(call place,figures/x.png)
 place = $(firstword $(foreach i,$(shell seq $(N)),$(if $(filter $(1),$(word $(i),$(FIGURES))),$(i))))
 
-.PHONY: all deps build test figures figure-files search bench simbody-release clean solutions \
-        analysis ladder
+.PHONY: all deps check-deps build test test-sanitize figures figure-files figure-outputs search \
+        bench simbody-release clean solutions analysis analysis-maps ladder
 
 all: build
 
-deps:
-	@missing=""; \
+# the shell's $missing: the packages of PACKAGES that are not installed; $apt_line: the command
+# that installs them
+FIND_MISSING = missing=""; \
 	for p in $(PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
+	if [ "$$(id -u)" = 0 ]; then apt_line="apt-get install -y$$missing"; \
+	else apt_line="sudo apt-get install -y$$missing"; fi
+
+# the only target that installs packages (as root; `make figures` runs it first)
+deps:
+	@$(FIND_MISSING); \
 	if [ -z "$$missing" ]; then \
 	  echo "deps: all $(words $(PACKAGES)) Debian packages are installed"; \
 	elif [ "$$(id -u)" = 0 ]; then \
 	  echo "deps: installing$$missing"; \
 	  apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
 	else \
-	  echo "deps: missing Debian packages. Run:"; \
-	  echo "  sudo apt-get install -y$$missing"; \
+	  echo "deps: missing Debian packages: run $$apt_line" >&2; \
+	  exit 1; \
+	fi
+
+# make build and every target on it: the packages checked, never installed
+check-deps:
+	@$(FIND_MISSING); \
+	if [ -n "$$missing" ]; then \
+	  echo "deps: missing Debian packages: run $$apt_line (or make deps as root)" >&2; \
 	  exit 1; \
 	fi
 
@@ -90,27 +114,54 @@ $(BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
 $(SIMBODY_PREFIX)/FLAGS: tools/simbody-release.sh
 	tools/simbody-release.sh $(SIMBODY_SRC_BUILD) $(SIMBODY_OPT)
 
-simbody-release: deps
+simbody-release: check-deps
 	@$(MAKE) --no-print-directory build SIMBODY=release
 
-build: deps $(BUILD)/Makefile
+build: check-deps $(BUILD)/Makefile
 	cmake --build $(BUILD) -j$(JOBS)
 
 test: build
 	cd $(BUILD) && ctest -j$(JOBS) --output-on-failure
+
+# The tests not labelled slow (tests/CMakeLists.txt, experiments/CMakeLists.txt), built with
+# AddressSanitizer and UndefinedBehaviorSanitizer (-DCPGWALK_SANITIZE=ON) in their own folder.
+# AddressSanitizer's and LeakSanitizer's reports (of a test, of a program a test runs, of the
+# build's own runs) go to files in $(SANITIZE_LOGS), and any such file fails the run, even where
+# a test expected its program to fail; an undefined behaviour stops its program (on stderr).
+# log_path is given to both: with GCC 12 the combined runtime takes UBSAN_OPTIONS' for ASan.
+SANITIZE_BUILD ?= $(BUILD)/sanitize
+SANITIZE_LOGS = $(abspath $(SANITIZE_BUILD))/sanitizer-logs
+SANITIZER_ENV = ASAN_OPTIONS=log_path=$(SANITIZE_LOGS)/report:detect_leaks=1 \
+                UBSAN_OPTIONS=log_path=$(SANITIZE_LOGS)/report:print_stacktrace=1:halt_on_error=1
+$(SANITIZE_BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Release -DCPGWALK_SANITIZE=ON $(CMAKE_SIMBODY)
+
+test-sanitize: check-deps $(SANITIZE_BUILD)/Makefile
+	@rm -rf $(SANITIZE_LOGS) && mkdir -p $(SANITIZE_LOGS)
+	$(SANITIZER_ENV) cmake --build $(SANITIZE_BUILD) -j$(JOBS)
+	cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest -j$(JOBS) --output-on-failure -LE slow; \
+	status=$$?; \
+	if [ -n "$$(ls -A $(SANITIZE_LOGS))" ]; then \
+	  cat $(SANITIZE_LOGS)/*; \
+	  echo "test-sanitize: sanitizer reports in $(SANITIZE_LOGS)/" >&2; exit 1; \
+	fi; exit $$status
 
 # what make figures made, with checksums: a later `make figures` regenerates any of these files
 # that was changed by hand (an exercise or an experiment run with the default output folders)
 OUTPUTS_STAMP := $(BUILD)/figures.sha256
 OUTPUTS = $(FIGURES) $(WALK) paper/claims.md paper/report.md paper/solutions.md
 
-figures: build
+figures: deps
+	@$(MAKE) --no-print-directory build
 	@if [ -f $(OUTPUTS_STAMP) ]; then \
 	  sha256sum -c $(OUTPUTS_STAMP) 2>/dev/null | sed -n 's/: FAILED.*$$//p' | while read -r f; do \
 	    echo "figures: $$f differs from what make figures made: regenerating it"; rm -f "$$f"; \
 	  done; \
 	fi
-	@$(MAKE) --no-print-directory figure-files paper/claims.md paper/solutions.md
+	@$(MAKE) --no-print-directory figure-outputs
+
+# (the second make of `make figures`, which has the build's lists)
+figure-outputs: figure-files paper/claims.md paper/solutions.md
 	@sha256sum $(OUTPUTS) > $(OUTPUTS_STAMP)
 	@echo "figures: $(words $(filter %.png,$(FIGURES))) figures (PDF + PNG) and $(words $(filter %.gif,$(FIGURES))) animation in figures/, their data in data/"
 
@@ -122,30 +173,15 @@ $(WALK): $(BUILD)/cpgwalk $(PARAMS)
 	$(BUILD)/cpgwalk walk --params $(PARAMS) --duration 60 --out $(WALK) --summary data/walk-summary.json \
 	  --samples data/walk-samples.csv
 
-# one rule per paper figure: $(1) number, $(2) name, $(3) extra input
+# one rule per figure of `paper_figures --list`: $(1) its id (the main walk an input of those
+# drawn from it)
 define paper_figure
-figures/$(2).png: $(EXP)/paper_figures $(PARAMS) $(3)
-	@echo "==> [$$(call place,$$@)/$(N)] figure $(1): $(2)"
+$(PAPER_FIGURE_OUTPUT.$(1)): $(EXP)/paper_figures $(PARAMS) \
+                             $(if $(filter $(1),$(PAPER_FIGURE_WALK)),$(WALK))
+	@echo "==> [$$(call place,$$@)/$(N)] figure $(1): $$(basename $$(notdir $$@))"
 	@$(PAPER_FIG) --figure $(1)
 endef
-$(eval $(call paper_figure,1,fig01-neural-oscillator,))
-$(eval $(call paper_figure,2,fig02-single-joint,))
-$(eval $(call paper_figure,3,fig03-robot-structure,))
-$(eval $(call paper_figure,4,fig04-cpg-network,))
-$(eval $(call paper_figure,5,fig05-snapshots,$(WALK)))
-$(eval $(call paper_figure,6,fig06-neural-activity,$(WALK)))
-$(eval $(call paper_figure,7,fig07-hip-torques,$(WALK)))
-$(eval $(call paper_figure,8,fig08-knee-torques,$(WALK)))
-$(eval $(call paper_figure,9,fig09-ankle-torques,$(WALK)))
-$(eval $(call paper_figure,10,fig10-hip-angles,$(WALK)))
-$(eval $(call paper_figure,11,fig11-knee-angles,$(WALK)))
-$(eval $(call paper_figure,12,fig12-ankle-angles,$(WALK)))
-$(eval $(call paper_figure,13,fig13-hip-phase-portraits,$(WALK)))
-$(eval $(call paper_figure,footfalls,walk-footfalls,$(WALK)))
-
-figures/walk-animation.gif: $(EXP)/paper_figures $(PARAMS) $(WALK)
-	@echo "==> [$(call place,$@)/$(N)] walking animation"
-	@$(PAPER_FIG) --figure animation
+$(foreach f,$(PAPER_FIGURE_IDS),$(eval $(call paper_figure,$(f))))
 
 figures/cpg-time-constants.png: $(EXP)/cpg_time_constants $(PARAMS)
 	@echo "==> [$(call place,$@)/$(N)] CPG under both readings of the time constants"
@@ -198,27 +234,30 @@ exercise-%: build
 # the analysis section of paper/report.md, then updates make figures' checksum of the report.
 ANALYSIS_DIR := data/analysis
 MAPS = $(EXP)/analysis_maps --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures
+# a map's options here (a map not named runs with the program's defaults: 20 s walks)
+MAP_OPTIONS.push := --converge 6
+MAP_OPTIONS.u0-kh := --duration 15
+MAP_OPTIONS.tau-beta := --duration 15
+MAP_OPTIONS.kh-kk := --duration 15
 analysis: build
 	@echo "==> stability of the limit cycle (Poincare map, Floquet multipliers)"
 	@$(EXP)/stability --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures
-	@echo "==> map: push recovery"
-	@$(MAPS) --map push --converge 6
-	@echo "==> map: slopes"
-	@$(MAPS) --map slope
-	@echo "==> map: friction"
-	@$(MAPS) --map friction
-	@echo "==> map: u0 x k_h"
-	@$(MAPS) --map u0-kh --duration 15
-	@echo "==> map: tau x beta"
-	@$(MAPS) --map tau-beta --duration 15
-	@echo "==> map: k_h x k_k (entrainment)"
-	@$(MAPS) --map kh-kk --duration 15
+	@$(MAKE) --no-print-directory analysis-maps
 	@$(MAPS) --report paper/report.md --readme README.md
 	@if [ -f $(OUTPUTS_STAMP) ]; then \
 	  grep -v '  paper/report.md$$' $(OUTPUTS_STAMP) > $(OUTPUTS_STAMP).tmp; \
 	  sha256sum paper/report.md >> $(OUTPUTS_STAMP).tmp; mv $(OUTPUTS_STAMP).tmp $(OUTPUTS_STAMP); \
 	fi
 	@echo "analysis: data in $(ANALYSIS_DIR)/, figures/analysis-*, section of paper/report.md"
+
+# every map of `analysis_maps --list`, in its order (the second make of `make analysis`)
+define run_map
+	@echo "==> map: $(1)"
+	@$(MAPS) --map $(1) $(MAP_OPTIONS.$(1))
+
+endef
+analysis-maps:
+	$(foreach m,$(ANALYSIS_MAPS),$(call run_map,$(m)))
 
 # the seeded search behind the chosen values of data/params/paper.toml (minutes; not part of
 # `make figures`: its result is already in the parameter file)
