@@ -72,7 +72,8 @@ int runInChild(Fn fn) {
 
 // `cpgwalk ARGS` with its stderr, for the one-line message
 std::string runForMessage(const std::string& args, int& status) {
-  const fs::path err = kTmp / "stderr.txt";
+  // one file per test process: ctest runs this program's test cases in parallel
+  const fs::path err = kTmp / fmt::format("stderr-{}.txt", ::getpid());
   fs::create_directories(kTmp);
   status = clitest::shellStatus(std::string(CPGWALK_BINARY) + " " + args + " >/dev/null 2>" +
                                 err.string());
