@@ -223,10 +223,16 @@ paper/solutions.md: $(BUILD)/cpgwalk $(PARAMS)
 	@$(BUILD)/cpgwalk exercise all --params $(PARAMS) --solutions $@
 solutions: build paper/solutions.md
 
-# a student's self-check: `make exercise-3` checks run/exercise-3.toml (or ANSWERS=file);
-# `cpgwalk exercise 3 --template run/exercise-3.toml` writes the file to fill in
-exercise-%: build
-	$(BUILD)/cpgwalk exercise $* --params $(PARAMS) --check $(or $(ANSWERS),run/exercise-$*.toml)
+# a student's self-check: `make exercise-3` checks run/exercise-3.toml (or ANSWERS=file),
+# REVEAL=1 adds the accepted ranges (for the lecturer); `cpgwalk exercise 3 --template
+# run/exercise-3.toml` writes the file to fill in. The build's lines go to a log, shown only
+# when the build fails.
+exercise-%: check-deps
+	@mkdir -p $(BUILD); log=$(BUILD)/exercise-build.log; \
+	if [ ! -x $(BUILD)/cpgwalk ]; then echo "exercise-$*: building the program first (log: $$log)"; fi; \
+	$(MAKE) build >$$log 2>&1 || { cat $$log; echo "exercise-$*: the build failed" >&2; exit 1; }
+	@$(BUILD)/cpgwalk exercise $* --params $(PARAMS) --check $(or $(ANSWERS),run/exercise-$*.toml) \
+	  $(if $(REVEAL),--reveal)
 
 # beyond the paper: the limit cycle's stability and the basin and robustness maps,
 # sized for this 2-core machine (under 10 minutes); not part of `make figures`. Writes

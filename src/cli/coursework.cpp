@@ -8,6 +8,7 @@
 #include "cpgwalk/version.hpp"
 #include "exercise/exercises.hpp"
 #include "exercise/single_joint.hpp"
+#include "exercise/students.hpp"
 #include "io/output.hpp"
 #include "plot/run_plots.hpp"
 #include "plot/walk_animation.hpp"
@@ -103,7 +104,20 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
 
   exercise_ = app.add_subcommand("exercise", "the exercises of paper/exercises.md: check answers");
   addParamOptions(*exercise_, popts);
-  exercise_->add_option("number", exercise_arg_, "1 .. 9, or all (with --solutions)")->required();
+  exercise_
+      ->add_option("number", exercise_arg_,
+                   "1 .. 9, all (with --solutions) or grade (with a folder of answer files)")
+      ->required();
+  exercise_->add_option("folder", grade_dir_,
+                        "with grade: the folder of answer files, each naming its student and "
+                        "exercise");
+  exercise_->add_option("--student", student_,
+                        "instructor mode: the student's own parameter set (drawn from the id; "
+                        "with --template, --check, --reference and --params-out)");
+  exercise_->add_option("--params-out", student_params_,
+                        "with --student: write the student's parameter file (their --params)");
+  exercise_->add_option("--out", grades_file_,
+                        "with grade: the grades CSV to write (default: standard output)");
   exercise_->add_option("--check", check_file_, "a TOML file of `key = number` answers");
   exercise_->add_flag("--reveal", reveal_,
                       "with --check: print each answer's accepted range and how far off a wrong "
@@ -124,6 +138,12 @@ bool CourseworkCommands::parsed() const {
 }
 
 namespace {
+
+// instructor mode's options of `cpgwalk exercise`
+struct StudentOptions {
+  std::string student, params_out;    // --student, --params-out
+  std::string grade_dir, grades_out;  // grade's folder, --out
+};
 
 // "data/params/paper.toml --set a=1" or "the built-in parameters"
 std::string describeParamSource(const ParamOptions& o) {
@@ -155,11 +175,57 @@ int runJoint(const Params& p, double period) {
   return 0;
 }
 
-int runExercise(const Params& p, const Provenance& prov, const std::string& params_name,
+// `cpgwalk exercise grade DIR [--out FILE]`
+int runGrades(const Params& p, const Provenance& prov, const std::string& dir,
+              const std::string& out) {
+  RunFiles files;
+  files.addOutput(out, "--out");
+  files.check();
+  if (!out.empty()) ensureWritableDir(fs::path(out).parent_path());
+  const auto rows = calcGrades(dir, p, [](int i, int n) {
+    fmt::print(stderr, "exercise grade: file {} of {}\n", i + 1, n);
+  });
+  const std::string text = formatGradesCsv(rows);
+  if (out.empty()) {
+    fmt::print("{}", text);
+  } else {
+    writeWithSidecar(out, text, p, prov);
+    fmt::print("wrote {}: {} answer files graded\n", out, rows.size());
+  }
+  return 0;
+}
+
+int runExercise(const Params& p_in, const Provenance& prov, const std::string& params_name,
                 const std::string& which, const std::string& check, const std::string& templ,
-                const std::string& reference, const std::string& solutions, bool reveal) {
+                const std::string& reference, const std::string& solutions, bool reveal,
+                const StudentOptions& so) {
+  if (which == "grade") {
+    if (so.grade_dir.empty())
+      throw ParamError("exercise grade: the folder is missing (cpgwalk exercise grade DIR)");
+    if (!check.empty() || !templ.empty() || !reference.empty() || !solutions.empty() ||
+        !so.student.empty() || !so.params_out.empty() || reveal)
+      throw ParamError(
+          "exercise grade: only a folder and --out FILE (each file names its student)");
+    return runGrades(p_in, prov, so.grade_dir, so.grades_out);
+  }
+  if (!so.grade_dir.empty())
+    throw ParamError(fmt::format("exercise {}: a folder only with grade", which));
+  if (!so.grades_out.empty()) throw ParamError("exercise: --out only with grade");
+  // the student: --student, else the one the answer file names
+  std::string student = so.student;
+  if (!check.empty() && fs::exists(check)) {
+    const std::string named = readAnswerIdentity(check).student;
+    if (!student.empty() && !named.empty() && named != student)
+      throw ParamError(fmt::format("--check {}: the answers of student {}, not of --student {}",
+                                   check, named, student));
+    if (student.empty()) student = named;
+  }
+  if (!so.params_out.empty() && student.empty())
+    throw ParamError("exercise: --params-out only with --student ID");
+  if (!student.empty()) validateStudentId(student);
   std::vector<int> numbers;
   if (which == "all") {
+    if (!student.empty()) throw ParamError("exercise all: --student only with one exercise");
     if (solutions.empty())
       throw ParamError("exercise all: only with --solutions FILE (check one exercise at a time)");
     for (int n = 1; n <= kNumExercises; ++n) numbers.push_back(n);
@@ -177,9 +243,10 @@ int runExercise(const Params& p, const Provenance& prov, const std::string& para
   files.addInput(check, "--check")
       .addOutput(templ, "--template", false)
       .addOutput(reference, "--reference")
-      .addOutput(solutions, "--solutions");
+      .addOutput(solutions, "--solutions")
+      .addOutput(so.params_out, "--params-out", false);
   files.check();
-  for (const auto& f : {templ, reference, solutions})
+  for (const auto& f : {templ, reference, solutions, so.params_out})
     if (!f.empty()) ensureWritableDir(fs::path(f).parent_path());
   if (reveal && check.empty())
     throw ParamError("exercise: --reveal only with --check ANSWERS (it shows the accepted ranges)");
@@ -188,15 +255,39 @@ int runExercise(const Params& p, const Provenance& prov, const std::string& para
   std::vector<Exercise> done;
   int status = 0;
   for (int n : numbers) {
-    fmt::print(stderr, "exercise {}: computing the package's answers\n", n);
-    done.push_back(calcExercise(n, p));
+    fmt::print(stderr, "exercise {}: computing the package's answers{}\n", n,
+               student.empty() ? "" : " for student " + student);
+    Params p = p_in;
+    std::string note;
+    if (student.empty()) {
+      done.push_back(calcExercise(n, p));
+    } else {
+      auto s = calcStudentExercise(n, student, p_in);
+      p = s.params;
+      done.push_back(std::move(s.exercise));
+      const std::string sets = formatStudentSets(s.sets);
+      fmt::print(stderr, "exercise {}: student {}'s parameters: {}\n", n, student, sets);
+      note = fmt::format(
+          "# student {}'s parameters: add them to every command of the exercise,\n#   {}\n"
+          "# or run every command with --params FILE, the file that `cpgwalk exercise {} "
+          "--student {} --params-out FILE` writes\n",
+          student, sets, n, student);
+      if (!so.params_out.empty()) {
+        Provenance file_prov = prov;  // the file is the parameters themselves: no sidecar
+        file_prov.rerun.clear();
+        writeTextFile(so.params_out, formatParams(p, file_prov.header(so.params_out)));
+        fmt::print("wrote {}: student {}'s parameters for exercise {} (use it as --params)\n",
+                   so.params_out, student, n);
+      }
+    }
     const Exercise& e = done.back();
     if (!templ.empty()) {
-      writeTextFile(templ, formatAnswerFile(e, false));
+      writeTextFile(templ, formatAnswerFile(e, false, student, note));
       fmt::print("wrote {}: fill in the answers and run cpgwalk exercise {} --check {}\n", templ, n,
                  templ);
     }
-    if (!reference.empty()) writeWithSidecar(reference, formatAnswerFile(e, true), p, prov);
+    if (!reference.empty())
+      writeWithSidecar(reference, formatAnswerFile(e, true, student, note), p, prov);
     if (!check.empty()) {
       int right = 0, wrong = 0, missing = 0;
       for (const auto& c : checkAnswers(e, readAnswerFile(check, e), reveal)) {
@@ -208,11 +299,13 @@ int runExercise(const Params& p, const Provenance& prov, const std::string& para
       fmt::print("exercise {}: {} right, {} wrong, {} missing\n", n, right, wrong, missing);
       status = right == int(e.answers.size()) ? 0 : 1;
     }
-    if (check.empty() && templ.empty() && reference.empty() && solutions.empty())
-      fmt::print("{}", formatAnswerFile(e, false));
+    if (check.empty() && templ.empty() && reference.empty() && solutions.empty() &&
+        so.params_out.empty())
+      fmt::print("{}", formatAnswerFile(e, false, student, note));
   }
   if (!solutions.empty()) {
-    writeWithSidecar(solutions, formatSolutions(done, params_name), p, prov);
+    writeWithSidecar(solutions, formatSolutions(done, params_name) + formatStudentVariations(p_in),
+                     p_in, prov);
     fmt::print("wrote {}\n", solutions);
   }
   return status;
@@ -224,7 +317,8 @@ int CourseworkCommands::run(const Params& p, const Provenance& prov) const {
   if (joint_->parsed()) return runJoint(p, joint_period_);
   if (exercise_->parsed())
     return runExercise(p, prov, describeParamSource(*popts_), exercise_arg_, check_file_,
-                       template_file_, reference_file_, solutions_file_, reveal_);
+                       template_file_, reference_file_, solutions_file_, reveal_,
+                       {student_, student_params_, grade_dir_, grades_file_});
   // the logs read and the figure, GIF or page written are different files
   const std::string out_suffix = plot_->parsed()      ? "-plot.png"
                                  : animate_->parsed() ? ".gif"

@@ -6,6 +6,8 @@
 //   cpgwalk view RUN.csv [--out run/F.html]
 //   cpgwalk joint                                  the single joint of Fig. 2 (exercise 4)
 //   cpgwalk exercise N [--check answers.toml [--reveal] | --template F | --reference F]
+//   cpgwalk exercise N --student ID [--template F | --check F | --reference F | --params-out F]
+//   cpgwalk exercise grade DIR [--out grades.csv]
 //   cpgwalk exercise all --solutions paper/solutions.md
 // Outputs go to the scratch folder run/ unless --out says otherwise.
 
@@ -32,6 +34,7 @@ class CourseworkCommands {
   std::string x_column_ = "t", out_, check_file_;
   double t_max_ = 8.0;
   std::string exercise_arg_, template_file_, reference_file_, solutions_file_;
+  std::string student_, student_params_, grade_dir_, grades_file_;  // instructor mode
   double joint_period_ = 0.0;
   bool stats_ = false, reveal_ = false;
   const ParamOptions* popts_ = nullptr;

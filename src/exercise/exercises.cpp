@@ -22,8 +22,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // every CPG exercise runs 20 s and measures the second half (as `cpgwalk cpg --duration 20`)
 constexpr double kCpgSeconds = 20.0;
-// every walking exercise walks 20 s (as `cpgwalk walk --duration 20`)
-constexpr double kWalkSeconds = 20.0;
 
 // how far an answer may be off, at which precision it is compared, and why: the simulation is
 // deterministic, so a tolerance is what the documented measurement resolves
@@ -344,8 +342,8 @@ Exercise feedback(const Params& p) {
                                         "init.knee_deg=0", "init.ankle_pitch_deg=0"};
   const std::vector<std::string> half = {fmt::format("feedback.k_h={}", 0.5 * p.feedback.k_h),
                                          fmt::format("feedback.k_k={}", 0.5 * p.feedback.k_k)};
-  const auto base = walk(p, {}, kWalkSeconds), none = walk(p, off, kWalkSeconds),
-             weak = walk(p, half, kWalkSeconds);
+  const auto base = walk(p, {}, kExerciseWalkSeconds), none = walk(p, off, kExerciseWalkSeconds),
+             weak = walk(p, half, kExerciseWalkSeconds);
   const double cpg_period = calcCpgSummary(p.cpg, kCpgSeconds, p.sim.cpg_dt).osc[kLeftHip].period;
   const auto& g = base.result.gait;
   const double single = calcSingleNo(p.cpg, kCpgSeconds, p.sim.cpg_dt).stats.period;
@@ -399,7 +397,7 @@ Exercise feedback(const Params& p) {
 Exercise ankle(const Params& p) {
   Exercise e{6, "The ankle posture controller (eqs. 10-11)", {}, {}};
   const std::vector<std::string> off = {"ankle.kp1=0", "ankle.kd=0", "ankle.kp2=0", "ankle.kd2=0"};
-  const auto base = walk(p, {}, kWalkSeconds), none = walk(p, off, kWalkSeconds);
+  const auto base = walk(p, {}, kExerciseWalkSeconds), none = walk(p, off, kExerciseWalkSeconds);
   const auto &g = base.result.gait, &h = none.result.gait;
   constexpr const char* kRadians = "that is in radians: the answer is in degrees";
   e.answers = {
@@ -413,7 +411,8 @@ Exercise ankle(const Params& p) {
               {deg(g.max_abs_pitch_rad), "that is the walk with the ankle controller"}}),
       answer("t_end_no_ankle_s", "how long the walk without the ankle controller lasts [s]",
              none.result.t_end, kEndTol,
-             {{kWalkSeconds, "that is the run's duration: the walk's line says when it ended"}}),
+             {{kExerciseWalkSeconds,
+               "that is the run's duration: the walk's line says when it ended"}}),
       answer("speed_no_ankle_mps", "speed without the ankle controller [m/s]", h.speed_mps,
              kSpeedTol,
              {{-h.speed_mps, "the sign: which way does the trunk move before the walk ends?"},
@@ -432,8 +431,9 @@ Exercise ankle(const Params& p) {
 
 Exercise friction(const Params& p) {
   Exercise e{7, "Friction, slip and the gait", {}, {}};
-  const auto base = walk(p, {}, kWalkSeconds), mid = walk(p, {"ground.mu=1.5"}, kWalkSeconds),
-             high = walk(p, {"ground.mu=3"}, kWalkSeconds);
+  const auto base = walk(p, {}, kExerciseWalkSeconds),
+             mid = walk(p, {"ground.mu=1.5"}, kExerciseWalkSeconds),
+             high = walk(p, {"ground.mu=3"}, kExerciseWalkSeconds);
   const double slip = base.result.gait.slip_distance_m, slip_mid = mid.result.gait.slip_distance_m;
   constexpr const char* kSlipSwapped = "those are the slips at the two frictions swapped";
   e.answers = {
@@ -517,8 +517,8 @@ Exercise sampleTime(const Params& p) {
 Exercise trunkInertia(const Params& p) {
   Exercise e{9, "Table I's trunk inertia", {}, {}};
   const double iyy = p.body.trunk.inertia[1];
-  const auto small = walk(p, {fmt::format("body.trunk_iyy={}", 0.2 * iyy)}, kWalkSeconds),
-             large = walk(p, {fmt::format("body.trunk_iyy={}", 5 * iyy)}, kWalkSeconds);
+  const auto small = walk(p, {fmt::format("body.trunk_iyy={}", 0.2 * iyy)}, kExerciseWalkSeconds),
+             large = walk(p, {fmt::format("body.trunk_iyy={}", 5 * iyy)}, kExerciseWalkSeconds);
   const auto &gs = small.result.gait, &gl = large.result.gait;
   constexpr const char* kIyySwapped = "those are the values for Iyy / 5 and 5 Iyy swapped";
   constexpr const char* kSign = "the sign: which way does the robot go? (the summary's speed_mps)";
@@ -574,9 +574,14 @@ std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, 
   }
   std::string keys;
   for (const auto& a : e.answers) keys += (keys.empty() ? "" : ", ") + a.key;
+  const AnswerIdentity who = readAnswerIdentity(path);
+  if (who.exercise != 0 && who.exercise != e.number)
+    throw ParamError(fmt::format("{}: exercise = {}: this is an answer file of exercise {}, not {}",
+                                 file, who.exercise, who.exercise, e.number));
   std::map<std::string, double> out;
   for (auto&& [k, node] : doc) {
     const std::string key(k.str());
+    if (key == "student" || key == "exercise") continue;
     bool known = false;
     for (const auto& a : e.answers) known = known || a.key == key;
     if (!known)
@@ -588,6 +593,32 @@ std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, 
     out[key] = *v;
   }
   return out;
+}
+
+AnswerIdentity readAnswerIdentity(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  toml::table doc;
+  try {
+    doc = toml::parse_file(file);
+  } catch (const toml::parse_error& err) {
+    throw ParamError(fmt::format("{}:{}: TOML syntax error: {}", file, err.source().begin.line,
+                                 std::string(err.description())));
+  }
+  AnswerIdentity who;
+  if (const auto* node = doc.get("student")) {
+    const auto s = node->value<std::string>();
+    if (!s || s->empty())
+      throw ParamError(fmt::format("{}: student must be a non-empty string", file));
+    who.student = *s;
+  }
+  if (const auto* node = doc.get("exercise")) {
+    const auto n = node->value<int64_t>();
+    if (!node->is_integer() || !n || *n < 1 || *n > kNumExercises)
+      throw ParamError(
+          fmt::format("{}: exercise must be a whole number 1 .. {}", file, kNumExercises));
+    who.exercise = int(*n);
+  }
+  return who;
 }
 
 namespace {
@@ -680,8 +711,13 @@ std::vector<AnswerCheck> checkAnswers(const Exercise& e, const std::map<std::str
   return out;
 }
 
-std::string formatAnswerFile(const Exercise& e, bool with_reference) {
+std::string formatAnswerFile(const Exercise& e, bool with_reference, const std::string& student,
+                             const std::string& note) {
   std::string out = fmt::format("# exercise {}: {}\n", e.number, e.title);
+  if (!student.empty()) {
+    out += note;
+    out += fmt::format("student = \"{}\"\nexercise = {}\n", student, e.number);
+  }
   for (const auto& a : e.answers)
     out += fmt::format("# {}\n{}{} = {}\n", a.what, with_reference ? "" : "# ", a.key,
                        with_reference ? formatNumber(a.reference) : "0.0");

@@ -6,6 +6,7 @@
 //
 //   calcExercise       the reference answers and the worked solution of exercise n (1..9)
 //   readAnswerFile     a student's answers: a TOML file of `key = number`
+//   readAnswerIdentity the file's `student` and `exercise`, if it names them
 //   checkAnswers       right (inside the range), wrong (with a hint when it is a known
 //                      mistake), missing, per key; the ranges only when revealed
 //   formatSolutions    paper/solutions.md, from the same computations
@@ -20,6 +21,10 @@
 namespace cpgwalk {
 
 inline constexpr int kNumExercises = 9;
+// exercises 5 .. 9 walk the robot, each walk kExerciseWalkSeconds long (as the text's
+// `cpgwalk walk --duration 20`)
+inline constexpr int kFirstWalkingExercise = 5;
+inline constexpr double kExerciseWalkSeconds = 20.0;  // [s]
 
 // a plausible wrong answer and what it tells the student
 struct KnownWrong {
@@ -51,8 +56,19 @@ struct Exercise {
 Exercise calcExercise(int n, const Params& p);
 
 // `key = number` pairs of a TOML file; throws ParamError naming the file, key and value for
-// anything that is not a finite number or a key the exercise does not ask for.
+// anything that is not a finite number or a key the exercise does not ask for. The identity
+// keys `student` and `exercise` (readAnswerIdentity) are not answers; an `exercise` other than
+// e.number is an error.
 std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, const Exercise& e);
+
+// what an answer file says of itself: `student = "id"` and `exercise = N`, written by
+// `cpgwalk exercise N --student ID --template FILE`; empty and 0 when absent. Throws ParamError
+// naming the file for a TOML error or a value of the wrong kind.
+struct AnswerIdentity {
+  std::string student;
+  int exercise = 0;
+};
+AnswerIdentity readAnswerIdentity(const std::filesystem::path& path);
 
 enum class AnswerStatus { kRight, kWrong, kMissing };
 
@@ -77,8 +93,10 @@ std::string formatAcceptedRange(const ExerciseAnswer& a);
 std::vector<AnswerCheck> checkAnswers(const Exercise& e, const std::map<std::string, double>& given,
                                       bool reveal = false);
 
-// an answer file with every key, commented, and the reference values if `with_reference`
-std::string formatAnswerFile(const Exercise& e, bool with_reference);
+// an answer file with every key, commented, and the reference values if `with_reference`;
+// with a `student`, the identity keys and the comment lines of `note` on top
+std::string formatAnswerFile(const Exercise& e, bool with_reference,
+                             const std::string& student = "", const std::string& note = "");
 
 // paper/solutions.md: every exercise's references, ranges and worked solution
 std::string formatSolutions(const std::vector<Exercise>& exercises, const std::string& params_name);

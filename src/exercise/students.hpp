@@ -1,0 +1,89 @@
+#pragma once
+// Instructor mode for the exercises of paper/exercises.md: every student gets, per exercise, a
+// parameter set of their own, drawn from the student's name, and is checked against the
+// package's answers for that set; a folder of answer files is graded in one CSV.
+//
+// A student's set varies the keys getStudentVariations(n) lists, each uniformly within a range
+// around the parameters' own value, chosen so that the exercise keeps its meaning (stated
+// beside each range), on top of the parameters in force. The draw is a pure function of (student,
+// exercise, draw number): a 64-bit FNV-1a hash of "student/exercise/draw" seeds std::mt19937_64
+// (whose sequence the C++ standard fixes), each value lo + u (hi - lo) with u from the top 53 bits,
+// rounded to the range's decimals. A draw whose exercise has lost its meaning (a reference answer
+// that is not a number; for the walker's exercises, a 20 s walk that falls or diverges) is skipped
+// for the next draw, up to kStudentDraws draws.
+//
+//   getStudentVariations   the keys varied in exercise n and their ranges
+//   calcStudentExercise    a student's set and the exercise computed with it
+//   calcGrades             every answer file of a folder checked: one row per file
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "exercise/exercises.hpp"
+
+namespace cpgwalk {
+
+inline constexpr int kStudentDraws = 8;
+
+// a key varied per student: the parameters' value v of it, drawn in v (1 -+ spread)
+struct StudentVariation {
+  const char* key;  // section.key of the parameter file
+  double spread;    // the relative half-width of the range [-]
+  int decimals;     // the value's precision
+  const char* why;  // what it changes, and why the exercise keeps its meaning
+};
+
+// the keys exercise n (1..kNumExercises) varies per student
+const std::vector<StudentVariation>& getStudentVariations(int n);
+
+// a variation's range with the parameters p
+struct StudentRange {
+  std::string key;
+  double lo = 0, hi = 0;  // in the key's unit
+  int decimals = 0;
+};
+StudentRange calcStudentRange(const StudentVariation& v, const Params& p);
+
+// throws ParamError unless `id` is 1-64 characters of letters, digits, '.', '_' and '-'
+void validateStudentId(const std::string& id);
+
+struct StudentExercise {
+  std::string student;
+  int draw = 0;                   // the first meaningful draw (0-based)
+  std::vector<std::string> sets;  // "section.key=value", applied on top of the parameters
+  Params params;                  // the parameters with the sets applied
+  Exercise exercise;              // computed with `params`
+};
+
+// the student's set for exercise n and the exercise's references with it; throws ParamError
+// for a bad id or n, and when none of kStudentDraws draws keeps the exercise meaningful
+StudentExercise calcStudentExercise(int n, const std::string& student, const Params& p);
+
+// the markdown section of paper/solutions.md that lists, per exercise, the keys varied per
+// student, their ranges with the parameters p and why
+std::string formatStudentVariations(const Params& p);
+
+// "--set a=1 --set b=2"
+std::string formatStudentSets(const std::vector<std::string>& sets);
+
+// one answer file graded
+struct GradeRow {
+  std::string student;
+  int exercise = 0;
+  int right = 0, wrong = 0, missing = 0;
+  std::string file;  // its name within the folder
+};
+
+// every *.toml of `dir` (not its subfolders, in name order), each checked against its own
+// student's set; throws ParamError (nothing graded) for a folder without answer files, a file
+// without `student` and `exercise`, or two files of the same student and exercise.
+// `progress` is called before each file with its index and the count.
+std::vector<GradeRow> calcGrades(const std::filesystem::path& dir, const Params& p,
+                                 const std::function<void(int, int)>& progress = {});
+
+// the grades as CSV: student,exercise,right,wrong,missing,answers,score_pct,file
+std::string formatGradesCsv(const std::vector<GradeRow>& rows);
+
+}  // namespace cpgwalk

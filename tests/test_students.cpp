@@ -1,0 +1,201 @@
+// Instructor mode: a student's parameter set is a pure function of the id and the exercise,
+// inside the stated ranges at their precision; it changes the answers (one student's answers
+// are wrong for another); the parameter file written for the student gives the numbers the
+// check expects; a folder of answer files is graded one row per file; bad ids, files and
+// folders stop with a one-line error.
+#include <fmt/format.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+
+#include "cli_runner.hpp"
+#include "exercise/students.hpp"
+
+using namespace cpgwalk;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kTmp = fs::path(CPGWALK_TEST_TMP) / "students";
+
+double referenceOf(const Exercise& e, const std::string& key) {
+  for (const auto& a : e.answers)
+    if (a.key == key) return a.reference;
+  FAIL("no answer " << key);
+  return 0;
+}
+
+void writeFile(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+}  // namespace
+
+TEST_CASE("a student's set is drawn from the id, inside the stated ranges") {
+  const Params p = defaultParams();
+  for (int n : {1, 4}) {
+    const auto a = calcStudentExercise(n, "alice", p), again = calcStudentExercise(n, "alice", p);
+    CHECK(a.sets == again.sets);
+    const auto& vars = getStudentVariations(n);
+    REQUIRE(a.sets.size() == vars.size());
+    for (size_t i = 0; i < vars.size(); ++i) {
+      const std::string prefix = std::string(vars[i].key) + "=";
+      REQUIRE(a.sets[i].rfind(prefix, 0) == 0);
+      const double v = std::stod(a.sets[i].substr(prefix.size()));
+      const StudentRange r = calcStudentRange(vars[i], p);
+      CHECK(r.lo < r.hi);
+      CHECK(v >= r.lo);
+      CHECK(v <= r.hi);
+      const double k = std::pow(10.0, vars[i].decimals);
+      CHECK(std::abs(v * k - std::round(v * k)) < 1e-6);
+    }
+    // the ranges are around the parameters' own values
+    Params q = p;
+    applyOverrides(q, {std::string(vars[0].key) + "=4"});
+    const StudentRange r = calcStudentRange(vars[0], q);
+    CHECK(r.lo == Approx(4 * (1 - vars[0].spread)));
+    CHECK(r.hi == Approx(4 * (1 + vars[0].spread)));
+    // five students, five different sets
+    std::set<std::vector<std::string>> sets;
+    for (const char* id : {"s1", "s2", "s3", "s4", "s5"})
+      sets.insert(calcStudentExercise(n, id, p).sets);
+    CHECK(sets.size() == 5);
+  }
+}
+
+TEST_CASE("a student's answers are right for them and wrong for another student") {
+  const Params p = defaultParams();
+  for (int n : {1, 3, 4}) {
+    const auto alice = calcStudentExercise(n, "alice", p), bob = calcStudentExercise(n, "bob", p);
+    std::map<std::string, double> answers;
+    for (const auto& a : alice.exercise.answers) answers[a.key] = a.reference;
+    int right_for_alice = 0, right_for_bob = 0;
+    for (const auto& c : checkAnswers(alice.exercise, answers))
+      right_for_alice += c.status == AnswerStatus::kRight;
+    for (const auto& c : checkAnswers(bob.exercise, answers))
+      right_for_bob += c.status == AnswerStatus::kRight;
+    INFO("exercise " << n);
+    CHECK(right_for_alice == int(alice.exercise.answers.size()));
+    CHECK(right_for_bob < right_for_alice);
+  }
+  // the periods themselves move by more than the tolerance: exercise 1's period with beta and
+  // w_ef of each
+  const double pa = referenceOf(calcStudentExercise(1, "alice", p).exercise, "period_s");
+  const double pb = referenceOf(calcStudentExercise(1, "bob", p).exercise, "period_s");
+  CHECK(std::abs(pa - pb) > 0.002);
+}
+
+TEST_CASE("the student's parameter file gives the period the check expects") {
+  fs::create_directories(kTmp);
+  const fs::path params = kTmp / "alice-1.toml", templ = kTmp / "alice-1-answers.toml",
+                 out = kTmp / "single.txt";
+  fs::remove(params);
+  fs::remove(templ);
+  REQUIRE(
+      clitest::runCpgwalk(fmt::format("exercise 1 --student alice --params-out {} --template {}",
+                                      params.string(), templ.string())) == 0);
+  REQUIRE(clitest::shellStatus(fmt::format("{} cpg --single --duration 20 --params {} >{}",
+                                           CPGWALK_BINARY, params.string(), out.string())) == 0);
+  std::smatch m;
+  const std::string text = clitest::slurp(out);
+  REQUIRE(std::regex_search(text, m, std::regex(R"(period = ([0-9.]+) s)")));
+  const double printed = std::stod(m[1].str());
+  const auto alice = calcStudentExercise(1, "alice", defaultParams());
+  CHECK(std::abs(printed - referenceOf(alice.exercise, "period_s")) < 1e-4);
+  // the template names the student and the exercise, and lists the student's sets
+  const std::string t = clitest::slurp(templ);
+  CHECK(t.find("student = \"alice\"") != std::string::npos);
+  CHECK(t.find("exercise = 1") != std::string::npos);
+  CHECK(t.find(formatStudentSets(alice.sets)) != std::string::npos);
+  // checked without --student, the file's student is used: the reference answers are right
+  const fs::path ref = kTmp / "alice-1-reference.toml";
+  fs::remove(ref);
+  fs::remove(fs::path(ref.string() + ".params.toml"));
+  REQUIRE(clitest::runCpgwalk(
+              fmt::format("exercise 1 --student alice --reference {}", ref.string())) == 0);
+  CHECK(clitest::runCpgwalk(fmt::format("exercise 1 --check {}", ref.string())) == 0);
+  // and wrong for bob, whose set is another
+  CHECK(clitest::runCpgwalk(fmt::format("exercise 1 --student bob --check {}", ref.string())) ==
+        2);  // the file names alice: refused
+}
+
+TEST_CASE("a folder of answer files is graded, one row per file") {
+  const fs::path dir = kTmp / "grade";
+  fs::remove_all(dir);
+  const Params p = defaultParams();
+  const auto alice = calcStudentExercise(4, "alice", p);
+  std::string full = formatAnswerFile(alice.exercise, true, "alice");
+  writeFile(dir / "alice-4.toml", full);
+  // bob hands in alice's numbers under his own name
+  writeFile(dir / "bob-4.toml", std::regex_replace(full, std::regex("alice"), "bob"));
+  // carol answers one question, right for her set
+  const auto carol = calcStudentExercise(1, "carol", p);
+  writeFile(dir / "carol-1.toml", fmt::format("student = \"carol\"\nexercise = 1\nperiod_s = {}\n",
+                                              referenceOf(carol.exercise, "period_s")));
+  const auto rows = calcGrades(dir, p);
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[0].student == "alice");
+  CHECK(rows[0].right == 5);
+  CHECK(rows[0].wrong == 0);
+  CHECK(rows[1].student == "bob");
+  CHECK(rows[1].wrong > 0);
+  CHECK(rows[2].student == "carol");
+  CHECK(rows[2].exercise == 1);
+  CHECK(rows[2].right == 1);
+  CHECK(rows[2].missing == 5);
+  const std::string csv = formatGradesCsv(rows);
+  CHECK(csv.rfind("student,exercise,right,wrong,missing,answers,score_pct,file\n", 0) == 0);
+  CHECK(csv.find("alice,4,5,0,0,5,100.0,alice-4.toml\n") != std::string::npos);
+  CHECK(csv.find("carol,1,1,0,5,6,16.7,carol-1.toml\n") != std::string::npos);
+
+  // the command writes the same CSV
+  const fs::path out = kTmp / "grades.csv";
+  fs::remove(out);
+  fs::remove(fs::path(out.string() + ".params.toml"));
+  REQUIRE(clitest::runCpgwalk(
+              fmt::format("exercise grade {} --out {}", dir.string(), out.string())) == 0);
+  CHECK(clitest::slurp(out) == csv);
+}
+
+TEST_CASE("bad students, answer files and folders stop with a one-line error") {
+  const Params p = defaultParams();
+  CHECK_THROWS_WITH(calcStudentExercise(1, "a b", p), Catch::Contains("a student id is"));
+  CHECK_THROWS_WITH(calcStudentExercise(1, "", p), Catch::Contains("a student id is"));
+  CHECK_THROWS_WITH(calcStudentExercise(10, "alice", p), Catch::Contains("not an exercise"));
+  const fs::path dir = kTmp / "bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  CHECK_THROWS_WITH(calcGrades(dir, p), Catch::Contains("no answer files"));
+  CHECK_THROWS_WITH(calcGrades(dir / "none", p), Catch::Contains("not a folder"));
+  writeFile(dir / "anon.toml", "period_s = 0.5\n");
+  CHECK_THROWS_WITH(calcGrades(dir, p), Catch::Contains("anon.toml") &&
+                                            Catch::Contains("names its student and exercise"));
+  writeFile(dir / "anon.toml", "student = \"dan\"\nexercise = 1\n");
+  writeFile(dir / "dan-again.toml", "student = \"dan\"\nexercise = 1\n");
+  CHECK_THROWS_WITH(calcGrades(dir, p), Catch::Contains("a second answer file of student dan"));
+  writeFile(dir / "dan-again.toml", "student = \"dan\"\nexercise = 12\n");
+  CHECK_THROWS_WITH(calcGrades(dir, p), Catch::Contains("exercise must be a whole number 1 .. 9"));
+  // the command line
+  CHECK(clitest::runCpgwalk("exercise 1 --student 'x y'") == 2);
+  CHECK(clitest::runCpgwalk("exercise 1 --params-out " + (dir / "p.toml").string()) == 2);
+  CHECK(clitest::runCpgwalk("exercise grade") == 2);
+  CHECK(clitest::runCpgwalk("exercise grade " + dir.string()) == 2);
+  CHECK(clitest::runCpgwalk("exercise all --student alice --solutions " +
+                            (dir / "s.md").string()) == 2);
+  CHECK(!fs::exists(dir / "p.toml"));
+  CHECK(!fs::exists(dir / "s.md"));
+}
+
+TEST_CASE("every exercise gives a student a meaningful set", "[slow]") {
+  const Params p = defaultParams();
+  for (int n = 1; n <= kNumExercises; ++n) {
+    INFO("exercise " << n);
+    const auto s = calcStudentExercise(n, "student-7", p);
+    for (const auto& a : s.exercise.answers) CHECK(std::isfinite(a.reference));
+  }
+}
