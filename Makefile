@@ -7,12 +7,13 @@
 #   make test      the Catch2 tests and a short run of every experiment (ctest)
 #   make test-sanitize   the tests not labelled slow, built with ASan + UBSan in build/sanitize
 #   make figures   run the experiments: data/ (CSV + CSV.params.toml) and figures/ (PDF + PNG)
-#   make analysis  beyond the paper: stability and robustness maps (data/analysis/, < 10 min)
+#   make analysis  beyond the paper: stability and robustness maps (data/analysis/)
 #   make ladder    the faithfulness ladder: every claim from the printed values to the planted
-#                  walk, and over populations of walks (about 90 min; results committed)
+#                  walk, and over populations of walks (results committed)
 #   make bench     speed benchmarks (with both Simbodies once the source build exists)
 #   make simbody-release   optional: Simbody from Debian's source with -DNDEBUG, and the
-#                  project built against it in build/release-simbody (6-11 min on 2 idle cores)
+#                  project built against it in build/release-simbody
+#   make timings   the newest measured time of each long target into README's table
 #   make clean     remove build/
 #
 # SIMBODY=release makes test, figures and bench use that source build (they build it first if
@@ -32,6 +33,10 @@ else
 $(error SIMBODY=$(SIMBODY): allowed values are package and release)
 endif
 JOBS    ?= 2
+# the long targets append their wall time here (tools/timed.sh); `make timings` puts the newest
+# of each into data/timings.csv and README's table "How long things take"
+TIMINGS := $(abspath $(BUILD))/timings.csv
+TIMED    = tools/timed.sh $(TIMINGS)
 # the build says nothing of the folders it enters
 MAKEFLAGS += --no-print-directory
 EXP     := $(BUILD)/experiments
@@ -72,7 +77,7 @@ N := $(words $(FIGURES))
 place = $(firstword $(foreach i,$(shell seq $(N)),$(if $(filter $(1),$(word $(i),$(FIGURES))),$(i))))
 
 .PHONY: all deps check-deps build test test-sanitize figures figure-files figure-outputs search \
-        bench simbody-release clean solutions analysis analysis-maps ladder
+        bench simbody-release clean solutions analysis analysis-run analysis-maps ladder timings
 
 all: build
 
@@ -112,16 +117,18 @@ $(BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
 # Debian's source of the installed libsimbody-dev, fetched with a private apt state (the
 # machine's apt configuration is left as it is), libraries only, $(SIMBODY_OPT) -DNDEBUG
 $(SIMBODY_PREFIX)/FLAGS: tools/simbody-release.sh
-	tools/simbody-release.sh $(SIMBODY_SRC_BUILD) $(SIMBODY_OPT)
+	$(TIMED) simbody-release 0 tools/simbody-release.sh $(SIMBODY_SRC_BUILD) $(SIMBODY_OPT)
 
 simbody-release: check-deps
 	@$(MAKE) --no-print-directory build SIMBODY=release
 
+# (a build from nothing is timed)
 build: check-deps $(BUILD)/Makefile
-	cmake --build $(BUILD) -j$(JOBS)
+	@if [ -x $(BUILD)/cpgwalk ]; then cmake --build $(BUILD) -j$(JOBS); \
+	else $(TIMED) build 0 cmake --build $(BUILD) -j$(JOBS); fi
 
 test: build
-	cd $(BUILD) && ctest -j$(JOBS) --output-on-failure
+	@cd $(BUILD) && $(CURDIR)/$(TIMED) test 30 ctest -j$(JOBS) --output-on-failure
 
 # The tests not labelled slow (tests/CMakeLists.txt, experiments/CMakeLists.txt), built with
 # AddressSanitizer and UndefinedBehaviorSanitizer (-DCPGWALK_SANITIZE=ON) in their own folder.
@@ -139,7 +146,8 @@ $(SANITIZE_BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
 test-sanitize: check-deps $(SANITIZE_BUILD)/Makefile
 	@rm -rf $(SANITIZE_LOGS) && mkdir -p $(SANITIZE_LOGS)
 	$(SANITIZER_ENV) cmake --build $(SANITIZE_BUILD) -j$(JOBS)
-	cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) ctest -j$(JOBS) --output-on-failure -LE slow; \
+	cd $(SANITIZE_BUILD) && $(SANITIZER_ENV) $(CURDIR)/$(TIMED) test-sanitize 30 \
+	  ctest -j$(JOBS) --output-on-failure -LE slow; \
 	status=$$?; \
 	if [ -n "$$(ls -A $(SANITIZE_LOGS))" ]; then \
 	  cat $(SANITIZE_LOGS)/*; \
@@ -158,7 +166,7 @@ figures: deps
 	    echo "figures: $$f differs from what make figures made: regenerating it"; rm -f "$$f"; \
 	  done; \
 	fi
-	@$(MAKE) --no-print-directory figure-outputs
+	@$(TIMED) figures 60 $(MAKE) --no-print-directory figure-outputs
 
 # (the second make of `make figures`, which has the build's lists)
 figure-outputs: figure-files paper/claims.md paper/solutions.md
@@ -217,10 +225,10 @@ paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figur
 	  --limit-sweep data/limit-sweep.csv \
 	  --report-dir paper --readme README.md --data-dir data --fig-dir figures
 
-# the exercises' worked solutions, computed from the parameter file (about 25 s)
+# the exercises' worked solutions, computed from the parameter file
 paper/solutions.md: $(BUILD)/cpgwalk $(PARAMS)
 	@echo "==> the exercises' worked solutions: paper/solutions.md"
-	@$(BUILD)/cpgwalk exercise all --params $(PARAMS) --solutions $@
+	@$(TIMED) solutions 0 $(BUILD)/cpgwalk exercise all --params $(PARAMS) --solutions $@
 solutions: build paper/solutions.md
 
 # a student's self-check: `make exercise-3` checks run/exercise-3.toml (or ANSWERS=file),
@@ -235,7 +243,7 @@ exercise-%: check-deps
 	  $(if $(REVEAL),--reveal)
 
 # beyond the paper: the limit cycle's stability and the basin and robustness maps,
-# sized for this 2-core machine (under 10 minutes); not part of `make figures`. Writes
+# sized for a 2-core machine; not part of `make figures`. Writes
 # data/analysis/ (CSV + CSV.params.toml + a markdown fragment per map), figures/analysis-*, and
 # the analysis section of paper/report.md, then updates make figures' checksum of the report.
 ANALYSIS_DIR := data/analysis
@@ -246,6 +254,8 @@ MAP_OPTIONS.u0-kh := --duration 15
 MAP_OPTIONS.tau-beta := --duration 15
 MAP_OPTIONS.kh-kk := --duration 15
 analysis: build
+	@$(TIMED) analysis 0 $(MAKE) --no-print-directory analysis-run
+analysis-run:
 	@echo "==> stability of the limit cycle (Poincare map, Floquet multipliers)"
 	@$(EXP)/stability --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures
 	@$(MAKE) --no-print-directory analysis-maps
@@ -268,19 +278,18 @@ analysis-maps:
 # the seeded search behind the chosen values of data/params/paper.toml (minutes; not part of
 # `make figures`: its result is already in the parameter file)
 search: build
-	$(EXP)/search_walk --params $(PARAMS) --data-dir data --fig-dir figures --write-params $(PARAMS)
+	$(TIMED) search 0 $(EXP)/search_walk --params $(PARAMS) --data-dir data --fig-dir figures --write-params $(PARAMS)
 
 # The faithfulness ladder (data/params/ladder.toml): the seeded CMA-ES search of every rung
 # (data/params/ladder/, data/ladder/, figures/ladder-search.png), then every claim at every rung
 # and over each rung's population of walks (data/claims-ladder.csv, data/claims-population.csv),
-# then make figures, which puts the claims x rungs table into paper/claims.md and README. About
-# 90 minutes on 2 cores; not part of `make figures` (its results are committed). The judgement
+# then make figures, which puts the claims x rungs table into paper/claims.md and README. Not part of `make figures` (its results are committed). The judgement
 # can be split over machines: `ladder_claims --shard i/n` on each, then `--merge` of the parts.
 ladder: build
 	@echo "==> the ladder's search: data/params/ladder/, data/ladder/"
-	$(EXP)/ladder --params $(PARAMS) --data-dir data --fig-dir figures
+	$(TIMED) ladder-search 0 $(EXP)/ladder --params $(PARAMS) --data-dir data --fig-dir figures
 	@echo "==> every claim at every rung and over the populations"
-	$(EXP)/ladder_claims --params $(PARAMS) --data-dir data --fig-dir figures
+	$(TIMED) ladder-claims 0 $(EXP)/ladder_claims --params $(PARAMS) --data-dir data --fig-dir figures
 	@$(MAKE) --no-print-directory figures
 
 bench: build
@@ -291,6 +300,10 @@ bench: build
 	elif [ "$(SIMBODY)" = package ]; then \
 	  echo "bench: the source-built Simbody is not there; \`make simbody-release\` adds its numbers"; \
 	fi
+
+# the newest measured time of each long target into data/timings.csv and README
+timings:
+	@tools/timings.sh data/timings.csv $(TIMINGS) README.md
 
 clean:
 	rm -rf $(BUILD)
