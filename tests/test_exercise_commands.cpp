@@ -49,11 +49,21 @@ std::vector<std::string> readDocumentedCommands(int n) {
 }
 
 // one exercise done in its own folder: the documented commands, their output, the extra runs
+// With a student: every `cpgwalk` command gets the student's parameter file (`--params`), as
+// paper/exercises.md tells a student whose lecturer handed out sets.
 class Session {
  public:
-  explicit Session(int n) : n_(n), dir_(kTmp / fmt::format("exercise-{}", n)) {
+  explicit Session(int n, std::string student = "")
+      : n_(n),
+        student_(std::move(student)),
+        dir_(kTmp / fmt::format("exercise-{}{}", n, student_.empty() ? "" : "-" + student_)) {
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "run");
+    if (!student_.empty()) {
+      run(fmt::format("cpgwalk exercise {} --student {} --params-out run/{}-params.toml", n,
+                      student_, student_));
+      params_ = "run/" + student_ + "-params.toml";
+    }
     documented_ = readDocumentedCommands(n);
     REQUIRE(!documented_.empty());
     for (const auto& c : documented_) outputs_[c] = run(c);
@@ -80,8 +90,10 @@ class Session {
 
   // runs `cmd` (with `cpgwalk` the program under test) in the session's folder: its output
   std::string run(const std::string& cmd) {
-    const std::string program = std::regex_replace(cmd, std::regex("(^|&& |\\| )cpgwalk "),
-                                                   std::string("$1") + CPGWALK_BINARY + " ");
+    const std::string params = params_.empty() ? "" : " --params " + params_;
+    const std::string program =
+        std::regex_replace(cmd, std::regex("(^|&& |\\| )cpgwalk ([a-z]+)"),
+                           std::string("$1") + CPGWALK_BINARY + " $2" + params);
     const fs::path log = dir_ / "output.txt";
     const int status = clitest::shellStatus(
         fmt::format("cd '{}' && ( {} ) >'{}' 2>&1", dir_.string(), program, log.string()));
@@ -103,6 +115,7 @@ class Session {
 
  private:
   int n_;
+  std::string student_, params_;  // the student, their parameter file
   fs::path dir_;
   std::vector<std::string> documented_;
   std::map<std::string, std::string> outputs_;
@@ -289,8 +302,8 @@ Answers doExercise9(Session& s) {
 }
 
 // the answers read off the documented commands go to the self-check: all right
-void checkExercise(int n, Answers (*answers)(Session&)) {
-  Session s(n);
+void checkExercise(int n, Answers (*answers)(Session&), const std::string& student = "") {
+  Session s(n, student);
   const Answers given = answers(s);
   const fs::path file = s.dir() / fmt::format("exercise-{}.toml", n);
   {
@@ -298,7 +311,8 @@ void checkExercise(int n, Answers (*answers)(Session&)) {
     for (const auto& [key, value] : given) out << fmt::format("{} = {}\n", key, value);
   }
   const std::string verdict =
-      s.run(fmt::format("cpgwalk exercise {} --check {}", n, file.string()));
+      s.run(fmt::format("cpgwalk exercise {} --check {}{}", n, file.string(),
+                        student.empty() ? "" : " --student " + student));
   INFO(verdict);
   CHECK(verdict.find(fmt::format("exercise {}: {} right, 0 wrong, 0 missing", n, given.size())) !=
         std::string::npos);
@@ -332,4 +346,21 @@ TEST_CASE("exercise 8's documented commands answer its questions", "[slow]") {
 }
 TEST_CASE("exercise 9's documented commands answer its questions", "[slow]") {
   checkExercise(9, doExercise9);
+}
+
+// a student's own set (instructor mode): the same commands with their parameter file
+TEST_CASE("exercises 1-4 with a student's set, from the documented commands", "[slow]") {
+  checkExercise(1, doExercise1, "student-a");
+  checkExercise(2, doExercise2, "student-a");
+  checkExercise(3, doExercise3, "student-a");
+  checkExercise(4, doExercise4, "student-a");
+}
+TEST_CASE("exercises 5-6 with a student's set, from the documented commands", "[slow]") {
+  checkExercise(5, doExercise5, "student-b");
+  checkExercise(6, doExercise6, "student-b");
+}
+TEST_CASE("exercises 7-9 with a student's set, from the documented commands", "[slow]") {
+  checkExercise(7, doExercise7, "student-c");
+  checkExercise(8, doExercise8, "student-c");
+  checkExercise(9, doExercise9, "student-c");
 }

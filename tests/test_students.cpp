@@ -47,19 +47,18 @@ TEST_CASE("a student's set is drawn from the id, inside the stated ranges") {
       const std::string prefix = std::string(vars[i].key) + "=";
       REQUIRE(a.sets[i].rfind(prefix, 0) == 0);
       const double v = std::stod(a.sets[i].substr(prefix.size()));
-      const StudentRange r = calcStudentRange(vars[i], p);
+      const StudentRange r = calcStudentRange(vars[i]);
       CHECK(r.lo < r.hi);
       CHECK(v >= r.lo);
       CHECK(v <= r.hi);
       const double k = std::pow(10.0, vars[i].decimals);
       CHECK(std::abs(v * k - std::round(v * k)) < 1e-6);
     }
-    // the ranges are around the parameters' own values
+    // the ranges are around the package file's values, whatever the parameters in force: a
+    // set applied on top of the student's own parameter file is the same set
     Params q = p;
-    applyOverrides(q, {std::string(vars[0].key) + "=4"});
-    const StudentRange r = calcStudentRange(vars[0], q);
-    CHECK(r.lo == Approx(4 * (1 - vars[0].spread)));
-    CHECK(r.hi == Approx(4 * (1 + vars[0].spread)));
+    applyOverrides(q, a.sets);
+    CHECK(calcStudentExercise(n, "alice", q).sets == a.sets);
     // five students, five different sets
     std::set<std::vector<std::string>> sets;
     for (const char* id : {"s1", "s2", "s3", "s4", "s5"})

@@ -304,7 +304,7 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
       fmt::print("{}", formatAnswerFile(e, false, student, note));
   }
   if (!solutions.empty()) {
-    writeWithSidecar(solutions, formatSolutions(done, params_name) + formatStudentVariations(p_in),
+    writeWithSidecar(solutions, formatSolutions(done, params_name) + formatStudentVariations(),
                      p_in, prov);
     fmt::print("wrote {}\n", solutions);
   }

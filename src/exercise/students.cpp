@@ -73,11 +73,11 @@ uint64_t hashText(const std::string& s) {
   return h;
 }
 
-std::vector<std::string> drawSets(int n, const std::string& student, int draw, const Params& p) {
+std::vector<std::string> drawSets(int n, const std::string& student, int draw) {
   std::mt19937_64 rng(hashText(fmt::format("{}/{}/{}", student, n, draw)));
   std::vector<std::string> sets;
   for (const auto& v : getStudentVariations(n)) {
-    const StudentRange r = calcStudentRange(v, p);
+    const StudentRange r = calcStudentRange(v);
     const double u = double(rng() >> 11) * 0x1.0p-53;  // [0, 1)
     const double k = std::pow(10.0, r.decimals);
     const double value = std::round((r.lo + u * (r.hi - r.lo)) * k) / k;
@@ -106,8 +106,9 @@ const std::vector<StudentVariation>& getStudentVariations(int n) {
   return kWalkVariations;
 }
 
-StudentRange calcStudentRange(const StudentVariation& v, const Params& p) {
-  const double value = getNumber(p, v.key);
+StudentRange calcStudentRange(const StudentVariation& v) {
+  static const Params kPackage = defaultParams();
+  const double value = getNumber(kPackage, v.key);
   const double k = std::pow(10.0, v.decimals);
   const double a = std::round(value * (1 - v.spread) * k) / k,
                b = std::round(value * (1 + v.spread) * k) / k;
@@ -126,7 +127,7 @@ void validateStudentId(const std::string& id) {
 StudentExercise calcStudentExercise(int n, const std::string& student, const Params& p) {
   validateStudentId(student);
   for (int draw = 0; draw < kStudentDraws; ++draw) {
-    StudentExercise s{student, draw, drawSets(n, student, draw, p), p, {}};
+    StudentExercise s{student, draw, drawSets(n, student, draw), p, {}};
     applyOverrides(s.params, s.sets);
     s.exercise = calcExercise(n, s.params);
     if (isMeaningful(s.exercise, s.params)) return s;
@@ -137,12 +138,13 @@ StudentExercise calcStudentExercise(int n, const std::string& student, const Par
       n, student, kStudentDraws));
 }
 
-std::string formatStudentVariations(const Params& p) {
+std::string formatStudentVariations() {
   std::string out =
       "\n## For the lecturer: the parameters varied per student\n\n"
       "`cpgwalk exercise N --student ID` draws each of these keys uniformly in its range (the "
-      "parameter file's value -+ the spread) from the student's id (the same id, the same set), "
-      "on top of the parameter file; a draw whose exercise loses its meaning (an answer that is "
+      "package's parameter file's value -+ the spread) from the student's id (the same id, the "
+      "same set), on top of the parameters in force; a draw whose exercise loses its meaning (an "
+      "answer that is "
       "not a number, or for the walker's exercises a 20 s walk that falls) is replaced by the "
       "next. paper/teaching.md says how to hand the sets out and grade them.\n\n"
       "| exercises | key | range | spread | why |\n| --- | --- | --- | --- | --- |\n";
@@ -152,7 +154,7 @@ std::string formatStudentVariations(const Params& p) {
     if (n < kNumExercises && &getStudentVariations(n + 1) == &getStudentVariations(n)) continue;
     const std::string which = first == n ? fmt::format("{}", n) : fmt::format("{}-{}", first, n);
     for (const auto& v : getStudentVariations(n)) {
-      const StudentRange r = calcStudentRange(v, p);
+      const StudentRange r = calcStudentRange(v);
       out += fmt::format("| {} | `{}` | {:.{}f} .. {:.{}f} | {:g} % | {} |\n", which, r.key, r.lo,
                          r.decimals, r.hi, r.decimals, 100 * v.spread, v.why);
     }

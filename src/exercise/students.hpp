@@ -4,13 +4,16 @@
 // package's answers for that set; a folder of answer files is graded in one CSV.
 //
 // A student's set varies the keys getStudentVariations(n) lists, each uniformly within a range
-// around the parameters' own value, chosen so that the exercise keeps its meaning (stated
-// beside each range), on top of the parameters in force. The draw is a pure function of (student,
-// exercise, draw number): a 64-bit FNV-1a hash of "student/exercise/draw" seeds std::mt19937_64
-// (whose sequence the C++ standard fixes), each value lo + u (hi - lo) with u from the top 53 bits,
-// rounded to the range's decimals. A draw whose exercise has lost its meaning (a reference answer
-// that is not a number; for the walker's exercises, a 20 s walk that falls or diverges) is skipped
-// for the next draw, up to kStudentDraws draws.
+// around the package's parameter file's value (data/params/paper.toml, the built-in
+// defaults), chosen so that the exercise keeps its meaning (stated beside each range), and is
+// applied on top of the parameters in force. The values are absolute, so a set applied twice
+// (the check run with the student's own parameter file as --params) is the same set. The draw is a
+// pure function of (student, exercise, draw number): a 64-bit FNV-1a hash of
+// "student/exercise/draw" seeds std::mt19937_64 (whose sequence the C++ standard fixes), each value
+// lo + u (hi - lo) with u from the top 53 bits, rounded to the range's decimals. A draw whose
+// exercise has lost its meaning (a reference answer that is not a number; for the walker's
+// exercises, a 20 s walk that falls or diverges) is skipped for the next draw, up to kStudentDraws
+// draws.
 //
 //   getStudentVariations   the keys varied in exercise n and their ranges
 //   calcStudentExercise    a student's set and the exercise computed with it
@@ -27,7 +30,7 @@ namespace cpgwalk {
 
 inline constexpr int kStudentDraws = 8;
 
-// a key varied per student: the parameters' value v of it, drawn in v (1 -+ spread)
+// a key varied per student: with the package file's value v of it, drawn in v (1 -+ spread)
 struct StudentVariation {
   const char* key;  // section.key of the parameter file
   double spread;    // the relative half-width of the range [-]
@@ -38,13 +41,13 @@ struct StudentVariation {
 // the keys exercise n (1..kNumExercises) varies per student
 const std::vector<StudentVariation>& getStudentVariations(int n);
 
-// a variation's range with the parameters p
+// a variation's range, around the package file's value
 struct StudentRange {
   std::string key;
   double lo = 0, hi = 0;  // in the key's unit
   int decimals = 0;
 };
-StudentRange calcStudentRange(const StudentVariation& v, const Params& p);
+StudentRange calcStudentRange(const StudentVariation& v);
 
 // throws ParamError unless `id` is 1-64 characters of letters, digits, '.', '_' and '-'
 void validateStudentId(const std::string& id);
@@ -62,8 +65,8 @@ struct StudentExercise {
 StudentExercise calcStudentExercise(int n, const std::string& student, const Params& p);
 
 // the markdown section of paper/solutions.md that lists, per exercise, the keys varied per
-// student, their ranges with the parameters p and why
-std::string formatStudentVariations(const Params& p);
+// student, their ranges and why
+std::string formatStudentVariations();
 
 // "--set a=1 --set b=2"
 std::string formatStudentSets(const std::vector<std::string>& sets);
