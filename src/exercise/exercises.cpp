@@ -563,15 +563,23 @@ Exercise calcExercise(int n, const Params& p) {
   return kMakers[n - 1](p);
 }
 
-std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, const Exercise& e) {
-  const std::string file = path.string();
-  toml::table doc;
+namespace {
+
+// an answer file's TOML; ParamError naming the file and line for a syntax error
+toml::table parseAnswerToml(const std::string& file) {
   try {
-    doc = toml::parse_file(file);
+    return toml::parse_file(file);
   } catch (const toml::parse_error& err) {
     throw ParamError(fmt::format("{}:{}: TOML syntax error: {}", file, err.source().begin.line,
                                  std::string(err.description())));
   }
+}
+
+}  // namespace
+
+std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, const Exercise& e) {
+  const std::string file = path.string();
+  const toml::table doc = parseAnswerToml(file);
   std::string keys;
   for (const auto& a : e.answers) keys += (keys.empty() ? "" : ", ") + a.key;
   const AnswerIdentity who = readAnswerIdentity(path);
@@ -597,13 +605,7 @@ std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, 
 
 AnswerIdentity readAnswerIdentity(const std::filesystem::path& path) {
   const std::string file = path.string();
-  toml::table doc;
-  try {
-    doc = toml::parse_file(file);
-  } catch (const toml::parse_error& err) {
-    throw ParamError(fmt::format("{}:{}: TOML syntax error: {}", file, err.source().begin.line,
-                                 std::string(err.description())));
-  }
+  const toml::table doc = parseAnswerToml(file);
   AnswerIdentity who;
   if (const auto* node = doc.get("student")) {
     const auto s = node->value<std::string>();
