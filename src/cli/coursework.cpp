@@ -87,11 +87,15 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
       ->capture_default_str();
   out_option(animate_, "GIF file (default: run/<run>.gif)");
 
-  view_ =
-      app.add_subcommand("view", "an interactive 3D view of a walk: one self-contained HTML file");
+  view_ = app.add_subcommand("view",
+                             "an interactive view of a walk (3D, or 2D without WebGL) with its "
+                             "outcome: one self-contained HTML file");
   addParamOptions(*view_, popts);
   run_option(view_, "run", "the walk's CSV (cpgwalk walk --out)", 1);
   out_option(view_, "HTML file (default: run/<run>.html); open it in a browser");
+  view_->add_option("--summary", summary_,
+                    "the run's summary JSON (cpgwalk walk --summary) for the outcome banner "
+                    "(default: <run>.json beside the log, if it is the same run's)");
 
   joint_ = app.add_subcommand(
       "joint", "the single joint of Fig. 2: the thigh under the hip's PD, sampled every Ts");
@@ -236,6 +240,7 @@ int CourseworkCommands::run(const Params& p, const Provenance& prov) const {
     RunFiles files;
     for (size_t i = 0; i < runs_.size(); ++i)
       files.addInput(runs_[i], runs_.size() > 1 ? fmt::format("run {}", i + 1) : "run");
+    if (view_->parsed()) files.addInput(summary_, "--summary");
     files.addOutput(outputPath(out_, runs_[0], out_suffix), "--out", false);
     files.check();
   }
@@ -288,6 +293,8 @@ int CourseworkCommands::run(const Params& p, const Provenance& prov) const {
     ViewerOptions vo;
     const Params rp = loadRunParams(log, p);
     vo.contact_force = rp.ankle.contact_force;
+    vo.run_name = runs_[0];
+    vo.outcome = readViewOutcome(log, rp, summary_);
     vo.title = fmt::format("{} ({} s), viewed with cpgwalk {}; parameters: {}", runs_[0],
                            log.time().back(), kVersion,
                            fs::exists(sidecarPath(runs_[0])) ? sidecarPath(runs_[0]).string()

@@ -29,7 +29,7 @@ class CourseworkCommands {
            *exercise_ = nullptr, *joint_ = nullptr;
   std::vector<std::string> runs_;  // the run logs given
   std::vector<std::string> columns_;
-  std::string x_column_ = "t", out_, check_file_;
+  std::string x_column_ = "t", out_, check_file_, summary_;
   double t_max_ = 8.0;
   std::string exercise_arg_, template_file_, reference_file_, solutions_file_;
   double joint_period_ = 0.0;
