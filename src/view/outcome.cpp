@@ -136,10 +136,14 @@ ViewOutcome readViewOutcome(const RunLog& log, const Params& run_params, const f
   if (!fs::exists(beside)) {
     missing = beside.string() + " does not exist";
   } else {
-    const Summary s = readSummary(beside);
-    missing = checkSameRun(log, beside, s.t_end, log_every);
-    if (missing.empty()) return describeSummary(s, beside);
-    missing = beside.string() + " is not this run's summary: " + missing;
+    try {  // a file of that name that is no summary leaves the outcome unknown
+      const Summary s = readSummary(beside);
+      missing = checkSameRun(log, beside, s.t_end, log_every);
+      if (missing.empty()) return describeSummary(s, beside);
+      missing = beside.string() + " is not this run's summary: " + missing;
+    } catch (const InputError& e) {
+      missing = e.what();
+    }
   }
   // no summary: what the log shows, and how to get the outcome
   const GaitSummary g = calcGaitFromLog(log, run_params);
