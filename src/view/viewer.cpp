@@ -185,7 +185,10 @@ speed <select id="speed"><option>0.1</option><option>0.25</option><option>0.5</o
     if (/(^|[#&])view=2d/.test(location.hash)) return false;
     try {
       var c = document.createElement('canvas');
-      return !!(window.WebGLRenderingContext && (c.getContext('webgl') || c.getContext('experimental-webgl')));
+      var gl = window.WebGLRenderingContext && (c.getContext('webgl') || c.getContext('experimental-webgl'));
+      var lose = gl && gl.getExtension('WEBGL_lose_context');
+      if (lose) lose.loseContext();  // the probe's context is not kept
+      return !!gl;
     } catch (e) { return false; }
   }
 
