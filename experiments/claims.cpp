@@ -165,7 +165,12 @@ int main(int argc, char** argv) {
           }
           e.say(fmt::format("{}: {} ({}); {}", c.id, calcVerdictText(c), c.measured, c.robustness));
         }
-        e.writeText("claims.csv", claimsCsv(claims));
+        // the value's unit is its row's: that of its name (gait/measures.hpp's findColumnUnit)
+        const std::string csv = claimsCsv(claims);
+        ColumnUnits units = calcHeaderUnits(csv, [](const std::string&) { return "-"; });
+        units.back().unit =
+            "the unit of the row's name (a measure's, or its last part: _s, _m, ...)";
+        e.writeText("claims.csv", csv, units);
         const std::string tally = fmt::format(
             "{} reproduced, {} partly, {} not reproduced, {} reported without a verdict; {} of {} "
             "consistency checks pass",

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cpg/network.hpp"
+#include "gait/measures.hpp"
 #include "harness.hpp"
 
 using namespace cpgwalk;
@@ -40,7 +41,8 @@ int main(int argc, char** argv) {
         }
         e.say(fmt::format("simulation and analytic region agree at {} of {} grid points", agree,
                           total));
-        e.writeTable("cpg-oscillation-region.csv", map);
+        // the CPG's quantities are dimensionless but for time
+        e.writeTable("cpg-oscillation-region.csv", map.setUnits(findColumnUnitOrDimensionless));
 
         const CpgParams& c = e.params.cpg;
         const double ra = c.tau_adapt / c.tau, rb = c.tau / c.tau_adapt;

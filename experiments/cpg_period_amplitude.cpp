@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "cpg/network.hpp"
+#include "gait/measures.hpp"
 #include "harness.hpp"
 
 using namespace cpgwalk;
@@ -65,7 +66,8 @@ int main(int argc, char** argv) {
                       ref.amplitude * p.u0 / base.u0, double(s.oscillating)});
             if (s.oscillating) worst = std::max(worst, std::fabs(approx / s.period - 1));
           }
-          e.writeTable("cpg-sweep-" + sw.name + ".csv", t);
+          // every swept value is dimensionless (the labels' [-]), as the CPG's states
+          e.writeTable("cpg-sweep-" + sw.name + ".csv", t.setUnits(findColumnUnitOrDimensionless));
           e.say(
               fmt::format("{}: Matsuoka's approximation is within {:.1f} % of the simulated "
                           "period",

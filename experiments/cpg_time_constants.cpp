@@ -14,6 +14,7 @@
 
 #include "cpg/network.hpp"
 #include "cpg/summary.hpp"
+#include "gait/measures.hpp"
 #include "harness.hpp"
 
 using namespace cpgwalk;
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
           }
           series.addRow(row);
         }
-        e.writeTable("cpg-time-constants.csv", series);
+        e.writeTable("cpg-time-constants.csv", series.setUnits(findColumnUnitOrDimensionless));
 
         CsvTable summary(getTimeConstantColumns());
         int reading = 0;
@@ -61,7 +62,8 @@ int main(int argc, char** argv) {
               iso_osc ? "oscillates" : "is at rest"));
           ++reading;
         }
-        e.writeTable("cpg-time-constants-summary.csv", summary);
+        e.writeTable("cpg-time-constants-summary.csv",
+                     summary.setUnits(findColumnUnitOrDimensionless));
 
         const std::string file = gpQuote(e.dataPath("cpg-time-constants.csv"));
         std::string script = R"(set multiplot layout 1,2

@@ -4,6 +4,8 @@
 
 #include <chrono>
 
+#include "gait/measures.hpp"
+
 namespace cpgwalk {
 
 namespace fs = std::filesystem;
@@ -14,7 +16,7 @@ void Experiment::say(const std::string& message) const {
 }
 
 void Experiment::writeTable(const std::string& file, const CsvTable& table) const {
-  table.write(dataPath(file), params, provenance);
+  table.write(dataPath(file), params, provenance, findColumnUnit);
   say(fmt::format("wrote {} ({} rows)", dataPath(file).string(), table.rows()));
 }
 
@@ -22,12 +24,13 @@ void Experiment::writeTable(const std::string& file, const CsvTable& table, cons
   // the file's parameters are not the run's: its sidecar names the command, not a rerun
   Provenance own = provenance;
   own.rerun.clear();
-  table.write(dataPath(file), p, own);
+  table.write(dataPath(file), p, own, findColumnUnit);
   say(fmt::format("wrote {} ({} rows)", dataPath(file).string(), table.rows()));
 }
 
-void Experiment::writeText(const std::string& file, const std::string& text) const {
-  writeWithSidecar(dataPath(file), text, params, provenance);
+void Experiment::writeText(const std::string& file, const std::string& text,
+                           const ColumnUnits& units) const {
+  writeWithSidecar(dataPath(file), text, params, provenance, units);
 }
 
 void Experiment::render(const Figure& f) const {

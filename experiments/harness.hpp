@@ -31,13 +31,15 @@ struct Experiment {
   std::filesystem::path dataPath(const std::string& file) const { return data_dir / file; }
   // progress line: "[name] message"
   void say(const std::string& message) const;
-  // writes a table as data_dir/file with its sidecar (the run's parameters and its rerun line)
-  // and reports it
+  // writes a table as data_dir/file with its sidecar (the run's parameters, its rerun line and
+  // the columns' units: those the table does not set from findColumnUnit) and reports it
   void writeTable(const std::string& file, const CsvTable& table) const;
   // ... with other parameters than the run's (e.g. one variant's): the sidecar has no rerun line
   void writeTable(const std::string& file, const CsvTable& table, const Params& p) const;
   // writes text as data_dir/file with its sidecar, the two renamed into place together
-  void writeText(const std::string& file, const std::string& text) const;
+  // (a CSV's column units, if given, in the sidecar's [units] table)
+  void writeText(const std::string& file, const std::string& text,
+                 const ColumnUnits& units = {}) const;
   // renders a figure into fig_dir and reports it
   void render(const Figure& f) const;
 };

@@ -21,6 +21,7 @@
 
 #include <fmt/format.h>
 
+#include "gait/measures.hpp"
 #include "harness.hpp"
 #include "report/variant_runs.hpp"
 
@@ -99,7 +100,9 @@ int main(int argc, char** argv) {
                     push_cells[k / 2].second, a.t_end, double(a.completed()), at, double(eng),
                     b.t_end, double(b.completed())});
         }
-        e.writeTable("limit-sweep.csv", t);
+        e.writeTable("limit-sweep.csv",
+                     t.setUnit("output_scale", getKeyDoc("torque.output_scale").unit)
+                         .setUnits(findColumnUnitOrDimensionless));
         e.say(
             fmt::format("the limits engage in {} of {} cells; of those {} complete with them, {} "
                         "without",

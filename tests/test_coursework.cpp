@@ -1,11 +1,15 @@
 // The tools for looking at runs: the CPG summary beside Matsuoka, plots, comparison and
 // animation of a walk, bad input rejected with exit status 2 and no file.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "cli_runner.hpp"
 #include "cpg/summary.hpp"
 #include "tools/compare.hpp"
+#include "tools/run_log.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
@@ -52,9 +56,11 @@ TEST_CASE("compare: a walk against itself differs by zero, against no feedback i
   const Params p = defaultParams();
   const auto g = calcGaitFromLog(a, p);
   CHECK(g.distance_m > 0.2);
-  const std::string same = formatGaitComparison(a, g, a, g);
-  CHECK(same.find("distance [m]") != std::string::npos);
+  const RunSidecar side = readRunSidecar(a);
+  const std::string same = formatGaitComparison(a, g, side, a, g, side);
+  CHECK(same.find("distance_m") != std::string::npos);
   CHECK(same.find("+0.0 %") != std::string::npos);
+  fs::remove(kTmp / "same.png");
   CHECK(run("compare " + log.string() + " " + log.string() + " --out " +
             (kTmp / "same.png").string()) == 0);
   CHECK(fs::file_size(kTmp / "same.png") > 10000);
@@ -76,4 +82,84 @@ TEST_CASE("plot and animate any run - a missing column or a wrong extension writ
   CHECK(run("plot " + log.string() + " --columns t --out " + (kTmp / "bad.svg").string()) == 2);
   CHECK_FALSE(fs::exists(bad));
   CHECK_FALSE(fs::exists(kTmp / "bad.svg"));
+}
+
+TEST_CASE("compare: how each walk ended, and a missing value is a dash, never nan or a percent") {
+  const fs::path log = shortWalk();
+  const RunLog a = RunLog::read(log);
+  const RunSidecar side = readRunSidecar(a);
+  // the walk's sidecar records how it ended
+  REQUIRE(side.found);
+  CHECK(side.outcome.rfind("completed at t = 3.000 s", 0) == 0);
+  const auto g = calcGaitFromLog(a, defaultParams());
+  GaitSummary none = g;  // a walk with no stride period and no entrainment
+  none.stride_period_s = NAN;
+  none.entrainment_step = -1;
+  const std::string text = formatGaitComparison(a, g, side, a, none, side);
+  CHECK(text.find("outcome") != std::string::npos);
+  CHECK(text.find("completed") != std::string::npos);
+  CHECK(text.find("nan") == std::string::npos);
+  // the stride period row: A's value, then "-" for B, the difference and the ratio
+  const size_t row = text.find("stride_period_s");
+  REQUIRE(row != std::string::npos);
+  const std::string line = text.substr(row, text.find('\n', row) - row);
+  CHECK(line.find(" - ") != std::string::npos);
+  CHECK(line.find('%') == std::string::npos);
+  CHECK(formatMissing(NAN, 4) == "-");
+  CHECK(formatRelativeChange(2.0, NAN) == "-");
+  CHECK(formatRelativeChange(0.0, 1.0) == "-");
+  CHECK(formatRelativeChange(2.0, 3.0) == "+50.0 %");
+}
+
+TEST_CASE("plot and compare never overwrite a figure without --force, and name the file") {
+  const fs::path log = shortWalk();
+  const fs::path png = kTmp / "kept.png";
+  fs::remove(png);
+  const std::string plot =
+      "plot " + log.string() + " --columns q_l_hip_pitch --out " + png.string();
+  REQUIRE(run(plot) == 0);
+  const auto before = fs::last_write_time(png);
+  const fs::path err = kTmp / "kept.err";
+  CHECK(clitest::shellStatus(std::string(CPGWALK_BINARY) + " " + plot + " >/dev/null 2>" +
+                             err.string()) == 2);
+  const std::string message = clitest::slurp(err);
+  CHECK(message.find(png.string()) != std::string::npos);
+  CHECK(message.find("--force") != std::string::npos);
+  CHECK(std::count(message.begin(), message.end(), '\n') == 1);
+  CHECK(fs::last_write_time(png) == before);
+  CHECK(run(plot + " --force") == 0);
+  CHECK(run("compare " + log.string() + " " + log.string() + " --out " + png.string()) == 2);
+  CHECK(run("compare " + log.string() + " " + log.string() + " --out " + png.string() +
+            " --force") == 0);
+}
+
+TEST_CASE("plot: the axes carry the columns' units and --stats says what amplitude is") {
+  const fs::path log = shortWalk();
+  const RunLog a = RunLog::read(log);
+  const RunSidecar side = readRunSidecar(a);
+  // the units come from the sidecar's [units] table
+  CHECK(side.units.at("q_l_hip_pitch") == "rad");
+  CHECK(side.units.at("fn_l") == "N");
+  CHECK(findLogUnit(side, "t") == "s");
+  // every column of the walk log has its unit (walklog::unit, the table beside the names)
+  const std::string text = clitest::slurp(log);
+  std::istringstream header(text.substr(0, text.find('\n')));
+  for (std::string c; std::getline(header, c, ',');) {
+    INFO(c);
+    CHECK(side.units.count(c) == 1);
+  }
+  // the title names the run's outcome and the parameters it changed (the duration here)
+  const auto title = calcRunTitle(a, side);
+  REQUIRE(title.size() == 2);
+  CHECK(title[0] == "walk.csv: completed at t = 3.000 s");
+  CHECK(title[1].find("sim.duration = 3.0") != std::string::npos);
+  const fs::path out = kTmp / "stats.txt", png = kTmp / "stats.png";
+  fs::remove(png);
+  REQUIRE(clitest::shellStatus(std::string(CPGWALK_BINARY) + " plot " + log.string() +
+                               " --columns q_l_hip_pitch --stats --out " + png.string() + " >" +
+                               out.string()) == 0);
+  const std::string stats = clitest::slurp(out);
+  CHECK(stats.find("amplitude = half of (max - min)") != std::string::npos);
+  CHECK(stats.find("q_l_hip_pitch: oscillating") != std::string::npos);
+  CHECK(stats.find(" rad, mean") != std::string::npos);
 }

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -78,4 +79,33 @@ TEST_CASE("preparing a buffer's pages keeps what it holds") {
   bool same = true;
   for (size_t i = 0; i < v.size(); ++i) same = same && v[i] == i * 0x9E3779B97F4A7C15ull;
   CHECK(same);
+}
+
+TEST_CASE("a table's column units go into its sidecar, which still loads as a parameter file") {
+  const std::filesystem::path dir = std::filesystem::path(CPGWALK_TEST_TMP) / "output-units";
+  std::filesystem::create_directories(dir);
+  CsvTable t({"t", "trunk_x", "ratio"});
+  t.setUnit("t", "s").setUnit("trunk_x", "m");
+  // a fallback table fills only the columns without a unit
+  t.setUnits([](const std::string& c) { return c == "t" ? "min" : "-"; });
+  t.addRow({0.0, 0.1, 2.0});
+  const auto file = dir / "units.csv";
+  Provenance prov;
+  prov.command = "test";
+  t.write(file, defaultParams(), prov);
+  const std::string side = readTextFile(sidecarPath(file));
+  CHECK(side.find("[units]\n\"t\" = \"s\"\n\"trunk_x\" = \"m\"\n\"ratio\" = \"-\"\n") !=
+        std::string::npos);
+  // the column names of the CSV are as they were
+  CHECK(readTextFile(file).rfind("t,trunk_x,ratio\n", 0) == 0);
+  // the sidecar is still a parameter file (the units table is not parameters)
+  const Params p = loadParams(sidecarPath(file).string());
+  CHECK(p.cpg.u0 == defaultParams().cpg.u0);
+  // a text CSV's units from its header
+  const ColumnUnits u = calcHeaderUnits("a_s,b\n1,2\n", [](const std::string& c) {
+    return c == "a_s" ? std::string("s") : std::string();
+  });
+  REQUIRE(u.size() == 2);
+  CHECK(u[0].unit == "s");
+  CHECK(u[1].unit.empty());
 }

@@ -62,11 +62,21 @@ PushOutcome classifyPushedWalk(const std::vector<Touchdown>& touchdowns, bool co
   return o;
 }
 
+const ColumnUnits& getPushColumnUnits() {
+  static const ColumnUnits k = {
+      {"direction", "-"},         {"direction_code", "-"}, {"phase", "stride"},
+      {"impulse_Ns", "N s"},      {"force_N", "N"},        {"t_push_s", "s"},
+      {"outcome", "-"},           {"outcome_code", "-"},   {"fall_after_s", "s"},
+      {"recovered_after_s", "s"}, {"limit_stride_s", "s"}, {"limit_spread", "-"}};
+  return k;
+}
+
 const std::vector<std::string>& getPushColumns() {
-  static const std::vector<std::string> k = {"direction",         "direction_code", "phase",
-                                             "impulse_Ns",        "force_N",        "t_push_s",
-                                             "outcome",           "outcome_code",   "fall_after_s",
-                                             "recovered_after_s", "limit_stride_s", "limit_spread"};
+  static const std::vector<std::string> k = [] {
+    std::vector<std::string> names;
+    for (const auto& c : getPushColumnUnits()) names.push_back(c.column);
+    return names;
+  }();
   return k;
 }
 

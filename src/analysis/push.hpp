@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "gait/gait.hpp"
+#include "io/output.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {
@@ -65,8 +66,9 @@ struct PushOutcome {
 PushOutcome classifyPushedWalk(const std::vector<Touchdown>& touchdowns, bool completed,
                                double t_end, double t_push, double ref_stride_s);
 
-// the CSV's columns after `cell`
+// the CSV's columns after `cell`, and each one's unit (the sidecar's [units] table)
 const std::vector<std::string>& getPushColumns();
+const ColumnUnits& getPushColumnUnits();
 // cell's row: direction, phase, impulse, the pushed walk of p and its outcome
 std::vector<std::string> calcPushRow(const Params& p, const PushMap& pm, const PushReference& ref,
                                      size_t cell);

@@ -152,6 +152,23 @@ std::vector<std::string> walkMapColumns(const WalkMap& m) {
   return c;
 }
 
+ColumnUnits walkMapUnits(const WalkMap& m) {
+  ColumnUnits u;
+  for (const Axis* x : {&m.a, m.b ? &*m.b : nullptr})
+    if (x) {
+      const std::string unit = getKeyDoc(x->key).unit;
+      u.push_back({axisColumn(*x), unit.empty() ? "-" : unit});
+    }
+  u.push_back({"ia", "-"});  // the cell's indices on the axes
+  u.push_back({"ib", "-"});
+  // the outcome, its code and the verdicts are words and flags; the others measures
+  for (const auto& c : getWalkMapMeasures()) {
+    const std::string unit = findColumnUnit(c);
+    u.push_back({c, unit.empty() ? "-" : unit});
+  }
+  return u;
+}
+
 std::vector<std::string> calcWalkMapRow(const WalkMap& m, const Params& base, double duration,
                                         size_t cell) {
   const size_t na = m.a.values.size(), ia = cell % na, ib = cell / na;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "io/output.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {
@@ -68,6 +69,8 @@ std::vector<WalkMap> makeWalkMaps(const Params& p, bool quick);
 size_t cellCount(const WalkMap& m);
 // the map's CSV columns (without the leading `cell`)
 std::vector<std::string> walkMapColumns(const WalkMap& m);
+// the unit of each (the sidecar's [units] table): an axis its key's, the others the measures'
+ColumnUnits walkMapUnits(const WalkMap& m);
 // cell's row: its axis values and indices, then calcWalkRow of base with those values set
 std::vector<std::string> calcWalkMapRow(const WalkMap& m, const Params& base, double duration,
                                         size_t cell);

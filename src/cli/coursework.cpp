@@ -36,6 +36,18 @@ void requireExtension(const fs::path& file, const std::vector<std::string>& allo
   throw ParamError(fmt::format("--out: '{}' must end in {}", file.string(), list));
 }
 
+// the --force flag's help: what plot and compare do with an existing figure
+const char* const kForceHelp =
+    "overwrite the figure file if it exists (without --force an existing file is never "
+    "replaced: the command stops with an error naming it, before any work)";
+
+// throws unless `file` is new or --force was given
+void refuseOverwrite(const fs::path& file, bool force) {
+  if (!force && fs::exists(file))
+    throw ParamError(fmt::format(
+        "--out: '{}' exists; give another --out or --force to overwrite it", file.string()));
+}
+
 // renders f as `file` (PNG or PDF) after checking the folder
 void renderTo(const fs::path& file, const Figure& f) {
   requireExtension(file, {".png", ".pdf"});
@@ -65,8 +77,10 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
   plot_->add_option("--x", x_column_, "the x axis: t (time series) or a column (x-y plot)")
       ->capture_default_str();
   out_option(plot_, "figure file .png or .pdf (default: run/<run>-plot.png)");
+  plot_->add_flag("--force", force_, kForceHelp);
   plot_->add_flag("--stats", stats_,
-                  "print each column's period and amplitude over the second half of the run");
+                  "print each column's period and amplitude over the second half of the run "
+                  "(amplitude: half of max - min there)");
 
   compare_ = app.add_subcommand(
       "compare", "two walks: gait summaries side by side with differences, and an overlay plot");
@@ -78,6 +92,7 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
                    "angle, left hip NO, left normal force)")
       ->delimiter(',');
   out_option(compare_, "overlay figure .png or .pdf (default: run/<A>-vs-<B>.png)");
+  compare_->add_flag("--force", force_, kForceHelp);
 
   animate_ = app.add_subcommand("animate", "the walking animation (GIF) of any walk log");
   addParamOptions(*animate_, popts);
@@ -240,30 +255,38 @@ int CourseworkCommands::run(const Params& p, const Provenance& prov) const {
     files.check();
   }
   if (plot_->parsed()) {
-    const RunLog log = RunLog::read(runs_[0]);
     const fs::path file = outputPath(out_, runs_[0], "-plot.png");
+    refuseOverwrite(file, force_);
+    const RunLog log = RunLog::read(runs_[0]);
+    const RunSidecar side = readRunSidecar(log);
+    const Figure f = makeColumnsFigure(log, side, columns_, x_column_, file.stem().string());
     if (stats_) {
-      log.require(columns_);
+      const double t_from = 0.5 * (log.time().front() + log.time().back());
+      fmt::print(
+          "over the second half of the run (t >= {:.3g} s): period = mean time between upward "
+          "crossings of the mid-range, amplitude = half of (max - min), mean = the mean\n",
+          t_from);
       for (const auto& c : columns_) {
         const auto st = calcColumnOscillation(log.table(), c);
-        fmt::print(
-            "{}: oscillating = {}, period = {}, amplitude = {:.5g}, mean = {:.5g} (t >= {:.3g} "
-            "s)\n",
-            c, st.oscillating ? "yes" : "no",
-            st.oscillating ? fmt::format("{:.4f} s", st.period) : std::string("none"), st.amplitude,
-            st.mean, 0.5 * (log.time().front() + log.time().back()));
+        const std::string unit = findLogUnit(side, c), u = unit.empty() ? "" : " " + unit;
+        fmt::print("{}: oscillating = {}, period = {}, amplitude = {:.5g}{}, mean = {:.5g}{}\n", c,
+                   st.oscillating ? "yes" : "no",
+                   st.oscillating ? fmt::format("{:.4f} s", st.period) : std::string("none"),
+                   st.amplitude, u, st.mean, u);
       }
     }
-    renderTo(file, makeColumnsFigure(log, columns_, x_column_, file.stem().string()));
+    renderTo(file, f);
   } else if (compare_->parsed()) {
-    const RunLog a = RunLog::read(runs_[0]), b = RunLog::read(runs_[1]);
     const auto cols = columns_.empty() ? defaultCompareColumns() : columns_;
     const fs::path file =
         outputPath(out_, runs_[0], "-vs-" + fs::path(runs_[1]).stem().string() + ".png");
-    const Figure f = makeOverlayFigure(a, b, cols, file.stem().string());
+    refuseOverwrite(file, force_);
+    const RunLog a = RunLog::read(runs_[0]), b = RunLog::read(runs_[1]);
+    const RunSidecar sa = readRunSidecar(a), sb = readRunSidecar(b);
+    const Figure f = makeOverlayFigure(a, sa, b, sb, cols, file.stem().string());
     if (a.isWalk() && b.isWalk())
-      fmt::print("{}", formatGaitComparison(a, calcGaitFromLog(a, loadRunParams(a, p)), b,
-                                            calcGaitFromLog(b, loadRunParams(b, p))));
+      fmt::print("{}", formatGaitComparison(a, calcGaitFromLog(a, loadRunParams(a, p)), sa, b,
+                                            calcGaitFromLog(b, loadRunParams(b, p)), sb));
     else
       fmt::print("compare: not two walk logs: no gait summaries, only the overlay\n");
     renderTo(file, f);

@@ -33,7 +33,7 @@ class CourseworkCommands {
   double t_max_ = 8.0;
   std::string exercise_arg_, template_file_, reference_file_, solutions_file_;
   double joint_period_ = 0.0;
-  bool stats_ = false, reveal_ = false;
+  bool stats_ = false, reveal_ = false, force_ = false;
   const ParamOptions* popts_ = nullptr;
 };
 

@@ -16,6 +16,7 @@
 #include "cpg/network.hpp"
 #include "cpg/summary.hpp"
 #include "cpgwalk/version.hpp"
+#include "gait/measures.hpp"
 #include "gait/walk_result.hpp"
 #include "io/output.hpp"
 
@@ -51,6 +52,8 @@ CsvTable makeCpgTable(const CpgTrace& trace, bool single) {
     }
     table.addRow(row);
   }
+  // Matsuoka's states and outputs are dimensionless; time in s
+  table.setUnits(findColumnUnitOrDimensionless);
   return table;
 }
 
@@ -171,9 +174,13 @@ int main(int argc, char** argv) {
             fmt::print(stderr, "walk: {:.0f} / {:.0f} s simulated\n", t, duration);
         };
       const WalkResult r = runWalk(p, opts);
-      if (!walk_out.empty()) r.log.write(walk_out, p, prov);
-      if (!walk_summary.empty()) writeWithSidecar(walk_summary, r.summaryJson(), p, prov);
-      if (!walk_samples.empty()) calcGaitSampleTable(r.samples).write(walk_samples, p, prov);
+      // the outputs' sidecars say how the walk ended (`cpgwalk plot` and `compare` show it)
+      Provenance wp = prov;
+      wp.outcome = fmt::format("{} at t = {:.3f} s{}", outcomeName(r.outcome), r.t_end,
+                               r.reason.empty() ? "" : " (" + r.reason + ")");
+      if (!walk_out.empty()) r.log.write(walk_out, p, wp);
+      if (!walk_summary.empty()) writeWithSidecar(walk_summary, r.summaryJson(), p, wp);
+      if (!walk_samples.empty()) calcGaitSampleTable(r.samples).write(walk_samples, p, wp);
       fmt::print(
           "walk: {} at t = {:.3f} s{}: distance {:.3f} m, speed {:.3f} m/s, {} steps, "
           "stride {:.3f} s, flight {:.1f} %, {:.1f}x real time\n",

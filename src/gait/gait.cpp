@@ -70,6 +70,7 @@ const std::vector<std::string>& getGaitSampleColumns() {
 
 CsvTable calcGaitSampleTable(const std::vector<GaitSample>& samples) {
   CsvTable t(getGaitSampleColumns());
+  t.setUnits(walklog::unit).setUnit("power_w", "W");
   t.reserveRows(samples.size());
   for (const GaitSample& s : samples)
     t.addRow({s.t, s.x, s.y, s.z, s.pitch, s.roll, s.fn[0], s.fn[1], s.power, s.slip[0], s.slip[1],

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "io/walk_log.hpp"
 #include "params/units.hpp"
 
 namespace cpgwalk {
@@ -111,6 +112,27 @@ const std::vector<WalkMeasure>& getWalkMeasures() {
   };
   // clang-format on
   return k;
+}
+
+std::string findColumnUnit(const std::string& column) {
+  if (std::string u = walklog::unit(column); !u.empty()) return u;
+  for (const auto& m : getWalkMeasures())
+    if (column == m.name) return m.unit;
+  // the naming rule: the unit is the name's last part
+  static const std::pair<const char*, const char*> kSuffixes[] = {
+      {"_s", "s"},     {"_m", "m"},     {"_mps", "m/s"}, {"_Ns", "N s"}, {"_N", "N"},
+      {"_deg", "deg"}, {"_rad", "rad"}, {"_j", "J"},     {"_w", "W"},    {"_hz", "Hz"}};
+  for (const auto& [suffix, unit] : kSuffixes) {
+    const std::string s = suffix;
+    if (column.size() > s.size() && column.compare(column.size() - s.size(), s.size(), s) == 0)
+      return unit;
+  }
+  return "";
+}
+
+std::string findColumnUnitOrDimensionless(const std::string& column) {
+  const std::string u = findColumnUnit(column);
+  return u.empty() ? "-" : u;
 }
 
 const WalkMeasure& getWalkMeasure(const std::string& name) {

@@ -27,6 +27,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// the comment line before a sidecar's [units] table
+const char* const kUnitsComment = "# the unit of each column of the CSV";
+
 // the errno text of the last failed call, or what the folder says when errno says nothing
 std::string describeWriteFailure(const fs::path& path, int err) {
   if (err != 0) return std::strerror(err);
@@ -270,14 +273,30 @@ std::string Provenance::header(const fs::path& output) const {
                               output.filename().string());
   const std::string again = calcRerunLine(output);
   if (!again.empty()) h += "rerun: " + again + "\n";
+  if (!outcome.empty()) h += "outcome: " + outcome + "\n";
   return h;
 }
 
+ColumnUnits calcHeaderUnits(const std::string& csv_text, const UnitLookup& unit_of) {
+  ColumnUnits out;
+  std::istringstream header(csv_text.substr(0, csv_text.find('\n')));
+  for (std::string c; std::getline(header, c, ',');) out.push_back({c, unit_of(c)});
+  return out;
+}
+
+std::string formatUnitsTable(const ColumnUnits& units) {
+  std::string out;
+  for (const auto& u : units)
+    if (!u.unit.empty()) out += fmt::format("\"{}\" = \"{}\"\n", u.column, u.unit);
+  if (out.empty()) return "";
+  return fmt::format("\n{}\n[{}]\n", kUnitsComment, kUnitsSection) + out;
+}
+
 void writeWithSidecar(const fs::path& path, const std::string& text, const Params& p,
-                      const Provenance& prov) {
+                      const Provenance& prov, const ColumnUnits& units) {
   AtomicFile data(path), side(sidecarPath(path));
   data.stream() << text;
-  side.stream() << formatParams(p, prov.header(path));
+  side.stream() << formatParams(p, prov.header(path)) << formatUnitsTable(units);
   commitTogether({&data, &side});
 }
 
@@ -358,8 +377,10 @@ std::string findSidecarDifference(const fs::path& part, const Params& p, const P
       continue;
     }
     header = false;
+    if (line == kUnitsComment) break;  // the CSV's column units: not parameters
     body += line + "\n";
   }
+  while (body.size() > 1 && body.substr(body.size() - 2) == "\n\n") body.pop_back();
   if (version != kVersion)
     return fmt::format("{}: made by cpgwalk {}, this is {}", part.string(),
                        version.empty() ? "(unknown)" : version, kVersion);
@@ -420,7 +441,28 @@ std::string formatNumber(double x) {
   return s;
 }
 
-CsvTable::CsvTable(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+CsvTable::CsvTable(std::vector<std::string> columns)
+    : columns_(std::move(columns)), units_(columns_.size()) {}
+
+CsvTable& CsvTable::setUnit(const std::string& column, const std::string& unit) {
+  const auto it = std::find(columns_.begin(), columns_.end(), column);
+  if (it == columns_.end()) throw std::logic_error("CsvTable: no column " + column);
+  units_[size_t(it - columns_.begin())] = unit;
+  return *this;
+}
+
+CsvTable& CsvTable::setUnits(const UnitLookup& unit_of) {
+  for (size_t i = 0; i < columns_.size(); ++i)
+    if (units_[i].empty()) units_[i] = unit_of(columns_[i]);
+  return *this;
+}
+
+ColumnUnits CsvTable::units(const UnitLookup& fallback) const {
+  ColumnUnits out;
+  for (size_t i = 0; i < columns_.size(); ++i)
+    out.push_back({columns_[i], units_[i].empty() && fallback ? fallback(columns_[i]) : units_[i]});
+  return out;
+}
 
 void CsvTable::reserveRows(size_t rows) {
   values_.reserve(rows * columns_.size());
@@ -491,11 +533,12 @@ std::string CsvTable::str() const {
   return out.str();
 }
 
-void CsvTable::write(const fs::path& path, const Params& p, const Provenance& prov) const {
+void CsvTable::write(const fs::path& path, const Params& p, const Provenance& prov,
+                     const UnitLookup& fallback) const {
   // both files are complete before either is renamed into place
   AtomicFile data(path), side(sidecarPath(path));
   writeTo(data.stream());
-  side.stream() << formatParams(p, prov.header(path));
+  side.stream() << formatParams(p, prov.header(path)) << formatUnitsTable(units(fallback));
   commitTogether({&data, &side});
 }
 

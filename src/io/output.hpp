@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -127,7 +128,9 @@ struct Provenance {
   // are not the run's: e.g. one walk variant's trace)
   std::vector<std::string> rerun;
   size_t rerun_command_words = 1;  // words of `rerun` that name the program (and subcommand)
-  // the sidecar's header: "written by", "command:", "output:" and "rerun:" lines
+  // how the run ended ("completed at t = 60.000 s"), for a walk's outputs; "" none
+  std::string outcome;
+  // the sidecar's header: "written by", "command:", "output:", "rerun:" and "outcome:" lines
   std::string header(const std::filesystem::path& output) const;
   // the rerun line for `output`: `rerun` with "--params <sidecar>" after the command words
   std::string calcRerunLine(const std::filesystem::path& output) const;
@@ -142,9 +145,24 @@ std::string findSidecarDifference(const std::filesystem::path& part, const Param
 // Splits a line made by joinWords back into its words.
 std::vector<std::string> splitWords(const std::string& line);
 
-// writes `text` as `path` and its sidecar as one pair (commitTogether); throws OutputError
+// The units of a CSV's columns, listed in its sidecar as a [units] table (kUnitsSection):
+// `column = "unit"`, "-" for a ratio, a count or a flag; a column whose unit is "" is left out.
+// The column names the tests and scripts read stay as they are.
+struct ColumnUnit {
+  std::string column, unit;
+};
+using ColumnUnits = std::vector<ColumnUnit>;
+// a units table: a column's unit by its name, "" for a name it does not know
+using UnitLookup = std::function<std::string(const std::string&)>;
+// the units of the columns of a CSV's text (its header row) by unit_of
+ColumnUnits calcHeaderUnits(const std::string& csv_text, const UnitLookup& unit_of);
+// the sidecar's [units] table ("" when no column has a unit)
+std::string formatUnitsTable(const ColumnUnits& units);
+
+// writes `text` as `path` and its sidecar as one pair (commitTogether), the sidecar with the
+// CSV's column units if given; throws OutputError
 void writeWithSidecar(const std::filesystem::path& path, const std::string& text, const Params& p,
-                      const Provenance& prov);
+                      const Provenance& prov, const ColumnUnits& units = {});
 
 // writes a whole text file atomically; throws OutputError
 void writeTextFile(const std::filesystem::path& path, const std::string& text);
@@ -175,15 +193,26 @@ class CsvTable {
   static size_t getBlockRows(size_t columns);
   size_t rows() const { return columns_.empty() ? 0 : values_.size() / columns_.size(); }
   const std::vector<std::string>& columns() const { return columns_; }
+  // the unit of a column (its sidecar's [units] table): "" unknown; throws std::logic_error for
+  // a column the table does not have
+  CsvTable& setUnit(const std::string& column, const std::string& unit);
+  // the unit of every column that has none yet from `unit_of` (a units table); those it does
+  // not know ("") stay without
+  CsvTable& setUnits(const UnitLookup& unit_of);
+  // every column's unit, those without one from `fallback` (if given)
+  ColumnUnits units(const UnitLookup& fallback = {}) const;
   std::string str() const;
-  void write(const std::filesystem::path& path, const Params& p, const Provenance& prov) const;
+  // the table and its sidecar, with the units (`fallback` for those without one)
+  void write(const std::filesystem::path& path, const Params& p, const Provenance& prov,
+             const UnitLookup& fallback = {}) const;
 
  private:
   void writeTo(std::ostream& out) const;                           // the header row, then every row
   void appendRows(std::string& text, size_t r0, size_t r1) const;  // rows [r0, r1) as CSV lines
 
   std::vector<std::string> columns_;
-  std::vector<double> values_;  // row-major
+  std::vector<std::string> units_;  // one per column, "" unknown
+  std::vector<double> values_;      // row-major
 };
 
 }  // namespace cpgwalk

@@ -4,6 +4,7 @@
 // every reader (gait, report, experiments) asks for a column by the same function, so a
 // renamed or added column is one change.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,42 @@ inline std::string legPoint(int side, const std::string& name) {
 inline std::string point(const std::string& name, int axis) {
   static const char* const axes[] = {"_x", "_y", "_z"};
   return "p_" + name + axes[axis];
+}
+
+// The unit of a walk log column ("-" for a flag or a dimensionless NO output), "" for a name
+// that is not one: the units table beside the names above, built from the same functions (the
+// log's sidecar lists it as its [units] table; `cpgwalk plot` labels its axes from it).
+inline std::string unit(const std::string& column) {
+  static const std::map<std::string, std::string> units = [] {
+    std::map<std::string, std::string> u;
+    u[time()] = "s";
+    for (int c = 0; c < kNumTrunkCoords; ++c) u[trunk(TrunkCoord(c))] = c < kPitch ? "m" : "rad";
+    for (int j = 0; j < kNumJoints; ++j) {
+      u[q(j)] = "rad";
+      u[qd(j)] = "rad/s";
+      u[tau(j)] = "N m";
+    }
+    for (int o = 0; o < int(kOscNames.size()); ++o) {
+      u[thetaHat(o)] = "-";
+      u[thetaRef(o)] = "rad";
+    }
+    for (int side : {kLeft, kRight}) {
+      u[ankleRef(side)] = "rad";
+      u[fn(side)] = "N";
+      u[slip(side)] = "m/s";
+      u[support(side)] = "-";
+      u[slide(side)] = "m";
+      u[soleHeight(side)] = "m";
+    }
+    return u;
+  }();
+  if (const auto it = units.find(column); it != units.end()) return it->second;
+  // a skeleton point: "p_<name>_x|y|z"
+  const auto n = column.size();
+  if (column.rfind("p_", 0) == 0 && n > 4 && column[n - 2] == '_' &&
+      (column[n - 1] == 'x' || column[n - 1] == 'y' || column[n - 1] == 'z'))
+    return "m";
+  return "";
 }
 
 }  // namespace cpgwalk::walklog

@@ -332,6 +332,7 @@ Params parseParamText(const std::string& text, const std::string& source, const 
   for (auto&& [section, node] : doc) {
     const std::string sec(section.str());
     const auto* tbl = node.as_table();
+    if (sec == kUnitsSection && tbl) continue;  // a sidecar's column units
     if (!tbl)
       throw ParamError(fmt::format("{}: '{}' must be a [section] (sections: {})", source, sec,
                                    keyIndex(p).sections()));

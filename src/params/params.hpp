@@ -429,6 +429,10 @@ std::string_view getPaperToml();
 // the paper's values: data/params/paper.toml as embedded at build time
 Params defaultParams();
 
+// the table of a data file's sidecar that lists the units of its CSV's columns (io/output.hpp):
+// not parameters, skipped when a sidecar is read as a parameter file
+inline constexpr const char* kUnitsSection = "units";
+
 // parses a parameter file's text on top of *base (nullptr: every key must be given);
 // errors name `source`; throws ParamError
 Params parseParamText(const std::string& text, const std::string& source, const Params* base);

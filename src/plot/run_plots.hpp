@@ -10,13 +10,18 @@
 
 namespace cpgwalk {
 
-// Columns of `log` against x_column ("t": a time series). Throws OutputError naming the log
-// and a missing column.
-Figure makeColumnsFigure(const RunLog& log, const std::vector<std::string>& columns,
-                         const std::string& x_column, const std::string& stem);
+// Columns of `log` against x_column ("t": a time series), titled by the run (its outcome and
+// the parameters it changed: calcRunTitle), each axis labelled with its columns' units (the
+// sidecar's, else the package's units table), the legend below. Throws OutputError naming the
+// log and a missing column.
+Figure makeColumnsFigure(const RunLog& log, const RunSidecar& side,
+                         const std::vector<std::string>& columns, const std::string& x_column,
+                         const std::string& stem);
 
-// The same columns of two runs overlaid, one panel per column (a solid, b dashed).
-Figure makeOverlayFigure(const RunLog& a, const RunLog& b, const std::vector<std::string>& columns,
+// The same columns of two runs overlaid, one panel per column (a solid, b dashed), with units
+// on the axes and the legend right of each panel.
+Figure makeOverlayFigure(const RunLog& a, const RunSidecar& sa, const RunLog& b,
+                         const RunSidecar& sb, const std::vector<std::string>& columns,
                          const std::string& stem);
 
 // the columns `cpgwalk compare` overlays by default

@@ -185,6 +185,7 @@ WalkRecord Walker::run(const WalkOptions& opts) {
 
   WalkRecord res;
   res.log = CsvTable(walkLogColumns(*model_));
+  res.log.setUnits(walklog::unit);
   const double ts = p_.sim.ts;
   const long n_samples = std::lround(opts.duration / ts);
   const long log_stride = std::max(1L, std::lround(opts.log_every / ts));

@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "gait/cadence.hpp"
+#include "gait/measures.hpp"
 #include "io/output.hpp"
-#include "params/units.hpp"
 
 namespace cpgwalk {
 
@@ -21,46 +21,66 @@ Params loadRunParams(const RunLog& log, const Params& fallback) {
   return loadParams(side);
 }
 
-std::string formatGaitComparison(const RunLog& a, const GaitSummary& ga, const RunLog& b,
-                                 const GaitSummary& gb) {
-  struct Row {
-    const char* name;
-    double va, vb;
+std::string formatMissing(double v, int decimals) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : std::string("-");
+}
+
+std::string formatRelativeChange(double a, double b) {
+  if (!std::isfinite(a) || !std::isfinite(b) || std::fabs(a) <= 1e-12) return "-";
+  return fmt::format("{:+.1f} %", 100 * (b / a - 1));
+}
+
+namespace {
+
+// the rows of the table: measures of gait/measures.hpp (their names and units)
+const char* const kCompareMeasures[] = {"t_end_s",
+                                        "distance_m",
+                                        "speed_mps",
+                                        "stride_period_s",
+                                        "steps",
+                                        "entrainment_step",
+                                        "flight_fraction",
+                                        "double_support_fraction",
+                                        "swing_fraction_l",
+                                        "swing_fraction_r",
+                                        "slip_distance_m",
+                                        "lateral_drift_m",
+                                        "max_abs_trunk_roll_deg",
+                                        "max_abs_trunk_pitch_deg",
+                                        "mechanical_work_j",
+                                        "cost_of_transport"};
+
+// the outcome's first word: "completed", "fell", "diverged"; "-" when not recorded
+std::string outcomeWord(const RunSidecar& s) {
+  return s.outcome.empty() ? "-" : s.outcome.substr(0, s.outcome.find(' '));
+}
+
+}  // namespace
+
+std::string formatGaitComparison(const RunLog& a, const GaitSummary& ga, const RunSidecar& sa,
+                                 const RunLog& b, const GaitSummary& gb, const RunSidecar& sb) {
+  auto outcome = [](const RunSidecar& s) {
+    return s.found ? s.outcome : std::string("not recorded (no sidecar)");
   };
-  const double deg = kDegPerRad;
-  const Row rows[] = {
-      {"t_end [s]", a.time().back(), b.time().back()},
-      {"distance [m]", ga.distance_m, gb.distance_m},
-      {"speed (second half) [m/s]", ga.speed_mps, gb.speed_mps},
-      {"stride period [s]", ga.stride_period_s, gb.stride_period_s},
-      {"steps", double(ga.steps), double(gb.steps)},
-      {"entrainment step", ga.entrainment_step >= 0 ? double(ga.entrainment_step) : NAN,
-       gb.entrainment_step >= 0 ? double(gb.entrainment_step) : NAN},
-      {"flight fraction", ga.flight_fraction, gb.flight_fraction},
-      {"double support fraction", ga.double_support_fraction, gb.double_support_fraction},
-      {"swing fraction left", ga.swing_fraction[0], gb.swing_fraction[0]},
-      {"swing fraction right", ga.swing_fraction[1], gb.swing_fraction[1]},
-      {"slip distance [m]", ga.slip_distance_m, gb.slip_distance_m},
-      {"lateral drift [m]", ga.lateral_drift_m, gb.lateral_drift_m},
-      {"max trunk roll [deg]", ga.max_abs_roll_rad * deg, gb.max_abs_roll_rad * deg},
-      {"max trunk pitch [deg]", ga.max_abs_pitch_rad * deg, gb.max_abs_pitch_rad * deg},
-      {"mechanical work [J]", ga.mechanical_work_j, gb.mechanical_work_j},
-      {"cost of transport", ga.cost_of_transport, gb.cost_of_transport},
-  };
+  const MeasureInput ia{ga, a.time().back(), outcomeWord(sa) == "completed"},
+      ib{gb, b.time().back(), outcomeWord(sb) == "completed"};
   std::string out =
-      fmt::format("A = {}\nB = {}\n{:<28} {:>12} {:>12} {:>12} {:>9}\n", a.path().string(),
-                  b.path().string(), "quantity", "A", "B", "B - A", "B/A - 1");
-  // a missing value (no entrainment, no stride period: NaN or a negative count) is "-"
-  auto num = [](double v, const char* f) {
-    return std::isfinite(v) ? fmt::format(f, v) : std::string("-");
-  };
-  for (const auto& r : rows) {
-    const bool both = std::isfinite(r.va) && std::isfinite(r.vb);
-    const std::string rel = both && std::fabs(r.va) > 1e-12
-                                ? fmt::format("{:+.1f} %", 100 * (r.vb / r.va - 1))
-                                : std::string("-");
-    out += fmt::format("{:<28} {:>12} {:>12} {:>12} {:>9}\n", r.name, num(r.va, "{:.4f}"),
-                       num(r.vb, "{:.4f}"), both ? fmt::format("{:+.4f}", r.vb - r.va) : "-", rel);
+      fmt::format("A = {} ({})\nB = {} ({})\n{:<26} {:>5} {:>12} {:>12} {:>12} {:>9}\n",
+                  a.path().string(), outcome(sa), b.path().string(), outcome(sb), "quantity",
+                  "unit", "A", "B", "B - A", "B/A - 1");
+  out += fmt::format("{:<26} {:>5} {:>12} {:>12} {:>12} {:>9}\n", "outcome", "-", outcomeWord(sa),
+                     outcomeWord(sb), "-", "-");
+  // a missing value (no stride period, no entrainment: NaN) is "-", and so is any difference
+  // or ratio with it
+  for (const char* name : kCompareMeasures) {
+    const WalkMeasure& m = getWalkMeasure(name);
+    const double va = m.get(ia), vb = m.get(ib);
+    const int decimals = m.integer ? 0 : 4;
+    const double diff = vb - va;
+    out += fmt::format("{:<26} {:>5} {:>12} {:>12} {:>12} {:>9}\n", m.name, m.unit,
+                       formatMissing(va, decimals), formatMissing(vb, decimals),
+                       std::isfinite(diff) ? fmt::format("{:+.{}f}", diff, decimals) : "-",
+                       formatRelativeChange(va, vb));
   }
   return out;
 }

@@ -18,7 +18,15 @@ GaitSummary calcGaitFromLog(const RunLog& log, const Params& p);
 // loads, else `fallback`.
 Params loadRunParams(const RunLog& log, const Params& fallback);
 
-std::string formatGaitComparison(const RunLog& a, const GaitSummary& ga, const RunLog& b,
-                                 const GaitSummary& gb);
+// The table: how each walk ended (its sidecar's outcome), then the measures of
+// gait/measures.hpp with their units; a value that cannot be taken (NaN: no stride period, no
+// entrainment) is "-", as is any difference or ratio with it.
+std::string formatGaitComparison(const RunLog& a, const GaitSummary& ga, const RunSidecar& sa,
+                                 const RunLog& b, const GaitSummary& gb, const RunSidecar& sb);
+
+// a number with `decimals` decimals, "-" when it is not finite
+std::string formatMissing(double v, int decimals);
+// "+12.3 %" for b / a - 1; "-" when either is missing or a is 0
+std::string formatRelativeChange(double a, double b);
 
 }  // namespace cpgwalk

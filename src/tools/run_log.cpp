@@ -1,10 +1,13 @@
 #include "tools/run_log.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
+#include "gait/measures.hpp"
 #include "io/output.hpp"
 
 namespace cpgwalk {
@@ -42,6 +45,86 @@ void RunLog::require(const std::vector<std::string>& columns) const {
     if (!has(c))
       throw OutputError(fmt::format("{}: no column '{}' (see the header row for the columns)",
                                     path_.string(), c));
+}
+
+namespace {
+
+// "section.key" -> "value" of every parameter line of formatParams' text
+std::map<std::string, std::string> readParamLines(const std::string& text) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(text);
+  std::string section;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    const size_t eq = line.find(" = ");
+    if (eq == std::string::npos) continue;
+    std::string value = line.substr(eq + 3);
+    value = value.substr(0, value.find("  #"));
+    out[section + "." + line.substr(0, eq)] = value;
+  }
+  return out;
+}
+
+std::string unquote(std::string s) {
+  s.erase(0, s.find_first_not_of(" \t"));
+  s.erase(s.find_last_not_of(" \t") + 1);
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+  return s;
+}
+
+}  // namespace
+
+RunSidecar readRunSidecar(const RunLog& log) {
+  RunSidecar s;
+  const std::filesystem::path side = sidecarPath(log.path());
+  if (!std::filesystem::is_regular_file(side)) return s;
+  s.found = true;
+  const std::string text = readTextFile(side);
+  std::istringstream in(text);
+  bool in_units = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("# outcome: ", 0) == 0) s.outcome = line.substr(11);
+    if (!line.empty() && line[0] == '[') in_units = line == fmt::format("[{}]", kUnitsSection);
+    const size_t eq = line.find('=');
+    if (in_units && eq != std::string::npos)
+      s.units[unquote(line.substr(0, eq))] = unquote(line.substr(eq + 1));
+  }
+  const Params p = loadParams(side.string());
+  const auto mine = readParamLines(formatParams(p, "")),
+             built_in = readParamLines(formatParams(defaultParams(), ""));
+  for (const auto& [key, value] : mine)
+    if (const auto it = built_in.find(key); it == built_in.end() || it->second != value)
+      s.changed.push_back(key + " = " + value);
+  if (s.outcome.empty()) {  // an older sidecar: the log's end against the run's duration
+    const auto& t = log.time();
+    const double row = t.size() > 1 ? t[1] - t[0] : 0.0;
+    s.outcome = t.back() + 1.5 * row + 1e-9 >= p.sim.duration
+                    ? fmt::format("completed (the log reaches the run's {:g} s)", p.sim.duration)
+                    : fmt::format("ended at t = {:.3f} s of {:g} s (a fall or divergence)",
+                                  t.back(), p.sim.duration);
+  }
+  return s;
+}
+
+std::string findLogUnit(const RunSidecar& s, const std::string& column) {
+  if (const auto it = s.units.find(column); it != s.units.end()) return it->second;
+  return findColumnUnit(column);
+}
+
+std::vector<std::string> calcRunTitle(const RunLog& log, const RunSidecar& s) {
+  const std::string name = log.path().filename().string();
+  if (!s.found) return {name + " (no sidecar: outcome and parameters not recorded)"};
+  if (s.changed.empty())
+    return {name + ": " + s.outcome, "parameters: the parameter file's values"};
+  const size_t shown = std::min<size_t>(4, s.changed.size());
+  std::string params = fmt::format(
+      "parameters: {}", fmt::join(s.changed.begin(), s.changed.begin() + long(shown), ", "));
+  if (s.changed.size() > shown) params += fmt::format(" and {} more", s.changed.size() - shown);
+  return {name + ": " + s.outcome, params};
 }
 
 OscillationStats calcColumnOscillation(const DataTable& log, const std::string& column) {

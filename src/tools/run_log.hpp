@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -67,6 +68,26 @@ class RunLog {
   std::filesystem::path path_;
   DataTable table_;
 };
+
+// What a run's sidecar (<log>.params.toml, io/output.hpp) says of it, for the titles and axis
+// labels of `cpgwalk plot` and `cpgwalk compare`.
+struct RunSidecar {
+  bool found = false;
+  // how the run ended: the sidecar's "outcome:" line ("completed at t = 60.000 s"), else what
+  // the log's last row says against the run's duration; "" without a sidecar
+  std::string outcome;
+  // the parameters not as in the built-in parameter file (data/params/paper.toml), "cpg.u0 = 4.0"
+  std::vector<std::string> changed;
+  std::map<std::string, std::string> units;  // its [units] table: column -> unit
+};
+// reads the sidecar of the log (none: found = false); throws ParamError for a sidecar whose
+// parameters do not load, naming it
+RunSidecar readRunSidecar(const RunLog& log);
+// a column's unit: the sidecar's, else gait/measures.hpp's findColumnUnit; "" unknown
+std::string findLogUnit(const RunSidecar& s, const std::string& column);
+// the run in two lines: "walk.csv: completed at t = 60.000 s", "parameters: cpg.u0 = 4.0" (at
+// most four named, then how many more; "the parameter file's values" when none differ)
+std::vector<std::string> calcRunTitle(const RunLog& log, const RunSidecar& s);
 
 // Period and amplitude of one column over the second half of the log (the window every
 // coursework measurement uses: `cpgwalk plot --stats` and the exercises' reference answers).
