@@ -8,6 +8,7 @@
 #   make test-sanitize   the tests not labelled slow, built with ASan + UBSan in build/sanitize
 #   make figures   run the experiments: data/ (CSV + CSV.params.toml) and figures/ (PDF + PNG)
 #   make analysis  beyond the paper: stability and robustness maps (data/analysis/, < 10 min)
+#   make analysis-figures   the maps' figures again from their committed CSVs (seconds)
 #   make ladder    the faithfulness ladder: every claim from the printed values to the planted
 #                  walk, and over populations of walks (about 90 min; results committed)
 #   make bench     speed benchmarks (with both Simbodies once the source build exists)
@@ -54,7 +55,7 @@ PAPER_FIG = $(EXP)/paper_figures --params $(PARAMS) --walk $(WALK) --data-dir da
 # (ANALYSIS_MAPS). The targets that use them run in a second make, after the build.
 LISTS := $(BUILD)/generated/lists.mk
 -include $(LISTS)
-ifneq ($(filter figure-files figure-outputs analysis-maps,$(MAKECMDGOALS)),)
+ifneq ($(filter figure-files figure-outputs analysis-maps analysis-redraw,$(MAKECMDGOALS)),)
 ifeq ($(wildcard $(LISTS)),)
 $(error $(LISTS) is missing: make build writes it)
 endif
@@ -72,7 +73,8 @@ N := $(words $(FIGURES))
 place = $(firstword $(foreach i,$(shell seq $(N)),$(if $(filter $(1),$(word $(i),$(FIGURES))),$(i))))
 
 .PHONY: all deps check-deps build test test-sanitize figures figure-files figure-outputs search \
-        bench simbody-release clean solutions analysis analysis-maps ladder
+        bench simbody-release clean solutions analysis analysis-maps analysis-figures \
+        analysis-redraw ladder
 
 all: build
 
@@ -258,6 +260,18 @@ define run_map
 endef
 analysis-maps:
 	$(foreach m,$(ANALYSIS_MAPS),$(call run_map,$(m)))
+
+# the maps' figures drawn again from the committed CSVs (data/analysis/<map>.csv) without running
+# a map (seconds): after a change of how a map is drawn. Writes figures/analysis-<map>.* only.
+define redraw_map
+	@echo "==> figure of map: $(1)"
+	@$(MAPS) --map $(1) --redraw $(MAP_OPTIONS.$(1))
+
+endef
+analysis-figures: build
+	@$(MAKE) --no-print-directory analysis-redraw
+analysis-redraw:
+	$(foreach m,$(ANALYSIS_MAPS),$(call redraw_map,$(m)))
 
 # the seeded search behind the chosen values of data/params/paper.toml (minutes; not part of
 # `make figures`: its result is already in the parameter file)

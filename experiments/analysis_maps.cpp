@@ -72,8 +72,11 @@ std::string indexTics(const std::vector<double>& v) {
 }
 
 // the figure of a walk map: 1-D: speed and cost of transport against the value, outcome as
-// the marker; 2-D: heat maps of the colour measure and of the cost of transport
-Figure walkMapFigure(const Experiment& e, const WalkMap& m, double duration) {
+// the marker; 2-D: heat maps of the colour measure and of the cost of transport, the cells that
+// fall grey. Speed has a sign (< 0: the robot goes backward), so it is drawn on a diverging
+// map centred on 0 (red backward, blue forward, symmetric range); the settling step and the cost
+// of transport only grow, on a sequential one.
+Figure walkMapFigure(const Experiment& e, const WalkMap& m, const MapTable& t, double duration) {
   const std::string file = gpQuote(e.dataPath(m.name + ".csv"));
   const std::string title = fmt::format(
       "{} ({} s walks from standing; the parameter file's walk otherwise)", m.title, duration);
@@ -105,28 +108,51 @@ unset multiplot
   }
   const bool entrain = m.colour == Colour::kEntrainment;
   const std::string measure = entrain ? "entrainment_step" : "speed_mps";
-  const std::string cb = entrain ? "stride settling step (C2's third measure; blank: never)"
-                                 : "forward speed [m/s] (blank: does not complete)";
+  const std::string cb =
+      entrain ? "stride settling step (C2's third measure; blank: never, grey: falls)"
+              : "forward speed [m/s] (< 0: backward; grey: falls)";
+  const std::string sequential = "set palette defined (0 '#fde725', 0.5 '#21918c', 1 '#440154')";
+  std::string palette = sequential + "\nset cbrange [*:*]";
+  if (!entrain) {
+    double top = 0.05;  // [m/s] the range: +-(the largest |speed| of a cell that completes)
+    for (size_t c : t.cells)
+      if (t.getNumber(c, "outcome_code") > 0 && std::isfinite(t.getNumber(c, measure)))
+        top = std::max(top, std::fabs(t.getNumber(c, measure)));
+    top = std::ceil(top / 0.05) * 0.05;
+    palette = fmt::format(
+        "set palette defined (-1 '#d73027', -0.5 '#fc8d59', 0 '#ffffbf', 0.5 '#91bfdb', 1 "
+        "'#4575b4')\nset cbrange [{0:.2f}:{1:.2f}]",
+        -top, top);
+  }
+  // the cells that fall, grey under both panels
+  const std::string grey = fmt::format(
+      "{} using (column(\"outcome_code\")==0 ? column(\"ia\") : NaN):\"ib\":(0.5):(0.5) with "
+      "boxxyerror fs solid 1.0 noborder lc rgb '#d0d0d0' notitle",
+      file);
   const std::string script = fmt::format(
       R"gp(set multiplot layout 1,2 title {title}
-set xlabel {xl}
+set xlabel {xl}."\n"
 set ylabel {yl}
 set xtics {xt}
 set ytics {yt}
 set xrange [-0.5:{xmax}]
 set yrange [-0.5:{ymax}]
 set key below font ',9'
-set palette defined (0 '#fde725', 0.5 '#21918c', 1 '#440154')
+{palette}
 set cblabel {cb}
 set title {t1}
-plot {f} using "ia":"ib":(0.5):(0.5):(column("outcome_code")>0 ? column("{m}") : NaN) with boxxyerror fs solid 1.0 noborder lc palette notitle, \
+plot {grey}, \
+     {f} using (column("outcome_code")>0 ? column("ia") : NaN):"ib":(0.5):(0.5):"{m}" with boxxyerror fs solid 1.0 noborder lc palette notitle, \
      {f} using (column("outcome_code")==2 ? column("ia") : NaN):"ib" with points pt 6 ps 1.6 lc rgb '#000000' title 'walks (the planted-walk criteria)', \
      {f} using (column("outcome_code")==0 ? column("ia") : NaN):"ib" with points pt 2 ps 1.6 lw 2 lc rgb '#d55e00' title 'falls', \
      {f} using (column("entrained_as_c2")==1 ? column("ia") : NaN):"ib" with points pt 1 ps 1.2 lw 2 lc rgb '#cc79a7' title 'C2 holds: the CPG entrained by step {c2}', \
      '+' using ({fa}):({fb}) every ::0::0 with points pt 4 ps 2.6 lw 2 lc rgb '#000000' title 'the parameter file'
-set cblabel 'cost of transport (C12) [-]'
+{sequential}
+set cbrange [*:*]
+set cblabel 'cost of transport (C12) [-] (grey: falls; blank: no forward progress)'
 set title 'cost of transport (walks that complete)'
-plot {f} using "ia":"ib":(0.5):(0.5):(column("outcome_code")>0 ? column("cost_of_transport") : NaN) with boxxyerror fs solid 1.0 noborder lc palette notitle, \
+plot {grey}, \
+     {f} using (column("outcome_code")>0 ? column("ia") : NaN):"ib":(0.5):(0.5):"cost_of_transport" with boxxyerror fs solid 1.0 noborder lc palette notitle, \
      '+' using ({fa}):({fb}) every ::0::0 with points pt 4 ps 2.6 lw 2 lc rgb '#000000' title 'the parameter file'
 unset multiplot
 )gp",
@@ -136,7 +162,8 @@ unset multiplot
       fmt::arg("ymax", m.b->values.size() - 0.5), fmt::arg("cb", gpQuote(cb)),
       fmt::arg("t1", gpQuote(entrain ? "stride settling step" : "forward speed")),
       fmt::arg("f", file), fmt::arg("m", measure), fmt::arg("c2", getEntrainedByStep()),
-      fmt::arg("fa", calcFileIndex(m.a)), fmt::arg("fb", calcFileIndex(*m.b)));
+      fmt::arg("fa", calcFileIndex(m.a)), fmt::arg("fb", calcFileIndex(*m.b)),
+      fmt::arg("palette", palette), fmt::arg("sequential", sequential), fmt::arg("grey", grey));
   return {"analysis-" + m.name, script, 13.0, 5.6};
 }
 
@@ -226,26 +253,47 @@ std::string walkMapFragment(const WalkMap& m, const MapTable& t, const Params& p
 
 Figure pushFigure(const Experiment& e, const PushMap& pm) {
   const std::string file = gpQuote(e.dataPath("push.csv"));
+  // three outcomes, three colours: a key of three boxes below the panels (no colour scale)
+  struct Category {
+    int code;
+    const char* colour;
+    std::string text;
+  };
+  const std::vector<Category> categories = {{kPushRecovers, "#009e73", "recovers"},
+                                            {kPushWalksOn, "#f0e442", "walks on"},
+                                            {kPushFalls, "#d55e00", "falls"}};
+  std::string colour = "0x000000", key;
+  for (const auto& c : categories) {
+    colour =
+        fmt::format("(column(\"outcome_code\")=={} ? 0x{} : {})", c.code, c.colour + 1, colour);
+    key += fmt::format(", keyentry with boxes fs solid 1.0 fc rgb '{}' title {}", c.colour,
+                       gpQuote(c.text));
+  }
   std::string script = fmt::format(
       "set multiplot layout 1,3 title {}\nset xlabel 'phase of the push [stride from left "
-      "touchdown]'\nset ylabel 'impulse [N s]'\nset xrange [{}:{}]\nset yrange [{}:{}]\nset "
-      "cbrange [0:2]\nunset key\nset palette defined (0 '#d55e00', 1 '#f0e442', 2 '#009e73')\nset "
-      "cbtics "
-      "('falls' 0, 'walks on' 1, 'recovers' 2)\nunset colorbox\n",
+      "touchdown]'\nset ylabel 'impulse [N s]'\nset xrange [{}:{}]\nset yrange [{}:{}]\n"
+      "unset key\nset bmargin 6\n",
       gpQuote(fmt::format("push recovery: a {:.0f} ms force on the trunk after {} s of walking "
-                          "(green: recovers within {} strides to 1 % of the stride period; "
-                          "yellow: walks on; red: falls)",
-                          kPushDuration * 1000, pm.converge, kRecoverStrides)),
+                          "(recovers: within {} strides of the push every stride period back "
+                          "within {:.0f} % of the unpushed walk's; walks on: does not fall, does "
+                          "not come back)",
+                          kPushDuration * 1000, pm.converge, kRecoverStrides,
+                          kRecoverTolerance * 100)),
       -0.5 / pm.phases, 1 - 0.5 / pm.phases, 0.5 * pm.max_impulse / pm.magnitudes,
       pm.max_impulse * (1 + 0.5 / pm.magnitudes));
   for (int d = 0; d < 3; ++d) {
-    if (d == 2) script += "set colorbox\n";
+    // the key once, centred below the three panels
+    if (d == 1)
+      script +=
+          "set key at screen 0.5,0.03 center bottom horizontal maxrows 1 nobox noopaque "
+          "width 3\n";
     script += fmt::format(
         "set title '{}'\nplot {} using (column(\"direction_code\")=={} ? column(\"phase\") : "
-        "NaN):\"impulse_Ns\":({}):({}):\"outcome_code\" with boxxyerror fs solid 1.0 noborder "
-        "lc palette notitle\n",
-        getPushDirections()[d].name, file, d, 0.5 / pm.phases,
-        0.5 * pm.max_impulse / pm.magnitudes);
+        "NaN):\"impulse_Ns\":({}):({}):{} with boxxyerror fs solid 1.0 noborder "
+        "lc rgb variable notitle{}\n",
+        getPushDirections()[d].name, file, d, 0.5 / pm.phases, 0.5 * pm.max_impulse / pm.magnitudes,
+        colour, d == 1 ? key : "");
+    if (d == 1) script += "unset key\n";
   }
   script += "unset multiplot\n";
   return {"analysis-push", script, 15.0, 5.0};
@@ -358,6 +406,7 @@ void writeReportSection(const Experiment& e, const std::string& report, const st
 
 int main(int argc, char** argv) {
   std::string map_name, shard_text = "0/1", report, readme;
+  bool redraw = false;
   std::vector<std::string> merge;
   int jobs = 0;
   double duration = 20.0;
@@ -371,6 +420,10 @@ int main(int argc, char** argv) {
                        "instead of a map: write the data dir's fragments (*.md) into this "
                        "report's analysis section");
         app.add_option("--readme", readme, "with --report: update this README's push table");
+        app.add_flag("--redraw", redraw,
+                     "with --map: instead of running the map, draw its figure again from the "
+                     "data dir's <map>.csv (give the options of the run that made it, e.g. "
+                     "--duration: the figure's title names them)");
         addRangeOption(app, "--jobs", jobs, "parallel cells (0: every core)", 0, 256);
         app.add_option("--shard", shard_text, "run the cells with index % n == i only: i/n")
             ->capture_default_str();
@@ -402,17 +455,20 @@ int main(int argc, char** argv) {
         ro.label = "analysis_maps " + map_name;
         // the map: its columns, cells and row function; its figure and fragment
         std::vector<std::string> columns;
+        ColumnUnits units = {{"cell", "-"}};
         size_t n_cells = 0;
         MapCellFunction cell;
-        std::function<void(const MapTable&)> finish;
+        std::function<void(const MapTable&)> draw, finish;
         PushReference ref;
         const std::vector<WalkMap> walk_maps = makeWalkMaps(e.params, e.quick);
         if (map_name == "push") {
           columns = getPushColumns();
+          units.insert(units.end(), getPushColumnUnits().begin(), getPushColumnUnits().end());
           n_cells = pm.cellCount();
           cell = [&](size_t c) { return calcPushRow(e.params, pm, ref, c); };
+          draw = [&](const MapTable&) { e.render(pushFigure(e, pm)); };
           finish = [&](const MapTable& t) {
-            e.render(pushFigure(e, pm));
+            draw(t);
             writeTextFile(e.dataPath("push.md"), pushFragment(t, pm));
           };
         } else {
@@ -421,12 +477,25 @@ int main(int argc, char** argv) {
           if (it == walk_maps.end()) throw std::logic_error("map " + map_name + " is not defined");
           const WalkMap& m = *it;
           columns = walkMapColumns(m);
+          const ColumnUnits mu = walkMapUnits(m);
+          units.insert(units.end(), mu.begin(), mu.end());
           n_cells = cellCount(m);
           cell = [&, m](size_t c) { return calcWalkMapRow(m, e.params, duration, c); };
+          draw = [&, m](const MapTable& t) { e.render(walkMapFigure(e, m, t, duration)); };
           finish = [&, m](const MapTable& t) {
-            e.render(walkMapFigure(e, m, duration));
+            draw(t);
             writeTextFile(e.dataPath(m.name + ".md"), walkMapFragment(m, t, e.params, duration));
           };
+        }
+        if (redraw) {  // the committed CSV, drawn again: nothing else is written
+          const fs::path csv = e.dataPath(map_name + ".csv");
+          if (!fs::is_regular_file(csv))
+            throw ParamError(fmt::format("--redraw: {}: no such map CSV", csv.string()));
+          const MapTable t = parseMapTable(readTextFile(csv), csv.string());
+          if (t.columns != columns)
+            throw ParamError(fmt::format("--redraw: {}: its columns are not those of map {}",
+                                         csv.string(), map_name));
+          return draw(t);
         }
         MapTable table;
         if (!merge.empty()) {
@@ -452,7 +521,7 @@ int main(int argc, char** argv) {
         const std::string stem =
             shard.whole() ? map_name
                           : fmt::format("{}.part-{}-of-{}", map_name, shard.index, shard.count);
-        e.writeText(stem + ".csv", table.str());
+        e.writeText(stem + ".csv", table.str(), units);
         e.say(fmt::format("wrote {} ({} cells)", e.dataPath(stem + ".csv").string(),
                           table.cells.size()));
         if (shard.whole()) finish(table);

@@ -16,6 +16,7 @@
 #include "cpg/network.hpp"
 #include "gait/cadence.hpp"
 #include "gait/gait.hpp"
+#include "gait/measures.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
 #include "io/walk_log.hpp"
@@ -125,7 +126,7 @@ void drawOscillator(const FigureContext& ctx) {
   const auto& c = p.cpg;
   CsvTable t({"u0", "beta", "tau_s", "tau_adapt_s", "w_ef"});
   t.addRow({c.u0, c.beta, c.tau, c.tau_adapt, c.w_ef});
-  e.writeTable(stem + ".csv", t);
+  e.writeTable(stem + ".csv", t.setUnits(findColumnUnitOrDimensionless));
   const std::string script = fmt::format(
       R"gp({diagram}set xrange [0:12]
 set yrange [0:7.6]
@@ -169,7 +170,12 @@ void drawSingleJoint(const FigureContext& ctx) {
   const auto& t = p.torque;
   CsvTable tab({"kp_h", "kd_h", "output_scale", "k_h"});
   tab.addRow({t.kp_h, t.kd_h, t.output_scale, p.feedback.k_h});
-  e.writeTable(stem + ".csv", tab);
+  // each column's unit is its parameter's
+  for (const char* key : {"torque.kp_h", "torque.kd_h", "torque.output_scale", "feedback.k_h"}) {
+    const std::string k = key;
+    tab.setUnit(k.substr(k.find('.') + 1), getKeyDoc(k).unit);
+  }
+  e.writeTable(stem + ".csv", tab.setUnits(findColumnUnitOrDimensionless));
   const std::string script = fmt::format(
       R"gp({diagram}set xrange [0:14]
 set yrange [0:6]
@@ -205,6 +211,7 @@ void drawRobotStructure(const FigureContext& ctx) {
   const auto& names = model.skeletonNames();
   CsvTable tab({"point", "x", "y", "z"});
   for (size_t i = 0; i < pts.size(); ++i) tab.addRow({double(i), pts[i][0], pts[i][1], pts[i][2]});
+  tab.setUnit("point", "-").setUnit("x", "m").setUnit("y", "m").setUnit("z", "m");
   e.writeTable(stem + ".csv", tab);
   auto at = [&](const std::string& n) {
     return pts[std::find(names.begin(), names.end(), n) - names.begin()];
@@ -314,7 +321,7 @@ void drawCpgNetwork(const FigureContext& ctx) {
           0.5 * (x0 + x1) + 2.2 * nx, 0.5 * (y0 + y1) + 2.2 * ny);
       ++id;
     }
-  e.writeTable(stem + ".csv", tab);
+  e.writeTable(stem + ".csv", tab.setUnits(findColumnUnitOrDimensionless));
   const std::string script =
       std::string(kDiagram) + "set xrange [0:10]\nset yrange [-0.3:5.2]\n" + objects +
       "set label 900 'inhibitory weights W(i, j) of eq. 1 (dot: the inhibited NO); "
@@ -333,27 +340,53 @@ void plotSnapshots(const FigureContext& ctx) {
   const auto& t = log.col(walklog::time());
   const auto& x = log.col(walklog::trunk(walklog::kX));
   CsvTable tab({"t", "trunk_x"});
-  std::string panels;
+  std::vector<size_t> rows;
   for (int i = 0; i < n; ++i) {
     const double ti = t_end * i / (n - 1);
-    const size_t k = std::min<size_t>(std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin(),
-                                      log.rows() - 1);
+    rows.push_back(std::min<size_t>(std::lower_bound(t.begin(), t.end(), ti - 1e-9) - t.begin(),
+                                    log.rows() - 1));
+  }
+  // every panel as wide as the robot's extent about its trunk centre over all the snapshots
+  // (a margin each side), so that no foot leaves a panel and all share one scale
+  std::vector<std::string> points = walklog::kTrunkPoints;
+  for (int side : {kLeft, kRight})
+    for (const auto& pt : walklog::kLegPoints) points.push_back(walklog::legPoint(side, pt));
+  double lo = 0, hi = 0;
+  for (size_t k : rows)
+    for (const auto& pt : points) {
+      const double dx = log.col(walklog::point(pt, 0))[k] - x[k];
+      lo = std::min(lo, dx);
+      hi = std::max(hi, dx);
+    }
+  const double margin = 0.02;  // [m]
+  lo -= margin;
+  hi += margin;
+  std::string panels;
+  for (int i = 0; i < n; ++i) {
+    const size_t k = rows[size_t(i)];
     const std::string dat = fmt::format("{}-{}.dat", stem, i);
     writeTextFile(e.dataPath(dat), calcStickFigure(log, k, true));
     tab.addRow({t[k], x[k]});
-    panels +=
-        fmt::format("set title 't = {:.2f} s' font ',8'\nset xrange [{:.4f}:{:.4f}]\n{}plot {}\n",
-                    t[k], x[k] - 0.1, x[k] + 0.1, i == 0 ? "" : "unset ylabel\nset format y ''\n",
-                    getStickFigurePlot(gpQuote(e.dataPath(dat)), 0, false));
+    // one box of the screen per panel, all of one size (so of one scale); the first panel has
+    // the z axis's label and numbers, the others share them
+    const double left = 0.05, width = (0.995 - left) / n;
+    panels += fmt::format(
+        "set title 't = {:.2f} s' font ',8'\nset xrange [{:.4f}:{:.4f}]\nset lmargin at screen "
+        "{:.4f}\nset rmargin at screen {:.4f}\n{}plot {}\n",
+        t[k], x[k] + lo, x[k] + hi, left + i * width, left + (i + 0.92) * width,
+        i == 0 ? "" : "unset ylabel\nset format y ''\n",
+        getStickFigurePlot(gpQuote(e.dataPath(dat)), 0, false));
   }
   e.writeTable(stem + ".csv", tab);
+  // the x numbers at the bottom border, below the ground, and the label below them
   const std::string script = fmt::format(
-      "set multiplot layout 1,{} title 'snapshots within the first two steps (side view, world "
+      "set multiplot title 'snapshots within the first two steps (side view, world "
       "frame; left leg blue, right orange, loaded sole points red)'\nset size ratio -1\nunset "
-      "key\nset xlabel 'x [m]' font ',8'\nset ylabel 'z [m]'\nset yrange [-0.03:0.31]\n"
-      "set ytics 0.1\n{}set xtics axis 0.1 format '%.1f' font ',7'\nset lmargin 1\nset rmargin "
-      "1\n{}unset multiplot\n",
-      n, getGroundCommands(), panels);
+      "key\nset xlabel 'x [m]' font ',8' offset 0,0.3\nset ylabel 'z [m]'\n"
+      "set yrange [-0.03:0.31]\nset ytics 0.1\n{}set xtics border 0.1 format '%.1f' font ',7' "
+      "offset 0,0.2\nset tmargin at screen 0.80\nset bmargin at screen 0.17\n{}unset "
+      "multiplot\n",
+      getGroundCommands(), panels);
   e.render({stem, script, 14.0, 3.6});
 }
 
@@ -491,7 +524,7 @@ void drawWalkAnimation(const FigureContext& ctx) {
   const auto times = renderWalkAnimation(log, e.fig_dir, e.data_dir, stem, ao);
   CsvTable tab({"frame", "t"});
   for (size_t i = 0; i < times.size(); ++i) tab.addRow({double(i), times[i]});
-  e.writeTable(stem + ".csv", tab);
+  e.writeTable(stem + ".csv", tab.setUnits(findColumnUnitOrDimensionless));
   e.say(fmt::format("animation {} ({} frames)", (e.fig_dir / (stem + ".gif")).string(),
                     times.size()));
 }

@@ -16,7 +16,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "gait/gait.hpp"
+#include "gait/measures.hpp"
 #include "gait/walk_result.hpp"
 #include "harness.hpp"
 #include "report/outcomes.hpp"
@@ -114,19 +117,26 @@ int main(int argc, char** argv) {
         // the sidecars record the run's length (--duration), not the walk's default
         Params run = e.params;
         run.sim.duration = duration;
-        writeWithSidecar(e.dataPath("walk-variants.csv"), writeOutcomesCsv(outcomes), run,
-                         e.provenance);
+        const std::string csv = writeOutcomesCsv(outcomes);
+        writeWithSidecar(e.dataPath("walk-variants.csv"), csv, run, e.provenance,
+                         calcHeaderUnits(csv, findColumnUnitOrDimensionless));
         writeWithSidecar(e.dataPath("walk-variants.json"), writeOutcomesJson(outcomes), run,
                          e.provenance);
         e.say("wrote " + e.dataPath("walk-variants.csv").string() + " and .json (" +
               std::to_string(outcomes.size()) + " variants)");
-        // one panel per group; a fall or divergence is a cross at its time and position
+        // one panel per group; a fall or divergence is a cross at its time and position. Time
+        // on a log scale from kLogFrom: most falls come within the first two seconds, the walks
+        // go on to the end; the legend below each panel, off the data
+        constexpr double kLogFrom = 0.1;  // [s]
         std::string script = fmt::format(
             "set multiplot layout {},2 title 'the walk under other readings and ablations "
-            "({} s from standing; x: fell, +: diverged)'\nset key top left font ',8' "
-            "noenhanced\nset xrange [0:{}]\nset xlabel 'time t [s]'\nset ylabel 'trunk "
-            "forward position x [m]'\n",
-            (panels.size() + 1) / 2, duration, duration);
+            "({} s from standing; time on a log scale, so that the falls of the first seconds "
+            "spread out; x: fell, +: diverged)'\nset key below maxcols 2 font ',8' "
+            "noenhanced\nset logscale x\nset xrange [{}:{}]\nset xtics ('0.1' 0.1, '0.2' 0.2, "
+            "'0.5' 0.5, '1' 1, '2' 2, '5' 5, '10' 10, '20' 20, '30' 30, '60' 60)\n"
+            // (the label's second, empty line keeps the key below clear of it)
+            "set xlabel \"time t [s] (log scale)\\n\"\nset ylabel 'trunk forward position x [m]'\n",
+            (panels.size() + 1) / 2, duration, kLogFrom, duration);
         int label = 1;
         for (const auto& panel : panels) {
           std::string marks, plots = fmt::format(
@@ -143,9 +153,10 @@ int main(int argc, char** argv) {
               const bool fell = r.outcome == Outcome::kFell;
               title += fmt::format(": {} at {:.2f} s", fell ? "fell" : "diverged", r.t_end);
               // the time is in the key; the cross marks where the walk ended
+              // (an end before the axis's start at its start)
               marks += fmt::format("set label {} '' at {},{} point pt {} ps 1.8 lc rgb '#000000'\n",
-                                   label++, r.t_end, r.samples.empty() ? 0.0 : r.samples.back().x,
-                                   fell ? 2 : 1);
+                                   label++, std::max(r.t_end, kLogFrom),
+                                   r.samples.empty() ? 0.0 : r.samples.back().x, fell ? 2 : 1);
             }
             plots += fmt::format(", {} using \"t\":\"trunk_x\" with lines ls {} title {}",
                                  gpQuote(e.dataPath(files[i])), style++, gpQuote(title));
@@ -154,6 +165,6 @@ int main(int argc, char** argv) {
                                 marks, plots);
         }
         script += "unset multiplot\n";
-        e.render({"walk-variants", script, 12.0, 4.0 * double((panels.size() + 1) / 2)});
+        e.render({"walk-variants", script, 12.0, 5.2 * double((panels.size() + 1) / 2)});
       });
 }

@@ -85,10 +85,18 @@ void renderOne(const fs::path& target, const std::string& terminal, const Figure
 
 }  // namespace
 
+// GIFs at kGifDensity px/in (a 6.4 in wide animation is 1280 px), the fonts and lines scaled
+// with it from the 9 pt at 100 px/in they were drawn for; frames stored as their differences
+// from the frame before (optimize), which keeps the file small
+constexpr double kGifDensity = 200.0;  // [px/in]
+
 void renderAnimation(const fs::path& dir, const Figure& f, int delay_cs) {
+  const double scale = kGifDensity / 100.0;
   renderOne(dir / (f.stem + ".gif"),
-            fmt::format("set terminal gif animate delay {} loop 0 size {},{} font 'DejaVu Sans,9'",
-                        delay_cs, int(f.width_in * 100), int(f.height_in * 100)),
+            fmt::format("set terminal gif animate delay {} loop 0 optimize size {},{} font "
+                        "'DejaVu Sans,9' fontscale {:g} linewidth {:g}",
+                        delay_cs, int(f.width_in * kGifDensity), int(f.height_in * kGifDensity),
+                        scale, scale),
             f);
 }
 

@@ -41,7 +41,8 @@ void renderFigure(const std::filesystem::path& dir, const Figure& f);
 void renderFigureFile(const std::filesystem::path& file, const Figure& f);
 
 // Renders f, whose script draws one plot (or multiplot) per frame, as an animated GIF
-// "<dir>/<stem>.gif" with `delay_cs` hundredths of a second per frame; throws PlotError.
+// "<dir>/<stem>.gif" (200 px per inch of the figure's size) with `delay_cs` hundredths of a
+// second per frame; throws PlotError.
 void renderAnimation(const std::filesystem::path& dir, const Figure& f, int delay_cs);
 
 }  // namespace cpgwalk

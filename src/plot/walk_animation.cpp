@@ -71,9 +71,10 @@ std::vector<double> renderWalkAnimation(const DataTable& log, const fs::path& fi
     times.push_back(t[k]);
     frames += fmt::format(
         "set multiplot layout 1,2 title 't = {0:.2f} s, trunk at x = {1:.3f} m'\n"
-        "set title 'side (x-z)'\nset xlabel 'x [m] (world)'\nset ylabel 'z [m]'\n"
+        "set title 'side (x-z)'\nset xlabel 'x [m] (world)' offset 0,-1.4\nset ylabel 'z [m]'\n"
         "set xrange [{2:.4f}:{3:.4f}]\nset key top left font ',7'\nplot {4}\n"
-        "set title 'front (y-z)'\nset xlabel 'y [m] (world)'\nunset ylabel\nunset key\n"
+        "set title 'front (y-z)'\nset xlabel 'y [m] (world)' offset 0,-1.4\nunset ylabel\nunset "
+        "key\n"
         "set xrange [{5:.4f}:{6:.4f}]\nplot {7}\nunset multiplot\n",
         t[k], x0, x0 - 0.2, x0 + 0.2, getStickFigurePlot(gpQuote(dat.path()), first), y0 - 0.2,
         y0 + 0.2,
@@ -84,7 +85,9 @@ std::vector<double> renderWalkAnimation(const DataTable& log, const fs::path& fi
   renderAnimation(
       fig_dir,
       {stem,
-       "set size ratio -1\nset yrange [-0.03:0.3]\nset ytics 0.1\n" + getGroundCommands() + frames,
+       "set size ratio -1\nset yrange [-0.03:0.3]\nset ytics 0.1\n" + getGroundCommands() +
+           // numbers every 10 cm, a tick every 5 cm (the numbers of every tick would collide)
+           "set xtics 0.1 format '%.1f'\nset mxtics 2\nset bmargin 4\n" + frames,
        6.4, 3.2},
       o.delay_cs);
   return times;
