@@ -36,7 +36,7 @@ class CourseworkCommands {
   std::string exercise_arg_, template_file_, reference_file_, solutions_file_;
   std::string student_, student_params_, grade_dir_, grades_file_;  // instructor mode
   double joint_period_ = 0.0;
-  bool stats_ = false, reveal_ = false;
+  bool stats_ = false, reveal_ = false, force_ = false;
   const ParamOptions* popts_ = nullptr;
 };
 
