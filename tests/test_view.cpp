@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "chromium.hpp"
 #include "cli_runner.hpp"
 #include "png_pixels.hpp"
 
@@ -20,23 +21,8 @@ const fs::path kTmp = fs::path(CPGWALK_TEST_TMP) / "view";
 using clitest::slurp;
 const auto& sh = clitest::shellStatus;
 
-// headless Chromium as root with a fresh profile, no network services; `what` is
-// "--dump-dom" or "--screenshot=FILE"; stdout goes to `out`. The profile and the error file
-// are named by the process too: ctest runs the test cases in parallel processes.
 int chromium(const std::string& url, const std::string& what, const fs::path& out) {
-  static int profile = 0;
-  const std::string me = std::to_string(::getpid());
-  const fs::path dir = kTmp / ("profile-" + me + "-" + std::to_string(profile++));
-  fs::remove_all(dir);
-  const std::string cmd =
-      "timeout 120 chromium --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader "
-      "--disable-quic --no-first-run --disable-background-networking "
-      "--disable-component-update --disable-sync --user-data-dir=" +
-      dir.string() + " --window-size=1200,800 --virtual-time-budget=3000 " + what + " '" + url +
-      "' >" + out.string() + " 2>" + (kTmp / ("chromium-" + me + ".err")).string();
-  const int rc = sh(cmd);
-  fs::remove_all(dir);
-  return rc;
+  return clitest::runChromium(kTmp, url, what, out, true);
 }
 
 std::string title(const std::string& dom) {

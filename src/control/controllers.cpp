@@ -7,6 +7,10 @@
 
 namespace cpgwalk {
 
+std::array<double, 4> calcStandingAngles(const InitParams& init) {
+  return {init.hip_pitch, init.knee, init.hip_pitch, init.knee};
+}
+
 std::array<double, 4> calcJointReferences(const TorqueParams& t, const LimitParams& lim,
                                           const std::array<double, 4>& theta_hat) {
   const bool clip = lim.mode == LimitMode::kReference || lim.mode == LimitMode::kBoth;
@@ -56,7 +60,7 @@ double calcAnkleRollTorque(const LateralParams& l, double q, double qd, double r
 }
 
 Controller::Controller(const Params& p) : p_(p), net_(p.cpg), x_(net_.initialState()) {
-  theta0_ = {p.init.hip_pitch, p.init.knee, p.init.hip_pitch, p.init.knee};
+  theta0_ = calcStandingAngles(p.init);
   cpg_steps_ = std::max(1, int(std::lround(p.sim.ts / p.sim.cpg_dt)));
 }
 

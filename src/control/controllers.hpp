@@ -51,6 +51,9 @@ inline double calcPdTorque(double kp, double kd, double ref, double q, double qd
   return kp * (ref - q) + kd * (0.0 - qd);
 }
 
+// theta0 of eqs. 4-5: the standing posture's hip and knee pitch, order lh lk rh rk [rad]
+std::array<double, 4> calcStandingAngles(const InitParams& init);
+
 // eqs. 8-9 with the output scale and the Sec. III-E reference limits; order lh lk rh rk
 std::array<double, 4> calcJointReferences(const TorqueParams& t, const LimitParams& lim,
                                           const std::array<double, 4>& theta_hat);

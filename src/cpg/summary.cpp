@@ -19,7 +19,7 @@ double measureFrom(double duration) {
 }
 
 std::string periodText(double x) {
-  return std::isfinite(x) ? fmt::format("{:.4f} s", x) : std::string("none");
+  return std::isfinite(x) ? formatPeriodValue(x) + " s" : formatPeriodValue(x);
 }
 
 }  // namespace
@@ -61,6 +61,14 @@ CpgSummary calcCpgSummary(const CpgParams& p, double duration, double dt) {
                              : calcPhaseLag(trace.t, th[kLeftHip], th[i], s.t_from);
   s.single = calcSingleNo(p, duration, dt);
   return s;
+}
+
+double calcNetworkPeriod(const CpgSummary& s) {
+  return s.osc[kLeftHip].oscillating ? s.osc[kLeftHip].period : kNaN;
+}
+
+std::string formatPeriodValue(double period) {
+  return std::isfinite(period) ? fmt::format("{:.4f}", period) : std::string("none");
 }
 
 std::string formatCpgDivergence(double t, const CpgParams& p) {
@@ -105,7 +113,7 @@ std::string formatCpgSummary(const CpgSummary& s, const CpgParams& p) {
         o.oscillating ? fmt::format("{:.4f}", o.period) : std::string("-"), o.amplitude,
         std::isfinite(s.lag[i]) ? fmt::format("{:.3f}", s.lag[i]) : "-");
   }
-  const double net = s.osc[kLeftHip].oscillating ? s.osc[kLeftHip].period : kNaN;
+  const double net = calcNetworkPeriod(s);
   out += fmt::format(
       "network period {} beside one NO alone: simulated {}, Matsuoka's prediction {}\n",
       periodText(net),

@@ -49,6 +49,14 @@ struct CpgSummary {
 };
 CpgSummary calcCpgSummary(const CpgParams& p, double duration, double dt);
 
+// the run of `cpgwalk cpg` (its --duration) and of the lab's period, unless told otherwise [s]
+inline constexpr double kCpgRunDuration = 10.0;
+
+// the network's period: the left hip NO's [s]; NaN when it does not oscillate
+double calcNetworkPeriod(const CpgSummary& s);
+// a period as the summary prints it, without its unit: "0.6123", or "none" when not finite
+std::string formatPeriodValue(double period);
+
 // One reading of Table II's time constants (A1) in the columns of
 // data/cpg-time-constants-summary.csv (getTimeConstantColumns(), "reading" first): Matsuoka's
 // condition w_ef_min = 1 + tau/tau', whether w_ef is inside the region, whether the network

@@ -33,26 +33,6 @@ std::string jsonArray(const std::vector<double>& x, const std::vector<size_t>& r
   return out + "]";
 }
 
-// text safe inside an HTML <script> element
-std::string scriptSafe(std::string s) {
-  for (size_t at = 0; (at = s.find("</", at)) != std::string::npos; at += 3)
-    s.replace(at, 2, "<\\/");
-  return s;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string readAsset(const fs::path& file) {
   if (!fs::exists(file))
     throw OutputError(
@@ -320,12 +300,31 @@ speed <select id="speed"><option>0.1</option><option>0.25</option><option>0.5</o
 </body></html>
 )html";
 
-void replaceOnce(std::string& page, const std::string& key, const std::string& value) {
+}  // namespace
+
+std::string makeScriptSafe(std::string s) {
+  for (size_t at = 0; (at = s.find("</", at)) != std::string::npos; at += 3)
+    s.replace(at, 2, "<\\/");
+  return s;
+}
+
+std::string makeJsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+void replacePlaceholder(std::string& page, const std::string& key, const std::string& value) {
   const size_t at = page.find(key);
   page.replace(at, key.size(), value);
 }
-
-}  // namespace
 
 fs::path getThreeJsDir() {
   const char* env = std::getenv("CPGWALK_THREE_DIR");
@@ -354,7 +353,7 @@ std::string makeViewerHtml(const RunLog& log, const ViewerOptions& o) {
     const size_t k = log.rowAt(tf);
     if (rows.empty() || k != rows.back()) rows.push_back(k);
   }
-  std::string run = "{\"title\":" + jsonString(o.title) +
+  std::string run = "{\"title\":" + makeJsonString(o.title) +
                     fmt::format(",\"contact_force\":{}", formatNumber(o.contact_force)) +
                     ",\"t\":" + jsonArray(t, rows, 4) + ",\"pts\":{";
   for (size_t i = 0; i < pts.size(); ++i) {
@@ -377,9 +376,9 @@ std::string makeViewerHtml(const RunLog& log, const ViewerOptions& o) {
   run += "}";
 
   std::string page = kPage;
-  replaceOnce(page, "@THREE@", scriptSafe(three));
-  replaceOnce(page, "@ORBIT@", scriptSafe(orbit));
-  replaceOnce(page, "@RUN@", scriptSafe(run));
+  replacePlaceholder(page, "@THREE@", makeScriptSafe(three));
+  replacePlaceholder(page, "@ORBIT@", makeScriptSafe(orbit));
+  replacePlaceholder(page, "@RUN@", makeScriptSafe(run));
   return page;
 }
 

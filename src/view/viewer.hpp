@@ -25,6 +25,14 @@ struct ViewerOptions {
   std::string title;           // shown on the page, e.g. the run and its version
 };
 
+// the pieces of a self-contained page (this one and the lab's, lab/lab.hpp):
+// text safe inside an HTML <script> element ("</" written "<\/")
+std::string makeScriptSafe(std::string s);
+// s as a JSON string literal
+std::string makeJsonString(const std::string& s);
+// the first `key` of `page` replaced by `value`
+void replacePlaceholder(std::string& page, const std::string& key, const std::string& value);
+
 // the folder of Debian's libjs-three (override: environment variable CPGWALK_THREE_DIR)
 std::filesystem::path getThreeJsDir();
 
