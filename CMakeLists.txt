@@ -100,11 +100,12 @@ cpgwalk_embed(data/params/ladder.toml kLadderTomlText ladder_toml.hpp)
 #                     the paper's model and its loop; a walk's record, never its verdict
 #   cpgwalk_analysis  gait analysis report ladder optim
 #                     the gait measures, the one rule that judges a walk, maps, claims, searches
-#   cpgwalk_app       plot view exercise tools app
-#                     figures, the viewer, coursework, the command-line tools and options
+#   cpgwalk_app       plot view exercise tools app lab
+#                     figures, the viewer, coursework, the command-line tools and options, the
+#                     CPG lab's page
 set(CPGWALK_LAYER_MODEL params cpg contact robot control io sim)
 set(CPGWALK_LAYER_ANALYSIS gait analysis report ladder optim)
-set(CPGWALK_LAYER_APP plot view exercise tools app)
+set(CPGWALK_LAYER_APP plot view exercise tools app lab)
 function(cpgwalk_layer_sources out)
   set(files "")
   foreach(dir ${ARGN})
@@ -152,7 +153,80 @@ target_link_libraries(cpgwalk_model PUBLIC cpgwalk_util ${Simbody_LIBRARIES} Eig
 add_library(cpgwalk_analysis STATIC ${CPGWALK_ANALYSIS_SOURCES})
 target_link_libraries(cpgwalk_analysis PUBLIC cpgwalk_model cpgwalk_util)
 
-add_library(cpgwalk_app STATIC ${CPGWALK_APP_SOURCES})
+# The CPG lab (`cpgwalk lab`, src/lab/): the lab's C API (src/lab/wasm/lab_api.cpp) with the CPG
+# code it runs (src/cpg, src/control/controllers.cpp: no Simbody, no parameter-file parser),
+# compiled to WebAssembly by Emscripten's em++ when the machine has it (Debian's `emscripten`, an
+# optional package of `make deps`). Its JavaScript, with the wasm inlined as base64
+# (-sSINGLE_FILE), is embedded in the program as kLabModuleJs (cpgwalk/lab_module_js.hpp, by
+# src/params/embed.cmake); without em++ the string is empty and `cpgwalk lab` says to install
+# Emscripten. The page compiles the module synchronously when it loads (a headless browser's
+# virtual time does not wait for an asynchronous compile); the module has no assert() (-DNDEBUG:
+# no file paths in the page; the native build and its tests keep them). Debian's Emscripten
+# 3.1.6 ships its system libraries prebuilt in a read-only ("frozen") cache, which every user
+# can read, so nothing is built into it; CPGWALK_EM_CACHE names another cache folder (for an
+# Emscripten that builds its libraries on first use: a folder of the build, e.g.
+# -DCPGWALK_EM_CACHE=$PWD/build/emscripten-cache). Debian's emscripten runs its JavaScript tools
+# with node and Debian's node modules (acorn): NODE_PATH names their folder for a node that is
+# not Debian's.
+find_program(CPGWALK_EMXX em++)
+set(CPGWALK_EM_CACHE "" CACHE PATH "Emscripten's cache folder for the lab (empty: Emscripten's own)")
+set(CPGWALK_LAB_HEADER ${CMAKE_BINARY_DIR}/generated/cpgwalk/lab_module_js.hpp)
+if(CPGWALK_EMXX)
+  message(STATUS "the lab (cpgwalk lab): compiled to WebAssembly by ${CPGWALK_EMXX}")
+  # the header-only libraries the CPG code includes, each as a link in a folder of its own (the
+  # machine's /usr/include would shadow Emscripten's C library)
+  set(lab_include ${CMAKE_BINARY_DIR}/lab/include)
+  file(MAKE_DIRECTORY ${lab_include})
+  foreach(header boost/numeric/odeint.hpp fmt/format.h Eigen/Core)
+    string(REGEX MATCH "^[^/]+" top ${header})
+    find_path(CPGWALK_LAB_${top}_DIR ${header} PATH_SUFFIXES eigen3 REQUIRED)
+    file(CREATE_LINK ${CPGWALK_LAB_${top}_DIR}/${top} ${lab_include}/${top} SYMBOLIC)
+  endforeach()
+  set(lab_sources src/lab/wasm/lab_api.cpp src/cpg/analysis.cpp src/cpg/network.cpp
+      src/cpg/summary.cpp src/control/controllers.cpp)
+  list(TRANSFORM lab_sources PREPEND ${CMAKE_SOURCE_DIR}/)
+  file(GLOB lab_headers ${CMAKE_SOURCE_DIR}/src/cpg/*.hpp ${CMAKE_SOURCE_DIR}/src/control/*.hpp
+       ${CMAKE_SOURCE_DIR}/src/params/params.hpp ${CMAKE_SOURCE_DIR}/src/params/units.hpp
+       ${CMAKE_SOURCE_DIR}/src/robot/joints.hpp)
+  set(lab_exports _lab_error _lab_set _lab_ready _lab_summary _lab_summary_text _lab_reset
+      _lab_advance _lab_time _lab_theta_hat _lab_live_period)
+  string(REPLACE ";" "," lab_exports "${lab_exports}")
+  set(lab_env NODE_PATH=/usr/share/nodejs)
+  if(CPGWALK_EM_CACHE)
+    list(APPEND lab_env EM_CACHE=${CPGWALK_EM_CACHE} EM_FROZEN_CACHE=0)
+  endif()
+  set(lab_werror "")
+  if(CPGWALK_WERROR)
+    set(lab_werror -Werror)
+  endif()
+  set(lab_js ${CMAKE_BINARY_DIR}/lab/cpgwalk-lab.js)
+  add_custom_command(OUTPUT ${lab_js}
+    COMMAND ${CMAKE_COMMAND} -E env ${lab_env}
+            ${CPGWALK_EMXX} -std=c++17 -O2 -DNDEBUG -Wall -Wextra ${lab_werror} -DFMT_HEADER_ONLY
+            -ffile-prefix-map=${CMAKE_SOURCE_DIR}/=
+            -I${CMAKE_SOURCE_DIR}/src -isystem ${lab_include} ${lab_sources}
+            -sMODULARIZE=1 -sEXPORT_NAME=createCpgLab -sENVIRONMENT=web -sSINGLE_FILE=1
+            -sWASM_ASYNC_COMPILATION=0
+            -sALLOW_MEMORY_GROWTH=1 -sEXPORTED_FUNCTIONS=${lab_exports}
+            -sEXPORTED_RUNTIME_METHODS=cwrap,UTF8ToString -o ${lab_js}
+    DEPENDS ${lab_sources} ${lab_headers}
+    COMMENT "the lab: the CPG code to WebAssembly (em++)"
+    VERBATIM)
+  add_custom_command(OUTPUT ${CPGWALK_LAB_HEADER}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${lab_js} "-DSOURCE=src/lab/wasm by em++"
+            -DNAME=kLabModuleJs -DOUTPUT=${CPGWALK_LAB_HEADER}
+            -P ${CMAKE_SOURCE_DIR}/src/params/embed.cmake
+    DEPENDS ${lab_js} ${CMAKE_SOURCE_DIR}/src/params/embed.cmake
+            ${CMAKE_SOURCE_DIR}/src/write_if_changed.cmake
+    VERBATIM)
+else()
+  message(STATUS "the lab (cpgwalk lab, test_lab): skipped, Emscripten's em++ not found "
+                 "(apt-get install emscripten, or make deps as root)")
+  include(${CMAKE_SOURCE_DIR}/src/write_if_changed.cmake)
+  write_if_changed(${CPGWALK_LAB_HEADER} "#pragma once\n// no lab: Emscripten was not found\nnamespace cpgwalk {\ninline constexpr const char kLabModuleJs[] = \"\";\n}  // namespace cpgwalk\n")
+endif()
+
+add_library(cpgwalk_app STATIC ${CPGWALK_APP_SOURCES} ${CPGWALK_LAB_HEADER})
 target_link_libraries(cpgwalk_app PUBLIC cpgwalk_analysis CLI11::CLI11)
 
 # everything, for the program, the experiments and the tests

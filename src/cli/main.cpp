@@ -4,6 +4,7 @@
 //   cpgwalk walk   --duration S --out log.csv --summary summary.json   the walking robot
 //   cpgwalk info                                 the robot model as JSON
 //   cpgwalk params [--out FILE.toml]             the resolved parameters
+//   cpgwalk lab    [--out run/lab.html]          the CPG lab: one self-contained HTML page
 // Every subcommand takes --params FILE and --set section.key=value.
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include "cpgwalk/version.hpp"
 #include "gait/walk_result.hpp"
 #include "io/output.hpp"
+#include "lab/lab.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
 
   ParamOptions popts;
   auto* cpg = app.add_subcommand("cpg", "run the four-oscillator CPG alone (zero feedback)");
-  double duration = 10.0, log_every = -1.0;
+  double duration = kCpgRunDuration, log_every = -1.0;
   std::string out, stepper_name = "rk4";
   addParamOptions(*cpg, popts);
   cpg->add_option("--duration", duration, "simulated time [s]")
@@ -108,6 +110,18 @@ int main(int argc, char** argv) {
   auto* info = app.add_subcommand("info", "print the robot model as JSON");
   addParamOptions(*info, popts);
 
+  auto* lab = app.add_subcommand(
+      "lab", "the CPG lab: one self-contained HTML page running the CPG code in the browser");
+  std::string lab_out = "run/lab.html";
+  double lab_duration = kCpgRunDuration;
+  addParamOptions(*lab, popts);
+  lab->add_option("--out", lab_out, "HTML file to write; open it in a browser")
+      ->capture_default_str();
+  lab->add_option("--duration", lab_duration,
+                  "the run the page measures its periods on [s] (as cpg --duration)")
+      ->check(kFinite & CLI::Range(1e-3, 3600.0))
+      ->capture_default_str();
+
   CourseworkCommands coursework;
   coursework.add(app, popts);
 
@@ -128,6 +142,7 @@ int main(int argc, char** argv) {
           .addOutput(walk_summary, "--summary")
           .addOutput(walk_samples, "--samples");
     if (*params) files.addOutput(params_out, "--out", false);
+    if (*lab) files.addOutput(lab_out, "--out", false);
     files.check();
     if (*cpg) {
       if (out.empty() && !cpg_summary && !cpg_single)
@@ -180,6 +195,18 @@ int main(int argc, char** argv) {
           outcomeName(r.outcome), r.t_end, r.reason.empty() ? "" : " (" + r.reason + ")",
           r.gait.distance_m, r.gait.speed_mps, r.gait.steps, r.gait.stride_period_s,
           100 * r.gait.flight_fraction, r.wall_s > 0 ? r.t_end / r.wall_s : 0.0);
+    } else if (*lab) {
+      const fs::path path(lab_out);
+      LabOptions lo;
+      lo.duration = lab_duration;
+      lo.title = fmt::format("cpgwalk {}; parameters: {}", kVersion,
+                             popts.params_file.empty() ? "built in" : popts.params_file);
+      for (const auto& s : popts.sets) lo.title += " --set " + s;
+      const std::string page = makeLabHtml(p, lo);
+      ensureWritableDir(path.parent_path());
+      writeTextFile(path, page);
+      fmt::print("wrote {}: open it in a browser (file://{})\n", path.string(),
+                 fs::absolute(path).string());
     } else if (*info) {
       const RobotModel model(p);
       std::cout << model.calcInfoJson();

@@ -1,8 +1,9 @@
 # Embeds a data file in the program as a string: -DINPUT=<file> -DSOURCE=<its path in the
 # repository> -DNAME=<C++ name> -DOUTPUT=<header>. For data/params/paper.toml (kPaperTomlText,
 # parsed by defaultParams(), so that the file is the one source of every default value, unit
-# and note) and data/params/variants.toml (kVariantsTomlText, parsed by getVariants()). Run at
-# build time whenever the file changes; touches the header only when its text changes.
+# and note) and data/params/variants.toml (kVariantsTomlText, parsed by getVariants()), and the
+# lab's JavaScript module (kLabModuleJs, CMakeLists.txt). Run at build time whenever the file
+# changes; touches the header only when its text changes.
 include(${CMAKE_CURRENT_LIST_DIR}/../write_if_changed.cmake)
 file(READ ${INPUT} TOML)
 string(FIND "${TOML}" ")cpgwalk_toml\"" CLASH)
