@@ -1,6 +1,7 @@
 # cpgwalk: `make figures` (the main job) and `make test`. `make figures` installs missing Debian
 # packages first when run as root (`make deps`); every other target only checks them and, when
-# some are missing, prints the exact apt-get line and fails.
+# some are missing, prints the exact apt-get line and fails (a missing optional package of
+# OPTIONAL_PACKAGES is only reported).
 #
 #   make deps      check / install the Debian packages (installs only as root)
 #   make build     configure and build into build/ (main program: build/cpgwalk)
@@ -44,6 +45,9 @@ PACKAGES := cmake make g++ git libsimbody-dev libeigen3-dev libboost-dev \
             libfmt-dev nlohmann-json3-dev fonts-dejavu-core libjs-three
 # for `make test`: the viewer's test opens `cpgwalk view` pages in a headless browser
 PACKAGES += chromium
+# optional: installed by `make deps`, reported but not required by every other target (the
+# build skips what needs them): emscripten compiles the CPG lab (`cpgwalk lab`, test_lab)
+OPTIONAL_PACKAGES := emscripten
 
 WALK    := data/walk.csv
 PAPER_FIG = $(EXP)/paper_figures --params $(PARAMS) --walk $(WALK) --data-dir data --fig-dir figures
@@ -76,26 +80,29 @@ place = $(firstword $(foreach i,$(shell seq $(N)),$(if $(filter $(1),$(word $(i)
 
 all: build
 
-# the shell's $missing: the packages of PACKAGES that are not installed; $apt_line: the command
-# that installs them
-FIND_MISSING = missing=""; \
-	for p in $(PACKAGES); do \
-	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+# the shell's $missing: the packages of PACKAGES that are not installed, $optional: those of
+# OPTIONAL_PACKAGES; $apt_line: the command that installs both
+FIND_MISSING = missing=""; optional=""; \
+	for p in $(PACKAGES) $(OPTIONAL_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" && continue; \
+	  case " $(OPTIONAL_PACKAGES) " in *" $$p "*) optional="$$optional $$p";; *) missing="$$missing $$p";; esac; \
 	done; \
-	if [ "$$(id -u)" = 0 ]; then apt_line="apt-get install -y$$missing"; \
-	else apt_line="sudo apt-get install -y$$missing"; fi
+	if [ "$$(id -u)" = 0 ]; then apt_line="apt-get install -y$$missing$$optional"; \
+	else apt_line="sudo apt-get install -y$$missing$$optional"; fi
 
 # the only target that installs packages (as root; `make figures` runs it first)
 deps:
 	@$(FIND_MISSING); \
-	if [ -z "$$missing" ]; then \
-	  echo "deps: all $(words $(PACKAGES)) Debian packages are installed"; \
+	if [ -z "$$missing$$optional" ]; then \
+	  echo "deps: all $(words $(PACKAGES) $(OPTIONAL_PACKAGES)) Debian packages are installed"; \
 	elif [ "$$(id -u)" = 0 ]; then \
-	  echo "deps: installing$$missing"; \
-	  apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
-	else \
+	  echo "deps: installing$$missing$$optional"; \
+	  apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing $$optional; \
+	elif [ -n "$$missing" ]; then \
 	  echo "deps: missing Debian packages: run $$apt_line" >&2; \
 	  exit 1; \
+	else \
+	  echo "deps: optional packages not installed:$$optional (run $$apt_line)"; \
 	fi
 
 # make build and every target on it: the packages checked, never installed
@@ -104,6 +111,9 @@ check-deps:
 	if [ -n "$$missing" ]; then \
 	  echo "deps: missing Debian packages: run $$apt_line (or make deps as root)" >&2; \
 	  exit 1; \
+	fi; \
+	if [ -n "$$optional" ]; then \
+	  echo "deps: optional packages not installed:$$optional (the build skips the CPG lab; make deps installs them)"; \
 	fi
 
 $(BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
