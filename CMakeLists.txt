@@ -160,11 +160,12 @@ target_link_libraries(cpgwalk_analysis PUBLIC cpgwalk_model cpgwalk_util)
 # (-sSINGLE_FILE), is embedded in the program as kLabModuleJs (cpgwalk/lab_module_js.hpp, by
 # src/params/embed.cmake); without em++ the string is empty and `cpgwalk lab` says to install
 # Emscripten. The page compiles the module synchronously when it loads (a headless browser's
-# virtual time does not wait for an asynchronous compile); the module has no assert() (-DNDEBUG:
-# no file paths in the page; the native build and its tests keep them). Debian's Emscripten
-# 3.1.6 ships its system libraries prebuilt in a read-only ("frozen") cache, which every user
-# can read, so nothing is built into it; CPGWALK_EM_CACHE names another cache folder (for an
-# Emscripten that builds its libraries on first use: a folder of the build, e.g.
+# virtual time does not wait for an asynchronous compile); the module has no assert() (-DNDEBUG;
+# the native build and its tests keep them), and the file names in its exceptions' messages are
+# relative (-ffile-prefix-map), so that the page does not depend on the checkout's folder.
+# Debian's Emscripten 3.1.6 ships its system libraries prebuilt in a read-only ("frozen") cache,
+# which every user can read, so nothing is built into it; CPGWALK_EM_CACHE names another cache
+# folder (for an Emscripten that builds its libraries on first use: a folder of the build, e.g.
 # -DCPGWALK_EM_CACHE=$PWD/build/emscripten-cache). Debian's emscripten runs its JavaScript tools
 # with node and Debian's node modules (acorn): NODE_PATH names their folder for a node that is
 # not Debian's.
@@ -203,7 +204,7 @@ if(CPGWALK_EMXX)
   add_custom_command(OUTPUT ${lab_js}
     COMMAND ${CMAKE_COMMAND} -E env ${lab_env}
             ${CPGWALK_EMXX} -std=c++17 -O2 -DNDEBUG -Wall -Wextra ${lab_werror} -DFMT_HEADER_ONLY
-            -ffile-prefix-map=${CMAKE_SOURCE_DIR}/=
+            -ffile-prefix-map=${CMAKE_SOURCE_DIR}/= -ffile-prefix-map=${lab_include}=include
             -I${CMAKE_SOURCE_DIR}/src -isystem ${lab_include} ${lab_sources}
             -sMODULARIZE=1 -sEXPORT_NAME=createCpgLab -sENVIRONMENT=web -sSINGLE_FILE=1
             -sWASM_ASYNC_COMPILATION=0
