@@ -32,6 +32,11 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slow_labels_include.cmake "${slow_include
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
              ${CMAKE_CURRENT_BINARY_DIR}/slow_labels_include.cmake)
 
+# test_lab checks the lab's C API natively too
+if(CPGWALK_EMXX)
+  target_sources(test_lab PRIVATE ${CMAKE_SOURCE_DIR}/src/lab/wasm/lab_api.cpp)
+endif()
+
 # benchmarks: built with the tests, run by `make bench`, never by ctest
 add_executable(bench_cpg bench/bench_cpg.cpp)
 target_link_libraries(bench_cpg PRIVATE cpgwalk_core)

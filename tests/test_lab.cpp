@@ -1,8 +1,10 @@
 // The CPG lab (`cpgwalk lab`): the page runs the package's CPG code compiled to WebAssembly in
 // headless Chromium (no software WebGL: a 2D canvas and wasm only) and shows the network period
 // that the native `cpgwalk cpg --summary` prints for the same parameters, digit for digit, with
-// the page's values and with a slider's value set by the query string. Registered only when the
-// build found Emscripten (tests/CMakeLists.txt).
+// the page's values and with a slider's value set by the query string. The lab's C API, compiled
+// natively into this test, runs the page's values live: the period of the summary without
+// feedback, another with the stand-in feedback. Registered only when the build found Emscripten
+// (tests/CMakeLists.txt).
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <regex>
@@ -12,6 +14,16 @@
 #include "cli_runner.hpp"
 
 namespace fs = std::filesystem;
+
+// the lab's C API (src/lab/wasm/lab_api.cpp), compiled natively into this test too
+extern "C" {
+int lab_set(const char* key, double value);
+int lab_ready();
+const char* lab_summary(double duration);
+void lab_reset();
+int lab_advance(int samples, int feedback, double window);
+double lab_live_period();
+}
 
 namespace {
 
@@ -101,4 +113,36 @@ TEST_CASE("the lab's page says which key of the query string is bad") {
   REQUIRE(sh(std::string(CPGWALK_BINARY) + " lab --out " + html.string() + " >/dev/null") == 0);
   const std::string dom = openLab(html, "?cpg.tau=-1");
   CHECK(find(dom, "<title>([^<]*)</title>").rfind("ERROR: cpg.tau = -1", 0) == 0);
+}
+
+TEST_CASE("the lab's live run has the summary's period, and its stand-in feedback changes it") {
+  fs::create_directories(kTmp);
+  const fs::path html = kTmp / "lab-live.html";
+  REQUIRE(sh(std::string(CPGWALK_BINARY) + " lab --out " + html.string() + " >/dev/null") == 0);
+  // every value the page hands the module, as the page does
+  const std::string page = slurp(html);
+  const std::string values = find(page, "\"values\":\\{([^}]*)\\}");
+  const std::regex pair("\"([^\"]+)\":([-+.eE0-9]+)");
+  int n = 0;
+  for (auto it = std::sregex_iterator(values.begin(), values.end(), pair);
+       it != std::sregex_iterator(); ++it, ++n)
+    REQUIRE(lab_set((*it)[1].str().c_str(), std::stod((*it)[2].str())) == 1);
+  REQUIRE(lab_ready() == 1);
+  const std::string summary = lab_summary(10.0);
+  const std::string period = find(summary, "\"period\":\"([0-9.]+)\"");
+  REQUIRE(period == nativeSummary("", "summary-live").network);
+  // 12 s of controller samples (sim.ts) without feedback: the left hip NO's period over the last
+  // 5 s is the network's
+  const auto run = [](int feedback) {
+    lab_reset();
+    for (int k = 0; k < 2400; ++k) REQUIRE(lab_advance(10, feedback, 10.0) == 1);
+    return lab_live_period();
+  };
+  CHECK(run(0) == Approx(std::stod(period)).margin(5e-4));
+  // the stand-in (each joint on its reference, the stretch reflex of eqs. 4-5 at the file's
+  // k_h, k_k) feeds each NO its own output: it still oscillates, faster
+  const double fed = run(1);
+  INFO("stand-in period " << fed << " s");
+  CHECK(fed < 0.9 * std::stod(period));
+  CHECK(fed > 0.5 * std::stod(period));
 }
