@@ -3,6 +3,10 @@ include(Catch)
 add_library(cpgwalk_catch_main STATIC catch_main.cpp)
 target_link_libraries(cpgwalk_catch_main PUBLIC Catch2::Catch2)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# the lab's test only where the build has the lab (the top-level configure says when it has not)
+if(NOT CPGWALK_EMXX)
+  list(FILTER TEST_SOURCES EXCLUDE REGEX "/test_lab\\.cpp$")
+endif()
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -27,6 +31,11 @@ endforeach()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slow_labels_include.cmake "${slow_includes}")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
              ${CMAKE_CURRENT_BINARY_DIR}/slow_labels_include.cmake)
+
+# test_lab checks the lab's C API natively too
+if(CPGWALK_EMXX)
+  target_sources(test_lab PRIVATE ${CMAKE_SOURCE_DIR}/src/lab/wasm/lab_api.cpp)
+endif()
 
 # benchmarks: built with the tests, run by `make bench`, never by ctest
 add_executable(bench_cpg bench/bench_cpg.cpp)

@@ -5,7 +5,6 @@
 // the run's summary records, or "outcome unknown" without one; the keys step frames and change
 // the speed. A page with a broken script must be reported as broken.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "chromium.hpp"
 #include "cli_runner.hpp"
 #include "png_pixels.hpp"
 
@@ -29,24 +29,10 @@ const int kViewW = 1200 - 360, kViewH = 800 - 56;
 using clitest::slurp;
 const auto& sh = clitest::shellStatus;
 
-// headless Chromium as root with a fresh profile, no network services; `what` is
-// "--dump-dom" or "--screenshot=FILE", `flags` more flags; stdout goes to `out`. The profile
-// and the error file are named by the process too: ctest runs the test cases in parallel.
+// headless Chromium (tests/chromium.hpp), `flags` more flags
 int chromium(const std::string& url, const std::string& what, const fs::path& out,
              const std::string& flags = "") {
-  static int profile = 0;
-  const std::string me = std::to_string(::getpid());
-  const fs::path dir = kTmp / ("profile-" + me + "-" + std::to_string(profile++));
-  fs::remove_all(dir);
-  const std::string cmd = "timeout 120 chromium --headless --no-sandbox --disable-gpu " + flags +
-                          " --disable-quic --no-first-run --disable-background-networking "
-                          "--disable-component-update --disable-sync --user-data-dir=" +
-                          dir.string() + " --window-size=1200,800 --virtual-time-budget=3000 " +
-                          what + " '" + url + "' >" + out.string() + " 2>" +
-                          (kTmp / ("chromium-" + me + ".err")).string();
-  const int rc = sh(cmd);
-  fs::remove_all(dir);
-  return rc;
+  return clitest::runChromium(kTmp, url, what, out, flags);
 }
 
 // the text between `open` and the next `close` in `s` ("" if none)

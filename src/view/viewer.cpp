@@ -33,26 +33,6 @@ std::string jsonArray(const std::vector<double>& x, const std::vector<size_t>& r
   return out + "]";
 }
 
-// text safe inside an HTML <script> element
-std::string scriptSafe(std::string s) {
-  for (size_t at = 0; (at = s.find("</", at)) != std::string::npos; at += 3)
-    s.replace(at, 2, "<\\/");
-  return s;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
 // text safe in HTML, as an element's text or an attribute's value
 std::string htmlEscape(const std::string& s) {
   std::string out;
@@ -522,12 +502,31 @@ speed <select id="speed"><option>0.1</option><option>0.25</option><option>0.5</o
 </body></html>
 )html";
 
-void replaceOnce(std::string& page, const std::string& key, const std::string& value) {
+}  // namespace
+
+std::string makeScriptSafe(std::string s) {
+  for (size_t at = 0; (at = s.find("</", at)) != std::string::npos; at += 3)
+    s.replace(at, 2, "<\\/");
+  return s;
+}
+
+std::string makeJsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+void replacePlaceholder(std::string& page, const std::string& key, const std::string& value) {
   const size_t at = page.find(key);
   page.replace(at, key.size(), value);
 }
-
-}  // namespace
 
 fs::path getThreeJsDir() {
   const char* env = std::getenv("CPGWALK_THREE_DIR");
@@ -556,7 +555,8 @@ std::string makeViewerHtml(const RunLog& log, const ViewerOptions& o) {
     const size_t k = log.rowAt(tf);
     if (rows.empty() || k != rows.back()) rows.push_back(k);
   }
-  std::string run = "{\"title\":" + jsonString(o.title) + ",\"name\":" + jsonString(o.run_name) +
+  std::string run = "{\"title\":" + makeJsonString(o.title) +
+                    ",\"name\":" + makeJsonString(o.run_name) +
                     fmt::format(",\"contact_force\":{}", formatNumber(o.contact_force)) +
                     ",\"t\":" + jsonArray(t, rows, 4) + ",\"pts\":{";
   for (size_t i = 0; i < pts.size(); ++i) {
@@ -579,14 +579,14 @@ std::string makeViewerHtml(const RunLog& log, const ViewerOptions& o) {
   run += "}";
 
   std::string page = kPage;
-  replaceOnce(page, "@TITLE@",
-              htmlEscape(o.outcome.headline + " - " + o.run_name + " - cpgwalk view"));
-  replaceOnce(page, "@KIND@", htmlEscape(o.outcome.kind));
-  replaceOnce(page, "@HEADLINE@", htmlEscape(o.outcome.headline));
-  replaceOnce(page, "@DETAIL@", htmlEscape(o.outcome.detail));
-  replaceOnce(page, "@THREE@", scriptSafe(three));
-  replaceOnce(page, "@ORBIT@", scriptSafe(orbit));
-  replaceOnce(page, "@RUN@", scriptSafe(run));
+  replacePlaceholder(page, "@TITLE@",
+                     htmlEscape(o.outcome.headline + " - " + o.run_name + " - cpgwalk view"));
+  replacePlaceholder(page, "@KIND@", htmlEscape(o.outcome.kind));
+  replacePlaceholder(page, "@HEADLINE@", htmlEscape(o.outcome.headline));
+  replacePlaceholder(page, "@DETAIL@", htmlEscape(o.outcome.detail));
+  replacePlaceholder(page, "@THREE@", makeScriptSafe(three));
+  replacePlaceholder(page, "@ORBIT@", makeScriptSafe(orbit));
+  replacePlaceholder(page, "@RUN@", makeScriptSafe(run));
   return page;
 }
 
