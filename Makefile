@@ -15,7 +15,7 @@
 #   make bench     speed benchmarks (with both Simbodies once the source build exists)
 #   make simbody-release   optional: Simbody from Debian's source with -DNDEBUG, and the
 #                  project built against it in build/release-simbody
-#   make timings   the newest measured time of each long target into README's table
+#   make timings   the last measured time of each long target into README's table
 #   make clean     remove build/
 #
 # SIMBODY=release makes test, figures and bench use that source build (they build it first if
@@ -35,10 +35,12 @@ else
 $(error SIMBODY=$(SIMBODY): allowed values are package and release)
 endif
 JOBS    ?= 2
-# the long targets append their wall time here (tools/timed.sh); `make timings` puts the newest
-# of each into data/timings.csv and README's table "How long things take"
-TIMINGS := $(abspath $(BUILD))/timings.csv
-TIMED    = tools/timed.sh $(TIMINGS)
+# the long targets append their wall time here (tools/timed.sh), whatever the build folder;
+# `make timings` puts the last of each into data/timings.csv and README's table "How long
+# things take". Only the package build's targets are timed (SIMBODY=release's would mix two
+# programs in one row), and the source build of Simbody itself.
+TIMINGS := $(CURDIR)/build/timings.csv
+TIMED    = tools/timed.sh $(if $(filter package,$(SIMBODY)),$(TIMINGS),/dev/null)
 # the build says nothing of the folders it enters
 MAKEFLAGS += --no-print-directory
 EXP     := $(BUILD)/experiments
@@ -129,7 +131,7 @@ $(BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
 # Debian's source of the installed libsimbody-dev, fetched with a private apt state (the
 # machine's apt configuration is left as it is), libraries only, $(SIMBODY_OPT) -DNDEBUG
 $(SIMBODY_PREFIX)/FLAGS: tools/simbody-release.sh
-	$(TIMED) simbody-release 0 tools/simbody-release.sh $(SIMBODY_SRC_BUILD) $(SIMBODY_OPT)
+	tools/timed.sh $(TIMINGS) simbody-release 0 tools/simbody-release.sh $(SIMBODY_SRC_BUILD) $(SIMBODY_OPT)
 
 simbody-release: check-deps
 	@$(MAKE) --no-print-directory build SIMBODY=release
@@ -325,7 +327,7 @@ bench: build
 	  echo "bench: the source-built Simbody is not there; \`make simbody-release\` adds its numbers"; \
 	fi
 
-# the newest measured time of each long target into data/timings.csv and README
+# the last measured time of each long target into data/timings.csv and README
 timings:
 	@tools/timings.sh data/timings.csv $(TIMINGS) README.md
 

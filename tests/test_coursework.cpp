@@ -111,7 +111,7 @@ TEST_CASE("compare: how each walk ended, and a missing value is a dash, never na
   CHECK(formatRelativeChange(2.0, 3.0) == "+50.0 %");
 }
 
-TEST_CASE("plot and compare never overwrite a figure without --force, and name the file") {
+TEST_CASE("plot, compare, animate and view never overwrite without --force, and name the file") {
   const fs::path log = shortWalk();
   const fs::path png = kTmp / "kept.png";
   fs::remove(png);
@@ -131,6 +131,19 @@ TEST_CASE("plot and compare never overwrite a figure without --force, and name t
   CHECK(run("compare " + log.string() + " " + log.string() + " --out " + png.string()) == 2);
   CHECK(run("compare " + log.string() + " " + log.string() + " --out " + png.string() +
             " --force") == 0);
+  // the GIF and the page: refused before any work, the existing file kept
+  for (const auto& [cmd, out] : {std::pair<std::string, fs::path>{"animate", kTmp / "kept.gif"},
+                                 {"view", kTmp / "kept.html"}}) {
+    INFO(cmd);
+    fs::remove(out);
+    const std::string line = cmd + " " + log.string() + " --out " + out.string() +
+                             (cmd == "animate" ? " --t-max 0.1" : "");
+    REQUIRE(run(line) == 0);
+    const auto size = fs::file_size(out);
+    CHECK(run(line) == 2);
+    CHECK(fs::file_size(out) == size);
+    CHECK(run(line + " --force") == 0);
+  }
 }
 
 TEST_CASE("plot: the axes carry the columns' units and --stats says what amplitude is") {

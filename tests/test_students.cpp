@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -59,12 +60,21 @@ TEST_CASE("a student's set is drawn from the id, inside the stated ranges") {
     Params q = p;
     applyOverrides(q, a.sets);
     CHECK(calcStudentExercise(n, "alice", q).sets == a.sets);
+    // the template records the set
+    CHECK(formatAnswerFile(a.exercise, false, "alice", "", a.sets)
+              .find("sets = [\"" + a.sets[0] + "\"") != std::string::npos);
     // five students, five different sets
     std::set<std::vector<std::string>> sets;
     for (const char* id : {"s1", "s2", "s3", "s4", "s5"})
       sets.insert(calcStudentExercise(n, id, p).sets);
     CHECK(sets.size() == 5);
   }
+}
+
+TEST_CASE("exercises that vary the same keys give a student one set") {
+  const Params p = defaultParams();
+  CHECK(calcStudentExercise(1, "alice", p).sets == calcStudentExercise(3, "alice", p).sets);
+  CHECK(calcStudentExercise(1, "alice", p).sets != calcStudentExercise(4, "alice", p).sets);
 }
 
 TEST_CASE("a student's answers are right for them and wrong for another student") {
@@ -136,7 +146,11 @@ TEST_CASE("a folder of answer files is graded, one row per file") {
   const auto carol = calcStudentExercise(1, "carol", p);
   writeFile(dir / "carol-1.toml", fmt::format("student = \"carol\"\nexercise = 1\nperiod_s = {}\n",
                                               referenceOf(carol.exercise, "period_s")));
-  const auto rows = calcGrades(dir, p);
+  // a student's parameter file in the folder is not an answer file
+  writeFile(dir / "carol-1-params.toml", "[cpg]\nbeta = 3.1\n");
+  const auto grades = calcGrades(dir, p);
+  const auto& rows = grades.rows;
+  REQUIRE(grades.skipped == std::vector<std::string>{"carol-1-params.toml"});
   REQUIRE(rows.size() == 3);
   CHECK(rows[0].student == "alice");
   CHECK(rows[0].right == 5);
@@ -148,9 +162,9 @@ TEST_CASE("a folder of answer files is graded, one row per file") {
   CHECK(rows[2].right == 1);
   CHECK(rows[2].missing == 5);
   const std::string csv = formatGradesCsv(rows);
-  CHECK(csv.rfind("student,exercise,right,wrong,missing,answers,score_pct,file\n", 0) == 0);
-  CHECK(csv.find("alice,4,5,0,0,5,100.0,alice-4.toml\n") != std::string::npos);
-  CHECK(csv.find("carol,1,1,0,5,6,16.7,carol-1.toml\n") != std::string::npos);
+  CHECK(csv.rfind("student,exercise,right,wrong,missing,answers,score_pct,file,error\n", 0) == 0);
+  CHECK(csv.find("alice,4,5,0,0,5,100.0,alice-4.toml,\n") != std::string::npos);
+  CHECK(csv.find("carol,1,1,0,5,6,16.7,carol-1.toml,\n") != std::string::npos);
 
   // the command writes the same CSV
   const fs::path out = kTmp / "grades.csv";
@@ -171,19 +185,42 @@ TEST_CASE("bad students, answer files and folders stop with a one-line error") {
   fs::create_directories(dir);
   CHECK_THROWS_WITH(calcGrades(dir, p), Catch::Contains("no answer files"));
   CHECK_THROWS_WITH(calcGrades(dir / "none", p), Catch::Contains("not a folder"));
-  writeFile(dir / "anon.toml", "period_s = 0.5\n");
-  CHECK_THROWS_WITH(calcGrades(dir, p), Catch::Contains("anon.toml") &&
-                                            Catch::Contains("names its student and exercise"));
-  writeFile(dir / "anon.toml", "student = \"dan\"\nexercise = 1\n");
-  writeFile(dir / "dan-again.toml", "student = \"dan\"\nexercise = 1\n");
-  CHECK_THROWS_WITH(calcGrades(dir, p), Catch::Contains("a second answer file of student dan"));
-  writeFile(dir / "dan-again.toml", "student = \"dan\"\nexercise = 12\n");
-  CHECK_THROWS_WITH(calcGrades(dir, p), Catch::Contains("exercise must be a whole number 1 .. 9"));
+  CHECK_THROWS_WITH(calcStudentExercise(1, "Alice", p), Catch::Contains("lower-case ASCII"));
+  // each bad file is its own row with its error; the others are graded
+  writeFile(dir / "a-anon.toml", "period_s = 0.5\n");
+  writeFile(dir / "b-dan.toml", "student = \"dan\"\nexercise = 1\nperiod_s = 0.5\n");
+  writeFile(dir / "c-dan-again.toml", "student = \"dan\"\nexercise = 1\n");
+  writeFile(dir / "d-dan-typo.toml", "student = \"dan\"\nexercise = 3\nperod_s = 0.8\n");
+  writeFile(dir / "e-dan-12.toml", "student = \"dan\"\nexercise = 12\n");
+  writeFile(dir / "f-dan-set.toml",
+            "student = \"dan\"\nexercise = 4\nsets = [\"torque.kp_h=1\"]\n");
+  std::map<std::string, std::string> error;
+  for (const auto& r : calcGrades(dir, p).rows) error[r.file] = r.error;
+  REQUIRE(error.size() == 6);
+  CHECK_THAT(error["a-anon.toml"], Catch::Contains("names no student and exercise"));
+  CHECK(error["b-dan.toml"].empty());
+  CHECK_THAT(error["c-dan-again.toml"], Catch::Contains("a second answer file of student dan"));
+  CHECK_THAT(error["d-dan-typo.toml"], Catch::Contains("'perod_s' is not an answer"));
+  CHECK_THAT(error["e-dan-12.toml"], Catch::Contains("exercise must be a whole number 1 .. 9"));
+  CHECK_THAT(error["f-dan-set.toml"], Catch::Contains("is not the one this package draws"));
   // the command line
   CHECK(clitest::runCpgwalk("exercise 1 --student 'x y'") == 2);
+  CHECK(clitest::runCpgwalk("exercise 1 --student ''") == 2);
+  // a template never replaces a file that holds answers
+  writeFile(dir / "filled.toml", "student = \"dan\"\nexercise = 1\nperiod_s = 0.5\n");
+  CHECK(clitest::runCpgwalk("exercise 1 --student dan --template " +
+                            (dir / "filled.toml").string()) == 2);
+  CHECK(clitest::slurp(dir / "filled.toml").find("period_s = 0.5") != std::string::npos);
   CHECK(clitest::runCpgwalk("exercise 1 --params-out " + (dir / "p.toml").string()) == 2);
   CHECK(clitest::runCpgwalk("exercise grade") == 2);
-  CHECK(clitest::runCpgwalk("exercise grade " + dir.string()) == 2);
+  // the command grades what it can and writes every row
+  const fs::path csv = kTmp / "bad-grades.csv";
+  fs::remove(csv);
+  fs::remove(fs::path(csv.string() + ".params.toml"));
+  CHECK(clitest::runCpgwalk("exercise grade " + dir.string() + " --out " + csv.string()) == 0);
+  const std::string text = clitest::slurp(csv);
+  CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 7);  // six bad files and filled.toml
+  CHECK(text.find("a second answer file of student dan") != std::string::npos);
   CHECK(clitest::runCpgwalk("exercise all --student alice --solutions " +
                             (dir / "s.md").string()) == 2);
   CHECK(!fs::exists(dir / "p.toml"));

@@ -57,8 +57,8 @@ void makeView(const fs::path& html, const std::string& more = "") {
   if (!fs::exists(kLog) || !fs::exists(kSummary))
     REQUIRE(sh(std::string(CPGWALK_BINARY) + " walk --duration 3 --quiet --out " + kLog.string() +
                " --summary " + kSummary.string() + " >/dev/null") == 0);
-  REQUIRE(sh(std::string(CPGWALK_BINARY) + " view " + kLog.string() + " --out " + html.string() +
-             more + " >/dev/null") == 0);
+  REQUIRE(sh(std::string(CPGWALK_BINARY) + " view --force " + kLog.string() + " --out " +
+             html.string() + more + " >/dev/null") == 0);
 }
 
 // the mark-coloured runs along the row with the most of them, in the view
@@ -155,8 +155,8 @@ TEST_CASE("the banner and the title give the outcome the run's summary records")
     fs::copy_file(kLog, alone, fs::copy_options::overwrite_existing);
     fs::copy_file(kLog.string() + ".params.toml", alone.string() + ".params.toml",
                   fs::copy_options::overwrite_existing);
-    REQUIRE(sh(std::string(CPGWALK_BINARY) + " view " + alone.string() + " --out " + out.string() +
-               " >/dev/null") == 0);
+    REQUIRE(sh(std::string(CPGWALK_BINARY) + " view --force " + alone.string() + " --out " +
+               out.string() + " >/dev/null") == 0);
     const std::string p = slurp(out);
     CHECK(between(p, "<div id=\"headline\">", "</div>") == "outcome unknown");
     CHECK(title(p).rfind("outcome unknown", 0) == 0);
@@ -171,7 +171,7 @@ TEST_CASE("the banner and the title give the outcome the run's summary records")
     side.insert(at + 6, "1");  // another tonic input: another run
     std::ofstream(other.string() + ".params.toml") << side;
     fs::remove(out);
-    CHECK(sh(std::string(CPGWALK_BINARY) + " view " + kLog.string() + " --summary " +
+    CHECK(sh(std::string(CPGWALK_BINARY) + " view --force " + kLog.string() + " --summary " +
              other.string() + " --out " + out.string() + " >/dev/null 2>" + err.string()) != 0);
     const std::string e = slurp(err);
     INFO("stderr: " << e);
@@ -189,8 +189,8 @@ TEST_CASE("the banner of a walk that falls says when") {
              " walk --duration 3 --quiet --set ankle.kp1=0 --set ankle.kd=0 --set ankle.kp2=0 "
              "--set ankle.kd2=0 --out " +
              log.string() + " --summary " + summary.string() + " >/dev/null") == 0);
-  REQUIRE(sh(std::string(CPGWALK_BINARY) + " view " + log.string() + " --out " + html.string() +
-             " >/dev/null") == 0);
+  REQUIRE(sh(std::string(CPGWALK_BINARY) + " view --force " + log.string() + " --out " +
+             html.string() + " >/dev/null") == 0);
   const auto j = nlohmann::json::parse(slurp(summary));
   REQUIRE(j.at("outcome") == "fell");
   const std::string headline = between(slurp(html), "<div id=\"headline\">", "</div>");

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Run a command and, when it succeeds and takes at least MIN seconds, append its wall time to the
-# timings log (build/timings.csv, not committed; `make timings` puts the newest of each target
+# timings log (build/timings.csv, not committed; `make timings` puts the last of each target
 # into data/timings.csv and README's table of how long things take).
 #
 #   tools/timed.sh LOG TARGET MIN COMMAND [ARG ...]

@@ -4,7 +4,7 @@
 #   tools/timings.sh TABLE LOG README
 #
 # TABLE (data/timings.csv, committed) keeps one row per target: target,wall_s,date,machine. The
-# newest line of each target in LOG (build/timings.csv, appended by tools/timed.sh as the
+# last line of each target in LOG (build/timings.csv, appended by tools/timed.sh as the
 # targets run) replaces that target's row; then README's section between the lines
 # "<!-- timings -->" and "<!-- /timings -->" is rewritten from TABLE. Every other text of the
 # package points to that section instead of stating a time.
@@ -17,10 +17,10 @@ grep -q '^<!-- timings -->$' "$readme" && grep -q '^<!-- /timings -->$' "$readme
   { echo "timings: $readme: no <!-- timings --> ... <!-- /timings --> section" >&2; exit 2; }
 
 # what each target's time measures, in the table's order (the only place that says so)
-order='build|make build in a fresh clone: configure and compile everything
+order='build|make build with no program built yet: compile everything (the configure step aside)
 test|make test: every ctest (the build already there)
 test-sanitize|make test-sanitize: the fast tests under ASan + UBSan (its build aside)
-figures|make figures after a change of the program: every output regenerated (the build aside)
+figures|make figures, its last run that regenerated outputs for a minute or more (the build aside)
 solutions|make solutions: the nine exercises computed afresh
 analysis|make analysis: the stability analysis and every map (the build aside)
 search|make search: the seeded search behind the chosen values
@@ -31,7 +31,7 @@ simbody-release|make simbody-release: Simbody built from Debian source'
 tmp=$(mktemp)
 trap 'rm -f "$tmp" "$tmp.md"' EXIT
 [ -f "$log" ] || log=/dev/null
-# the table's rows, each replaced by the newest line of its target in the log
+# the table's rows, each replaced by the last line of its target in the log
 awk -F, -v order="$order" '
   BEGIN { n = split(order, lines, "\n"); for (i = 1; i <= n; ++i) { split(lines[i], f, "|"); known[f[1]] = 1 } }
   FILENAME == ARGV[1] && FNR == 1 { next }

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
+#include <regex>
 
 #include "cpg/summary.hpp"
 #include "cpgwalk/version.hpp"
@@ -37,9 +39,9 @@ void requireExtension(const fs::path& file, const std::vector<std::string>& allo
   throw ParamError(fmt::format("--out: '{}' must end in {}", file.string(), list));
 }
 
-// the --force flag's help: what plot and compare do with an existing figure
+// the --force flag's help: what plot, compare, animate and view do with an existing output
 const char* const kForceHelp =
-    "overwrite the figure file if it exists (without --force an existing file is never "
+    "overwrite the output file if it exists (without --force an existing file is never "
     "replaced: the command stops with an error naming it, before any work)";
 
 // throws unless `file` is new or --force was given
@@ -102,6 +104,7 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
       ->check(kFinite & CLI::Range(0.05, 3600.0))
       ->capture_default_str();
   out_option(animate_, "GIF file (default: run/<run>.gif)");
+  animate_->add_flag("--force", force_, kForceHelp);
 
   view_ = app.add_subcommand("view",
                              "an interactive view of a walk (3D, or 2D without WebGL) with its "
@@ -109,6 +112,7 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
   addParamOptions(*view_, popts);
   run_option(view_, "run", "the walk's CSV (cpgwalk walk --out)", 1);
   out_option(view_, "HTML file (default: run/<run>.html); open it in a browser");
+  view_->add_flag("--force", force_, kForceHelp);
   view_->add_option("--summary", summary_,
                     "the run's summary JSON (cpgwalk walk --summary) for the outcome banner "
                     "(default: <run>.json beside the log, if it is the same run's)");
@@ -162,7 +166,20 @@ namespace {
 struct StudentOptions {
   std::string student, params_out;    // --student, --params-out
   std::string grade_dir, grades_out;  // grade's folder, --out
+  bool student_given = false;         // --student was on the command line (even as "")
 };
+
+// whether an answer file holds an answer (a `key = value` line other than the identity keys)
+bool hasAnswers(const fs::path& file) {
+  std::ifstream in(file);
+  static const std::regex kAnswer(R"(^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=)");
+  std::smatch m;
+  for (std::string line; std::getline(in, line);)
+    if (std::regex_search(line, m, kAnswer) && m[1] != "student" && m[1] != "exercise" &&
+        m[1] != "sets")
+      return true;
+  return false;
+}
 
 // "data/params/paper.toml --set a=1" or "the built-in parameters"
 std::string describeParamSource(const ParamOptions& o) {
@@ -201,15 +218,25 @@ int runGrades(const Params& p, const Provenance& prov, const std::string& dir,
   files.addOutput(out, "--out");
   files.check();
   if (!out.empty()) ensureWritableDir(fs::path(out).parent_path());
-  const auto rows = calcGrades(dir, p, [](int i, int n) {
+  const auto grades = calcGrades(dir, p, [](int i, int n) {
     fmt::print(stderr, "exercise grade: file {} of {}\n", i + 1, n);
   });
+  for (const auto& f : grades.skipped)
+    fmt::print(stderr, "exercise grade: {}: a parameter file, not graded\n", f);
+  int errors = 0;
+  for (const auto& r : grades.rows)
+    if (!r.error.empty()) {
+      ++errors;
+      fmt::print(stderr, "exercise grade: {}: not graded: {}\n", r.file, r.error);
+    }
+  const auto& rows = grades.rows;
   const std::string text = formatGradesCsv(rows);
   if (out.empty()) {
     fmt::print("{}", text);
   } else {
     writeWithSidecar(out, text, p, prov);
-    fmt::print("wrote {}: {} answer files graded\n", out, rows.size());
+    fmt::print("wrote {}: {} answer files graded, {} not (their rows say why)\n", out,
+               rows.size() - errors, errors);
   }
   return 0;
 }
@@ -230,10 +257,13 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
   if (!so.grade_dir.empty())
     throw ParamError(fmt::format("exercise {}: a folder only with grade", which));
   if (!so.grades_out.empty()) throw ParamError("exercise: --out only with grade");
+  if (so.student_given) validateStudentId(so.student);  // "" too
   // the student: --student, else the one the answer file names
   std::string student = so.student;
+  AnswerIdentity checked;
   if (!check.empty() && fs::exists(check)) {
-    const std::string named = readAnswerIdentity(check).student;
+    checked = readAnswerIdentity(check);
+    const std::string named = checked.student;
     if (!student.empty() && !named.empty() && named != student)
       throw ParamError(fmt::format("--check {}: the answers of student {}, not of --student {}",
                                    check, named, student));
@@ -255,7 +285,15 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
       throw ParamError(
           fmt::format("exercise: '{}' is not an exercise (1 .. {} or all)", which, kNumExercises));
     numbers.push_back(int(n));
+    if (checked.exercise != 0 && checked.exercise != n)
+      throw ParamError(
+          fmt::format("--check {}: exercise = {}: an answer file of exercise {}, not {}", check,
+                      checked.exercise, checked.exercise, n));
   }
+  if (!templ.empty() && fs::exists(templ) && hasAnswers(templ))
+    throw ParamError(fmt::format(
+        "--template {}: the file exists and holds answers: give another name (or remove it)",
+        templ));
   // the answers read are never one of the files written (a --reference over them would grade
   // the package's answers as the student's)
   RunFiles files;
@@ -278,6 +316,7 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
                student.empty() ? "" : " for student " + student);
     Params p = p_in;
     std::string note;
+    std::vector<std::string> sets_drawn;
     if (student.empty()) {
       done.push_back(calcExercise(n, p));
     } else {
@@ -287,10 +326,12 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
       const std::string sets = formatStudentSets(s.sets);
       fmt::print(stderr, "exercise {}: student {}'s parameters: {}\n", n, student, sets);
       note = fmt::format(
-          "# student {}'s parameters: add them to every command of the exercise,\n#   {}\n"
-          "# or run every command with --params FILE, the file that `cpgwalk exercise {} "
-          "--student {} --params-out FILE` writes\n",
+          "# student {}'s parameters: {}\n"
+          "# run every command of the exercise with --params FILE, the file that\n"
+          "# `cpgwalk exercise {} --student {} --params-out FILE` writes\n",
           student, sets, n, student);
+      if (!check.empty()) checkStudentSets(check, checked, s);
+      sets_drawn = s.sets;
       if (!so.params_out.empty()) {
         Provenance file_prov = prov;  // the file is the parameters themselves: no sidecar
         file_prov.rerun.clear();
@@ -301,12 +342,12 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
     }
     const Exercise& e = done.back();
     if (!templ.empty()) {
-      writeTextFile(templ, formatAnswerFile(e, false, student, note));
+      writeTextFile(templ, formatAnswerFile(e, false, student, note, sets_drawn));
       fmt::print("wrote {}: fill in the answers and run cpgwalk exercise {} --check {}\n", templ, n,
                  templ);
     }
     if (!reference.empty())
-      writeWithSidecar(reference, formatAnswerFile(e, true, student, note), p, prov);
+      writeWithSidecar(reference, formatAnswerFile(e, true, student, note, sets_drawn), p, prov);
     if (!check.empty()) {
       int right = 0, wrong = 0, missing = 0;
       for (const auto& c : checkAnswers(e, readAnswerFile(check, e), reveal)) {
@@ -315,12 +356,14 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
         wrong += c.status == AnswerStatus::kWrong;
         missing += c.status == AnswerStatus::kMissing;
       }
-      fmt::print("exercise {}: {} right, {} wrong, {} missing\n", n, right, wrong, missing);
+      fmt::print("exercise {}: {} right, {} wrong, {} missing{}\n", n, right, wrong, missing,
+                 student.empty() ? " (the parameter file's answers: the file names no student)"
+                                 : " (student " + student + "'s set)");
       status = right == int(e.answers.size()) ? 0 : 1;
     }
     if (check.empty() && templ.empty() && reference.empty() && solutions.empty() &&
         so.params_out.empty())
-      fmt::print("{}", formatAnswerFile(e, false, student, note));
+      fmt::print("{}", formatAnswerFile(e, false, student, note, sets_drawn));
   }
   if (!solutions.empty()) {
     writeWithSidecar(solutions, formatSolutions(done, params_name) + formatStudentVariations(),
@@ -335,9 +378,10 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
 int CourseworkCommands::run(const Params& p, const Provenance& prov) const {
   if (joint_->parsed()) return runJoint(p, joint_period_);
   if (exercise_->parsed())
-    return runExercise(p, prov, describeParamSource(*popts_), exercise_arg_, check_file_,
-                       template_file_, reference_file_, solutions_file_, reveal_,
-                       {student_, student_params_, grade_dir_, grades_file_});
+    return runExercise(
+        p, prov, describeParamSource(*popts_), exercise_arg_, check_file_, template_file_,
+        reference_file_, solutions_file_, reveal_,
+        {student_, student_params_, grade_dir_, grades_file_, exercise_->count("--student") > 0});
   // the logs read and the figure, GIF or page written are different files
   const std::string out_suffix = plot_->parsed()      ? "-plot.png"
                                  : animate_->parsed() ? ".gif"
@@ -395,6 +439,7 @@ int CourseworkCommands::run(const Params& p, const Provenance& prov) const {
       throw ParamError(fmt::format("{}: not a walk log (cpgwalk walk --out)", runs_[0]));
     const fs::path file = outputPath(out_, runs_[0], ".gif");
     requireExtension(file, {".gif"});
+    refuseOverwrite(file, force_);
     const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
     ensureWritableDir(dir);
     AnimationOptions ao;
@@ -406,6 +451,7 @@ int CourseworkCommands::run(const Params& p, const Provenance& prov) const {
     const RunLog log = RunLog::read(runs_[0]);
     const fs::path file = outputPath(out_, runs_[0], ".html");
     requireExtension(file, {".html"});
+    refuseOverwrite(file, force_);
     ensureWritableDir(file.parent_path());
     ViewerOptions vo;
     const Params rp = loadRunParams(log, p);

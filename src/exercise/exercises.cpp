@@ -207,12 +207,16 @@ Exercise twoOscillators(const Params& p) {
   const auto pair = calcCpgSummary(hipPair(p.cpg, 1.0), kCpgSeconds, dt);
   const double single = pair.single.stats.period;
   const double period = pair.osc[kLeftHip].period;
-  // the largest equal cross weight at which both hips still oscillate
-  double lo = 1.0, hi = 2.0 * std::max(1.0, p.cpg.w_lr);
+  // the largest equal cross weight, on the question's grid of 0.1 from 0.5, at which both hips
+  // still oscillate (the threshold itself, by bisection, for the worked solution)
   auto both = [&](double w) {
     const auto s = calcCpgSummary(hipPair(p.cpg, w), kCpgSeconds, dt);
     return s.osc[kLeftHip].oscillating && s.osc[kRightHip].oscillating;
   };
+  int tenths = 5;
+  while (tenths < 100 && both(0.1 * (tenths + 1))) ++tenths;
+  const double w_max = 0.1 * tenths;
+  double lo = w_max, hi = w_max + 0.1;
   for (int i = 0; i < 12; ++i) {
     const double mid = 0.5 * (lo + hi);
     (both(mid) ? lo : hi) = mid;
@@ -233,17 +237,23 @@ Exercise twoOscillators(const Params& p) {
               {period / matsuoka,
                "that divides by Matsuoka's prediction: use one NO's simulated "
                "period (like with like)"}}),
-      answer("w_max", "largest w_lr = w_rl at which both hip NOs still oscillate [-]", lo,
-             kWeightTol),
+      answer("w_max",
+             "largest w_lr = w_rl, in steps of 0.1 from 0.5, at which both hip NOs still "
+             "oscillate [-]",
+             w_max, {0.04, 1, "found on the question's 0.1 grid: the grid value"},
+             {{w_max + 0.1,
+               "at that weight the hips no longer both oscillate: the answer is the last "
+               "weight at which they do"}}),
   };
   e.solution = fmt::format(
       "With the knees uncoupled and w_lr = w_rl = 1 the two hip NOs lock in antiphase (lag "
       "{:.3f} cycles) at a period of {:.4f} s, {:.2f} times one NO alone ({:.4f} s, the same "
       "simulation with all cross weights zero: like with like). The inhibition from the other "
-      "NO acts as a slow extra input and lengthens the cycle. Beyond w = {:.3f} one hip NO "
+      "NO acts as a slow extra input and lengthens the cycle. On the grid of 0.1 the last weight "
+      "at which both oscillate is {:.1f}; beyond w = {:.3f} one hip NO "
       "suppresses the other and both stop: with Table II's w_lr = w_rl = {} the hip pair alone "
       "does not oscillate, the knees' coupling is what keeps the network of Fig. 4 going.",
-      pair.lag[kRightHip], period, period / single, single, lo, p.cpg.w_lr);
+      pair.lag[kRightHip], period, period / single, single, w_max, lo, p.cpg.w_lr);
   return e;
 }
 
@@ -589,7 +599,7 @@ std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, 
   std::map<std::string, double> out;
   for (auto&& [k, node] : doc) {
     const std::string key(k.str());
-    if (key == "student" || key == "exercise") continue;
+    if (key == "student" || key == "exercise" || key == "sets") continue;
     bool known = false;
     for (const auto& a : e.answers) known = known || a.key == key;
     if (!known)
@@ -619,6 +629,15 @@ AnswerIdentity readAnswerIdentity(const std::filesystem::path& path) {
       throw ParamError(
           fmt::format("{}: exercise must be a whole number 1 .. {}", file, kNumExercises));
     who.exercise = int(*n);
+  }
+  if (const auto* node = doc.get("sets")) {
+    const auto* arr = node->as_array();
+    if (!arr) throw ParamError(fmt::format("{}: sets must be an array of strings", file));
+    for (const auto& item : *arr) {
+      const auto v = item.value<std::string>();
+      if (!v) throw ParamError(fmt::format("{}: sets must be an array of strings", file));
+      who.sets.push_back(*v);
+    }
   }
   return who;
 }
@@ -714,11 +733,17 @@ std::vector<AnswerCheck> checkAnswers(const Exercise& e, const std::map<std::str
 }
 
 std::string formatAnswerFile(const Exercise& e, bool with_reference, const std::string& student,
-                             const std::string& note) {
+                             const std::string& note, const std::vector<std::string>& sets) {
   std::string out = fmt::format("# exercise {}: {}\n", e.number, e.title);
   if (!student.empty()) {
     out += note;
     out += fmt::format("student = \"{}\"\nexercise = {}\n", student, e.number);
+    if (!sets.empty()) {
+      out += "sets = [";
+      for (size_t i = 0; i < sets.size(); ++i)
+        out += fmt::format("{}\"{}\"", i ? ", " : "", sets[i]);
+      out += "]\n";
+    }
   }
   for (const auto& a : e.answers)
     out += fmt::format("# {}\n{}{} = {}\n", a.what, with_reference ? "" : "# ", a.key,

@@ -67,6 +67,7 @@ std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, 
 struct AnswerIdentity {
   std::string student;
   int exercise = 0;
+  std::vector<std::string> sets;  // the student's parameter set, "section.key=value" (if written)
 };
 AnswerIdentity readAnswerIdentity(const std::filesystem::path& path);
 
@@ -94,9 +95,11 @@ std::vector<AnswerCheck> checkAnswers(const Exercise& e, const std::map<std::str
                                       bool reveal = false);
 
 // an answer file with every key, commented, and the reference values if `with_reference`;
-// with a `student`, the identity keys and the comment lines of `note` on top
+// with a `student`, the identity keys (their parameter set `sets` too) and the comment lines
+// of `note` on top
 std::string formatAnswerFile(const Exercise& e, bool with_reference,
-                             const std::string& student = "", const std::string& note = "");
+                             const std::string& student = "", const std::string& note = "",
+                             const std::vector<std::string>& sets = {});
 
 // paper/solutions.md: every exercise's references, ranges and worked solution
 std::string formatSolutions(const std::vector<Exercise>& exercises, const std::string& params_name);

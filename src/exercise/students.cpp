@@ -1,6 +1,7 @@
 #include "exercise/students.hpp"
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cctype>
@@ -36,6 +37,8 @@ const std::vector<StudentVariation> kCpgVariations = {
 // change Ts and kd to look, not to answer)
 const std::vector<StudentVariation> kJointVariations = {
     {"body.thigh_mass", 0.25, 3, "the thigh's inertia about the hip changes with it"},
+    {"body.thigh_length", 0.25, 3,
+     "the thigh's length: the m (l/2)^2 part of its inertia about the hip"},
     {"torque.kp_h", 0.15, 0, "the hip's stiffness: the tracking lag changes"},
     {"torque.kd_h", 0.2, 2,
      "the hip's damping: the Ts bound 2 I / kd changes; the loop stays stable at the file's Ts"},
@@ -73,8 +76,16 @@ uint64_t hashText(const std::string& s) {
   return h;
 }
 
+// the first exercise that varies the same keys as n: exercises that share their variations share
+// the student's set (one parameter file for exercises 1-3, one for 5-9)
+int groupOf(int n) {
+  int first = n;
+  while (first > 1 && &getStudentVariations(first - 1) == &getStudentVariations(n)) --first;
+  return first;
+}
+
 std::vector<std::string> drawSets(int n, const std::string& student, int draw) {
-  std::mt19937_64 rng(hashText(fmt::format("{}/{}/{}", student, n, draw)));
+  std::mt19937_64 rng(hashText(fmt::format("{}/{}/{}", student, groupOf(n), draw)));
   std::vector<std::string> sets;
   for (const auto& v : getStudentVariations(n)) {
     const StudentRange r = calcStudentRange(v);
@@ -94,6 +105,17 @@ bool isMeaningful(const Exercise& e, const Params& q) {
   WalkOptions o(q);
   o.duration = kExerciseWalkSeconds;
   return runWalk(q, o).verdict.completed;
+}
+
+// a parameter file (a student's --params, a sidecar): a TOML file with tables, not answers
+bool isParamFile(const fs::path& file) {
+  try {
+    const toml::table doc = toml::parse_file(file.string());
+    for (auto&& [k, node] : doc)
+      if (node.is_table()) return true;
+  } catch (const toml::parse_error&) {
+  }
+  return false;
 }
 
 }  // namespace
@@ -116,12 +138,14 @@ StudentRange calcStudentRange(const StudentVariation& v) {
 }
 
 void validateStudentId(const std::string& id) {
+  // lower case only: "Alice" and "alice" would draw different sets
   const bool ok = !id.empty() && id.size() <= 64 && std::all_of(id.begin(), id.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
   });
   if (!ok)
-    throw ParamError(
-        fmt::format("--student '{}': a student id is 1-64 letters, digits, '.', '_' or '-'", id));
+    throw ParamError(fmt::format(
+        "--student '{}': a student id is 1-64 lower-case ASCII letters, digits, '.', '_' or '-'",
+        id));
 }
 
 StudentExercise calcStudentExercise(int n, const std::string& student, const Params& p) {
@@ -142,11 +166,15 @@ std::string formatStudentVariations() {
   std::string out =
       "\n## For the lecturer: the parameters varied per student\n\n"
       "`cpgwalk exercise N --student ID` draws each of these keys uniformly in its range (the "
-      "package's parameter file's value -+ the spread) from the student's id (the same id, the "
+      "package's parameter file's value ± the spread) from the student's id (the same id, the "
       "same set), on top of the parameters in force; a draw whose exercise loses its meaning (an "
       "answer that is "
       "not a number, or for the walker's exercises a 20 s walk that falls) is replaced by the "
-      "next. paper/teaching.md says how to hand the sets out and grade them.\n\n"
+      "next. Exercises that vary the same keys share a student's set. Answers that the physics "
+      "makes the same for every set (the hips' antiphase lag of 0.5, the amplitude ratio of "
+      "exactly 2 with u0 doubled, a bound of Matsuoka's region that depends only on tau and "
+      "tau') are the same for every student. paper/teaching.md says how to hand the sets out "
+      "and grade them.\n\n"
       "| exercises | key | range | spread | why |\n| --- | --- | --- | --- | --- |\n";
   int first = 1;
   for (int n = 1; n <= kNumExercises; ++n) {
@@ -169,51 +197,69 @@ std::string formatStudentSets(const std::vector<std::string>& sets) {
   return out;
 }
 
-std::vector<GradeRow> calcGrades(const fs::path& dir, const Params& p,
-                                 const std::function<void(int, int)>& progress) {
+Grades calcGrades(const fs::path& dir, const Params& p,
+                  const std::function<void(int, int)>& progress) {
   if (!fs::is_directory(dir))
     throw ParamError(fmt::format("exercise grade: {}: not a folder", dir.string()));
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir))
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
     if (entry.is_regular_file() && entry.path().extension() == ".toml" &&
-        entry.path().string().find(".params.toml") == std::string::npos)
+        name.find(".params.toml") == std::string::npos)
       files.push_back(entry.path());
+  }
   std::sort(files.begin(), files.end());
   if (files.empty())
     throw ParamError(
         fmt::format("exercise grade: {}: no answer files (*.toml) in the folder", dir.string()));
-  // every file's identity first: a bad file stops the grading before anything is computed
-  std::vector<AnswerIdentity> who;
+  Grades g;
   std::set<std::pair<std::string, int>> seen;
-  for (const auto& f : files) {
-    who.push_back(readAnswerIdentity(f));
-    const auto& w = who.back();
-    if (w.student.empty() || w.exercise == 0)
-      throw ParamError(fmt::format(
-          "{}: an answer file to grade names its student and exercise (`student = \"id\"`, "
-          "`exercise = N`: `cpgwalk exercise N --student ID --template FILE` writes them)",
-          f.string()));
-    validateStudentId(w.student);
-    if (!seen.insert({w.student, w.exercise}).second)
-      throw ParamError(fmt::format("{}: a second answer file of student {} for exercise {}",
-                                   f.string(), w.student, w.exercise));
-  }
-  std::vector<GradeRow> rows;
   for (size_t i = 0; i < files.size(); ++i) {
     if (progress) progress(int(i), int(files.size()));
-    const auto s = calcStudentExercise(who[i].exercise, who[i].student, p);
-    GradeRow row{who[i].student, who[i].exercise, 0, 0, 0, files[i].filename().string()};
-    for (const auto& c : checkAnswers(s.exercise, readAnswerFile(files[i], s.exercise))) {
-      row.right += c.status == AnswerStatus::kRight;
-      row.wrong += c.status == AnswerStatus::kWrong;
-      row.missing += c.status == AnswerStatus::kMissing;
+    GradeRow row;
+    row.file = files[i].filename().string();
+    try {
+      const AnswerIdentity who = readAnswerIdentity(files[i]);
+      row.student = who.student;
+      row.exercise = who.exercise;
+      if (who.student.empty() && who.exercise == 0 && isParamFile(files[i])) {
+        g.skipped.push_back(row.file);
+        continue;
+      }
+      if (who.student.empty() || who.exercise == 0)
+        throw ParamError(
+            "names no student and exercise (`student = \"id\"`, `exercise = N`: `cpgwalk "
+            "exercise N --student ID --template FILE` writes them)");
+      validateStudentId(who.student);
+      if (!seen.insert({who.student, who.exercise}).second)
+        throw ParamError(fmt::format("a second answer file of student {} for exercise {}",
+                                     who.student, who.exercise));
+      const auto s = calcStudentExercise(who.exercise, who.student, p);
+      checkStudentSets(files[i], who, s);
+      for (const auto& c : checkAnswers(s.exercise, readAnswerFile(files[i], s.exercise))) {
+        row.right += c.status == AnswerStatus::kRight;
+        row.wrong += c.status == AnswerStatus::kWrong;
+        row.missing += c.status == AnswerStatus::kMissing;
+      }
+    } catch (const ParamError& e) {
+      // one file's error is that file's row: the rest of the class is graded
+      row.error = e.what();
+      row.right = row.wrong = row.missing = 0;
     }
-    rows.push_back(row);
+    g.rows.push_back(row);
   }
-  std::sort(rows.begin(), rows.end(), [](const GradeRow& a, const GradeRow& b) {
-    return std::tie(a.student, a.exercise) < std::tie(b.student, b.exercise);
+  std::sort(g.rows.begin(), g.rows.end(), [](const GradeRow& a, const GradeRow& b) {
+    return std::tie(a.student, a.exercise, a.file) < std::tie(b.student, b.exercise, b.file);
   });
-  return rows;
+  return g;
+}
+
+void checkStudentSets(const fs::path& file, const AnswerIdentity& who, const StudentExercise& s) {
+  if (!who.sets.empty() && who.sets != s.sets)
+    throw ParamError(fmt::format(
+        "{}: its parameter set ({}) is not the one this package draws for student {} ({}): was "
+        "the parameter file changed since the sets were handed out?",
+        file.string(), formatStudentSets(who.sets), s.student, formatStudentSets(s.sets)));
 }
 
 // a CSV field: quoted when it holds a comma, a quote or a line break
@@ -225,12 +271,16 @@ std::string csvField(const std::string& s) {
 }
 
 std::string formatGradesCsv(const std::vector<GradeRow>& rows) {
-  std::string out = "student,exercise,right,wrong,missing,answers,score_pct,file\n";
+  std::string out = "student,exercise,right,wrong,missing,answers,score_pct,file,error\n";
   for (const auto& r : rows) {
     const int answers = r.right + r.wrong + r.missing;
-    out += fmt::format("{},{},{},{},{},{},{:.1f},{}\n", r.student, r.exercise, r.right, r.wrong,
-                       r.missing, answers, answers > 0 ? 100.0 * r.right / answers : 0.0,
-                       csvField(r.file));
+    out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csvField(r.student),
+                       r.exercise == 0 ? std::string() : std::to_string(r.exercise), r.right,
+                       r.wrong, r.missing, answers,
+                       r.error.empty() && answers > 0
+                           ? fmt::format("{:.1f}", 100.0 * r.right / answers)
+                           : std::string(),
+                       csvField(r.file), csvField(r.error));
   }
   return out;
 }

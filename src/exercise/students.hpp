@@ -71,22 +71,35 @@ std::string formatStudentVariations();
 // "--set a=1 --set b=2"
 std::string formatStudentSets(const std::vector<std::string>& sets);
 
+// throws ParamError naming the file when the answer file records a parameter set (the template
+// writes it) other than the one drawn for its student: the package's parameter file changed
+// since the sets were handed out
+void checkStudentSets(const std::filesystem::path& file, const AnswerIdentity& who,
+                      const StudentExercise& s);
+
 // one answer file graded
 struct GradeRow {
-  std::string student;
+  std::string student;  // as the file names it ("" if it does not)
   int exercise = 0;
   int right = 0, wrong = 0, missing = 0;
-  std::string file;  // its name within the folder
+  std::string file;   // its name within the folder
+  std::string error;  // why it could not be graded ("" when graded)
 };
 
-// every *.toml of `dir` (not its subfolders, in name order), each checked against its own
-// student's set; throws ParamError (nothing graded) for a folder without answer files, a file
-// without `student` and `exercise`, or two files of the same student and exercise.
-// `progress` is called before each file with its index and the count.
-std::vector<GradeRow> calcGrades(const std::filesystem::path& dir, const Params& p,
-                                 const std::function<void(int, int)>& progress = {});
+struct Grades {
+  std::vector<GradeRow> rows;        // by student, exercise and file
+  std::vector<std::string> skipped;  // parameter files in the folder (tables, no answers)
+};
 
-// the grades as CSV: student,exercise,right,wrong,missing,answers,score_pct,file
+// every *.toml of `dir` (not its subfolders, nor *.params.toml), each checked against its own
+// student's set; a file that cannot be graded (no student or exercise, a second file of the same
+// student and exercise, a key that is not an answer, another parameter set) is a row with its
+// error, the rest are graded. Throws ParamError for a folder without answer files. `progress`
+// is called before each file with its index and the count.
+Grades calcGrades(const std::filesystem::path& dir, const Params& p,
+                  const std::function<void(int, int)>& progress = {});
+
+// the grades as CSV: student,exercise,right,wrong,missing,answers,score_pct,file,error
 std::string formatGradesCsv(const std::vector<GradeRow>& rows);
 
 }  // namespace cpgwalk

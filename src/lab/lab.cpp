@@ -76,19 +76,7 @@ td { padding: 2px 8px 2px 0; vertical-align: top; }
 td.v { font-weight: bold; white-space: nowrap; }
 pre { background: #f6f6f6; padding: 6px; font-size: 11px; }
 </style>
-<script>
-window.labErrors = [];
-function reportError(msg) {
-  window.labErrors.push(String(msg));
-  document.title = 'ERROR: ' + window.labErrors[0];
-  var e = document.getElementById('errors');
-  if (e) { e.textContent = window.labErrors.join('\n'); e.style.display = 'block'; }
-}
-window.addEventListener('error', function (ev) {
-  reportError(ev.message + ' (' + (ev.filename || 'page') + ':' + (ev.lineno || 0) + ')');
-});
-window.addEventListener('unhandledrejection', function (ev) { reportError(ev.reason); });
-</script>
+@ERRORS@
 </head><body>
 <h1>cpgwalk lab: the four neural oscillators of Table II (eqs. 1-3, 8-9)</h1>
 <p id="about"></p>
@@ -206,7 +194,7 @@ table above are always those of zero feedback, the live period is that of the pl
     text('region-inside', 'w_ef = ' + s.w_ef + (s.inside ? ' inside' : ' outside'));
     text('summary', '$ cpgwalk cpg --summary  (these values)\n' + api.summaryText());
     drawRegion(s);
-    if (window.labErrors.length === 0) document.title = 'cpgwalk lab ok period=' + s.period;
+    if (window.pageErrors.length === 0) document.title = 'cpgwalk lab ok period=' + s.period;
   }
 
   function drawRegion(s) {
@@ -323,6 +311,7 @@ std::string makeLabHtml(const Params& p, const LabOptions& o) {
       fmt::format("{{\"title\":{},\"duration\":{},\"values\":{},\"sliders\":{}}}",
                   makeJsonString(o.title), o.duration, valuesJson(p), slidersJson());
   std::string page = kPage;
+  replacePlaceholder(page, "@ERRORS@", kPageErrorScript);
   replacePlaceholder(page, "@CONFIG@", makeScriptSafe(config));
   replacePlaceholder(page, "@MODULE@", makeScriptSafe(module));
   return page;

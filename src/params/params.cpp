@@ -289,18 +289,7 @@ void validateRelations(const Params& p) {
 
 }  // namespace
 
-Params::Params()
-    : cpg{},
-      feedback{},
-      torque{},
-      ankle{},
-      lateral{},
-      limits{},
-      body{},
-      ground{},
-      sim{},
-      init{},
-      analysis{} {}
+Params::Params() : ParamSections{} {}
 
 std::string_view getPaperToml() {
   return kPaperTomlText;

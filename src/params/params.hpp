@@ -225,7 +225,9 @@ struct WalkCriteria {
   double robust_slide_ratio;        // slide limit there (instead of max_slide_ratio) [-]
 };
 
-struct Params {
+// the sections of the parameter file: what visitParams walks. Params adds the rule that only
+// the loader makes one; code without the loader (the browser lab's module) holds the sections.
+struct ParamSections {
   CpgParams cpg;
   FeedbackParams feedback;
   TorqueParams torque;
@@ -238,7 +240,9 @@ struct Params {
   InitParams init;
   AnalysisParams analysis;
   WalkCriteria criteria;
+};
 
+struct Params : ParamSections {
   // throws ParamError naming the first bad key (its range, then the relations between keys)
   void validate() const;
 

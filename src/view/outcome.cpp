@@ -10,6 +10,7 @@
 #include "gait/measures.hpp"
 #include "io/input.hpp"
 #include "io/output.hpp"
+#include "params/params.hpp"
 #include "sim/walker.hpp"
 #include "tools/compare.hpp"
 
@@ -19,16 +20,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A sidecar without the lines that name the command and the output: its version and the
-// parameters, which are all a deterministic run depends on.
+// What a deterministic run depends on, from its sidecar: the version line and the parameters
+// (as loaded: the lines naming the command, the output and the outcome, and the CSV's units
+// table, differ between a log's sidecar and its summary's)
 std::string readRunKey(const fs::path& side) {
   std::istringstream in(readInputText(side, "sidecar"));
-  std::string line, key;
-  while (std::getline(in, line))
-    if (line.rfind("# command:", 0) != 0 && line.rfind("# output:", 0) != 0 &&
-        line.rfind("# rerun:", 0) != 0)
-      key += line + "\n";
-  return key;
+  std::string version;
+  std::getline(in, version);
+  return version + "\n" + formatParams(loadParams(side.string()), "");
 }
 
 // why the summary is not the log's run, or "" when it is; "no sidecar" if the sidecars cannot

@@ -80,18 +80,7 @@ body { margin: 0; font: 13px 'DejaVu Sans', sans-serif; background: #fff; overfl
 #errors { display: none; color: #b00; white-space: pre-wrap; position: absolute; left: 8px; top: 90px; background: #fff; }
 #info { color: #444; font-size: 11px; }
 </style>
-<script>
-window.cpgErrors = [];
-function reportError(msg) {
-  window.cpgErrors.push(String(msg));
-  document.title = 'ERROR: ' + window.cpgErrors[0];
-  var e = document.getElementById('errors');
-  if (e) { e.textContent = window.cpgErrors.join('\n'); e.style.display = 'block'; }
-}
-window.addEventListener('error', function (ev) {
-  reportError(ev.message + ' (' + (ev.filename || 'page') + ':' + (ev.lineno || 0) + ')');
-});
-</script>
+@ERRORS@
 </head><body>
 <div id="view"></div>
 <div id="banner" class="@KIND@"><div id="headline">@HEADLINE@</div><div id="detail">@DETAIL@</div></div>
@@ -504,6 +493,20 @@ speed <select id="speed"><option>0.1</option><option>0.25</option><option>0.5</o
 
 }  // namespace
 
+const char* const kPageErrorScript = R"js(<script>
+window.pageErrors = [];
+function reportError(msg) {
+  window.pageErrors.push(String(msg));
+  document.title = 'ERROR: ' + window.pageErrors[0];
+  var e = document.getElementById('errors');
+  if (e) { e.textContent = window.pageErrors.join('\n'); e.style.display = 'block'; }
+}
+window.addEventListener('error', function (ev) {
+  reportError(ev.message + ' (' + (ev.filename || 'page') + ':' + (ev.lineno || 0) + ')');
+});
+window.addEventListener('unhandledrejection', function (ev) { reportError(ev.reason); });
+</script>)js";
+
 std::string makeScriptSafe(std::string s) {
   for (size_t at = 0; (at = s.find("</", at)) != std::string::npos; at += 3)
     s.replace(at, 2, "<\\/");
@@ -579,6 +582,7 @@ std::string makeViewerHtml(const RunLog& log, const ViewerOptions& o) {
   run += "}";
 
   std::string page = kPage;
+  replacePlaceholder(page, "@ERRORS@", kPageErrorScript);
   replacePlaceholder(page, "@TITLE@",
                      htmlEscape(o.outcome.headline + " - " + o.run_name + " - cpgwalk view"));
   replacePlaceholder(page, "@KIND@", htmlEscape(o.outcome.kind));

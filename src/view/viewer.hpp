@@ -35,6 +35,11 @@ struct ViewerOptions {
   ViewOutcome outcome;         // the banner
 };
 
+// the pages' first script (the placeholder @ERRORS@): every uncaught error and unhandled
+// rejection into window.pageErrors, the page's title "ERROR: <the first>" (what the tests read)
+// and the element with id "errors"
+extern const char* const kPageErrorScript;
+
 // the pieces of a self-contained page (this one and the lab's, lab/lab.hpp):
 // text safe inside an HTML <script> element ("</" written "<\/")
 std::string makeScriptSafe(std::string s);

@@ -29,23 +29,9 @@ using namespace cpgwalk;
 
 namespace {
 
-// the members of Params that visitParams walks (Params itself is made by the parameter-file
-// parser only, which the module does not hold)
-struct LabParams {
-  CpgParams cpg;
-  FeedbackParams feedback;
-  TorqueParams torque;
-  AnkleParams ankle;
-  LateralParams lateral;
-  LimitParams limits;
-  BodyParams body;
-  GroundParams ground;
-  SimParams sim;
-  InitParams init;
-  AnalysisParams analysis;
-  WalkCriteria criteria;
-};
-static_assert(sizeof(LabParams) == sizeof(Params), "LabParams: the members of Params");
+// the parameters' sections (Params itself is made by the parameter-file parser only, which the
+// module does not hold)
+using LabParams = ParamSections;
 
 struct Lab {
   LabParams p{};
