@@ -55,6 +55,12 @@ endif()
 
 if(CPGWALK_SIMBODY_DIR)
   find_package(Simbody REQUIRED PATHS ${CPGWALK_SIMBODY_DIR} NO_DEFAULT_PATH)
+  if(NOT Simbody_LIBRARIES AND Simbody_STATIC_LIBRARIES)  # static, as simbody-release.sh builds
+    set(Simbody_LIBRARIES ${Simbody_STATIC_LIBRARIES})
+  endif()
+  # the link flags of that build (tools/simbody-release.sh): CPGWALK_SIMBODY_LTO_FLAGS for the
+  # programs that walk (cpgwalk_walking_program below), or link options for every program
+  include(${CPGWALK_SIMBODY_DIR}/cpgwalk-simbody.cmake OPTIONAL)
   file(STRINGS ${CPGWALK_SIMBODY_DIR}/FLAGS CPGWALK_SIMBODY_BUILD LIMIT_COUNT 1)
   set(CPGWALK_SIMBODY_BUILD "source build in ${CPGWALK_SIMBODY_DIR}: ${CPGWALK_SIMBODY_BUILD}")
 else()
@@ -96,14 +102,14 @@ cpgwalk_embed(data/params/ladder.toml kLadderTomlText ladder_toml.hpp)
 # The layers, as link targets (src/README.md, "Layers"); a layer's sources include its own and
 # lower layers' headers only (the ctest style.layers checks every #include):
 #   cpgwalk_util      src/util                    header-only helpers (parallel jobs)
-#   cpgwalk_model     params cpg contact robot control io sim
+#   cpgwalk_model     params cpg contact robot control io sim linalg
 #                     the paper's model and its loop; a walk's record, never its verdict
 #   cpgwalk_analysis  gait analysis report ladder optim
 #                     the gait measures, the one rule that judges a walk, maps, claims, searches
 #   cpgwalk_app       plot view exercise tools app lab
 #                     figures, the viewer, coursework, the command-line tools and options, the
 #                     CPG lab's page
-set(CPGWALK_LAYER_MODEL params cpg contact robot control io sim)
+set(CPGWALK_LAYER_MODEL params cpg contact robot control io sim linalg)
 set(CPGWALK_LAYER_ANALYSIS gait analysis report ladder optim)
 set(CPGWALK_LAYER_APP plot view exercise tools app lab)
 function(cpgwalk_layer_sources out)
@@ -137,6 +143,12 @@ if(NOT CPGWALK_SANITIZE)
                               COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 endif()
 
+# LAPACK's small LU and inverse, operation for operation (src/linalg/small_lapack.hpp): no
+# floating-point contraction there whatever the flags, and its dgetrf_/dgetri_ linked into every
+# program and exported, so that Simbody's calls find them before liblapack's
+set_property(SOURCE ${CMAKE_SOURCE_DIR}/src/linalg/small_lapack.cpp APPEND PROPERTY COMPILE_OPTIONS
+             -ffp-contract=off)
+
 add_library(cpgwalk_util INTERFACE)
 target_include_directories(cpgwalk_util INTERFACE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(cpgwalk_util INTERFACE Threads::Threads)
@@ -149,6 +161,8 @@ target_include_directories(cpgwalk_model SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_link_libraries(cpgwalk_model PUBLIC cpgwalk_util ${Simbody_LIBRARIES} Eigen3::Eigen
                       Boost::iostreams Boost::filesystem Boost::system
                       tomlplusplus::tomlplusplus fmt::fmt Threads::Threads)
+target_link_options(cpgwalk_model INTERFACE -Wl,--undefined=dgetrf_,--undefined=dgetri_
+                    -Wl,--export-dynamic-symbol=dgetrf_,--export-dynamic-symbol=dgetri_)
 
 add_library(cpgwalk_analysis STATIC ${CPGWALK_ANALYSIS_SOURCES})
 target_link_libraries(cpgwalk_analysis PUBLIC cpgwalk_model cpgwalk_util)
@@ -235,8 +249,19 @@ add_library(cpgwalk_core INTERFACE)
 target_link_libraries(cpgwalk_core INTERFACE cpgwalk_app)
 
 file(GLOB CPGWALK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+# the programs whose speed is measured (the walk, its benchmark) are linked with the link-time
+# optimisation of the source build of Simbody when it has one: its static libraries carry both
+# machine code (for every other program) and the compiler's intermediate code for this link
+function(cpgwalk_walking_program target)
+  if(CPGWALK_SIMBODY_LTO_FLAGS)
+    separate_arguments(flags UNIX_COMMAND "${CPGWALK_SIMBODY_LTO_FLAGS}")
+    target_link_options(${target} PRIVATE ${flags})
+  endif()
+endfunction()
+
 add_executable(cpgwalk ${CPGWALK_CLI_SOURCES})
 target_link_libraries(cpgwalk PRIVATE cpgwalk_core)
+cpgwalk_walking_program(cpgwalk)
 
 enable_testing()
 add_subdirectory(experiments)

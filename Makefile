@@ -13,8 +13,10 @@
 #   make ladder    the faithfulness ladder: every claim from the printed values to the planted
 #                  walk, and over populations of walks (results committed)
 #   make bench     speed benchmarks (with both Simbodies once the source build exists)
-#   make simbody-release   optional: Simbody from Debian's source with -DNDEBUG, and the
-#                  project built against it in build/release-simbody
+#   make simbody-release   optional: Simbody from Debian's source with -DNDEBUG, static, with
+#                  the walk's profile (PGO), link-time optimisation and x86-64-v3 where the CPU
+#                  has it (no FMA contraction: the same bytes), and the project built against
+#                  it in build/release-simbody; make search, ladder and analysis then use it
 #   make timings   the last measured time of each long target into README's table
 #   make clean     remove build/
 #
@@ -29,18 +31,29 @@ ifeq ($(SIMBODY),release)
 BUILD   ?= build/release-simbody
 CMAKE_SIMBODY := -DCPGWALK_SIMBODY_DIR=$(CURDIR)/$(SIMBODY_PREFIX)
 SIMBODY_DEP   := $(SIMBODY_PREFIX)/FLAGS
+SIMBODY_SAYS  := the source-built Simbody of make simbody-release ($(SIMBODY_PREFIX), $(BUILD))
 else ifeq ($(SIMBODY),package)
 BUILD   ?= build
+SIMBODY_SAYS  := Debian's Simbody (libsimbody-dev, $(BUILD))
 else
 $(error SIMBODY=$(SIMBODY): allowed values are package and release)
+endif
+# the long runs (make search, ladder, analysis) take the source build when it is there and
+# SIMBODY is not given: the same bytes, in less time
+ifeq ($(origin SIMBODY)$(wildcard $(SIMBODY_PREFIX)/FLAGS),file$(SIMBODY_PREFIX)/FLAGS)
+LONG_SIMBODY := release
+else
+LONG_SIMBODY := $(SIMBODY)
 endif
 JOBS    ?= 2
 # the long targets append their wall time here (tools/timed.sh), whatever the build folder;
 # `make timings` puts the last of each into data/timings.csv and README's table "How long
 # things take". Only the package build's targets are timed (SIMBODY=release's would mix two
-# programs in one row), and the source build of Simbody itself.
+# programs in one row), the source build of Simbody itself, and the long runs (TIMED_LONG).
 TIMINGS := $(CURDIR)/build/timings.csv
 TIMED    = tools/timed.sh $(if $(filter package,$(SIMBODY)),$(TIMINGS),/dev/null)
+# the long runs are timed with either Simbody, the row saying which
+TIMED_LONG = TIMED_NOTE="$(if $(filter release,$(SIMBODY)), (source-built Simbody))" tools/timed.sh $(TIMINGS)
 # the build says nothing of the folders it enters
 MAKEFLAGS += --no-print-directory
 EXP     := $(BUILD)/experiments
@@ -129,7 +142,8 @@ $(BUILD)/Makefile: CMakeLists.txt $(SIMBODY_DEP)
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_SIMBODY)
 
 # Debian's source of the installed libsimbody-dev, fetched with a private apt state (the
-# machine's apt configuration is left as it is), libraries only, $(SIMBODY_OPT) -DNDEBUG
+# machine's apt configuration is left as it is), libraries only, $(SIMBODY_OPT) -DNDEBUG, built
+# twice around a profile of the walk (tools/simbody-release.sh says how)
 $(SIMBODY_PREFIX)/FLAGS: tools/simbody-release.sh
 	tools/timed.sh $(TIMINGS) simbody-release 0 tools/simbody-release.sh $(SIMBODY_SRC_BUILD) $(SIMBODY_OPT)
 
@@ -267,8 +281,14 @@ MAP_OPTIONS.push := --converge 6
 MAP_OPTIONS.u0-kh := --duration 15
 MAP_OPTIONS.tau-beta := --duration 15
 MAP_OPTIONS.kh-kk := --duration 15
+ifneq ($(LONG_SIMBODY),$(SIMBODY))
+analysis search ladder:
+	@echo "$@: with the source-built Simbody of make simbody-release ($(SIMBODY_PREFIX)): the same bytes, faster; SIMBODY=package runs Debian's"
+	@$(MAKE) --no-print-directory $@ SIMBODY=$(LONG_SIMBODY)
+else
 analysis: build
-	@$(TIMED) analysis 0 $(MAKE) --no-print-directory analysis-run
+	@echo "analysis: with $(SIMBODY_SAYS)"
+	@$(TIMED_LONG) analysis 0 $(MAKE) --no-print-directory analysis-run
 analysis-run:
 	@echo "==> stability of the limit cycle (Poincare map, Floquet multipliers)"
 	@$(EXP)/stability --params $(PARAMS) --data-dir $(ANALYSIS_DIR) --fig-dir figures
@@ -304,7 +324,8 @@ analysis-redraw:
 # the seeded search behind the chosen values of data/params/paper.toml (minutes; not part of
 # `make figures`: its result is already in the parameter file)
 search: build
-	$(TIMED) search 0 $(EXP)/search_walk --params $(PARAMS) --data-dir data --fig-dir figures --write-params $(PARAMS)
+	@echo "search: with $(SIMBODY_SAYS)"
+	$(TIMED_LONG) search 0 $(EXP)/search_walk --params $(PARAMS) --data-dir data --fig-dir figures --write-params $(PARAMS)
 
 # The faithfulness ladder (data/params/ladder.toml): the seeded CMA-ES search of every rung
 # (data/params/ladder/, data/ladder/, figures/ladder-search.png), then every claim at every rung
@@ -312,20 +333,28 @@ search: build
 # then make figures, which puts the claims x rungs table into paper/claims.md and README. Not part of `make figures` (its results are committed). The judgement
 # can be split over machines: `ladder_claims --shard i/n` on each, then `--merge` of the parts.
 ladder: build
+	@echo "ladder: with $(SIMBODY_SAYS)"
 	@echo "==> the ladder's search: data/params/ladder/, data/ladder/"
-	$(TIMED) ladder-search 0 $(EXP)/ladder --params $(PARAMS) --data-dir data --fig-dir figures
+	$(TIMED_LONG) ladder-search 0 $(EXP)/ladder --params $(PARAMS) --data-dir data --fig-dir figures
 	@echo "==> every claim at every rung and over the populations"
-	$(TIMED) ladder-claims 0 $(EXP)/ladder_claims --params $(PARAMS) --data-dir data --fig-dir figures
+	$(TIMED_LONG) ladder-claims 0 $(EXP)/ladder_claims --params $(PARAMS) --data-dir data --fig-dir figures
 	@$(MAKE) --no-print-directory figures
+endif
 
+# the speed of both builds (the source build's once it is there), then README's speed table
+# from their last rows in build/bench.csv (tools/bench-table.sh, data/bench.csv)
+BENCH_LOG := $(CURDIR)/build/bench.csv
 bench: build
+	@echo "bench: with $(SIMBODY_SAYS)"
 	$(BUILD)/tests/bench_cpg
-	$(BUILD)/tests/bench_walk
+	$(BUILD)/tests/bench_walk $(BENCH_LOG)
 	@if [ "$(SIMBODY)" = package ] && [ -f $(SIMBODY_PREFIX)/FLAGS ]; then \
 	  $(MAKE) --no-print-directory bench SIMBODY=release; \
 	elif [ "$(SIMBODY)" = package ]; then \
 	  echo "bench: the source-built Simbody is not there; \`make simbody-release\` adds its numbers"; \
 	fi
+	@if [ "$(SIMBODY)" = package ]; then tools/bench-table.sh data/bench.csv $(BENCH_LOG) README.md; \
+	  echo "bench: README's speed table from data/bench.csv"; fi
 
 # the last measured time of each long target into data/timings.csv and README
 timings:

@@ -213,3 +213,32 @@ TEST_CASE("RobotModel::calcQDot gives Simbody's N(q) u bit for bit") {
     }
   }
 }
+
+TEST_CASE("the feet's kinematics follow the state: the same bits as the feet's own transforms") {
+  const RobotModel m(defaultParams());
+  SimTK::State s = m.makeInitialState();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-0.5, 0.5), rate(-3.0, 3.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    // a new q and u each time: the cached kinematics of the state before must not be returned
+    for (int i = 0; i < s.getNQ(); ++i) s.updQ()[i] = angle(rng);
+    for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = rate(rng);
+    m.system().realize(s, SimTK::Stage::Velocity);
+    const FeetKinematics& feet = m.forces().getFeetKinematics(s);
+    // the anchors' update (a Dynamics-stage variable) keeps them valid: the same object
+    m.forces().updateAnchors(s);
+    CHECK(&m.forces().getFeetKinematics(s) == &feet);
+    for (int side : {kLeft, kRight}) {
+      const SimTK::Transform& X = m.foot(side).getBodyTransform(s);
+      const SimTK::SpatialVec& V = m.foot(side).getBodyVelocity(s);
+      for (int i = 0; i < 4; ++i) {
+        const SimTK::Vec3 p = X * m.soleCorners()[i];
+        const SimTK::Vec3 v = m.foot(side).findStationVelocityInGround(s, m.soleCorners()[i]);
+        INFO("trial " << trial << ", side " << side << ", corner " << i);
+        CHECK(std::memcmp(&feet[side].p[i], &p, sizeof p) == 0);  // what the sole height reads
+        CHECK((feet[side].v[i] - v).norm() < 1e-12);
+        CHECK((feet[side].V[1] - V[1]).norm() == 0.0);
+      }
+    }
+  }
+}

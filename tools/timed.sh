@@ -5,7 +5,8 @@
 #
 #   tools/timed.sh LOG TARGET MIN COMMAND [ARG ...]
 #
-# A line of LOG: target,wall_s,date (UTC),machine (cores, CPU model, load average at the start).
+# A line of LOG: target,wall_s,date (UTC),machine (cores, CPU model, load average at the start,
+# then TIMED_NOTE from the environment when set, e.g. which Simbody ran).
 # The command's exit status is passed on.
 set -u
 log=${1:?usage: tools/timed.sh LOG TARGET MIN COMMAND...}
@@ -15,7 +16,7 @@ shift 3
 [ $# -gt 0 ] || { echo "timed.sh: no command" >&2; exit 2; }
 cpu=$(sed -n 's/^model name[[:space:]]*:[[:space:]]*//p' /proc/cpuinfo 2>/dev/null | head -n 1 | tr -d ',')
 load=$(cut -d' ' -f1 /proc/loadavg 2>/dev/null || echo "?")
-machine="$(nproc) cores ${cpu:-unknown CPU} load $load"
+machine="$(nproc) cores ${cpu:-unknown CPU} load $load$(echo "${TIMED_NOTE:-}" | tr -d ',')"
 start=$(date +%s.%N)
 "$@"
 status=$?

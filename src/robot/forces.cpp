@@ -1,5 +1,6 @@
 #include "robot/forces.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -29,20 +30,14 @@ RobotForces::RobotForces(const RobotModel& model, const SimTK::GeneralForceSubsy
 
 namespace {
 
-// calls f(r, contact, corner velocity) for every sole corner below the ground, r being the
-// corner's offset from the foot origin in the ground frame; X, V: the foot's pose and spatial
-// velocity. anchors: the spring friction's anchor of each corner (nullptr: none yet, A12)
+// calls f(r, contact, corner velocity) for every sole corner of a foot below the ground, r being
+// the corner's offset from the foot origin in the ground frame. anchors: the spring friction's
+// anchor of each corner (nullptr: none yet, A12)
 template <class F>
-void forEachContact(const SimTK::Transform& X, const SimTK::SpatialVec& V,
-                    const std::array<SimTK::Vec3, 4>& corners, const GroundParams& ground,
+void forEachContact(const FootKinematics& k, const GroundParams& ground,
                     const std::array<const SimTK::Vec3*, 4>& anchors, F&& f) {
-  for (size_t i = 0; i < corners.size(); ++i) {
-    const SimTK::Vec3 r = X.R() * corners[i];
-    const SimTK::Vec3 p = X.p() + r;
-    if (p[2] >= 0.0) continue;
-    const SimTK::Vec3 v = V[1] + V[0] % r;
-    f(r, calcGroundContact(ground, p, v, anchors[i]), v);
-  }
+  for (size_t i = 0; i < k.p.size(); ++i)
+    if (k.p[i][2] < 0.0) f(k.r[i], calcGroundContact(ground, k.p[i], k.v[i], anchors[i]), k.v[i]);
 }
 
 // the elements of a force vector Simbody passes to calcForce (it owns them: contiguous)
@@ -61,21 +56,26 @@ void RobotForces::realizeTopology(SimTK::State& s) const {
                                                      new SimTK::Value<ForceSwitches>());
   held_ix_ =
       subsystem_.allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<Held>(none));
+  feet_ix_ = subsystem_.allocateLazyCacheEntry(s, SimTK::Stage::Velocity,
+                                               new SimTK::Value<FeetKinematics>());
 }
 
+// the variables are this force's, allocated in realizeTopology: their types are known (a
+// static_cast: Value<T>::downcast is a dynamic_cast in a Simbody built without NDEBUG)
 const ForceSwitches& RobotForces::getSwitches(const SimTK::State& s) const {
-  return SimTK::Value<ForceSwitches>::downcast(subsystem_.getDiscreteVariable(s, switches_ix_))
+  return static_cast<const SimTK::Value<ForceSwitches>&>(
+             subsystem_.getDiscreteVariable(s, switches_ix_))
       .get();
 }
 void RobotForces::setSwitches(SimTK::State& s, const ForceSwitches& sw) const {
-  SimTK::Value<ForceSwitches>::updDowncast(subsystem_.updDiscreteVariable(s, switches_ix_)).upd() =
+  static_cast<SimTK::Value<ForceSwitches>&>(subsystem_.updDiscreteVariable(s, switches_ix_)).upd() =
       sw;
 }
 const RobotForces::Held& RobotForces::getHeld(const SimTK::State& s) const {
-  return SimTK::Value<Held>::downcast(subsystem_.getDiscreteVariable(s, held_ix_)).get();
+  return static_cast<const SimTK::Value<Held>&>(subsystem_.getDiscreteVariable(s, held_ix_)).get();
 }
 RobotForces::Held& RobotForces::updHeld(SimTK::State& s) const {
-  return SimTK::Value<Held>::updDowncast(subsystem_.updDiscreteVariable(s, held_ix_)).upd();
+  return static_cast<SimTK::Value<Held>&>(subsystem_.updDiscreteVariable(s, held_ix_)).upd();
 }
 
 const HeldTorques& RobotForces::getHeldTorques(const SimTK::State& s) const {
@@ -108,27 +108,48 @@ std::array<const SimTK::Vec3*, 4> RobotForces::anchorsOf(const FrictionAnchors& 
   return out;
 }
 
+double FootKinematics::calcSoleHeight() const {
+  double z = SimTK::Infinity;
+  for (const SimTK::Vec3& c : p) z = std::min(z, c[2]);
+  return z;
+}
+
+const FeetKinematics& RobotForces::getFeetKinematics(const SimTK::State& s) const {
+  if (subsystem_.isCacheValueRealized(s, feet_ix_))
+    return static_cast<const SimTK::Value<FeetKinematics>&>(subsystem_.getCacheEntry(s, feet_ix_))
+        .get();
+  FeetKinematics& feet =
+      static_cast<SimTK::Value<FeetKinematics>&>(subsystem_.updCacheEntry(s, feet_ix_)).upd();
+  for (int side : {kLeft, kRight}) {
+    FootKinematics& k = feet[side];
+    k.X = feet_[side]->getBodyTransform(s);
+    k.V = feet_[side]->getBodyVelocity(s);
+    for (size_t i = 0; i < k.r.size(); ++i) {
+      k.r[i] = k.X.R() * model_.soleCorners()[i];
+      k.p[i] = k.X.p() + k.r[i];  // the same sums as X * corner
+      k.v[i] = k.V[1] + k.V[0] % k.r[i];
+    }
+  }
+  subsystem_.markCacheValueRealized(s, feet_ix_);
+  return feet;
+}
+
 void RobotForces::updateAnchors(SimTK::State& s) const {
   if (ground_.friction != FrictionModel::kSpring) return;
   // the feet's kinematics before the update invalidates Stage::Dynamics (they stay valid)
-  std::array<const SimTK::Transform*, 2> X;
-  std::array<const SimTK::SpatialVec*, 2> V;
-  for (int side : {kLeft, kRight}) {
-    X[side] = &feet_[side]->getBodyTransform(s);
-    V[side] = &feet_[side]->getBodyVelocity(s);
-  }
+  const FeetKinematics& feet = getFeetKinematics(s);
   // each corner's update reads only its own anchor: in place
   FrictionAnchors& next = updHeld(s).anchors;
   for (int side : {kLeft, kRight}) {
+    const FootKinematics& k = feet[side];
     for (int i = 0; i < 4; ++i) {
-      const SimTK::Vec3 r = X[side]->R() * model_.soleCorners()[i];
-      const SimTK::Vec3 p = X[side]->p() + r;
+      const SimTK::Vec3& p = k.p[i];
       if (p[2] >= 0.0) {  // lifted off: the next touchdown sets a new anchor
         next.on[side][i] = false;
         continue;
       }
       const SimTK::Vec3* a = next.on[side][i] ? &next.p[side][i] : nullptr;
-      const PointContact pc = calcGroundContact(ground_, p, (*V[side])[1] + (*V[side])[0] % r, a);
+      const PointContact pc = calcGroundContact(ground_, p, k.v[i], a);
       next.p[side][i] = calcAnchorUpdate(ground_, p, a ? *a : p, pc.force[2]);
       next.on[side][i] = true;
     }
@@ -136,15 +157,14 @@ void RobotForces::updateAnchors(SimTK::State& s) const {
 }
 
 FootContact RobotForces::calcFootContact(const SimTK::State& s, int side) const {
-  return calcFootContact(feet_[side]->getBodyTransform(s), feet_[side]->getBodyVelocity(s),
-                         getAnchors(s), side);
+  return calcFootContact(getFeetKinematics(s)[side], getAnchors(s), side);
 }
 
-FootContact RobotForces::calcFootContact(const SimTK::Transform& X, const SimTK::SpatialVec& V,
-                                         const FrictionAnchors& a, int side) const {
+FootContact RobotForces::calcFootContact(const FootKinematics& k, const FrictionAnchors& a,
+                                         int side) const {
   FootContact fc;
   double weighted = 0.0;
-  forEachContact(X, V, model_.soleCorners(), ground_, anchorsOf(a, side),
+  forEachContact(k, ground_, anchorsOf(a, side),
                  [&](const SimTK::Vec3&, const PointContact& pc, const SimTK::Vec3& v) {
                    fc.force += pc.force;
                    weighted += pc.force[2] * std::hypot(v[0], v[1]);
@@ -201,10 +221,10 @@ void RobotForces::addForces(const SimTK::State& s, const Held& held,
     for (const LinkWeight& w : weights_)
       F[w.index] += SimTK::SpatialVec((w.body->getBodyRotation(s) * w.com) % w.weight, w.weight);
   if (sw.contact) {
+    const FeetKinematics& feet = getFeetKinematics(s);
     for (int side : {kLeft, kRight}) {
       SimTK::SpatialVec& foot_force = F[foot_index_[side]];
-      forEachContact(feet_[side]->getBodyTransform(s), feet_[side]->getBodyVelocity(s),
-                     model_.soleCorners(), ground_, anchorsOf(held.anchors, side),
+      forEachContact(feet[side], ground_, anchorsOf(held.anchors, side),
                      [&](const SimTK::Vec3& r, const PointContact& pc, const SimTK::Vec3&) {
                        foot_force += SimTK::SpatialVec(r % pc.force, pc.force);
                      });

@@ -14,10 +14,10 @@
 // with their anchored flags and the push, together in one variable (it invalidates
 // Stage::Dynamics; one look-up per force evaluation). A SimTK::State plus the CPG's
 // state (control/controllers.hpp) is therefore the whole run state of a walk (sim/walk_run.hpp).
-// The force holds no mutable member (the discrete variables' indices aside, set once when the
-// system's topology is realized at construction): runs on one RobotModel, each with its own
-// State, may be interleaved (not run on two threads at once: Simbody 3.7's System is not safe
-// for that). make bench's force timer is a ForceTimer of the run, named in its State.
+// The force holds no mutable member (the discrete variables' and the cache entry's indices
+// aside, set once when the system's topology is realized at construction): runs on one RobotModel,
+// each with its own State, may be interleaved (not run on two threads at once: Simbody 3.7's System
+// is not safe for that). make bench's force timer is a ForceTimer of the run, named in its State.
 
 #include <SimTKsimbody.h>
 
@@ -52,6 +52,18 @@ struct FootContact {
   double slip_speed = 0.0;  // tangential speed of the corners, weighted by their normal force [m/s]
 };
 
+// one foot's pose and velocity and its sole corners', ground frame: what its contact, its
+// anchors' update and its sole height are computed from (RobotForces::getFeetKinematics)
+struct FootKinematics {
+  SimTK::Transform X;             // the foot's pose
+  SimTK::SpatialVec V;            // its spatial velocity (angular, linear)
+  std::array<SimTK::Vec3, 4> r;   // each corner's offset from the foot origin [m]
+  std::array<SimTK::Vec3, 4> p;   // each corner's position [m]
+  std::array<SimTK::Vec3, 4> v;   // each corner's velocity [m/s]
+  double calcSoleHeight() const;  // the lowest corner's height [m]
+};
+using FeetKinematics = std::array<FootKinematics, 2>;  // left, right
+
 // the seconds a run spends in the force's calcForce (make bench; owned by the run, e.g. WalkRun)
 struct ForceTimer {
   double seconds = 0.0;  // [s]
@@ -82,6 +94,10 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
   // the anchors after a sample (A12): set at touchdown, dragged while a point slides, cleared
   // when it lifts off; needs Stage::Velocity. No-op for regularised friction.
   void updateAnchors(SimTK::State& s) const;
+  // both feet's kinematics; needs Stage::Velocity. Kept in s as a lazy cache entry of
+  // Stage::Velocity (computed at the first call after q or u changed: the anchors' update, the
+  // sample and the force of one state share it)
+  const FeetKinematics& getFeetKinematics(const SimTK::State& s) const;
   // copies switches, held torques and anchors from one State to another of the same system
   void copyRunState(const SimTK::State& from, SimTK::State& to) const;
   // a force on the trunk's centre of mass, ground frame, held like the torques [N] (pushes)
@@ -89,9 +105,8 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
 
   // ground force under a foot; needs Stage::Velocity
   FootContact calcFootContact(const SimTK::State& s, int side) const;
-  // the same for a foot at pose X with spatial velocity V (ground frame), anchors a
-  FootContact calcFootContact(const SimTK::Transform& X, const SimTK::SpatialVec& V,
-                              const FrictionAnchors& a, int side) const;
+  // the same from the foot's kinematics and the anchors a
+  FootContact calcFootContact(const FootKinematics& k, const FrictionAnchors& a, int side) const;
   // torque of the joint stops at joint j [N m]; needs Stage::Velocity
   double calcStopTorque(const SimTK::State& s, int j) const;
   // potential energy of gravity alone [J]; needs Stage::Position
@@ -135,8 +150,9 @@ class RobotForces : public SimTK::Force::Custom::Implementation {
 
   const RobotModel& model_;
   const SimTK::GeneralForceSubsystem& subsystem_;
-  // the discrete variables, allocated in realizeTopology
+  // the discrete variables and the feet's cache entry, allocated in realizeTopology
   mutable SimTK::DiscreteVariableIndex switches_ix_, held_ix_;
+  mutable SimTK::CacheEntryIndex feet_ix_;
   SimTK::Vec3 trunk_com_{0.0};  // in the trunk frame [m]
   // constants and body handles read once (calcForce runs at every evaluation)
   GroundParams ground_;

@@ -215,16 +215,15 @@ std::pair<SimTK::State, double> RobotModel::buildInitialState() const {
 
 std::vector<SimTK::Vec3> RobotModel::calcSkeleton(const SimTK::State& s) const {
   std::vector<SimTK::Vec3> out;
-  out.reserve(skeleton_.size());
-  for (const auto& [mb, p] : skeleton_)
-    out.push_back(matter_.getMobilizedBody(mb).findStationLocationInGround(s, p));
+  calcSkeleton(s, out);
   return out;
 }
 
-double RobotModel::calcSoleHeight(const SimTK::Transform& X) const {
-  double z = kInf;
-  for (const auto& c : corners_) z = std::min(z, (X * c)[2]);
-  return z;
+void RobotModel::calcSkeleton(const SimTK::State& s, std::vector<SimTK::Vec3>& out) const {
+  out.resize(skeleton_.size());
+  for (size_t i = 0; i < skeleton_.size(); ++i)
+    out[i] = matter_.getMobilizedBody(skeleton_[i].first)
+                 .findStationLocationInGround(s, skeleton_[i].second);
 }
 
 double RobotModel::calcTotalMass() const {

@@ -109,10 +109,7 @@ class RobotModel {
   const std::vector<std::string>& skeletonNames() const { return skeleton_names_; }
   // their positions in the ground frame [m]; needs Stage::Position
   std::vector<SimTK::Vec3> calcSkeleton(const SimTK::State& s) const;
-
-  // height of the lowest sole corner of a foot at pose X (its body transform) above the
-  // ground [m]
-  double calcSoleHeight(const SimTK::Transform& X) const;
+  void calcSkeleton(const SimTK::State& s, std::vector<SimTK::Vec3>& out) const;  // into out
 
   double calcTotalMass() const;
   // the model as JSON: bodies (mass, centre of mass, inertia), total mass, joints

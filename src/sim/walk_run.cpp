@@ -49,9 +49,10 @@ double calcMaxAbs(const SimTK::Vector& v) {
   return m;
 }
 
-// what the controllers see in a state realized to Stage::Velocity, with the trunk pose of
-// that state; each foot's pose and velocity read once for its contact, sole and origin
-void readSample(const RobotModel& m, const SimTK::State& s, WalkSample& ws) {
+// what the controllers see in a state realized to Stage::Velocity, with the trunk pose and the
+// feet's kinematics of that state
+void readSample(const RobotModel& m, const SimTK::State& s, const FeetKinematics& feet,
+                WalkSample& ws) {
   RobotSample& r = ws.robot;
   const double *q = getData(s.getQ()), *u = getData(s.getU());
   for (int j = 0; j < kNumJoints; ++j) {
@@ -67,13 +68,11 @@ void readSample(const RobotModel& m, const SimTK::State& s, WalkSample& ws) {
   r.trunk_pitch_rate = -sn * w[0] + c * w[1];
   const FrictionAnchors& anchors = m.forces().getAnchors(s);
   for (int side : {kLeft, kRight}) {
-    const SimTK::MobilizedBody& foot = m.foot(side);
-    const SimTK::Transform& X = foot.getBodyTransform(s);
-    const FootContact fc = m.forces().calcFootContact(X, foot.getBodyVelocity(s), anchors, side);
+    const FootContact fc = m.forces().calcFootContact(feet[side], anchors, side);
     r.fn[side] = fc.normal;
     r.slip[side] = fc.slip_speed;
-    ws.sole_z[side] = m.calcSoleHeight(X);
-    ws.foot_p[side] = X.p();
+    ws.sole_z[side] = feet[side].calcSoleHeight();
+    ws.foot_p[side] = feet[side].X.p();
   }
 }
 
@@ -103,7 +102,7 @@ WalkSample WalkRun::calcSample() const {
   ws.pose = calcTrunkPose(m_, s_);
   ws.diverged =
       !isFinite(s_.getQ()) || !isFinite(s_.getU()) || calcMaxAbs(s_.getU()) > p_.sim.max_rate;
-  if (!ws.diverged) readSample(m_, s_, ws);
+  if (!ws.diverged) readSample(m_, s_, m_.forces().getFeetKinematics(s_), ws);
   return ws;
 }
 

@@ -160,8 +160,8 @@ class LogRecorder {
   void record(long k, const WalkSample& ws, const SimTK::State& s,
               const std::array<double, 2>& slide) {
     if (k % stride_ != 0) return;
-    const std::vector<SimTK::Vec3> skeleton = m_.calcSkeleton(s);
-    const LogInputs in{ws.t, ws.pose, ws.robot, ws.out, skeleton, ws.sole_z, slide};
+    m_.calcSkeleton(s, skeleton_);
+    const LogInputs in{ws.t, ws.pose, ws.robot, ws.out, skeleton_, ws.sole_z, slide};
     for (size_t c = 0; c < schema_.size(); ++c) row_[c] = schema_[c].get(in, schema_[c].index);
     log_.addRow(row_);
   }
@@ -172,6 +172,7 @@ class LogRecorder {
   std::vector<LogColumn> schema_;
   long stride_;
   std::vector<double> row_;
+  std::vector<SimTK::Vec3> skeleton_;  // reused from row to row
 };
 
 }  // namespace

@@ -1,15 +1,23 @@
 // make bench: the 60 s walk's real-time factor (the whole `cpgwalk walk` process), where the
 // time of one sample goes (each Simbody stage, the project's own code), and the floor: one
-// Simbody realize from Stage::Position to Stage::Acceleration per sample. The targets are
-// the speed targets: >= 32x with Debian's Simbody; >= 80x and within 15 % of the floor with the
-// source build of `make simbody-release`.
+// Simbody realize from Stage::Position to Stage::Acceleration per sample, with the walk's ratio
+// to it.
+//
+//   bench_walk [LOG]
+//
+// LOG (make bench: build/bench.csv) gets one row of these numbers with the date, the machine
+// and the build (tools/bench-table.sh makes README's speed table from the last row of each).
 #include <fmt/format.h>
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
+#include <thread>
+#include <vector>
 
 #include "sim/walker.hpp"
 
@@ -29,13 +37,40 @@ double childCpuSeconds() {
   return r.ru_utime.tv_sec + r.ru_stime.tv_sec + 1e-6 * (r.ru_utime.tv_usec + r.ru_stime.tv_usec);
 }
 
-const char* metText(bool met) {
-  return met ? "met" : "NOT met";
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// "2 cores Intel(R) Xeon(R) ..." (no commas: a CSV field)
+std::string describeMachine() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, cpu = "unknown CPU";
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  std::string out = fmt::format("{} cores {}", std::thread::hardware_concurrency(), cpu);
+  out.erase(std::remove(out.begin(), out.end(), ','), out.end());
+  return out;
+}
+
+std::string todayUtc() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
+  return buf;
 }
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc > 2) {
+    fmt::print(stderr, "usage: bench_walk [LOG]\n");
+    return 2;
+  }
   const Params p = defaultParams();
   const double duration = 60.0, ts = p.sim.ts;
 #ifdef NDEBUG
@@ -69,6 +104,7 @@ int main() {
       "{} walk --duration {} --out {}/walk.csv --summary {}/walk-summary.json --quiet >/dev/null",
       CPGWALK_BINARY, duration, dir.string(), dir.string());
   double process_s = 1e30, process_cpu_s = 1e30, realize_us = 1e30;
+  std::vector<double> rtfs;
   const int reps = 5;
   for (int rep = 0; rep < reps; ++rep) {
     const double cpu0 = childCpuSeconds();
@@ -77,15 +113,17 @@ int main() {
       fmt::print(stderr, "bench walk: `{}` failed\n", cmd);
       return 1;
     }
-    process_s = std::min(process_s, secondsSince(t0));
+    const double wall = secondsSince(t0);
+    rtfs.push_back(duration / wall);
+    process_s = std::min(process_s, wall);
     process_cpu_s = std::min(process_cpu_s, childCpuSeconds() - cpu0);
     realize_us = std::min(realize_us, calcRealizeMicroseconds());
   }
-  const double rtf = duration / process_s;
+  const double rtf = duration / process_s, rtf_median = median(rtfs);
   fmt::print(
-      "  60 s walk, whole process (best of {}): {:.2f} s wall, {:.1f}x real time ({:.2f} s of "
-      "CPU: {:.1f}x per CPU second)\n",
-      reps, process_s, rtf, process_cpu_s, duration / process_cpu_s);
+      "  60 s walk, whole process (best of {}): {:.2f} s wall, {:.1f}x real time (median "
+      "{:.1f}x; {:.2f} s of CPU: {:.1f}x per CPU second)\n",
+      reps, process_s, rtf, rtf_median, process_cpu_s, duration / process_cpu_s);
   if (process_cpu_s < 0.9 * process_s)
     fmt::print("  (the machine is busy: the wall time includes waiting for a core)\n");
 
@@ -111,13 +149,35 @@ int main() {
 
   const double bound = ts / (1e-6 * realize_us);
   fmt::print(
-      "  realize-only bound: one realize(Position .. Acceleration) {:.2f} us (standing state), "
-      "{:.1f}x real time; the walk reaches {:.0f} % of it\n",
-      realize_us, bound, 100 * rtf / bound);
-  if (CPGWALK_SIMBODY_SOURCE)
-    fmt::print("  targets (source build): >= 80x {}; within 15 % of the bound {}\n",
-               metText(rtf >= 80), metText(rtf >= 0.85 * bound));
-  else
-    fmt::print("  target (Debian's package): >= 32x {}\n", metText(rtf >= 32));
+      "  the floor: one realize(Position .. Acceleration) {:.2f} us (standing state), {:.1f}x "
+      "real time; the walk / the floor = {:.2f}\n",
+      realize_us, bound, rtf / bound);
+  fmt::print("  build: {}\n", CPGWALK_SIMBODY_SOURCE ? "source-built Simbody" : "Debian's package");
+
+  if (argc == 2) {
+    // one row: build,rtf_best,rtf_median,sample_us,position_us,velocity_us,dynamics_us,
+    // acceleration_us,project_us,force_us,floor_us,floor_rtf,walk_over_floor,date,machine,flags
+    std::string flags = CPGWALK_SIMBODY_BUILD;
+    flags.erase(std::remove(flags.begin(), flags.end(), ','), flags.end());
+    const bool fresh = !std::filesystem::exists(argv[1]);
+    std::ofstream log(argv[1], std::ios::app);
+    if (fresh)
+      log << "build,rtf_best,rtf_median,sample_us,position_us,velocity_us,dynamics_us,"
+             "acceleration_us,project_us,force_us,floor_us,floor_rtf,walk_over_floor,date,"
+             "machine,simbody\n";
+    log << fmt::format(
+        "{},{:.1f},{:.1f},{:.2f},{:.2f},{:.2f},{:.2f},{:.2f},{:.2f},{:.2f},{:.2f},{:.1f},{:.2f},{},"
+        "{},"
+        "{}\n",
+        CPGWALK_SIMBODY_SOURCE ? "source" : "package", rtf, rtf_median, sample_us, us(st.position),
+        us(st.velocity), us(st.dynamics - timed.wall_force_s), us(st.acceleration),
+        sample_us - simbody_us, us(timed.wall_force_s), realize_us, bound, rtf / bound, todayUtc(),
+        describeMachine(), flags);
+    if (!log) {
+      fmt::print(stderr, "bench walk: {}: cannot write\n", argv[1]);
+      return 1;
+    }
+    fmt::print("  logged in {}\n", argv[1]);
+  }
   return 0;
 }
