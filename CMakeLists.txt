@@ -255,7 +255,9 @@ file(GLOB CPGWALK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cp
 function(cpgwalk_walking_program target)
   if(CPGWALK_SIMBODY_LTO_FLAGS)
     separate_arguments(flags UNIX_COMMAND "${CPGWALK_SIMBODY_LTO_FLAGS}")
-    target_link_options(${target} PRIVATE ${flags})
+    # -Wno-odr: Simbody's IpOpt declares LAPACK's routines unlike SimTKlapack.h does, which only
+    # a link-time optimisation sees (Simbody's code, not the project's)
+    target_link_options(${target} PRIVATE ${flags} -Wno-odr -Wno-lto-type-mismatch)
   endif()
 endfunction()
 

@@ -26,7 +26,7 @@ analysis|make analysis: the stability analysis and every map (the build aside)
 search|make search: the seeded search behind the chosen values
 ladder-search|make ladder, its first part: the CMA-ES search of every rung
 ladder-claims|make ladder, its second part: every claim at every rung and over the populations
-simbody-release|make simbody-release: Simbody built from Debian source'
+simbody-release|make simbody-release: Simbody built from Debian source twice, around the walk'"'"'s profile (beside other builds on that day)'
 
 tmp=$(mktemp)
 trap 'rm -f "$tmp" "$tmp.md"' EXIT

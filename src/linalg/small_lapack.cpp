@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <type_traits>
 #include <utility>
 
 namespace cpgwalk {
@@ -204,36 +205,37 @@ Fn findLapack(const char* name) {
   return reinterpret_cast<Fn>(f);
 }
 
-}  // namespace
-
-// the run-time order n as a template argument
-#define CPGWALK_SMALL_ORDERS(X) X(1) X(2) X(3) X(4) X(5) X(6) X(7) X(8)
-static_assert(kMaxSmallLapackN == 8, "CPGWALK_SMALL_ORDERS lists 1..kMaxSmallLapackN");
-
-void calcSmallGetrf(int n, double* a, int* ipiv, int* info) {
-  small_calls.fetch_add(1, std::memory_order_relaxed);
+// f(std::integral_constant<int, n>) for the run-time order n in 1..kMaxSmallLapackN
+template <class F>
+void withOrder(int n, F&& f) {
   switch (n) {
-#define CPGWALK_CASE(N)                \
-  case N:                              \
-    *info = dgetrf2<N, N, N>(a, ipiv); \
+#define CPGWALK_CASE(N)                  \
+  case N:                                \
+    f(std::integral_constant<int, N>{}); \
     return;
-    CPGWALK_SMALL_ORDERS(CPGWALK_CASE)
+    // clang-format off
+    CPGWALK_CASE(1) CPGWALK_CASE(2) CPGWALK_CASE(3) CPGWALK_CASE(4)
+    CPGWALK_CASE(5) CPGWALK_CASE(6) CPGWALK_CASE(7) CPGWALK_CASE(8)
+    // clang-format on
 #undef CPGWALK_CASE
   }
   std::abort();  // n outside 1..kMaxSmallLapackN: the callers forward those to LAPACK
 }
+static_assert(kMaxSmallLapackN == 8, "withOrder lists the cases 1..kMaxSmallLapackN");
+
+}  // namespace
+
+void calcSmallGetrf(int n, double* a, int* ipiv, int* info) {
+  small_calls.fetch_add(1, std::memory_order_relaxed);
+  withOrder(n, [&](auto order) {
+    constexpr int kN = decltype(order)::value;
+    *info = dgetrf2<kN, kN, kN>(a, ipiv);
+  });
+}
 
 void calcSmallGetri(int n, double* a, const int* ipiv, double* work, int* info) {
   small_calls.fetch_add(1, std::memory_order_relaxed);
-  switch (n) {
-#define CPGWALK_CASE(N)               \
-  case N:                             \
-    *info = dgetri<N>(a, ipiv, work); \
-    return;
-    CPGWALK_SMALL_ORDERS(CPGWALK_CASE)
-#undef CPGWALK_CASE
-  }
-  std::abort();
+  withOrder(n, [&](auto order) { *info = dgetri<decltype(order)::value>(a, ipiv, work); });
 }
 
 long getSmallLapackCalls() {

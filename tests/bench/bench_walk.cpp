@@ -127,7 +127,9 @@ int main(int argc, char** argv) {
   if (process_cpu_s < 0.9 * process_s)
     fmt::print("  (the machine is busy: the wall time includes waiting for a core)\n");
 
-  // one sample in the process: untimed for the total, timed stage by stage for the split
+  // one sample in the process: untimed for the total, and the split from one run timed stage
+  // by stage (its stages and the rest of its own wall time: a split of two runs would take the
+  // machine's changes of speed between them for the project's time)
   WalkOptions o(p);
   o.duration = duration;
   const WalkRecord plain = w.run(o);
@@ -138,14 +140,16 @@ int main(int argc, char** argv) {
   const StageSeconds& st = timed.wall_stages;
   auto us = [&](double x) { return 1e6 * x / n; };
   const double simbody_us = us(st.total() - timed.wall_force_s);
-  fmt::print("  one {} ms sample in the walk: {:.2f} us\n", 1e3 * ts, sample_us);
+  const double project_us = us(timed.wall_s) - simbody_us;
+  fmt::print("  one {} ms sample in the walk: {:.2f} us ({:.2f} us timed stage by stage)\n",
+             1e3 * ts, sample_us, us(timed.wall_s));
   fmt::print(
       "    Simbody   Position {:.2f}, Velocity {:.2f}, Dynamics {:.2f}, Acceleration {:.2f} us\n",
       us(st.position), us(st.velocity), us(st.dynamics - timed.wall_force_s), us(st.acceleration));
   fmt::print(
       "    project   {:.2f} us: the robot's Force::Custom {:.2f} us (inside Dynamics), the rest "
       "{:.2f} us (sampling, CPG and controllers, log rows, integrator update)\n",
-      sample_us - simbody_us, us(timed.wall_force_s), sample_us - us(st.total()));
+      project_us, us(timed.wall_force_s), us(timed.wall_s - st.total()));
 
   const double bound = ts / (1e-6 * realize_us);
   fmt::print(
@@ -170,9 +174,9 @@ int main(int argc, char** argv) {
         "{},"
         "{}\n",
         CPGWALK_SIMBODY_SOURCE ? "source" : "package", rtf, rtf_median, sample_us, us(st.position),
-        us(st.velocity), us(st.dynamics - timed.wall_force_s), us(st.acceleration),
-        sample_us - simbody_us, us(timed.wall_force_s), realize_us, bound, rtf / bound, todayUtc(),
-        describeMachine(), flags);
+        us(st.velocity), us(st.dynamics - timed.wall_force_s), us(st.acceleration), project_us,
+        us(timed.wall_force_s), realize_us, bound, rtf / bound, todayUtc(), describeMachine(),
+        flags);
     if (!log) {
       fmt::print(stderr, "bench walk: {}: cannot write\n", argv[1]);
       return 1;
