@@ -185,8 +185,9 @@ TEST_CASE("calls the small code does not serve go to LAPACK", "[lapack]") {
   std::mt19937_64 rng(3);
   // n = 12, a 6x6 with lda = 8, a 5x6 (m != n), and getri with the minimum work of n = 12
   for (auto [m, n, lda] : {std::array<int, 3>{12, 12, 12}, {6, 6, 8}, {5, 6, 5}}) {
-    std::vector<double> a0 = makeMatrix(rng, std::max(m, n), lda, 0);
-    a0.resize(lda * n);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<double> a0(lda * n);  // m x n in lda x n (lda >= m)
+    for (double& x : a0) x = u(rng);
     std::vector<double> a_real = a0, a_prog = a0;
     std::vector<int> piv_real(std::min(m, n)), piv_prog(std::min(m, n));
     int info_real = -1, info_prog = -1;
