@@ -98,6 +98,22 @@ endfunction()
 cpgwalk_embed(data/params/paper.toml kPaperTomlText paper_toml.hpp)
 cpgwalk_embed(data/params/variants.toml kVariantsTomlText variants_toml.hpp)
 cpgwalk_embed(data/params/ladder.toml kLadderTomlText ladder_toml.hpp)
+# the checks' fingerprint (src/fingerprint.cmake): what a ladder judgement must have been made with
+file(GLOB CPGWALK_CHECK_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/report/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/report/*.hpp ${CMAKE_SOURCE_DIR}/src/gait/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/gait/*.hpp)
+list(SORT CPGWALK_CHECK_FILES)
+list(APPEND CPGWALK_CHECK_FILES ${CMAKE_SOURCE_DIR}/data/params/paper.toml
+     ${CMAKE_SOURCE_DIR}/data/params/variants.toml)
+string(REPLACE ";" "|" CPGWALK_CHECK_LIST "${CPGWALK_CHECK_FILES}")
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/generated/cpgwalk/checks_fingerprint.hpp
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${CPGWALK_CHECK_LIST}" -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/cpgwalk/checks_fingerprint.hpp
+          -P ${CMAKE_SOURCE_DIR}/src/fingerprint.cmake
+  VERBATIM
+  DEPENDS ${CPGWALK_CHECK_FILES} ${CMAKE_SOURCE_DIR}/src/fingerprint.cmake
+          ${CMAKE_SOURCE_DIR}/src/write_if_changed.cmake)
+set(CPGWALK_EMBEDDED ${CPGWALK_EMBEDDED} ${CMAKE_BINARY_DIR}/generated/cpgwalk/checks_fingerprint.hpp)
 
 # The layers, as link targets (src/README.md, "Layers"); a layer's sources include its own and
 # lower layers' headers only (the ctest style.layers checks every #include):

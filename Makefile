@@ -237,7 +237,7 @@ figures/walk-variants.png: $(EXP)/walk_variants $(PARAMS)
 
 # the verdicts: every claim checked against the data; rewrites README's verdict table
 # (with the faithfulness ladder's claims as `make ladder` left them: committed)
-LADDER_CLAIMS := data/claims-ladder.csv data/claims-population.csv
+LADDER_CLAIMS := data/claims-ladder.csv data/claims-population.csv $(wildcard data/ladder/ladder-rungs.csv data/ladder/leave-one-out.csv)
 CLAIM_MAPS := $(wildcard data/analysis/*.csv)
 # C9's sweep of CPG demand with and without the paper's joint limits (about a minute)
 data/limit-sweep.csv: $(EXP)/limit_sweep $(PARAMS)
@@ -249,8 +249,8 @@ paper/claims.md: $(EXP)/claims $(PARAMS) $(WALK) figures/walk-variants.png figur
 	@$(EXP)/claims --params $(PARAMS) --walk $(WALK) --walk-summary data/walk-summary.json \
 	  --walk-samples data/walk-samples.csv \
 	  --variants data/walk-variants.json --cpg-summary data/cpg-time-constants-summary.csv \
-	  --ladder data/claims-ladder.csv --population data/claims-population.csv --maps data/analysis \
-	  --limit-sweep data/limit-sweep.csv \
+	  --ladder data/claims-ladder.csv --population data/claims-population.csv --ladder-search data/ladder \
+	  --maps data/analysis --limit-sweep data/limit-sweep.csv \
 	  --report-dir paper --readme README.md --data-dir data --fig-dir figures
 
 # the exercises' worked solutions, computed from the parameter file
@@ -327,15 +327,22 @@ search: build
 	@echo "search: with $(SIMBODY_SAYS)"
 	$(TIMED_LONG) search 0 $(EXP)/search_walk --params $(PARAMS) --data-dir data --fig-dir figures --write-params $(PARAMS)
 
-# The faithfulness ladder (data/params/ladder.toml): the seeded CMA-ES search of every rung
-# (data/params/ladder/, data/ladder/, figures/ladder-search.png), then every claim at every rung
-# and over each rung's population of walks (data/claims-ladder.csv, data/claims-population.csv),
-# then make figures, which puts the claims x rungs table into paper/claims.md and README. Not part of `make figures` (its results are committed). The judgement
-# can be split over machines: `ladder_claims --shard i/n` on each, then `--merge` of the parts.
+# The faithfulness ladder (data/params/ladder.toml): the global search of every rung (a Latin
+# hypercube, then CMA-ES from independent starts; data/params/ladder/, data/ladder/,
+# figures/ladder-search.png), the leave-one-out searches from the package's walk
+# (data/ladder/leave-one-out*.csv), then every claim at every rung and over each rung's
+# population of walks (data/claims-ladder.csv, data/claims-population.csv), then make figures,
+# which puts the claims x rungs table into paper/claims.md and README. Not part of `make figures`
+# (its results are committed). Resumable: a search whose record is there replays it (no walk)
+# and searches on (`ladder --resume`); LADDER_FRESH=1 starts again. The judgement can be split
+# over machines: `ladder_claims --shard i/n` on each, then `--merge` of the parts.
+LADDER_RESUME = $(if $(LADDER_FRESH),,$(if $(wildcard $(1)),--resume))
 ladder: build
 	@echo "ladder: with $(SIMBODY_SAYS)"
 	@echo "==> the ladder's search: data/params/ladder/, data/ladder/"
-	$(TIMED_LONG) ladder-search 0 $(EXP)/ladder --params $(PARAMS) --data-dir data --fig-dir figures
+	$(TIMED_LONG) ladder-search 0 $(EXP)/ladder --params $(PARAMS) --data-dir data --fig-dir figures $(call LADDER_RESUME,data/ladder/ladder-search.csv)
+	@echo "==> leave-one-out from the package's walk: data/ladder/leave-one-out.csv"
+	$(TIMED_LONG) ladder-leave-one-out 0 $(EXP)/ladder --leave-one-out --params $(PARAMS) --data-dir data --fig-dir figures $(call LADDER_RESUME,data/ladder/leave-one-out-search.csv)
 	@echo "==> every claim at every rung and over the populations"
 	$(TIMED_LONG) ladder-claims 0 $(EXP)/ladder_claims --params $(PARAMS) --data-dir data --fig-dir figures
 	@$(MAKE) --no-print-directory figures

@@ -1,20 +1,23 @@
 // The faithfulness ladder: from the paper's printed values to the planted walk, every claim
 // judged at every rung and over a population of walks at each (src/ladder/ladder.hpp,
-// data/params/ladder.toml).
+// data/params/ladder.toml); and the leave-one-out searches from the package's walk.
 //
-//   ladder [--threads N] [--evaluations N] [--starts N] [--max-rungs N] [--rung-dir DIR]
-//          [--rung R [--shard i/n | --merge PART.csv ...] [--record FILE]
-//          [--rung-evaluations N] [--rung-starts N]] [--replay] [common flags]
+//   ladder [--threads N] [--evaluations N] [--space-filling N] [--starts N] [--max-rungs N]
+//          [--rung-dir DIR] [--resume] [--replay]
+//          [--rung R [--shard i/n | --merge PART.csv ...] [--record FILE]] [common flags]
+//   ladder --leave-one-out [--resume | --replay] [--threads N] [common flags]
 //
-// Search (src/ladder/search.hpp). Rung 0 admits no departure, rung 1 the ladder file's first,
-// every later rung one more: each departure not yet admitted is tried with an equal share of the
-// rung's budget, and the one whose best walk scores highest is kept. A try is search.starts
-// CMA-ES units in the rung's box [0, 1]^n (start 0 from the previous rung's best), each
-// restarted with twice the population (IPOP) while its budget lasts; each candidate walks
-// `eval_duration` s from standing and is scored by calcLadderScore (gait/criteria.hpp: fell < 1
-// < completed < 2 < walks as the paper says < 3 <= planted). The ladder stops at the first rung
-// whose best walk is planted, or when no departure is left. Every output is rewritten after each
-// rung, so the rungs found so far are there while the next one is searched.
+// Search (src/ladder/search.hpp). Rung r admits the ladder file's first r departures. Each rung
+// is a seeded Latin hypercube over its whole box, then CMA-ES with IPOP restarts from
+// search.starts independently seeded starting points (the first from the previous rung's best;
+// rung 0's from paper.toml's values); each candidate walks `eval_duration` s from standing at
+// paper.toml's friction and is scored by calcLadderScore (gait/criteria.hpp: fell < 1 <
+// completed < 2 < walks as the paper says < 3 <= planted); a candidate planted at the file's
+// friction is walked at every robustness friction of [criteria] too and keeps level 3 only when
+// planted at each (calcRobustLadderScore). The ladder stops at the first rung whose best walk is
+// planted so, or when no departure is left. Every output is rewritten after each rung, so the
+// rungs found so far are there while the next one is searched; `--resume` replays the record's
+// rungs (no walk) and searches on from there.
 //
 // Over machines (experiments/ladder-shards.sh): `--rung R --shard i/n` replays rungs 0..R-1
 // from the record (ladder-search.csv: the search is a function of its scores, so no walk is
@@ -24,18 +27,28 @@
 // they hold, then writes every output as one run would after rung R, and says whether a rung
 // R + 1 follows. The bytes of the data files are those of one run.
 //
-// Population. The population of a rung is the `population` best distinct candidates of its
-// chosen try that walk as the paper says (ladder level >= 2, the planted ones first by their
-// score; ladder/population.hpp): fewer where the search found fewer.
-// experiments/ladder_claims.cpp judges every rung and every population walk on every claim.
+// Population. The population of a rung is the `population` best distinct candidates of all its
+// units that walk as the paper says (ladder level >= 2: neither skating nor hopping, the planted
+// ones first by their score; ladder/population.hpp): fewer where the search found fewer; the
+// population table names each member's unit (its start). experiments/ladder_claims.cpp judges
+// every rung and every population walk on every claim.
+//
+// Leave-one-out (`--leave-one-out`). For each departure of the ladder file (the departures of
+// data/params/paper.toml), every other departure admitted and this one set back to its printed
+// value, the box searched by [leave_one_out] (unit 1 from paper.toml's values); the best walk of
+// each is walked again for search.walk_duration and judged on C1 (walks as the paper says) and
+// C1p (planted, and planted at every robustness friction).
 //
 // data/params/ladder/<r>-<name>.toml   each rung as a full parameter file (`--rung-dir`); a rung
-//                                      file of an earlier run beyond this run's rungs is removed
-// data/ladder/ladder-search.csv        every candidate: rung, try, score, level, gait, values
-// data/ladder/ladder-rungs.csv         each try of each rung: its departure, seed, walks, best
-//                                      score and level, and whether the rung chose it
-// data/ladder/ladder-population.csv    each population walk: rung, member, its candidate,
-//                                      score, level, and its values (file units) over its rung file
+//                                      file of an earlier run beyond this run's rungs (a file
+//                                      with the ladder's marked line) is removed, no other file
+// data/ladder/ladder-search.csv        every candidate: rung, unit, score, level, gait, values
+// data/ladder/ladder-rungs.csv         each unit of each rung: its start, seed, walks, best
+//                                      score and level, the rung's coverage of its box
+// data/ladder/ladder-population.csv    each population walk: rung, member, its unit and
+//                                      candidate, score, level, and its values over its rung file
+// data/ladder/leave-one-out-search.csv every candidate of the leave-one-out searches
+// data/ladder/leave-one-out.csv        per departure left out: the search and its best walk
 // figures/ladder-search.pdf|png        every candidate's score, one colour per rung
 
 #include "ladder/ladder.hpp"
@@ -47,6 +60,8 @@
 #include <cmath>
 #include <map>
 #include <regex>
+#include <fstream>
+#include <set>
 #include <sstream>
 
 #include "analysis/map.hpp"
@@ -66,14 +81,14 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kMeasures = {
-    "t_end_s",       "speed_mps",    "flight_percent", "stances", "stride_period_s",
-    "slide_percent", "clearance_mm", "hops",           "scuffs",  "drift_percent"};
+    "t_end_s",  "speed_mps",     "flight_percent", "stances",          "stride_period_s",
+    "slide_percent", "clearance_mm", "hops",       "scuffs",           "drift_percent",
+    "robust_frictions"};
 
-std::vector<double> calcMeasures(const WalkResult& r) {
-  return calcWalkMeasures(kMeasures, {r.gait, r.t_end, r.outcome == Outcome::kCompleted});
-}
+// the marked line of every rung file: a rung file is a file that holds it
+constexpr const char* kRungMark = "# ladder: rung ";
 
-// a search table (the record or a part) as a record; a part's sidecar must name this version,
+// a record (the search table or a part) as a record; a part's sidecar must name this version,
 // this run's parameters and its options (the shard's aside: getShardOptions)
 LadderRecord readRecord(const fs::path& path, const Experiment* merging) {
   if (!fs::is_regular_file(path))
@@ -87,98 +102,176 @@ LadderRecord readRecord(const fs::path& path, const Experiment* merging) {
   return LadderRecord(DataTable::read(path), path.string(), kMeasures);
 }
 
+// One candidate's walk: `duration` s at the file's friction; a planted one also at every
+// robustness friction (criteria.robust_duration each), its level 3 kept only when planted at
+// each. The measures of kMeasures (robust_frictions: how many it is planted at, NaN when not
+// walked there).
+void evaluateCandidate(const Params& rp, double duration, LadderEval& ev) {
+  const WalkResult res = runGaitWalk(rp, duration);
+  ev.score = calcLadderScore(res.gait, res.outcome == Outcome::kCompleted, res.t_end, duration,
+                             calcJudgingCriteria(rp));
+  ev.measures = calcWalkMeasures(
+      std::vector<std::string>(kMeasures.begin(), kMeasures.end() - 1),
+      {res.gait, res.t_end, res.outcome == Outcome::kCompleted});
+  double robust = NAN;
+  if (getLadderLevel(ev.score) >= 3) {
+    int passed = 0, total = 0;
+    for (double mu : rp.criteria.robust_mu) {
+      if (mu == rp.ground.mu) continue;
+      Params q = rp;
+      q.ground.mu = mu;
+      const WalkResult r = runGaitWalk(q, rp.criteria.robust_duration_s);
+      ++total;
+      passed += calcWalkVerdict(r.gait, r.outcome == Outcome::kCompleted,
+                                calcRobustCriteria(rp.criteria))
+                    .walks();
+    }
+    ev.score = calcRobustLadderScore(ev.score, passed, total);
+    robust = passed;
+  }
+  ev.measures.push_back(robust);
+}
+
+std::string joinedOr(const std::vector<std::string>& v, const char* none) {
+  return v.empty() ? std::string(none) : fmt::format("{}", fmt::join(v, ", "));
+}
+
+// "1000-walk Latin hypercube + 10 CMA-ES starts"
+std::string describeUnits(const std::vector<LadderUnit>& units) {
+  int starts = 0, sample = 0;
+  for (const auto& t : units) (t.start == 0 ? sample : starts) += t.start == 0 ? t.budget : 1;
+  return sample > 0 ? fmt::format("a {}-walk Latin hypercube and {} CMA-ES starts", sample, starts)
+                    : fmt::format("{} CMA-ES starts", starts);
+}
+
+// how many units of the rung reach the level of its best walk
+int countStartsAtBest(const LadderRun& run, const LadderRung& rung) {
+  const int level = getLadderLevel(getRungBest(run, rung).score);
+  int n = 0;
+  for (const auto& t : rung.units) n += !t.evals.empty() && getLadderLevel(run.evals[t.best].score) == level;
+  return n;
+}
+
+// the units table of `run` (ladder-rungs.csv or leave-one-out's): one row per unit
+CsvTable calcUnitTable(const LadderSpec& spec, const LadderRun& run, const char* first_column) {
+  CsvTable table({first_column, "departures", "unit", "start", "seed", "walks", "restarts",
+                  "best_score", "level", "chosen", "rung_walks", "starts_at_best",
+                  "sample_empty_radius", "empty_radius", "cells_min"});
+  for (const auto& rung : run.rungs) {
+    size_t walks = 0;
+    for (const auto& t : rung.units) walks += t.evals.size();
+    for (size_t j = 0; j < rung.units.size(); ++j) {
+      const LadderUnit& tj = rung.units[j];
+      table.addRow({double(rung.index), double(tj.admitted.size()), double(j), double(tj.start),
+                    double(tj.seed), double(tj.evals.size()), double(tj.restarts),
+                    tj.evals.empty() ? NAN : run.evals[tj.best].score,
+                    tj.evals.empty() ? NAN : double(getLadderLevel(run.evals[tj.best].score)),
+                    double(j == rung.chosen), double(walks),
+                    double(countStartsAtBest(run, rung)), rung.sample_coverage.empty_radius,
+                    rung.coverage.empty_radius, rung.coverage.cells_min});
+    }
+  }
+  (void)spec;
+  return table;
+}
+
+// a rung file's text: paper.toml with the rung's values and their notes, the provenance and the
+// ladder's marked line
+std::string calcRungFileText(const Experiment& e, const LadderSpec& spec, const LadderRun& run,
+                             const LadderRung& rung, const fs::path& path,
+                             const Params& printed) {
+  const LadderUnit& t = rung.units[rung.chosen];
+  const LadderEval& best = run.evals[t.best];
+  const std::vector<std::string> sets = calcRungSets(printed, spec, t.admitted, best.u);
+  // the note of each key: printed, the fall rule, chosen (omitted) or the departure
+  std::map<std::string, std::string> note;
+  for (const auto& set : spec.printed)
+    note[set.substr(0, set.find('='))] =
+        "as printed (ladder rung " + std::to_string(rung.index) + ")";
+  for (const auto& set : spec.fall)
+    note[set.substr(0, set.find('='))] = "the ladder's fall rule: a fall is the trunk's fall";
+  for (const auto& k : spec.omitted)
+    note[k.key] = fmt::format("chosen: ladder rung {} (seed {})", rung.index, t.seed);
+  for (const auto& id : t.admitted) {
+    const Departure& d = getDeparture(spec, id);
+    for (const auto& k : d.keys)
+      note[k.key] = fmt::format("departure {}: ladder rung {} (seed {})", id, rung.index, t.seed);
+    for (const auto& set : d.sets) note[set.substr(0, set.find('='))] = "departure " + id;
+  }
+  if (note.count("init.hip_pitch_deg") && note["init.hip_pitch_deg"].rfind("departure", 0) == 0)
+    note["init.ankle_pitch_deg"] = "departure A15: the sole flat (knee - hip)";
+  std::vector<std::string> all_sets = spec.printed;
+  all_sets.insert(all_sets.end(), spec.fall.begin(), spec.fall.end());
+  all_sets.insert(all_sets.end(), sets.begin(), sets.end());
+  std::map<std::string, std::string> value;
+  std::vector<std::string> order;
+  for (const auto& set : all_sets) {
+    const std::string key = set.substr(0, set.find('='));
+    if (!value.count(key)) order.push_back(key);
+    value[key] = set.substr(set.find('=') + 1);
+  }
+  std::vector<ParamUpdate> updates;
+  for (const auto& key : order) updates.push_back({key, value[key], note[key]});
+  size_t walks = 0;
+  for (const auto& u : rung.units) walks += u.evals.size();
+  const std::string line = fmt::format(
+      "rung {} of the faithfulness ladder (experiments/ladder.cpp, data/params/ladder.toml): "
+      "departures {}; seed {}, {} walks of {} s ({}), best score {:.4f} ({}, reached by {} of "
+      "{} units); largest empty ball {:.3f} of the box",
+      rung.index, joinedOr(t.admitted, "none"), rung.units.front().seed, walks,
+      spec.search.eval_duration, describeUnits(rung.units), best.score,
+      getLadderLevelName(getLadderLevel(best.score)), countStartsAtBest(run, rung),
+      rung.units.size(), rung.coverage.empty_radius);
+  std::string text = updateParamText(std::string(getPaperToml()), updates);
+  text = replaceMarkedLine(text, "# search_walk:", kRungMark + line.substr(5));
+  std::string header;  // the provenance as comment lines
+  std::istringstream prov(e.provenance.header(path));
+  for (std::string l; std::getline(prov, l);) header += "# " + l + "\n";
+  return header + text;
+}
+
+// whether `path` is a rung file (it holds the ladder's marked line)
+bool isRungFile(const fs::path& path) {
+  if (!fs::is_regular_file(path)) return false;
+  std::ifstream in(path);
+  for (std::string l; std::getline(in, l);)
+    if (l.rfind(kRungMark, 0) == 0) return true;
+  return false;
+}
+
 // the rung files, the search and rung tables, the populations and the figure, for every rung of
 // `run` (rung files of other rungs in `dir` are removed: an earlier run's)
 void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearch& s,
                   const Params& printed, const LadderRun& run, const fs::path& dir, bool quick) {
   e.writeTable("ladder/ladder-search.csv", calcLadderSearchTable(spec, run, -1, kMeasures));
-
-  // each rung as a full parameter file: paper.toml with its values and their notes
-  CsvTable rung_table({"rung", "departures", "try", "departure", "seed", "walks", "restarts",
-                       "best_score", "level", "chosen"});
   std::vector<std::string> files;
   for (const auto& rung : run.rungs) {
     const LadderUnit& t = rung.units[rung.chosen];
-    const LadderEval& best = run.evals[t.best];
-    const std::vector<std::string> sets = calcRungSets(printed, spec, t.admitted, best.u);
-    // the note of each key: printed, chosen (omitted) or the departure that frees it
-    std::map<std::string, std::string> note;
-    for (const auto& set : spec.printed)
-      note[set.substr(0, set.find('='))] =
-          "as printed (ladder rung " + std::to_string(rung.index) + ")";
-    for (const auto& k : spec.omitted)
-      note[k.key] = fmt::format("chosen: ladder rung {} (seed {})", rung.index, t.seed);
-    for (const auto& id : t.admitted) {
-      const Departure& d = getDeparture(spec, id);
-      for (const auto& k : d.keys)
-        note[k.key] = fmt::format("departure {}: ladder rung {} (seed {})", id, rung.index, t.seed);
-      for (const auto& set : d.sets) note[set.substr(0, set.find('='))] = "departure " + id;
-    }
-    if (note.count("init.hip_pitch_deg") && note["init.hip_pitch_deg"].rfind("departure", 0) == 0)
-      note["init.ankle_pitch_deg"] = "departure A15: the sole flat (knee - hip)";
-    std::vector<ParamUpdate> updates;
-    std::vector<std::string> all_sets = spec.printed;
-    all_sets.insert(all_sets.end(), sets.begin(), sets.end());
-    std::map<std::string, std::string> value;
-    std::vector<std::string> order;
-    for (const auto& set : all_sets) {
-      const std::string key = set.substr(0, set.find('='));
-      if (!value.count(key)) order.push_back(key);
-      value[key] = set.substr(set.find('=') + 1);
-    }
-    for (const auto& key : order) updates.push_back({key, value[key], note[key]});
     const std::string name = rung.index == 0 ? "as-printed" : getDeparture(spec, t.departure).name;
     const std::string file = fmt::format("{}-{}.toml", rung.index, name);
     files.push_back(file);
-    int starts = 0;  // the units of the rung's first try
-    while (starts < int(rung.units.size()) &&
-           rung.units[starts].departure == rung.units[0].departure)
-      ++starts;
-    const std::string tries =
-        starts > 1 ? fmt::format("{} units ({} starts per try)", rung.units.size(), starts)
-                   : fmt::format("{} tries", rung.units.size());
-    const std::string line = fmt::format(
-        "rung {} of the faithfulness ladder (experiments/ladder.cpp, data/params/ladder.toml): "
-        "departures {}; seed {}, {} walks of {} s in {}, best score {:.4f} ({})",
-        rung.index,
-        t.admitted.empty() ? std::string("none") : fmt::format("{}", fmt::join(t.admitted, ", ")),
-        t.seed, t.evals.size(), s.eval_duration, tries, best.score,
-        getLadderLevelName(getLadderLevel(best.score)));
-    std::string text = updateParamText(std::string(getPaperToml()), updates);
-    text = replaceMarkedLine(text, "# search_walk:", "# ladder: " + line);
-    std::string header;  // the provenance as comment lines
-    std::istringstream prov(e.provenance.header(dir / file));
-    for (std::string l; std::getline(prov, l);) header += "# " + l + "\n";
-    writeTextFile(dir / file, header + text);
-    e.say("wrote " + (dir / file).string() + ": " + line);
-    for (size_t j = 0; j < rung.units.size(); ++j) {
-      const LadderUnit& tj = rung.units[j];
-      rung_table.addRow({double(rung.index), double(tj.admitted.size()), double(j),
-                         tj.departure.empty()
-                             ? NAN
-                             : double(&getDeparture(spec, tj.departure) - spec.departures.data()),
-                         double(tj.seed), double(tj.evals.size()), double(tj.restarts),
-                         tj.evals.empty() ? NAN : run.evals[tj.best].score,
-                         tj.evals.empty() ? NAN : double(getLadderLevel(run.evals[tj.best].score)),
-                         double(j == rung.chosen)});
-    }
+    writeTextFile(dir / file, calcRungFileText(e, spec, run, rung, dir / file, printed));
+    e.say(fmt::format("wrote {}: rung {}, departures {}, best score {:.4f} ({})",
+                      (dir / file).string(), rung.index, joinedOr(t.admitted, "none"),
+                      getRungBest(run, rung).score,
+                      getLadderLevelName(getLadderLevel(getRungBest(run, rung).score))));
   }
-  e.writeTable("ladder/ladder-rungs.csv", rung_table);
-  // rung files of an earlier, longer run are not this ladder's
+  e.writeTable("ladder/ladder-rungs.csv", calcUnitTable(spec, run, "rung"));
+  // rung files of an earlier, longer run are not this ladder's; no other file is touched
   const std::regex rung_name(R"(([0-9]+)-[A-Za-z0-9_.-]+\.toml)");
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string f = entry.path().filename().string();
-    if (std::regex_match(f, rung_name) && std::find(files.begin(), files.end(), f) == files.end()) {
+    if (std::regex_match(f, rung_name) && std::find(files.begin(), files.end(), f) == files.end() &&
+        isRungFile(entry.path())) {
       fs::remove(entry.path());
       e.say("removed " + entry.path().string() + " (a rung of an earlier run)");
     }
   }
 
-  // the populations: the best distinct walks of each rung's chosen departure that walk as the
-  // paper says (the planted ones among them first); each member as the overrides of its rung
-  // file
+  // the populations: the best distinct walks of each rung (every unit) that walk as the paper
+  // says (the planted ones among them first); each member as the overrides of its rung file
   std::vector<std::vector<std::string>> member_sets;
-  std::vector<std::vector<double>> member_info;  // rung, member, evaluation, score, level
+  std::vector<std::vector<double>> member_info;  // rung, member, unit, evaluation, score, level
   for (const auto& rung : run.rungs) {
     const LadderUnit& t = rung.units[rung.chosen];
     const std::vector<size_t> pool = getChosenCandidates(rung);
@@ -188,13 +281,20 @@ void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearc
     // (--quick: the best few whatever their level, so that the judgement's path runs)
     const std::vector<size_t> chosen =
         selectPopulation(cands, s.population, s.distinct, quick ? 0 : 2);
-    e.say(fmt::format("rung {}: a population of {} distinct walks ({}; {} asked)", rung.index,
-                      chosen.size(), getLadderLevelName(level), s.population));
+    std::set<int> from;
+    for (size_t m = 0; m < chosen.size(); ++m) from.insert(run.evals[pool[chosen[m]]].unit);
+    e.say(fmt::format("rung {}: a population of {} distinct walks from {} units ({}; {} asked)",
+                      rung.index, chosen.size(), from.size(), getLadderLevelName(level),
+                      s.population));
     for (size_t m = 0; m < chosen.size(); ++m) {
       const LadderEval& ev = run.evals[pool[chosen[m]]];
       member_sets.push_back(calcRungSets(printed, spec, t.admitted, ev.u));
-      member_info.push_back({double(rung.index), double(m), double(chosen[m]), ev.score,
-                             double(getLadderLevel(ev.score))});
+      // the candidate's index within its unit
+      const auto& unit_evals = rung.units[size_t(ev.unit)].evals;
+      const size_t within = size_t(
+          std::find(unit_evals.begin(), unit_evals.end(), pool[chosen[m]]) - unit_evals.begin());
+      member_info.push_back({double(rung.index), double(m), double(ev.unit), double(within),
+                             ev.score, double(getLadderLevel(ev.score))});
     }
   }
   std::vector<std::string> member_keys;
@@ -204,7 +304,7 @@ void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearc
       if (std::find(member_keys.begin(), member_keys.end(), key) == member_keys.end())
         member_keys.push_back(key);
     }
-  std::vector<std::string> mcols = {"rung", "member", "evaluation", "score", "level"};
+  std::vector<std::string> mcols = {"rung", "member", "unit", "evaluation", "score", "level"};
   mcols.insert(mcols.end(), member_keys.begin(), member_keys.end());
   CsvTable members(mcols);
   for (size_t m = 0; m < member_sets.size(); ++m) {
@@ -214,17 +314,17 @@ void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearc
   }
   e.writeTable("ladder/ladder-population.csv", members);
 
-  // every candidate's score against its walk, one colour per rung (its chosen try)
+  // every candidate's score against its walk, one colour per rung
   std::string plots;
   for (size_t r = 0; r < run.rungs.size(); ++r)
     plots += fmt::format(
-        "{}{} using \"evaluation\":(column(\"rung\") == {} && "
-        "column(\"try\") == {} ? column(\"score\") : 1/0) with points "
-        "ls {} pt 7 ps 0.4 title {}",
-        r ? ", " : "", gpQuote(e.dataPath("ladder/ladder-search.csv")), r, run.rungs[r].chosen,
-        r + 1, gpQuote(files[r]));
+        "{}{} using ($0):(column(\"rung\") == {} ? column(\"score\") : 1/0) with points "
+        "ls {} pt 7 ps 0.3 title {}",
+        r ? ", " : "", gpQuote(e.dataPath("ladder/ladder-search.csv")), r, r + 1,
+        gpQuote(files[r]));
   e.render({"ladder-search",
-            "set xlabel 'walk of the rung (its chosen try)'\nset ylabel 'ladder score'\n"
+            "set xlabel 'walk of the ladder (rung by rung: Latin hypercube, then the CMA-ES "
+            "starts)'\nset ylabel 'ladder score'\n"
             "set label 1 '< 1: fell; 1-2: completes; 2-3: walks as the paper says; >= 3: "
             "planted' at graph 0.02, graph 0.95 font ',9'\nset yrange [0:4.2]\n"
             "set key bottom right\nplot " +
@@ -232,27 +332,84 @@ void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearc
             7.0, 4.0});
 }
 
+// The leave-one-out outputs: the record, the units, and one row per departure left out with
+// its best walk walked again for `duration` s and judged (C1: walks as the paper says, C1p:
+// planted at the file's friction and at every robustness friction).
+void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params& printed,
+                      const LadderRun& run, double duration, int threads) {
+  e.writeTable("ladder/leave-one-out-search.csv",
+               calcLadderSearchTable(spec, run, -1, kMeasures));
+  e.writeTable("ladder/leave-one-out-units.csv", calcUnitTable(spec, run, "entry"));
+  std::vector<std::string> keys;  // every key of every entry's box
+  for (const auto& rung : run.rungs)
+    for (const auto& k : calcRungBox(spec, rung.units[0].admitted))
+      if (std::find(keys.begin(), keys.end(), k.key) == keys.end()) keys.push_back(k.key);
+  std::vector<std::string> cols = {"entry",    "departure",     "walks",         "starts",
+                                   "starts_at_best", "empty_radius", "best_score", "level",
+                                   "c1",       "c1p",           "robust_frictions", "t_end_s",
+                                   "speed_mps", "slide_percent", "clearance_mm", "hops"};
+  cols.insert(cols.end(), keys.begin(), keys.end());
+  CsvTable table(cols);
+  std::vector<LadderEval> again(run.rungs.size());
+  runParallel(run.rungs.size(), threads, [&](size_t k) {
+    const LadderRung& rung = run.rungs[k];
+    const LadderEval& best = getRungBest(run, rung);
+    again[k].u = best.u;
+    evaluateCandidate(calcRungParams(printed, spec, rung.units[0].admitted, best.u), duration,
+                      again[k]);
+  });
+  for (size_t k = 0; k < run.rungs.size(); ++k) {
+    const LadderRung& rung = run.rungs[k];
+    const LadderEval& best = getRungBest(run, rung);
+    size_t walks = 0;
+    for (const auto& t : rung.units) walks += t.evals.size();
+    const int level = getLadderLevel(again[k].score);
+    const auto m = [&](const char* name) {
+      const auto it = std::find(kMeasures.begin(), kMeasures.end(), name);
+      return again[k].measures[size_t(it - kMeasures.begin())];
+    };
+    std::vector<double> row = {double(k), double(&getDeparture(spec, rung.units[0].departure) -
+                                                 spec.departures.data()),
+                               double(walks), double(rung.units.size()),
+                               double(countStartsAtBest(run, rung)), rung.coverage.empty_radius,
+                               again[k].score, double(level), double(level >= 2),
+                               double(level >= 3), m("robust_frictions"), m("t_end_s"),
+                               m("speed_mps"), m("slide_percent"), m("clearance_mm"), m("hops")};
+    const std::vector<SearchKey> box = calcRungBox(spec, rung.units[0].admitted);
+    for (const auto& key : keys) {
+      double v = NAN;
+      for (size_t i = 0; i < box.size(); ++i)
+        if (box[i].key == key) v = calcBoxValue(box[i], best.u[i]);
+      row.push_back(v);
+    }
+    table.addRow(row);
+    e.say(fmt::format(
+        "without {}: best of {} walks scores {:.4f} in its search; {} s again: {} (C1 {}, C1p "
+        "{})",
+        rung.units[0].departure, walks, best.score, duration, getLadderLevelName(level),
+        level >= 2 ? "holds" : "fails", level >= 3 ? "holds" : "fails"));
+  }
+  e.writeTable("ladder/leave-one-out.csv", table);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int threads = 2, evaluations = 0, starts = 0, max_rungs = 100, only_rung = -1;
-  int rung_evaluations = 0, rung_starts = 0;
+  int threads = 2, evaluations = 0, starts = 0, space_filling = -1, max_rungs = 100,
+      only_rung = -1;
   std::string rung_dir, shard_text = "0/1", record_file;
   std::vector<std::string> merge;
-  bool replay = false;
+  bool replay = false, resume = false, leave_one_out = false;
   return runExperiment(
       argc, argv, "ladder", "the faithfulness ladder: every claim at every rung and over walks",
       [&](CLI::App& app) {
         addRangeOption(app, "--threads", threads, "parallel walks", 1, 64);
         addRangeOption(app, "--evaluations", evaluations,
                        "walks per rung (0: the ladder file's search.evaluations)", 0, 1000000);
+        addRangeOption(app, "--space-filling", space_filling,
+                       "of them, the Latin hypercube's (-1: the ladder file's)", -1, 1000000);
         addRangeOption(app, "--starts", starts,
-                       "CMA-ES starts per try (0: the ladder file's search.starts)", 0, 10000);
-        addRangeOption(app, "--rung-evaluations", rung_evaluations,
-                       "with --rung R: walks of rung R only (0: as every rung's)", 0, 1000000);
-        addRangeOption(app, "--rung-starts", rung_starts,
-                       "with --rung R: starts per try of rung R only (0: as every rung's)", 0,
-                       10000);
+                       "CMA-ES starts per rung (0: the ladder file's search.starts)", 0, 10000);
         addRangeOption(app, "--max-rungs", max_rungs, "stop after this many rungs", 1, 100);
         app.add_option("--rung-dir", rung_dir,
                        "where the rungs' parameter files go (default: <data-dir>/params/ladder)");
@@ -265,41 +422,48 @@ int main(int argc, char** argv) {
         app.add_flag("--replay", replay,
                      "rewrite every output from the record alone (no walk): checks that the "
                      "record is this search's");
+        app.add_flag("--resume", resume,
+                     "replay the record's rungs (or leave-one-out entries) and search on");
+        app.add_flag("--leave-one-out", leave_one_out,
+                     "the leave-one-out searches instead of the ladder ([leave_one_out])");
         app.add_option("--record", record_file,
                        "with --rung: the search of the rungs before it "
                        "(default: <data-dir>/ladder/ladder-search.csv)");
       },
       [&](Experiment& e) {
-        const LadderSpec& spec = getLadder();
-        // every rung's search: the ladder file's with --evaluations and --starts (and --quick's);
-        // with --rung R, rung R's may differ by --rung-evaluations and --rung-starts (a budget
-        // check: the rungs before R replayed as every rung's search made them)
-        const auto settle = [&](LadderSearch& s, LadderSearchOptions& o) {
-          o.starts = s.starts;
-          if (e.quick) {
-            s.evaluations = 8 * s.starts;
-            s.eval_duration = 1.0;
-            s.population = 2;
-            o.lambda = 4;
-          }
-        };
-        LadderSearch base = spec.search, s = spec.search;
-        LadderSearchOptions base_o, o;
-        if (evaluations > 0) base.evaluations = s.evaluations = evaluations;
-        if (starts > 0) base.starts = s.starts = starts;
-        if (rung_evaluations > 0) s.evaluations = rung_evaluations;
-        if (rung_starts > 0) s.starts = rung_starts;
-        if (only_rung < 0 && (rung_evaluations > 0 || rung_starts > 0))
-          throw ParamError("--rung-evaluations and --rung-starts need --rung R");
-        settle(base, base_o);
-        settle(s, o);
-        if (e.quick) max_rungs = std::min(max_rungs, 3);
+        const LadderSpec& base_spec = getLadder();
+        LadderSpec spec = base_spec;
+        LadderSearch& s = spec.search;
+        LadderSearchOptions o;
+        if (evaluations > 0) s.evaluations = evaluations;
+        if (space_filling >= 0) s.space_filling = space_filling;
+        if (starts > 0) s.starts = starts;
+        if (e.quick) {
+          s.space_filling = 8;
+          s.starts = 2;
+          s.evaluations = 16;
+          s.eval_duration = 1.0;
+          s.population = 2;
+          o.lambda = 4;
+          spec.leave_one_out.evaluations = 12;
+          spec.leave_one_out.space_filling = 4;
+          spec.leave_one_out.starts = 2;
+          max_rungs = std::min(max_rungs, 3);
+        }
+        if (s.space_filling >= s.evaluations || s.starts > s.evaluations - s.space_filling)
+          throw ParamError(fmt::format(
+              "--evaluations {}, --space-filling {}, --starts {}: the Latin hypercube must "
+              "leave at least one walk per CMA-ES start",
+              s.evaluations, s.space_filling, s.starts));
         const MapShard shard = parseMapShard(shard_text);
         if (only_rung < 0 &&
-            (!shard.whole() || !merge.empty() || (!record_file.empty() && !replay)))
-          throw ParamError("--shard, --merge and --record need --rung R (or --replay)");
-        if (replay && (only_rung >= 0 || !merge.empty() || !shard.whole()))
-          throw ParamError("--replay replays every rung: no --rung, --shard or --merge");
+            (!shard.whole() || !merge.empty() || (!record_file.empty() && !replay && !resume)))
+          throw ParamError("--shard, --merge and --record need --rung R (or --replay, --resume)");
+        if ((replay || resume) && (only_rung >= 0 || !merge.empty() || !shard.whole()))
+          throw ParamError("--replay and --resume take every rung: no --rung, --shard or --merge");
+        if (replay && resume) throw ParamError("--replay and --resume: give one of them");
+        if (leave_one_out && (only_rung >= 0 || !merge.empty() || !shard.whole()))
+          throw ParamError("--leave-one-out: no --rung, --shard or --merge");
         if (!merge.empty() && !shard.whole())
           throw ParamError("--merge and --shard: give one of them");
         if (only_rung >= max_rungs)
@@ -310,28 +474,61 @@ int main(int argc, char** argv) {
               "--params and --set must leave it unchanged");
         const fs::path dir =
             rung_dir.empty() ? e.data_dir / "params" / "ladder" : fs::path(rung_dir);
-        ensureWritableDir(dir);
+        if (!leave_one_out) ensureWritableDir(dir);
         ensureWritableDir(e.data_dir / "ladder");
         const auto t0 = std::chrono::steady_clock::now();
         const Params printed = calcPrintedParams(e.params, spec);
-
+        const double eval_duration = s.eval_duration;
         const LadderEvaluate walk = [&](int, const LadderUnit& t, std::vector<LadderEval>& evals,
                                         size_t first) {
           runParallel(evals.size() - first, threads, [&](size_t k) {
             LadderEval& ev = evals[first + k];
-            const Params rp = calcRungParams(printed, spec, t.admitted, ev.u);
-            const WalkResult res = runGaitWalk(rp, s.eval_duration);
-            ev.score = calcLadderScore(res.gait, res.outcome == Outcome::kCompleted, res.t_end,
-                                       s.eval_duration, calcJudgingCriteria(rp));
-            ev.measures = calcMeasures(res);
+            evaluateCandidate(calcRungParams(printed, spec, t.admitted, ev.u), eval_duration, ev);
           });
         };
         o.say = [&](const std::string& text) { e.say(text); };
+        const auto elapsed = [&] {
+          return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        };
         LadderRun run;
+
+        if (leave_one_out) {
+          const fs::path record_path = record_file.empty()
+                                           ? e.dataPath("ladder/leave-one-out-search.csv")
+                                           : fs::path(record_file);
+          LadderRecord record;
+          int have = 0;
+          if (replay || resume) {
+            record = readRecord(record_path, nullptr);
+            have = record.getRungs();
+          }
+          const std::map<std::string, double> paper = getPaperValues(spec);
+          LadderSearchOptions quiet = o;
+          quiet.say = nullptr;
+          const int entries = e.quick ? 2 : int(spec.departures.size());
+          for (int k = 0; k < entries; ++k) {
+            if (k < have) {
+              searchLeaveOneOut(spec, run, k, paper, record.getEvaluator(spec), quiet);
+              continue;
+            }
+            if (replay) break;
+            searchLeaveOneOut(spec, run, k, paper, walk, o);
+            e.writeTable("ladder/leave-one-out-search.csv",
+                         calcLadderSearchTable(spec, run, -1, kMeasures));
+            e.say(fmt::format("leave-one-out: {} of {} entries, {} walks, {:.0f} s", k + 1,
+                              entries, run.evals.size(), elapsed()));
+          }
+          if (replay && int(run.rungs.size()) < entries)
+            e.say(fmt::format("--replay: {} holds {} of {} entries; `ladder --leave-one-out "
+                              "--resume` searches the rest",
+                              record_path.string(), run.rungs.size(), entries));
+          writeLeaveOneOut(e, spec, printed, run, e.quick ? 1.0 : s.walk_duration, threads);
+          return;
+        }
 
         const fs::path record_path =
             record_file.empty() ? e.dataPath("ladder/ladder-search.csv") : fs::path(record_file);
-        if (replay) {  // every rung of the record, no walk
+        if (replay || resume) {  // every rung of the record, no walk
           const LadderRecord record = readRecord(record_path, nullptr);
           LadderSearchOptions quiet = o;
           quiet.say = nullptr;
@@ -343,20 +540,24 @@ int main(int argc, char** argv) {
                             "at rung {}",
                             record_path.string(), record.getRungs() - 1, run.rungs.size() - 1));
           e.say(fmt::format("replayed rungs 0..{} from {} ({} walks, none rerun)",
-                            run.rungs.size() - 1, record_path.string(), run.evals.size()));
-          writeOutputs(e, spec, s, printed, run, dir, e.quick);
-          return;
+                            int(run.rungs.size()) - 1, record_path.string(), run.evals.size()));
+          if (replay) {
+            writeOutputs(e, spec, s, printed, run, dir, e.quick);
+            return;
+          }
         }
         if (only_rung < 0) {  // every rung, the outputs rewritten after each
           while (int(run.rungs.size()) < max_rungs && !isLadderDone(spec, run) &&
                  !calcNextUnits(spec, s, run, o).empty()) {
             searchNextRung(spec, s, run, walk, o);
             writeOutputs(e, spec, s, printed, run, dir, e.quick);
+            e.say(fmt::format("ladder: {} rungs, {} walks, {:.0f} s ({:.0f} walks per hour)",
+                              run.rungs.size(), run.evals.size(), elapsed(),
+                              3600.0 * double(run.evals.size()) / std::max(elapsed(), 1.0)));
           }
-          const double search_s =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          if (resume && run.rungs.size() > 0) writeOutputs(e, spec, s, printed, run, dir, e.quick);
           e.say(fmt::format("search: {} rungs, {} walks, {:.0f} s", run.rungs.size(),
-                            run.evals.size(), search_s));
+                            run.evals.size(), elapsed()));
           return;
         }
 
@@ -368,12 +569,13 @@ int main(int argc, char** argv) {
             throw ParamError(
                 fmt::format("--rung {}: {} holds rungs 0..{} only; rung {} comes first", only_rung,
                             path.string(), record.getRungs() - 1, record.getRungs()));
-          LadderSearchOptions quiet = base_o;
+          LadderSearchOptions quiet = o;
+          quiet.say = nullptr;
           for (int r = 0; r < only_rung; ++r) {
             if (isLadderDone(spec, run))
               throw ParamError(
                   fmt::format("--rung {}: the ladder ends at rung {}", only_rung, r - 1));
-            searchNextRung(spec, base, run, record.getEvaluator(spec), quiet);
+            searchNextRung(spec, s, run, record.getEvaluator(spec), quiet);
           }
           e.say(fmt::format("replayed rungs 0..{} from {} ({} walks, none rerun)", only_rung - 1,
                             path.string(), run.evals.size()));
@@ -393,7 +595,7 @@ int main(int argc, char** argv) {
             e.say(fmt::format("rung {}: shard {}/{} holds none of its {} units", only_rung,
                               shard.index, shard.count, units.size()));
             LadderRun empty = run;
-            empty.rungs.push_back({only_rung, units, 0});
+            empty.rungs.push_back({only_rung, units, 0, {}, {}});
             e.writeTable(part, calcLadderSearchTable(spec, empty, only_rung, kMeasures));
             return;
           }

@@ -12,10 +12,13 @@
 // joins the parts (every unit once, the same inputs: each row carries a hash of the rung files,
 // the population file and the program version) into the same bytes as one run.
 //
-// data/claims-ladder.csv       claim, rung, file, departures, verdict, headline, value
+// data/claims-ladder.csv       claim, rung, file, departures, verdict, headline, value, checks
 // data/claims-population.csv   claim, rung, asked, walks, walks_where_it_holds, partly, headline,
 //                              defined, min, median, max (the headline number's spread over the
-//                              walks where it is defined); a rung without walks has walks = 0
+//                              walks where it is defined), checks; a rung without walks has
+//                              walks = 0. checks: the fingerprint of the checks that judged it
+//                              (kChecksFingerprint); the report shows no judgement older than a
+//                              check.
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -25,6 +28,7 @@
 #include <regex>
 
 #include "analysis/map.hpp"
+#include "cpgwalk/checks_fingerprint.hpp"
 #include "cpgwalk/version.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
@@ -191,19 +195,19 @@ int main(int argc, char** argv) {
         }
 
         // claim x rung, each rung judged on its own walks
-        std::string ladder_csv = "claim,rung,file,departures,verdict,headline,value\n";
+        std::string ladder_csv = "claim,rung,file,departures,verdict,headline,value,checks\n";
         for (const auto& c : claims)
           for (size_t r = 0; r < files.size(); ++r)
             ladder_csv += fmt::format(
-                "{},{},{},{},{},{},{}\n", c.id, r, files[r].second.filename().string(),
+                "{},{},{},{},{},{},{},{}\n", c.id, r, files[r].second.filename().string(),
                 table.get(r, "departures"), table.get(r, std::string("verdict_") + c.id),
-                c.headline, table.get(r, std::string("value_") + c.id));
+                c.headline, table.get(r, std::string("value_") + c.id), kChecksFingerprint);
         e.writeText("claims-ladder.csv", ladder_csv);
 
         // claim x rung over the population walks
         std::string pop_csv =
             "claim,rung,asked,walks,walks_where_it_holds,partly,headline,defined,min,median,"
-            "max\n";
+            "max,checks\n";
         std::vector<std::vector<PopulationRow>> by_rung;
         for (size_t r = 0; r < files.size(); ++r) {
           std::vector<std::vector<Claim>> walks;
@@ -225,9 +229,10 @@ int main(int argc, char** argv) {
           }
           for (const PopulationRow& row : calcPopulationRows(walks))
             pop_csv +=
-                fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", row.claim, r, s.population,
+                fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", row.claim, r, s.population,
                             row.walks, row.holds, row.partly, row.headline, row.defined,
-                            cellNumber(row.min), cellNumber(row.median), cellNumber(row.max));
+                            cellNumber(row.min), cellNumber(row.median), cellNumber(row.max),
+                            kChecksFingerprint);
         }
         e.writeText("claims-population.csv", pop_csv);
         e.say(fmt::format("wrote {} and {}", e.dataPath("claims-ladder.csv").string(),

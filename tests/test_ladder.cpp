@@ -2,6 +2,7 @@
 // score ordering the two levels of a walk, the population picked and judged on made-up walks,
 // the report's claims x rungs section computed from made-up CSVs.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "gait/criteria.hpp"
@@ -9,7 +10,10 @@
 #include "ladder/ladder.hpp"
 #include "ladder/population.hpp"
 #include "made_up_gait.hpp"
+#include "robot/joints.hpp"
+#include "sim/fall.hpp"
 #include "report/claims.hpp"
+#include "report/ladder_search_section.hpp"
 #include "report/ladder_section.hpp"
 
 using namespace cpgwalk;
@@ -44,17 +48,26 @@ Claim claimOf(const std::string& id, Verdict v, double value) {
 
 }  // namespace
 
-TEST_CASE("the built-in ladder file parses: rung 0 as printed, rung 1 adds the output scale") {
+TEST_CASE("the built-in ladder file parses: rung 0 every printed value as printed") {
   const LadderSpec& spec = getLadder();
-  CHECK(spec.departures.size() == 6);
-  REQUIRE(std::count_if(spec.departures.begin(), spec.departures.end(),
-                        [](const Departure& d) { return d.first; }) == 1);
+  REQUIRE(spec.departures.size() == 9);
   CHECK(spec.departures.front().id == "A7");
-  CHECK(spec.departures.front().first);
-  // every departure is a departure by the verdict rule, and the printed base has none of them
+  // every departure is a departure by the verdict rule, the printed base has none of them
   for (const auto& d : spec.departures) CHECK(getReadingKind(d.id) == ReadingKind::kDeparture);
   const Params printed = calcPrintedParams(defaultParams(), spec);
   CHECK(getDepartures(calcReadings(printed)).empty());
+  // ... and they are exactly the departures of the package's walk (the leave-one-out entries)
+  std::vector<std::string> ids;
+  for (const auto& d : spec.departures) ids.push_back(d.id);
+  std::vector<std::string> paper = getDepartures(calcReadings(defaultParams()));
+  std::sort(ids.begin(), ids.end());
+  std::sort(paper.begin(), paper.end());
+  CHECK(ids == paper);
+  // Table II's time constants in their printed order, eq. 2 with u, eq. 10 in single support
+  CHECK(printed.cpg.tau == 0.15);
+  CHECK(printed.cpg.tau_adapt == 0.10);
+  CHECK(printed.cpg.adaptation_input == AdaptationInput::kPotential);
+  CHECK(printed.ankle.support == SupportPhase::kSingle);
   CHECK(printed.torque.output_scale == 1.0);
   CHECK(printed.torque.gain_scale == 1.0);
   CHECK(printed.init.hip_pitch == 0.0);
@@ -62,12 +75,36 @@ TEST_CASE("the built-in ladder file parses: rung 0 as printed, rung 1 adds the o
   // the paper's printed values stay as printed: Table II and Sec. III-B
   CHECK(printed.cpg.u0 == 5.0);
   CHECK(printed.torque.kp_h == 300.0);
+  CHECK(printed.ground.mu == defaultParams().ground.mu);  // one friction on every rung
   // the forced readings are in every rung
-  for (const char* r : {"A1", "A2", "A3", "A4"}) {
+  for (const char* r : {"A2", "A4"}) {
     INFO(r);
     const auto readings = calcReadings(printed);
     CHECK(std::find(readings.begin(), readings.end(), r) != readings.end());
   }
+}
+
+TEST_CASE("the ladder's fall rule is the trunk's fall: no posture the paper's limits allow ends a "
+          "walk") {
+  const Params printed = calcPrintedParams(defaultParams(), getLadder());
+  FallPose pose;
+  pose.trunk_z = pose.trunk_z0 = 0.3;
+  pose.hip_z = {0.2, 0.2};
+  pose.knee_z = {0.1, 0.1};
+  // a knee bent backwards 45 deg (inside the knee's 50 deg), a hip rolled 45 deg, an ankle at
+  // 70 deg: falls by paper.toml's rule, not by the ladder's
+  pose.q[legJoint(kLeft, 2)] = -45.0 * M_PI / 180;
+  pose.q[legJoint(kRight, 1)] = 45.0 * M_PI / 180;
+  pose.q[legJoint(kRight, 3)] = 70.0 * M_PI / 180;
+  CHECK(calcFallReason(pose, printed.sim).empty());
+  CHECK_FALSE(calcFallReason(pose, defaultParams().sim).empty());
+  // the trunk's fall still ends it
+  FallPose low = pose;
+  low.trunk_z = 0.1;
+  CHECK_THAT(calcFallReason(low, printed.sim), Catch::Contains("below 60 %"));
+  FallPose tilted = pose;
+  tilted.pitch = 1.2;
+  CHECK_THAT(calcFallReason(tilted, printed.sim), Catch::Contains("trunk tilted"));
 }
 
 TEST_CASE("a rung's parameters: the box's values, the departures' sets, the ankle kept flat") {
@@ -102,18 +139,23 @@ TEST_CASE("bad ladder files: one line naming the file, table, key and what is al
   CHECK_THAT(errorOf(withLine("lo = 0.0\nhi = 10.0", "lo = 10.0\nhi = 0.0")),
              Catch::Contains("omitted[1]: hi = 0.0: must be above lo = 10"));
   CHECK_THAT(errorOf(withLine("lo = 0.02, hi = 1.0, log = true", "lo = 0.0, hi = 1.0, log = true")),
-             Catch::Contains("departure[2].keys[1]: lo = 0.0") &&
+             Catch::Contains("departure[7].keys[1]: lo = 0.0") &&
                  Catch::Contains("above 0 for a key searched in its logarithm"));
   CHECK_THAT(errorOf(withLine("id = \"A13\"", "id = \"A7\"")),
-             Catch::Contains("departure[2]: id = 'A7': must be unique"));
-  CHECK_THAT(errorOf(withLine("first = true\n", "")),
-             Catch::Contains("first = true: must be given to exactly one departure (given to 0)"));
+             Catch::Contains("departure[7]: id = 'A7': must be unique"));
   CHECK_THAT(
       errorOf(withLine("sets = [\"limits.knee_min_deg=0\"]", "sets = [\"limits.knee_min_deg=9\"]")),
-      Catch::Contains("departure[6]: sets =") && Catch::Contains("must apply"));
+      Catch::Contains("departure[9]: sets =") && Catch::Contains("must apply"));
   CHECK_THAT(errorOf(withLine("\n[printed]\n", "\n[printd]\n")), Catch::Contains("unknown key"));
-  CHECK_THAT(errorOf(withLine("key = \"ground.mu\"", "key = \"torque.output_scale\"")),
+  CHECK_THAT(errorOf(withLine("key = \"lateral.kp_ankle\"", "key = \"lateral.kp_hip\"")),
              Catch::Contains("must not be searched twice"));
+  CHECK_THAT(errorOf(withLine("space_filling = 1000", "space_filling = 3000")),
+             Catch::Contains("[search]: space_filling = 3000") &&
+                 Catch::Contains("must be an integer in [0, 2999]"));
+  CHECK_THAT(errorOf(withLine("starts = 10 ", "starts = 2001 ")),
+             Catch::Contains("[search]: starts = 2001"));
+  CHECK_THAT(errorOf(withLine("\"sim.fall_ankle_deg=180\"", "\"ground.mu=0.5\"")),
+             Catch::Contains("[printed]: fall") && Catch::Contains("sim.fall_* keys only"));
   CHECK_THAT(errorOf("[search"), Catch::Contains("bad.toml:1:") && Catch::Contains("syntax"));
 }
 
@@ -141,6 +183,30 @@ TEST_CASE("the ladder score orders fell < completes < walks as the paper says < 
   CHECK_FALSE(calcWalkVerdict(skate, true, c).walks());
   CHECK(getLadderLevel(calcLadderScore(skate, true, d, d, c)) == 2);
   CHECK(getLadderLevel(calcLadderScore(planted, true, d, d, c)) == 3);
+  // the paper-level gate excludes skating and hopping: a foot that slides more than half a
+  // stride per stance, or in-stance hops in more than one stance of ten
+  GaitSummary skater = planted;
+  skater.footfall.slide_p90 = 1.2 * planted.footfall.stride_length;
+  GaitSummary hopper = planted;
+  hopper.footfall.hops = planted.footfall.stances / 2;
+  for (const GaitSummary* g : {&skater, &hopper}) {
+    const WalkVerdict v = calcPaperWalkVerdict(*g, true, c);
+    CHECK_FALSE(v.walks());
+    CHECK(getLadderLevel(calcLadderScore(*g, true, d, d, c)) == 1);
+  }
+  CHECK_FALSE(calcPaperWalkVerdict(skater, true, c).passes("no skate"));
+  CHECK(calcPaperWalkVerdict(skater, true, c).passes("no hops"));
+  CHECK_FALSE(calcPaperWalkVerdict(hopper, true, c).passes("no hops"));
+  GaitSummary edge = planted;  // exactly half a stride and one hop in ten stances still walk
+  edge.footfall.slide_p90 = 0.5 * planted.footfall.stride_length;
+  edge.footfall.hops = planted.footfall.stances / 10;
+  CHECK(calcPaperWalkVerdict(edge, true, c).walks());
+  // planted at the file's friction but not at every robustness friction: level 2
+  const double p3 = calcLadderScore(planted, true, d, d, c);
+  CHECK(calcRobustLadderScore(p3, 3, 3) == p3);
+  CHECK(getLadderLevel(calcRobustLadderScore(p3, 2, 3)) == 2);
+  CHECK(calcRobustLadderScore(p3, 2, 3) > calcRobustLadderScore(p3, 0, 3));
+  CHECK(calcRobustLadderScore(2.5, 0, 3) == 2.5);
   // a smaller shortfall scores higher within a level
   GaitSummary worse = skate;
   worse.footfall.slide_p90 = 0.06;
@@ -200,19 +266,20 @@ TEST_CASE("claims over a population: counts and the headline's spread, made-up w
 
 TEST_CASE("the claims x rungs section: each rung's verdict, population counts, what reproduces") {
   const std::string ladder =
-      "claim,rung,file,departures,verdict,headline,value\n"
-      "C1,0,0-as-printed.toml,,reproduced,speed_mps,0.05\n"
-      "C1,1,1-output-scale.toml,A7,reproduced,speed_mps,0.1\n"
-      "C5,0,0-as-printed.toml,,reproduced,ratio_l,2.6\n"
-      "C5,1,1-output-scale.toml,A7,not-reproduced,ratio_l,0.5\n"
-      "C7,0,0-as-printed.toml,,not-reproduced,start,0.1\n"
-      "C7,1,1-output-scale.toml,A7,not-reproduced,start,0.1\n";
+      "claim,rung,file,departures,verdict,headline,value,checks\n"
+      "C1,0,0-as-printed.toml,,reproduced,speed_mps,0.05,f1\n"
+      "C1,1,1-output-scale.toml,A7,reproduced,speed_mps,0.1,f1\n"
+      "C5,0,0-as-printed.toml,,reproduced,ratio_l,2.6,f1\n"
+      "C5,1,1-output-scale.toml,A7,not-reproduced,ratio_l,0.5,f1\n"
+      "C7,0,0-as-printed.toml,,not-reproduced,start,0.1,f1\n"
+      "C7,1,1-output-scale.toml,A7,not-reproduced,start,0.1,f1\n";
   const std::string population =
-      "claim,rung,asked,walks,walks_where_it_holds,partly,headline,defined,min,median,max\n"
-      "C1,0,20,0,0,0,speed_mps,0,,,\n"
-      "C1,1,20,12,12,0,speed_mps,12,0.05,0.1,0.2\n"
-      "C5,1,20,12,0,0,ratio_l,12,0.1,0.2,0.3\n"
-      "C7,1,20,12,3,0,start,12,0,0.1,0.2\n";
+      "claim,rung,asked,walks,walks_where_it_holds,partly,headline,defined,min,median,max,"
+      "checks\n"
+      "C1,0,20,0,0,0,speed_mps,0,,,,f1\n"
+      "C1,1,20,12,12,0,speed_mps,12,0.05,0.1,0.2,f1\n"
+      "C5,1,20,12,0,0,ratio_l,12,0.1,0.2,0.3,f1\n"
+      "C7,1,20,12,3,0,start,12,0,0.1,0.2,f1\n";
   std::vector<Claim> pkg = {claimOf("C1", Verdict::kReproduced, 0.15),
                             claimOf("C5", Verdict::kNotReproduced, 0.3),
                             claimOf("C7", Verdict::kNotReproduced, 0.2)};
@@ -229,12 +296,34 @@ TEST_CASE("the claims x rungs section: each rung's verdict, population counts, w
   CHECK_THAT(s, Catch::Contains("rung 1: `data/params/ladder/1-output-scale.toml`, departures "
                                 "A7; population: 12 walks of 20 asked"));
   CHECK(calcLadderSection({}, {}, pkg) == "The ladder has not been run (`make ladder`).\n");
+  // a judgement older than a check is told apart (and never shown: experiments/claims.cpp)
+  const auto lrows = parseLadderClaims(ladder, "l.csv");
+  const auto prows = parsePopulationClaims(population, "p.csv");
+  CHECK(isJudgedWith(lrows, prows, "f1"));
+  CHECK_FALSE(isJudgedWith(lrows, prows, "f2"));
+  auto stale = lrows;
+  stale[3].checks = "f0";
+  CHECK_FALSE(isJudgedWith(stale, prows, "f1"));
+  // one line per claim: where it is settled, or the budget of the search that did not find it
+  RungSearchRow r0{0, "none", 3000, 11, 4, 1.5, 1, 0.4, 0.35, 0.97};
+  RungSearchRow r1{1, "A7", 3000, 11, 2, 2.6, 2, 0.4, 0.35, 0.97};
+  const std::string settled = calcSettledLines(lrows, prows, {r0, r1}, 20.0);
+  CHECK_THAT(settled, Catch::Contains("- **C1**: reproduced at rung 0 (departures none), in 0 "
+                                      "of 0 population walks") ||
+                          Catch::Contains("- **C1**: reproduced at rung 0 (departures none), no "
+                                          "population walk at that rung"));
+  CHECK_THAT(settled, Catch::Contains("- **C7**: reproduced in 3 of 12 population walks of rung "
+                                      "1 (departures A7), at no rung's own walk."));
+  CHECK_THAT(settled, Catch::Contains("- **C2**: not reproduced at any rung (0..1) nor in any of 0 "
+                                      "admissible population walks (budget: 6000 walks of 20 s "
+                                      "in 2 rungs, 22 units)."));
   CHECK_THROWS_WITH(parseLadderClaims("claim,rung\nC1,0\n", "l.csv"),
                     Catch::Contains("l.csv:1: the header must be"));
   CHECK_THROWS_WITH(
       parsePopulationClaims(
-          "claim,rung,asked,walks,walks_where_it_holds,partly,headline,defined,min,median,max\n"
-          "C1,0,20,x,0,0,speed_mps,0,,,\n",
+          "claim,rung,asked,walks,walks_where_it_holds,partly,headline,defined,min,median,max,"
+          "checks\n"
+          "C1,0,20,x,0,0,speed_mps,0,,,,f1\n",
           "p.csv"),
       Catch::Contains("p.csv: 'x' is not a number"));
 }

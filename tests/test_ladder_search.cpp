@@ -1,12 +1,14 @@
 // The ladder's search on a made-up score: it climbs the rungs to a planted level, replays from
 // its own record bit for bit, refuses a record that another search made, and gives the same
-// record when split into shards rung by rung.
+// record when split into shards rung by rung; its space-filling sample covers the box.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "gait/criteria.hpp"
 #include "io/table.hpp"
 #include "ladder/search.hpp"
+#include "ladder/space_filling.hpp"
 
 using namespace cpgwalk;
 
@@ -27,13 +29,13 @@ void evaluateMadeUp(int, const LadderUnit& t, std::vector<LadderEval>& evals, si
 LadderSearch getSearch() {
   LadderSearch s = getLadder().search;
   s.evaluations = 120;
+  s.space_filling = 40;
   s.starts = 2;
   return s;
 }
 
 LadderRun runAll(const LadderSearch& s, const LadderEvaluate& f) {
   LadderSearchOptions o;
-  o.starts = s.starts;
   LadderRun run;
   while (!isLadderDone(getLadder(), run)) searchNextRung(getLadder(), s, run, f, o);
   return run;
@@ -56,13 +58,83 @@ TEST_CASE("the ladder search climbs a made-up score to a planted rung", "[ladder
   CHECK(getLadderLevel(getRungBest(run, run.rungs[1]).score) == 1);
   CHECK(getLadderLevel(getRungBest(run, run.rungs[2]).score) == 2);
   CHECK(getLadderLevel(getRungBest(run, run.rungs[3]).score) == 3);
-  // two starts per try: rung 0 and 1 have 2 units, rung 2 two per departure not yet admitted
-  CHECK(run.rungs[0].units.size() == 2);
-  CHECK(run.rungs[1].units.size() == 2);
-  CHECK(run.rungs[2].units.size() == 2 * (getLadder().departures.size() - 1));
+  // every rung: the Latin hypercube (unit 0) and two CMA-ES starts sharing the rest
+  for (const auto& rung : run.rungs) {
+    REQUIRE(rung.units.size() == 3);
+    CHECK(rung.units[0].start == 0);
+    CHECK(rung.units[0].evals.size() == 40);
+    CHECK(rung.units[1].budget == 40);
+    CHECK(rung.units[2].start == 2);
+    // the hypercube holds one point in each of its 40 strata of every axis
+    const size_t n = rung.units[0].admitted.size() + getLadder().omitted.size();
+    for (size_t j = 0; j < n; ++j) {
+      std::vector<int> strata(40, 0);
+      for (size_t i : rung.units[0].evals) ++strata[size_t(run.evals[i].u[j] * 40)];
+      CHECK(std::count(strata.begin(), strata.end(), 1) == 40);
+    }
+    CHECK(rung.sample_coverage.points == 40);
+    // the CMA-ES starts stop where the rest of their share is smaller than a generation
+    CHECK(rung.coverage.points > 100);
+    CHECK(rung.coverage.points <= 120);
+    CHECK(rung.coverage.empty_radius <= rung.sample_coverage.empty_radius);
+  }
+  // rung r admits the file's first r departures
+  CHECK(run.rungs[0].units[0].admitted.empty());
   CHECK(run.rungs[1].units[0].admitted == std::vector<std::string>{"A7"});
-  // rung 2 tried every departure but the first, and kept one; rung 3 starts from its best
-  CHECK(run.rungs[3].units[0].admitted.size() == 3);
+  CHECK(run.rungs[2].units[0].admitted == std::vector<std::string>{"A7", "A16"});
+  CHECK(run.rungs[3].units[0].admitted == std::vector<std::string>{"A7", "A16", "A8"});
+  // the units are independently seeded: the two starts begin apart
+  CHECK(run.evals[run.rungs[1].units[1].evals[0]].u != run.evals[run.rungs[1].units[2].evals[0]].u);
+}
+
+TEST_CASE("the leave-one-out searches: each departure removed in turn, from paper.toml's values",
+          "[ladder]") {
+  LadderSearchOptions o;
+  LadderRun run;
+  const LadderSpec& spec = getLadder();
+  const std::map<std::string, double> paper = getPaperValues(spec);
+  for (int k = 0; k < 2; ++k) searchLeaveOneOut(spec, run, k, paper, evaluateMadeUp, o);
+  REQUIRE(run.rungs.size() == 2);
+  const auto& units = run.rungs[1].units;
+  CHECK(units[0].departure == spec.departures[1].id);
+  CHECK(units[0].admitted.size() == spec.departures.size() - 1);
+  CHECK(std::find(units[0].admitted.begin(), units[0].admitted.end(), units[0].departure) ==
+        units[0].admitted.end());
+  size_t walks = 0;
+  for (const auto& t : units) walks += t.evals.size();
+  CHECK(walks >= size_t(0.9 * spec.leave_one_out.evaluations));
+  CHECK(walks <= size_t(spec.leave_one_out.evaluations));
+  // start 1's first mean is paper.toml's point: its first candidates spread around it
+  const auto box = calcRungBox(spec, units[1].admitted);
+  CHECK(box.size() == run.evals[units[1].evals[0]].u.size());
+  CHECK_THROWS(searchLeaveOneOut(spec, run, 5, paper, evaluateMadeUp, o));
+}
+
+TEST_CASE("a Latin hypercube covers the box; a clump does not", "[ladder]") {
+  const std::vector<BoxPoint> lhs = calcLatinHypercube(200, 4, 7);
+  CHECK(lhs == calcLatinHypercube(200, 4, 7));  // seeded
+  CHECK(lhs != calcLatinHypercube(200, 4, 8));
+  for (int j = 0; j < 4; ++j) {
+    std::vector<int> strata(200, 0);
+    for (const auto& p : lhs) {
+      REQUIRE(p[size_t(j)] >= 0.0);
+      REQUIRE(p[size_t(j)] < 1.0);
+      ++strata[size_t(p[size_t(j)] * 200)];
+    }
+    CHECK(std::count(strata.begin(), strata.end(), 1) == 200);
+  }
+  std::vector<BoxPoint> clump;  // the same count in the corner [0, 0.2]^4
+  for (const auto& p : lhs) {
+    BoxPoint q = p;
+    for (auto& x : q) x *= 0.2;
+    clump.push_back(q);
+  }
+  const BoxCoverage a = calcBoxCoverage(lhs, 4, 5000, 1), b = calcBoxCoverage(clump, 4, 5000, 1);
+  CHECK(a.empty_radius < 0.35);
+  CHECK(b.empty_radius > 0.75);  // the far corner is 0.8 from the clump
+  CHECK(a.cells_min > 0.8);      // every face's 10 x 10 cells nearly all hit
+  CHECK(b.cells_min == Approx(0.04));  // 2 x 2 of them
+  CHECK(calcBoxCoverage({}, 4, 10, 1).empty_radius == 1.0);
 }
 
 TEST_CASE("the ladder search replays its record without a walk, bit for bit", "[ladder]") {
@@ -98,7 +170,6 @@ TEST_CASE("the ladder search split into shards gives the one run's record", "[la
   const LadderRun whole = runAll(s, evaluateMadeUp);
   LadderRun merged;
   LadderSearchOptions o;
-  o.starts = s.starts;
   const int shards = 3;
   while (!isLadderDone(getLadder(), merged)) {
     const int r = int(merged.rungs.size());

@@ -89,6 +89,9 @@ WalkVerdict calcPaperWalkVerdict(const GaitSummary& g, bool completed, const Wal
   WalkVerdict v;
   v.completed = completed;
   const bool alternates = std::isfinite(g.stride_period_s) && g.stride_period_s > 0;
+  const FootfallSummary& f = g.footfall;
+  const double slide = f.stride_length > 0 ? f.slide_p90 / f.stride_length : std::nan("");
+  const double hops = f.stances > 0 ? double(f.hops) / f.stances : std::nan("");
   v.checks = {
       atLeast("speed", g.speed_mps, c.paper_min_speed_mps, "speed {:.3f} m/s >= {} m/s"),
       below("flight", 100 * g.flight_fraction, 100 * c.max_flight_fraction,
@@ -99,6 +102,11 @@ WalkVerdict calcPaperWalkVerdict(const GaitSummary& g, bool completed, const Wal
                   : std::string("does not step alternately (no clean stride period)")},
       atLeast("lifts", 1000 * g.footfall.clearance_p10, 1000 * c.paper_min_clearance_m,
               "swing clearance {:.1f} mm (10th percentile) >= {} mm"),
+      // at most the limits: below() is strict, so each limit is widened by round-off only
+      below("no skate", 100 * slide, 100 * c.paper_max_slide_ratio * (1 + 1e-12),
+            "slide {:.1f} % of the stride per stance (90th percentile) <= {:.3g} %"),
+      below("no hops", hops, c.paper_max_hops * (1 + 1e-12),
+            "{:.2f} in-stance hops per stance <= {:.3g}"),
   };
   return v;
 }
@@ -141,6 +149,11 @@ double calcLadderScore(const GaitSummary& g, bool completed, double t_end, doubl
   const WalkVerdict planted = calcWalkVerdict(g, completed, c);
   if (!planted.walks()) return 2.0 + 1.0 / (1.0 + std::max(calcShortfall(planted), 1e-9));
   return 3.0 + calcMargins(g, c);
+}
+
+double calcRobustLadderScore(double score, int passed, int total) {
+  if (score < 3.0 || passed >= total) return score;
+  return 2.95 + 0.04 * double(passed) / double(std::max(total, 1));
 }
 
 int getLadderLevel(double score) {

@@ -60,8 +60,9 @@ WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCrit
 // completed; speed >= [paper_min_speed]; flight < [max_flight]; at least [min_stances] stances;
 // steps alternately (a clean stride period: the later touchdowns alternate feet within
 // analysis.stride_spread, gait/cadence.hpp); lifts its swing feet (10th percentile of the swing
-// clearance >= [paper_min_clearance]: a foot dragged along the ground takes no step). No slide,
-// drift or roll limit: a skate walks in the paper's words.
+// clearance >= [paper_min_clearance]: a foot dragged along the ground takes no step); does not
+// skate (each stance slides at most [paper_max_slide] of the stride, 90th percentile) nor hop
+// (at most [paper_max_hops] in-stance airborne gaps per stance). No drift or roll limit.
 WalkVerdict calcPaperWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c);
 
 // How far a walk climbs the two levels, higher is better (the ladder's objective):
@@ -71,6 +72,11 @@ WalkVerdict calcPaperWalkVerdict(const GaitSummary& g, bool completed, const Wal
 //   [3, 4]  planted (calcWalkVerdict walks): 3 + the margins of calcWalkScore.
 double calcLadderScore(const GaitSummary& g, bool completed, double t_end, double duration,
                        const WalkCriteria& c);
+// A planted walk (`score` >= 3) kept at level 3 only when planted at every robustness friction
+// too (`passed` of `total`, the planted-walk criteria's robustness, as paper.toml's walk is
+// judged): else 2.95 + 0.04 passed / total (level 2, above every other level-2 score but those
+// within 0.05 of 3). Scores below 3 are returned unchanged.
+double calcRobustLadderScore(double score, int passed, int total);
 // the level of a ladder score: 0 fell, 1 completed, 2 walks as the paper says, 3 planted
 int getLadderLevel(double score);
 

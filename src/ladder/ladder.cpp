@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "cpgwalk/ladder_toml.hpp"
@@ -54,9 +55,11 @@ SearchKey readKey(const TableReader& r) {
 LadderSpec parseLadderText(const std::string& text, const std::string& source) {
   const toml::table doc = parseTomlText(text, source);
   for (auto&& [k, v] : doc)
-    if (k != "search" && k != "printed" && k != "omitted" && k != "departure")
+    if (k != "search" && k != "leave_one_out" && k != "printed" && k != "omitted" &&
+        k != "departure")
       throw ParamError(fmt::format(
-          "{}: {} = {}: unknown key (allowed: [search], [printed], [[omitted]], [[departure]])",
+          "{}: {} = {}: unknown key (allowed: [search], [leave_one_out], [printed], [[omitted]], "
+          "[[departure]])",
           source, k.str(), calcNodeText(v)));
   auto table = [&](const char* name) -> const toml::table& {
     const toml::table* t = doc.get_as<toml::table>(name);
@@ -66,13 +69,16 @@ LadderSpec parseLadderText(const std::string& text, const std::string& source) {
   LadderSpec spec;
   {
     const TableReader r(source, "search", table("search"), -1,
-                        {"seed", "evaluations", "starts", "eval_duration", "sigma0", "population",
+                        {"seed", "evaluations", "space_filling", "starts", "eval_duration",
+                         "sigma0", "population",
                          "distinct", "walk_duration", "population_duration", "variant_duration",
                          "population_variant_duration"});
     LadderSearch& s = spec.search;
     s.seed = uint64_t(r.getInteger("seed", 0, 1LL << 40));
     s.evaluations = int(r.getInteger("evaluations", 2, 1000000));
-    if (r.has("starts")) s.starts = int(r.getInteger("starts", 1, 10000));
+    s.space_filling = int(r.getInteger("space_filling", 0, s.evaluations - 1));
+    if (r.has("starts"))
+      s.starts = int(r.getInteger("starts", 1, s.evaluations - s.space_filling));
     s.eval_duration = r.getNumber("eval_duration", 0.5, 3600.0);
     s.sigma0 = r.getNumber("sigma0", 1e-3, 1.0);
     s.population = int(r.getInteger("population", 1, 10000));
@@ -83,9 +89,23 @@ LadderSpec parseLadderText(const std::string& text, const std::string& source) {
     s.population_variant_duration = r.getNumber("population_variant_duration", 0.5, 3600.0);
   }
   {
-    const TableReader r(source, "printed", table("printed"), -1, {"sets"});
+    const TableReader r(source, "leave_one_out", table("leave_one_out"), -1,
+                        {"seed", "evaluations", "space_filling", "starts"});
+    LeaveOneOut& l = spec.leave_one_out;
+    l.seed = uint64_t(r.getInteger("seed", 0, 1LL << 40));
+    l.evaluations = int(r.getInteger("evaluations", 2, 1000000));
+    l.space_filling = int(r.getInteger("space_filling", 0, l.evaluations - 1));
+    l.starts = int(r.getInteger("starts", 1, l.evaluations - l.space_filling));
+  }
+  {
+    const TableReader r(source, "printed", table("printed"), -1, {"sets", "fall"});
     spec.printed = r.getStrings("sets");
     checkSets(r, "sets", spec.printed);
+    spec.fall = r.getStrings("fall");
+    checkSets(r, "fall", spec.fall);
+    for (const auto& f : spec.fall)
+      if (f.rfind("sim.fall_", 0) != 0)
+        r.fail("fall", f, "must set sim.fall_* keys only (the ladder's fall rule)");
   }
   std::set<std::string> keys;
   auto addKey = [&](const TableReader& r, SearchKey k) {
@@ -101,16 +121,14 @@ LadderSpec parseLadderText(const std::string& text, const std::string& source) {
   if (spec.omitted.empty())
     throw ParamError(fmt::format("{}: omitted: must have at least one [[omitted]] table", source));
   std::set<std::string> ids, names;
-  int firsts = 0;
   const auto deps = getTablesOf(doc, "departure", source);
   for (size_t i = 0; i < deps.size(); ++i) {
     const TableReader r(source, "departure", *deps[i], int(i),
-                        {"id", "name", "about", "first", "keys", "sets"});
+                        {"id", "name", "about", "keys", "sets"});
     Departure d;
     d.id = r.getString("id");
     d.name = r.getString("name", checkFileNamePart);
     d.about = r.getString("about");
-    d.first = r.has("first") && r.getBool("first");
     if (!ids.insert(d.id).second) r.fail("id", r.textOf("id"), "must be unique");
     if (!names.insert(d.name).second) r.fail("name", r.textOf("name"), "must be unique");
     if (r.has("keys"))
@@ -122,16 +140,10 @@ LadderSpec parseLadderText(const std::string& text, const std::string& source) {
     }
     if (d.keys.empty() && d.sets.empty())
       r.fail("keys", "(missing)", "a departure must search keys or set values (or both)");
-    firsts += d.first;
     spec.departures.push_back(std::move(d));
   }
   if (spec.departures.empty())
     throw ParamError(fmt::format("{}: departure: must have at least one [[departure]]", source));
-  if (firsts != 1)
-    throw ParamError(
-        fmt::format("{}: departure: first = true: must be given to exactly one "
-                    "departure (given to {})",
-                    source, firsts));
   return spec;
 }
 
@@ -153,6 +165,21 @@ const Departure& getDeparture(const LadderSpec& spec, const std::string& id) {
   throw ParamError(fmt::format("departure '{}': no such departure (departures: {})", id, ids));
 }
 
+std::vector<std::string> getRungDepartures(const LadderSpec& spec, int rung) {
+  std::vector<std::string> out;
+  for (int i = 0; i < rung && i < int(spec.departures.size()); ++i)
+    out.push_back(spec.departures[i].id);
+  return out;
+}
+
+std::vector<std::string> getDeparturesBut(const LadderSpec& spec, const std::string& id) {
+  getDeparture(spec, id);  // throws for an unknown id
+  std::vector<std::string> out;
+  for (const auto& d : spec.departures)
+    if (d.id != id) out.push_back(d.id);
+  return out;
+}
+
 std::vector<SearchKey> calcRungBox(const LadderSpec& spec,
                                    const std::vector<std::string>& admitted) {
   std::vector<SearchKey> box = spec.omitted;
@@ -163,9 +190,25 @@ std::vector<SearchKey> calcRungBox(const LadderSpec& spec,
   return box;
 }
 
+std::map<std::string, double> getPaperValues(const LadderSpec& spec) {
+  std::map<std::string, double> values;
+  {
+    const toml::table doc = parseTomlText(std::string(getPaperToml()), "data/params/paper.toml");
+    std::vector<SearchKey> keys = spec.omitted;
+    for (const auto& d : spec.departures) keys.insert(keys.end(), d.keys.begin(), d.keys.end());
+    for (const auto& k : keys) {
+      const std::optional<double> v = doc.at_path(k.key).value<double>();
+      if (!v) throw ParamError(fmt::format("data/params/paper.toml: {}: no number", k.key));
+      values[k.key] = *v;
+    }
+  }
+  return values;
+}
+
 Params calcPrintedParams(const Params& paper, const LadderSpec& spec) {
   Params p = paper;
   applyOverrides(p, spec.printed);
+  applyOverrides(p, spec.fall);
   return p;
 }
 

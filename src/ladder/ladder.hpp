@@ -4,14 +4,16 @@
 // time, parsed and validated by parseLadderText); experiments/ladder.cpp searches every rung.
 //
 // A rung's parameters: the parameter file (data/params/paper.toml) with the [printed] overrides
-// (every value the package departs from set back to the paper's), the fixed `sets` of each
-// admitted departure, then a point u in [0, 1]^n of the rung's search box mapped to the box's
+// (every value the package departs from set back to the paper's, and the ladder's fall rule: a
+// fall is the trunk's fall), the fixed `sets` of each admitted departure (rung r admits the
+// file's first r departures), then a point u in [0, 1]^n of the rung's search box mapped to the box's
 // keys (linearly, or in the logarithm for `log` keys). The box is the [[omitted]] keys (values
 // the paper does not give), then each admitted departure's keys in the order admitted. A
 // searched standing posture keeps the sole flat: init.ankle_pitch_deg = init.knee_deg -
 // init.hip_pitch_deg (eq. 11's reading, A4); the printed start has all three at 0.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,7 +35,6 @@ struct Departure {
   std::string id;                 // the ambiguity entry: "A7"
   std::string name;               // file-name part: "output-scale"
   std::string about;              // what it changes, one line
-  bool first = false;             // admitted by rung 1
   std::vector<SearchKey> keys;    // searched from the rung that admits it on
   std::vector<std::string> sets;  // fixed `section.key=value` overrides
 };
@@ -41,8 +42,9 @@ struct Departure {
 // the search of every rung ([search] of the ladder file)
 struct LadderSearch {
   uint64_t seed = 1;           // [-] rung r, unit k: seed + 1000 r + k
-  int evaluations = 0;         // [-] candidate walks per rung
-  int starts = 1;              // [-] CMA-ES starts per departure tried (ladder/search.hpp)
+  int evaluations = 0;         // [-] candidate walks per rung (space-filling sample + CMA-ES)
+  int space_filling = 0;       // [-] of them, the Latin hypercube over the box (unit 0)
+  int starts = 1;              // [-] CMA-ES starts per rung (units 1..starts; ladder/search.hpp)
   double eval_duration = 0.0;  // [s] each candidate's walk
   double sigma0 = 0.0;         // [-] CMA-ES initial step in box units
   int population = 0;          // [-] walks judged per rung
@@ -53,16 +55,27 @@ struct LadderSearch {
   double population_variant_duration = 0.0;  // [s] every walk variant of a population member
 };
 
+// the leave-one-out search ([leave_one_out]): each departure removed in turn, the box searched
+// again from paper.toml's values
+struct LeaveOneOut {
+  uint64_t seed = 1;       // [-] departure k (file order), unit j: seed + 1000 k + j
+  int evaluations = 0;     // [-] walks per departure left out
+  int space_filling = 0;   // [-] of them, the Latin hypercube
+  int starts = 1;          // [-] CMA-ES starts (the first from paper.toml's values)
+};
+
 struct LadderSpec {
   LadderSearch search;
+  LeaveOneOut leave_one_out;
   std::vector<std::string> printed;   // overrides back to the printed values
+  std::vector<std::string> fall;      // the ladder's fall rule (sim.fall_* overrides)
   std::vector<SearchKey> omitted;     // searched at every rung
   std::vector<Departure> departures;  // in the file's order (ties go to the earlier)
 };
 
 // Parses and validates a ladder file's text: known keys only, every box lo < hi (lo > 0 for log),
-// keys and sets that apply to defaultParams(), unique departure ids and names, exactly one
-// `first`, no key in two places. Throws ParamError, one line naming `source`, the table, key,
+// keys and sets that apply to defaultParams(), unique departure ids and names, no key in two
+// places, a space-filling sample smaller than the budget and at least one walk per start. Throws ParamError, one line naming `source`, the table, key,
 // value and what is allowed.
 LadderSpec parseLadderText(const std::string& text, const std::string& source);
 // data/params/ladder.toml as embedded, parsed once
@@ -72,11 +85,20 @@ const LadderSpec& getLadder();
 // the departure of that id; throws ParamError naming the ids
 const Departure& getDeparture(const LadderSpec& spec, const std::string& id);
 
+// the departures rung r admits: the file's first r
+std::vector<std::string> getRungDepartures(const LadderSpec& spec, int rung);
+// every departure but `id`, in file order (leave-one-out)
+std::vector<std::string> getDeparturesBut(const LadderSpec& spec, const std::string& id);
+
 // the rung's search box: the omitted keys, then each admitted departure's (by id, in order)
 std::vector<SearchKey> calcRungBox(const LadderSpec& spec,
                                    const std::vector<std::string>& admitted);
 
-// the printed base: `paper` with spec.printed applied
+// paper.toml's value (file units) of every key of every box of the ladder (the omitted keys and
+// every departure's), as embedded
+std::map<std::string, double> getPaperValues(const LadderSpec& spec);
+
+// the printed base: `paper` with spec.printed and spec.fall applied
 Params calcPrintedParams(const Params& paper, const LadderSpec& spec);
 
 // The overrides of a rung's candidate u (one value in [0, 1] per key of its box): the admitted

@@ -26,18 +26,58 @@ void say(const LadderSearchOptions& o, const std::string& text) {
   if (o.say) o.say(text);
 }
 
-// one unit's CMA-ES with IPOP restarts from x0; appends its candidates to run.evals
+constexpr int kSampleBatch = 64;         // Latin hypercube walks per call of the evaluator
+constexpr int kCoverageProbes = 20000;   // probe points of the largest empty ball
+
+std::string unitLabel(int rung, const LadderUnit& t, bool leave_one_out) {
+  const std::string what = leave_one_out ? fmt::format("without {}", t.departure)
+                                         : fmt::format("rung {}", rung);
+  return t.start == 0 ? what + ", space-filling sample" : fmt::format("{}, start {}", what, t.start);
+}
+
+// appends candidates at `points` to run.evals as unit k's, scores them, updates t's best
+void evaluatePoints(int rung, int k, LadderUnit& t, const std::vector<Eigen::VectorXd>& points,
+                    LadderRun& run, const LadderEvaluate& evaluate) {
+  const size_t first = run.evals.size();
+  for (const auto& x : points) {
+    LadderEval ev;
+    ev.rung = rung;
+    ev.unit = k;
+    ev.u.assign(x.data(), x.data() + x.size());
+    run.evals.push_back(std::move(ev));
+  }
+  evaluate(rung, t, run.evals, first);
+  for (size_t i = first; i < run.evals.size(); ++i) {
+    if (t.evals.empty() || run.evals[i].score > run.evals[t.best].score) t.best = i;
+    t.evals.push_back(i);
+  }
+}
+
+// unit 0: the Latin hypercube, in batches
+void sampleUnit(int rung, int k, LadderUnit& t, int n, LadderRun& run,
+                const LadderEvaluate& evaluate, const LadderSearchOptions& o, bool loo) {
+  const std::vector<BoxPoint> pts = calcLatinHypercube(t.budget, n, t.seed);
+  for (size_t i = 0; i < pts.size(); i += kSampleBatch) {
+    std::vector<Eigen::VectorXd> batch;
+    for (size_t j = i; j < std::min(pts.size(), i + kSampleBatch); ++j)
+      batch.push_back(Eigen::Map<const Eigen::VectorXd>(pts[j].data(), n));
+    evaluatePoints(rung, k, t, batch, run, evaluate);
+    const double best = run.evals[t.best].score;
+    say(o, fmt::format("{}: {}/{} walks, best score {:.4f} ({})", unitLabel(rung, t, loo),
+                       t.evals.size(), t.budget, best, getLadderLevelName(getLadderLevel(best))));
+  }
+}
+
+// a CMA-ES unit with IPOP restarts from x0 (start 1) or a uniform point of its seed
 void searchUnit(const LadderSearch& s, int rung, int k, LadderUnit& t, Eigen::VectorXd x0,
-                LadderRun& run, const LadderEvaluate& evaluate, const LadderSearchOptions& o) {
+                LadderRun& run, const LadderEvaluate& evaluate, const LadderSearchOptions& o,
+                bool loo) {
   const int n = int(x0.size());
   const Eigen::VectorXd lo = Eigen::VectorXd::Zero(n), hi = Eigen::VectorXd::Ones(n);
   std::mt19937_64 restart_rng(t.seed);
-  if (t.start > 0) x0 = drawUniform(restart_rng, n);
+  if (t.start > 1) x0 = drawUniform(restart_rng, n);
   int used = 0, pop = o.lambda;
-  double best_score = -1;
-  const std::string label =
-      fmt::format("rung {}{}{}", rung, t.departure.empty() ? "" : ", try " + t.departure,
-                  o.starts > 1 ? fmt::format(" start {}", t.start) : std::string());
+  const std::string label = unitLabel(rung, t, loo);
   while (used < t.budget) {
     CmaesOptions c;
     c.sigma0 = s.sigma0;
@@ -49,25 +89,16 @@ void searchUnit(const LadderSearch& s, int rung, int k, LadderUnit& t, Eigen::Ve
     while (!cm.isDone()) {
       const std::vector<Eigen::VectorXd>& cands = cm.ask();
       const size_t first = run.evals.size();
-      for (const auto& x : cands) {
-        LadderEval ev;
-        ev.rung = rung;
-        ev.unit = k;
-        ev.u.assign(x.data(), x.data() + x.size());
-        run.evals.push_back(std::move(ev));
-      }
-      evaluate(rung, t, run.evals, first);
+      evaluatePoints(rung, k, t, cands, run, evaluate);
       std::vector<double> f;
-      for (size_t i = first; i < run.evals.size(); ++i) {
-        f.push_back(-run.evals[i].score);
-        t.evals.push_back(i);
-        if (run.evals[i].score > best_score) best_score = run.evals[i].score, t.best = i;
-      }
+      for (size_t i = first; i < run.evals.size(); ++i) f.push_back(-run.evals[i].score);
       cm.tell(f);
       used += int(cands.size());
-      if (cm.getGeneration() % 5 == 0 || cm.isDone())
-        say(o, fmt::format("{}: {}/{} walks, best score {:.4f} ({})", label, used, t.budget,
-                           best_score, getLadderLevelName(getLadderLevel(best_score))));
+      if (cm.getGeneration() % 5 == 0 || cm.isDone()) {
+        const double best = run.evals[t.best].score;
+        say(o, fmt::format("{}: {}/{} walks, best score {:.4f} ({})", label, used, t.budget, best,
+                           getLadderLevelName(getLadderLevel(best))));
+      }
     }
     if (used >= t.budget || cm.getStopReason() == "max_evaluations") break;
     // restart: twice the population from a uniform point (IPOP)
@@ -77,6 +108,92 @@ void searchUnit(const LadderSearch& s, int rung, int k, LadderUnit& t, Eigen::Ve
     say(o, fmt::format("{}: restart {} ({}), population {}", label, t.restarts, cm.getStopReason(),
                        pop));
   }
+}
+
+// the units of one search: unit 0 the Latin hypercube (when space_filling > 0), then `starts`
+// CMA-ES units sharing the rest of the budget
+std::vector<LadderUnit> makeUnits(const LadderSpec& spec, const LadderSearch& s,
+                                  const std::string& departure,
+                                  const std::vector<std::string>& admitted, uint64_t seed,
+                                  const LadderSearchOptions& o) {
+  const int n = int(calcRungBox(spec, admitted).size());
+  // at least one generation of CMA-ES's default population 4 + 3 ln n
+  const int generation = o.lambda > 0 ? o.lambda : 4 + int(std::floor(3 * std::log(n)));
+  std::vector<LadderUnit> units;
+  const int starts = std::max(1, s.starts);
+  for (int st = s.space_filling > 0 ? 0 : 1; st <= starts; ++st) {
+    LadderUnit t;
+    t.departure = departure;
+    t.admitted = admitted;
+    t.start = st;
+    t.seed = seed + units.size();
+    t.budget = st == 0 ? s.space_filling
+                       : std::max(generation, (s.evaluations - s.space_filling) / starts);
+    units.push_back(std::move(t));
+  }
+  return units;
+}
+
+// searches `units` as rung `index` (unit 1 from `warm`, by key in box coordinates) and appends
+// the rung to `run`
+void searchUnits(const LadderSpec& spec, const LadderSearch& s, int index,
+                 std::vector<LadderUnit> units, const std::map<std::string, double>& warm,
+                 LadderRun& run, const LadderEvaluate& evaluate, const LadderSearchOptions& o,
+                 bool loo) {
+  LadderRung rung;
+  rung.index = index;
+  rung.units = std::move(units);
+  bool any = false;
+  for (size_t k = 0; k < rung.units.size(); ++k) {
+    if (k < o.skip.size() && o.skip[k]) continue;
+    LadderUnit& t = rung.units[k];
+    const std::vector<SearchKey> box = calcRungBox(spec, t.admitted);
+    if (t.start == 0) {
+      sampleUnit(rung.index, int(k), t, int(box.size()), run, evaluate, o, loo);
+    } else {
+      Eigen::VectorXd x0(box.size());
+      for (size_t i = 0; i < box.size(); ++i) {
+        const auto it = warm.find(box[i].key);
+        const double printed_value = getSetValue(spec.printed, box[i].key);
+        x0[i] = it != warm.end()               ? it->second
+                : std::isfinite(printed_value) ? calcBoxCoordinate(box[i], printed_value)
+                                               : 0.5;
+      }
+      searchUnit(s, rung.index, int(k), t, x0, run, evaluate, o, loo);
+    }
+    if (t.evals.empty()) continue;
+    // the unit whose best scores highest (ties: the lower unit)
+    if (!any || run.evals[t.best].score > run.evals[rung.units[rung.chosen].best].score)
+      rung.chosen = k;
+    any = true;
+  }
+  if (!any)
+    throw std::invalid_argument(
+        fmt::format("the ladder's rung {}: no unit was searched (the shard holds none of its {})",
+                    rung.index, rung.units.size()));
+  // the box's coverage: by the Latin hypercube, and by every candidate of the rung
+  std::vector<BoxPoint> sample, all;
+  for (const auto& t : rung.units)
+    for (size_t i : t.evals) {
+      all.push_back(run.evals[i].u);
+      if (t.start == 0) sample.push_back(run.evals[i].u);
+    }
+  const int n = int(calcRungBox(spec, rung.units[0].admitted).size());
+  const uint64_t probe_seed = rung.units[0].seed + 999;
+  rung.sample_coverage = calcBoxCoverage(sample, n, kCoverageProbes, probe_seed);
+  rung.coverage = calcBoxCoverage(all, n, kCoverageProbes, probe_seed);
+  const LadderUnit& t = rung.units[rung.chosen];
+  const double best = run.evals[t.best].score;
+  int at_best = 0;  // units whose best reaches the level of the rung's best
+  for (const auto& u : rung.units)
+    at_best += !u.evals.empty() &&
+               getLadderLevel(run.evals[u.best].score) == getLadderLevel(best);
+  say(o, fmt::format("{}: {} walks from {} units, best score {:.4f} ({}, reached by {} units); "
+                     "largest empty ball {:.3f} of the box",
+                     loo ? "without " + t.departure : fmt::format("rung {}", rung.index),
+                     all.size(), rung.units.size(), best, getLadderLevelName(getLadderLevel(best)),
+                     at_best, rung.coverage.empty_radius));
+  run.rungs.push_back(std::move(rung));
 }
 
 }  // namespace
@@ -95,94 +212,67 @@ double getSetValue(const std::vector<std::string>& sets, const std::string& key)
 std::vector<LadderUnit> calcNextUnits(const LadderSpec& spec, const LadderSearch& s,
                                       const LadderRun& run, const LadderSearchOptions& o) {
   const int r = int(run.rungs.size());
-  std::vector<std::string> admitted;
-  if (r > 0) {
-    const LadderRung& last = run.rungs.back();
-    admitted = last.units[last.chosen].admitted;
-  }
-  std::vector<std::string> tries;
-  if (r == 0) {
-    tries.push_back("");
-  } else if (r == 1) {
-    for (const auto& d : spec.departures)
-      if (d.first) tries.push_back(d.id);
-  } else {
-    for (const auto& d : spec.departures)
-      if (!d.first && std::find(admitted.begin(), admitted.end(), d.id) == admitted.end())
-        tries.push_back(d.id);
-  }
-  std::vector<LadderUnit> units;
-  const int count = int(tries.size()) * o.starts;
-  for (size_t j = 0; j < tries.size(); ++j)
-    for (int st = 0; st < o.starts; ++st) {
-      LadderUnit t;
-      t.departure = tries[j];
-      t.admitted = admitted;
-      if (!t.departure.empty()) t.admitted.push_back(t.departure);
-      t.start = st;
-      t.seed = s.seed + 1000 * uint64_t(r) + units.size();
-      const int n = int(calcRungBox(spec, t.admitted).size());
-      // at least one generation of CMA-ES's default population 4 + 3 ln n
-      const int generation = o.lambda > 0 ? o.lambda : 4 + int(std::floor(3 * std::log(n)));
-      t.budget = std::max(generation, s.evaluations / count);
-      units.push_back(std::move(t));
-    }
-  return units;
+  if (r > int(spec.departures.size())) return {};
+  const std::string departure = r == 0 ? std::string() : spec.departures[size_t(r - 1)].id;
+  return makeUnits(spec, s, departure, getRungDepartures(spec, r), s.seed + 1000 * uint64_t(r),
+                   o);
+}
+
+LadderSearch getLeaveOneOutSearch(const LadderSpec& spec) {
+  LadderSearch s = spec.search;
+  s.seed = spec.leave_one_out.seed;
+  s.evaluations = spec.leave_one_out.evaluations;
+  s.space_filling = spec.leave_one_out.space_filling;
+  s.starts = spec.leave_one_out.starts;
+  return s;
+}
+
+std::vector<LadderUnit> calcLeaveOneOutUnits(const LadderSpec& spec, int k,
+                                             const LadderSearchOptions& o) {
+  const LadderSearch s = getLeaveOneOutSearch(spec);
+  const std::string& id = spec.departures.at(size_t(k)).id;
+  return makeUnits(spec, s, id, getDeparturesBut(spec, id), s.seed + 1000 * uint64_t(k), o);
 }
 
 void searchNextRung(const LadderSpec& spec, const LadderSearch& s, LadderRun& run,
                     const LadderEvaluate& evaluate, const LadderSearchOptions& o) {
-  LadderRung rung;
-  rung.index = int(run.rungs.size());
-  rung.units = calcNextUnits(spec, s, run, o);
-  if (rung.units.empty())
-    throw std::logic_error(fmt::format("the ladder has no departure left for rung {}", rung.index));
-  // the previous rung's best walk, by key (box coordinates)
+  std::vector<LadderUnit> units = calcNextUnits(spec, s, run, o);
+  if (units.empty())
+    throw std::logic_error(
+        fmt::format("the ladder has no departure left for rung {}", run.rungs.size()));
+  // the previous rung's best walk, by key (box coordinates); rung 0: paper.toml's values
   std::map<std::string, double> warm;
-  if (!run.rungs.empty()) {
+  if (run.rungs.empty()) {
+    const std::map<std::string, double> paper = getPaperValues(spec);
+    for (const auto& key : calcRungBox(spec, {}))
+      warm[key.key] = calcBoxCoordinate(key, paper.at(key.key));
+  } else {
     const LadderRung& last = run.rungs.back();
     const std::vector<SearchKey> box = calcRungBox(spec, last.units[last.chosen].admitted);
     const LadderEval& best = getRungBest(run, last);
     for (size_t i = 0; i < box.size(); ++i) warm[box[i].key] = best.u[i];
   }
-  bool any = false;
-  for (size_t k = 0; k < rung.units.size(); ++k) {
-    if (k < o.skip.size() && o.skip[k]) continue;
-    LadderUnit& t = rung.units[k];
-    const std::vector<SearchKey> box = calcRungBox(spec, t.admitted);
-    Eigen::VectorXd x0(box.size());
-    for (size_t i = 0; i < box.size(); ++i) {
-      const auto it = warm.find(box[i].key);
-      const double printed_value = getSetValue(spec.printed, box[i].key);
-      x0[i] = it != warm.end()               ? it->second
-              : std::isfinite(printed_value) ? calcBoxCoordinate(box[i], printed_value)
-                                             : 0.5;
-    }
-    searchUnit(s, rung.index, int(k), t, x0, run, evaluate, o);
-    if (t.evals.empty()) continue;
-    // the unit whose best scores highest (ties: the lower unit)
-    if (!any || run.evals[t.best].score > run.evals[rung.units[rung.chosen].best].score)
-      rung.chosen = k;
-    any = true;
-  }
-  if (!any)
-    throw std::invalid_argument(
-        fmt::format("the ladder's rung {}: no unit was searched (the shard holds none of its {})",
-                    rung.index, rung.units.size()));
-  const LadderUnit& t = rung.units[rung.chosen];
-  const double best = run.evals[t.best].score;
-  say(o, fmt::format("rung {}: {} (score {:.4f}, {})", rung.index,
-                     t.admitted.empty()
-                         ? std::string("no departure")
-                         : "departures " + fmt::format("{}", fmt::join(t.admitted, ", ")),
-                     best, getLadderLevelName(getLadderLevel(best))));
-  run.rungs.push_back(std::move(rung));
+  searchUnits(spec, s, int(run.rungs.size()), std::move(units), warm, run, evaluate, o, false);
+}
+
+void searchLeaveOneOut(const LadderSpec& spec, LadderRun& run, int k,
+                       const std::map<std::string, double>& warm, const LadderEvaluate& evaluate,
+                       const LadderSearchOptions& o) {
+  if (k != int(run.rungs.size()))
+    throw std::logic_error(fmt::format("leave-one-out entry {} after {} entries", k,
+                                       run.rungs.size()));
+  std::map<std::string, double> u;  // box coordinates
+  for (const auto& key : calcRungBox(spec, getDeparturesBut(spec, spec.departures.at(size_t(k)).id)))
+    if (const auto it = warm.find(key.key); it != warm.end())
+      u[key.key] = calcBoxCoordinate(key, it->second);
+  searchUnits(spec, getLeaveOneOutSearch(spec), k, calcLeaveOneOutUnits(spec, k, o), u, run,
+              evaluate, o, true);
 }
 
 bool isLadderDone(const LadderSpec& spec, const LadderRun& run) {
   if (run.rungs.empty()) return false;
   if (getLadderLevel(getRungBest(run, run.rungs.back()).score) >= 3) return true;
-  return calcNextUnits(spec, LadderSearch{}, run, LadderSearchOptions{}).empty();
+  return run.rungs.size() > spec.departures.size();
 }
 
 const LadderEval& getRungBest(const LadderRun& run, const LadderRung& rung) {
@@ -191,9 +281,7 @@ const LadderEval& getRungBest(const LadderRun& run, const LadderRung& rung) {
 
 std::vector<size_t> getChosenCandidates(const LadderRung& rung) {
   std::vector<size_t> out;
-  const std::string& d = rung.units[rung.chosen].departure;
-  for (const auto& t : rung.units)
-    if (t.departure == d) out.insert(out.end(), t.evals.begin(), t.evals.end());
+  for (const auto& t : rung.units) out.insert(out.end(), t.evals.begin(), t.evals.end());
   return out;
 }
 

@@ -1,18 +1,20 @@
 #pragma once
 // The search of the faithfulness ladder (experiments/ladder.cpp), rung by rung, in units that
-// can run apart and be replayed from a record of their scores.
+// can run apart and be replayed from a record of their scores; and the leave-one-out searches.
 //
-// Rung r's units: rung 0 tries no departure, rung 1 the ladder file's first, rung r > 1 each
-// departure not yet admitted; every try has search.starts starts, one unit each, numbered
-// k = try * starts + start. Start 0 begins at the previous rung's best walk (keys new to the
-// box at their printed value, else mid-box), start s > 0 at a uniform point drawn from the
-// unit's seed. Unit k of rung r has seed search.seed + 1000 r + k and a budget of
-// max(one CMA-ES generation, evaluations / units) walks. A unit is a CMA-ES
-// (src/optim/cmaes.hpp) in the box [0, 1]^n, restarted with twice the population (IPOP) from a
-// uniform point drawn from the unit's seed while its budget lasts. The rung keeps the departure
-// of the unit whose best walk scores highest (ties: the lower unit), and the next rung starts
-// from that walk. The ladder is done after the first rung whose best walk is planted (ladder
-// level 3, gait/criteria.hpp) or when no departure is left.
+// Rung r admits the ladder file's first r departures (getRungDepartures). Its units: unit 0 is
+// a seeded Latin hypercube of search.space_filling walks over the whole box (space_filling.hpp);
+// units 1..search.starts are CMA-ES starts (src/optim/cmaes.hpp) in the box [0, 1]^n, each with
+// an equal share of the rest of the budget (at least one generation) and restarted with twice
+// the population (IPOP) from a uniform point while its share lasts. Unit 1 begins at the warm
+// start (the previous rung's best walk; keys new to the box at their printed value, else
+// mid-box; rung 0 and the leave-one-out searches: paper.toml's values), unit k > 1 at a uniform
+// point drawn from its own seed. Unit k of rung r has seed search.seed + 1000 r + k. No unit
+// depends on another's scores, so units run apart (shards). The rung's best walk is the best of
+// all its units (ties: the lower unit), and the next rung starts from it. The ladder is done
+// after the first rung whose best walk is planted (ladder level 3, gait/criteria.hpp, which the
+// evaluator gives only to a walk planted at every robustness friction too) or when no departure
+// is left.
 //
 // The search is a deterministic function of the scores its candidates get: replaying a record
 // of them (LadderRecord, read from ladder-search.csv) gives every candidate's coordinates bit
@@ -21,8 +23,8 @@
 //
 // Inputs: the ladder file (LadderSpec), an evaluator (walks, or a record). State: LadderRun,
 // every candidate and every rung so far. Limits: the units of a rung run one after the other
-// in one process (a shard runs a subset); the walks of one CMA-ES generation run in parallel
-// inside the evaluator.
+// in one process (a shard runs a subset); the walks of one CMA-ES generation, and the Latin
+// hypercube's walks in batches, run in parallel inside the evaluator.
 
 #include <cstdint>
 #include <functional>
@@ -33,6 +35,7 @@
 #include "io/output.hpp"
 #include "io/table.hpp"
 #include "ladder/ladder.hpp"
+#include "ladder/space_filling.hpp"
 
 namespace cpgwalk {
 
@@ -44,11 +47,12 @@ struct LadderEval {
   std::vector<double> measures;  // what the evaluator measured (the experiment's columns)
 };
 
-// a unit: one departure's CMA-ES (with restarts) from one start
+// a unit: the Latin hypercube (start 0) or one CMA-ES start (with restarts)
 struct LadderUnit {
-  std::string departure;              // the departure tried ("" at rung 0)
-  std::vector<std::string> admitted;  // every departure of the rung, this one last
-  int start = 0;                      // 0: from the previous rung's best
+  std::string departure;              // the rung's newest departure ("" at rung 0; leave-one-out:
+                                      // the departure left out)
+  std::vector<std::string> admitted;  // every departure of the rung
+  int start = 0;                      // 0: the Latin hypercube; 1: from the warm start; > 1 uniform
   uint64_t seed = 0;                  // [-] CMA-ES seed of its first run
   int budget = 0;                     // [-] walks
   int restarts = 0;                   // [-] IPOP restarts made
@@ -60,6 +64,8 @@ struct LadderRung {
   int index = 0;
   std::vector<LadderUnit> units;
   size_t chosen = 0;  // the unit whose best walk scores highest
+  // the rung's candidates on their box, over the Latin hypercube and over every candidate
+  BoxCoverage sample_coverage, coverage;
 };
 
 struct LadderRun {
@@ -73,7 +79,6 @@ using LadderEvaluate = std::function<void(int rung, const LadderUnit& unit,
 
 struct LadderSearchOptions {
   int lambda = 0;          // CMA-ES population (0: its default 4 + 3 ln n)
-  int starts = 1;          // starts per try (search.starts)
   std::vector<bool> skip;  // units of the next rung not to search (a shard's others)
   std::function<void(const std::string&)> say;  // progress lines (may be empty)
 };
@@ -86,11 +91,22 @@ double getSetValue(const std::vector<std::string>& sets, const std::string& key)
 // the units of the rung after `run`'s last (not searched yet); empty when none is left
 std::vector<LadderUnit> calcNextUnits(const LadderSpec& spec, const LadderSearch& s,
                                       const LadderRun& run, const LadderSearchOptions& o);
+// the units of the search of leave-one-out entry k (spec.departures[k] left out)
+std::vector<LadderUnit> calcLeaveOneOutUnits(const LadderSpec& spec, int k,
+                                             const LadderSearchOptions& o);
+// the search as LadderSearch (seed, budget, space-filling sample, starts) of leave-one-out
+LadderSearch getLeaveOneOutSearch(const LadderSpec& spec);
 
 // Searches the rung after `run`'s last and appends it: every unit, except those o.skip marks
 // (they stay without candidates). The chosen unit is among the searched ones.
 void searchNextRung(const LadderSpec& spec, const LadderSearch& s, LadderRun& run,
                     const LadderEvaluate& evaluate, const LadderSearchOptions& o);
+
+// Searches leave-one-out entry k (`run`'s rungs are the entries 0..k-1; entry k is appended):
+// every unit but those o.skip marks, unit 1 from `warm` (paper.toml's values, by key, file units)
+void searchLeaveOneOut(const LadderSpec& spec, LadderRun& run, int k,
+                       const std::map<std::string, double>& warm, const LadderEvaluate& evaluate,
+                       const LadderSearchOptions& o);
 
 // whether the ladder ends with `run`'s last rung (planted, or no departure left)
 bool isLadderDone(const LadderSpec& spec, const LadderRun& run);
@@ -98,7 +114,7 @@ bool isLadderDone(const LadderSpec& spec, const LadderRun& run);
 // the best walk of a rung (its chosen unit's best)
 const LadderEval& getRungBest(const LadderRun& run, const LadderRung& rung);
 
-// every candidate of the rung's chosen departure (all its starts), in unit order
+// every candidate of the rung (all its units), in unit order
 std::vector<size_t> getChosenCandidates(const LadderRung& rung);
 
 // The candidates of `run` as a search table (ladder-search.csv): columns rung, try (the unit),

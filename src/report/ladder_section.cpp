@@ -76,8 +76,9 @@ std::string joinIds(const std::string& departures) {
 std::vector<LadderClaimRow> parseLadderClaims(const std::string& text, const std::string& source) {
   std::vector<LadderClaimRow> out;
   for (const auto& c :
-       readCsvCells(text, source, "claim,rung,file,departures,verdict,headline,value"))
-    out.push_back({c[0], toInt(c[1], source), c[2], c[3], c[4], c[5], toNumber(c[6], source)});
+       readCsvCells(text, source, "claim,rung,file,departures,verdict,headline,value,checks"))
+    out.push_back(
+        {c[0], toInt(c[1], source), c[2], c[3], c[4], c[5], toNumber(c[6], source), c[7]});
   return out;
 }
 
@@ -86,11 +87,21 @@ std::vector<PopulationClaimRow> parsePopulationClaims(const std::string& text,
   std::vector<PopulationClaimRow> out;
   for (const auto& c : readCsvCells(text, source,
                                     "claim,rung,asked,walks,walks_where_it_holds,partly,headline,"
-                                    "defined,min,median,max"))
+                                    "defined,min,median,max,checks"))
     out.push_back({c[0], toInt(c[1], source), toInt(c[2], source), toInt(c[3], source),
                    toInt(c[4], source), toInt(c[5], source), c[6], toInt(c[7], source),
-                   toNumber(c[8], source), toNumber(c[9], source), toNumber(c[10], source)});
+                   toNumber(c[8], source), toNumber(c[9], source), toNumber(c[10], source),
+                   c[11]});
   return out;
+}
+
+bool isJudgedWith(const std::vector<LadderClaimRow>& ladder,
+                  const std::vector<PopulationClaimRow>& population,
+                  const std::string& fingerprint) {
+  return std::all_of(ladder.begin(), ladder.end(),
+                     [&](const LadderClaimRow& r) { return r.checks == fingerprint; }) &&
+         std::all_of(population.begin(), population.end(),
+                     [&](const PopulationClaimRow& r) { return r.checks == fingerprint; });
 }
 
 std::string calcLadderSection(const std::vector<LadderClaimRow>& ladder,

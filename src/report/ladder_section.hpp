@@ -3,9 +3,10 @@
 // package's walk does not reproduce, whether any rung or any walk of a population does, and at
 // which departures. Read from what `make ladder` writes (experiments/ladder_claims.cpp):
 //
-//   data/claims-ladder.csv       claim, rung, file, departures, verdict, headline, value
+//   data/claims-ladder.csv       claim, rung, file, departures, verdict, headline, value, checks
 //   data/claims-population.csv   claim, rung, asked, walks, walks_where_it_holds, partly,
-//                                headline, defined, min, median, max
+//                                headline, defined, min, median, max, checks
+// (checks: the checks' fingerprint the judgement was made with, kChecksFingerprint)
 
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@ struct LadderClaimRow {
   std::string verdict;     // getVerdictWord
   std::string headline;
   double value = 0.0;  // NaN when not defined
+  std::string checks;  // the checks' fingerprint that judged it
 };
 
 struct PopulationClaimRow {
@@ -30,7 +32,12 @@ struct PopulationClaimRow {
   std::string headline;
   int defined = 0;
   double min = 0.0, median = 0.0, max = 0.0;  // NaN when defined == 0
+  std::string checks;                         // the checks' fingerprint that judged it
 };
+
+// whether every row was judged with these checks (`fingerprint`, kChecksFingerprint)
+bool isJudgedWith(const std::vector<LadderClaimRow>& ladder,
+                  const std::vector<PopulationClaimRow>& population, const std::string& fingerprint);
 
 // parse the two CSVs; throw OutputError naming `source`, the line and what is wrong
 std::vector<LadderClaimRow> parseLadderClaims(const std::string& text, const std::string& source);
