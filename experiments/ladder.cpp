@@ -132,6 +132,106 @@ void evaluateCandidate(const Params& rp, double duration, LadderEval& ev) {
   ev.measures.push_back(robust);
 }
 
+// The journal of a search: every candidate appended as soon as its batch is scored (a Latin
+// hypercube batch, a CMA-ES generation), in the record's columns with every key of the ladder
+// file, so that a run stopped at any moment resumes from its last batch (`--resume`); the
+// search table (ladder-search.csv) is written whole after each rung. Removed when the search
+// is complete.
+class Journal {
+ public:
+  Journal(fs::path path, const LadderSpec& spec) : path_(std::move(path)), spec_(spec) {
+    columns_ = {"rung", "try", "evaluation", "score", "level"};
+    columns_.insert(columns_.end(), kMeasures.begin(), kMeasures.end());
+    std::vector<SearchKey> keys = spec.omitted;
+    for (const auto& d : spec.departures) keys.insert(keys.end(), d.keys.begin(), d.keys.end());
+    for (const auto& k : keys) keys_.push_back(k.key);
+    columns_.insert(columns_.end(), keys_.begin(), keys_.end());
+  }
+  const fs::path& path() const { return path_; }
+  // a new journal (header only)
+  void start() { writeText(CsvTable(columns_).str()); }
+  // the journal there (a trailing line cut by a stop dropped), else one made from `record`
+  // (a search table), else a new one; returns what it holds as a record
+  LadderRecord resume(const fs::path& record) {
+    if (fs::is_regular_file(path_)) {
+      std::string text = readTextFile(path_);
+      if (!text.empty() && text.back() != '\n') {
+        text.erase(text.rfind('\n') + 1);
+        writeText(text);
+      }
+    } else if (fs::is_regular_file(record)) {
+      const DataTable t = DataTable::read(record);
+      CsvTable j(columns_);
+      for (size_t i = 0; i < t.rows(); ++i) {
+        std::vector<double> row;
+        for (const auto& c : columns_) row.push_back(t.has(c) ? t.col(c)[i] : NAN);
+        j.addRow(row);
+      }
+      writeText(j.str());
+    } else {
+      start();
+    }
+    return LadderRecord(DataTable::read(path_), path_.string(), kMeasures);
+  }
+  // appends the candidates evals[first..] of unit t (rung `rung`)
+  void append(int rung, const LadderUnit& t, const std::vector<LadderEval>& evals, size_t first) {
+    const std::vector<SearchKey> box = calcRungBox(spec_, t.admitted);
+    CsvTable rows(columns_);
+    for (size_t i = first; i < evals.size(); ++i) {
+      const LadderEval& ev = evals[i];
+      std::vector<double> row = {double(rung), double(ev.unit),
+                                 double(t.evals.size() + (i - first)), ev.score,
+                                 double(getLadderLevel(ev.score))};
+      row.insert(row.end(), ev.measures.begin(), ev.measures.end());
+      for (const auto& key : keys_) {
+        double v = NAN;
+        for (size_t j = 0; j < box.size(); ++j)
+          if (box[j].key == key) v = calcBoxValue(box[j], ev.u[j]);
+        row.push_back(v);
+      }
+      rows.addRow(row);
+    }
+    const std::string text = rows.str();
+    std::ofstream out(path_, std::ios::app | std::ios::binary);
+    out << text.substr(text.find('\n') + 1);
+    out.flush();
+    if (!out) throw OutputError(fmt::format("{}: cannot append to the journal", path_.string()));
+  }
+  void remove() const { fs::remove(path_); }
+
+ private:
+  void writeText(const std::string& text) const {
+    std::ofstream out(path_, std::ios::trunc | std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) throw OutputError(fmt::format("{}: cannot write the journal", path_.string()));
+  }
+  fs::path path_;
+  const LadderSpec& spec_;
+  std::vector<std::string> columns_, keys_;
+};
+
+// An evaluator that takes a candidate's score from `journal` when it holds that walk (a resumed
+// run) and else walks it and appends it
+LadderEvaluate makeJournalEvaluator(const LadderSpec& spec, const LadderRecord& held,
+                                    Journal& journal, const LadderEvaluate& walk) {
+  const LadderEvaluate recorded = held.getEvaluator(spec);
+  return [&spec, &held, &journal, walk, recorded](int rung, const LadderUnit& t,
+                                                  std::vector<LadderEval>& evals, size_t first) {
+    (void)spec;
+    const size_t have = held.countWalks(rung, evals[first].unit);
+    const size_t from = t.evals.size(), n = evals.size() - first;
+    if (from + n <= have) return recorded(rung, t, evals, first);
+    if (from < have)
+      throw ParamError(fmt::format(
+          "{}: rung {} unit {} holds {} walks, which ends inside a batch of walks {}..{}: the "
+          "journal is not this search's",
+          journal.path().string(), rung, evals[first].unit, have, from, from + n - 1));
+    walk(rung, t, evals, first);
+    journal.append(rung, t, evals, first);
+  };
+}
+
 std::string joinedOr(const std::vector<std::string>& v, const char* none) {
   return v.empty() ? std::string(none) : fmt::format("{}", fmt::join(v, ", "));
 }
@@ -479,8 +579,10 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         const Params printed = calcPrintedParams(e.params, spec);
         const double eval_duration = s.eval_duration;
+        size_t walked = 0;  // walks this run made (not taken from a journal or record)
         const LadderEvaluate walk = [&](int, const LadderUnit& t, std::vector<LadderEval>& evals,
                                         size_t first) {
+          walked += evals.size() - first;
           runParallel(evals.size() - first, threads, [&](size_t k) {
             LadderEval& ev = evals[first + k];
             evaluateCandidate(calcRungParams(printed, spec, t.admitted, ev.u), eval_duration, ev);
@@ -496,29 +598,35 @@ int main(int argc, char** argv) {
           const fs::path record_path = record_file.empty()
                                            ? e.dataPath("ladder/leave-one-out-search.csv")
                                            : fs::path(record_file);
-          LadderRecord record;
-          int have = 0;
-          if (replay || resume) {
-            record = readRecord(record_path, nullptr);
-            have = record.getRungs();
-          }
           const std::map<std::string, double> paper = getPaperValues(spec);
-          LadderSearchOptions quiet = o;
-          quiet.say = nullptr;
           const int entries = e.quick ? 2 : int(spec.departures.size());
-          for (int k = 0; k < entries; ++k) {
-            if (k < have) {
+          if (replay) {  // the record's entries, no walk
+            const LadderRecord record = readRecord(record_path, nullptr);
+            LadderSearchOptions quiet = o;
+            quiet.say = nullptr;
+            for (int k = 0; k < std::min(entries, record.getRungs()); ++k)
               searchLeaveOneOut(spec, run, k, paper, record.getEvaluator(spec), quiet);
-              continue;
+          } else {
+            Journal journal(e.dataPath("ladder/leave-one-out-search.journal.csv"), spec);
+            LadderRecord held;
+            if (resume)
+              held = journal.resume(record_path);
+            else
+              journal.start();
+            const LadderEvaluate evaluate = makeJournalEvaluator(spec, held, journal, walk);
+            for (int k = 0; k < entries; ++k) {
+              searchLeaveOneOut(spec, run, k, paper, evaluate, o);
+              e.writeTable("ladder/leave-one-out-search.csv",
+                           calcLadderSearchTable(spec, run, -1, kMeasures));
+              e.say(fmt::format(
+                  "leave-one-out: {} of {} entries, {} walks ({} walked by this run), {:.0f} s "
+                  "({:.0f} walks per hour)",
+                  k + 1, entries, run.evals.size(), walked, elapsed(),
+                  3600.0 * double(walked) / std::max(elapsed(), 1.0)));
             }
-            if (replay) break;
-            searchLeaveOneOut(spec, run, k, paper, walk, o);
-            e.writeTable("ladder/leave-one-out-search.csv",
-                         calcLadderSearchTable(spec, run, -1, kMeasures));
-            e.say(fmt::format("leave-one-out: {} of {} entries, {} walks, {:.0f} s", k + 1,
-                              entries, run.evals.size(), elapsed()));
+            journal.remove();
           }
-          if (replay && int(run.rungs.size()) < entries)
+          if (int(run.rungs.size()) < entries)
             e.say(fmt::format("--replay: {} holds {} of {} entries; `ladder --leave-one-out "
                               "--resume` searches the rest",
                               record_path.string(), run.rungs.size(), entries));
@@ -528,7 +636,7 @@ int main(int argc, char** argv) {
 
         const fs::path record_path =
             record_file.empty() ? e.dataPath("ladder/ladder-search.csv") : fs::path(record_file);
-        if (replay || resume) {  // every rung of the record, no walk
+        if (replay) {  // every rung of the record, no walk
           const LadderRecord record = readRecord(record_path, nullptr);
           LadderSearchOptions quiet = o;
           quiet.say = nullptr;
@@ -541,21 +649,31 @@ int main(int argc, char** argv) {
                             record_path.string(), record.getRungs() - 1, run.rungs.size() - 1));
           e.say(fmt::format("replayed rungs 0..{} from {} ({} walks, none rerun)",
                             int(run.rungs.size()) - 1, record_path.string(), run.evals.size()));
-          if (replay) {
-            writeOutputs(e, spec, s, printed, run, dir, e.quick);
-            return;
-          }
+          writeOutputs(e, spec, s, printed, run, dir, e.quick);
+          return;
         }
         if (only_rung < 0) {  // every rung, the outputs rewritten after each
+          // every walk goes to the journal as it is scored; --resume takes the walks it holds
+          Journal journal(e.dataPath("ladder/ladder-search.journal.csv"), spec);
+          LadderRecord held;
+          if (resume) {
+            held = journal.resume(record_path);
+            e.say(fmt::format("resuming from {} (its walks are not rerun)", journal.path().string()));
+          } else {
+            journal.start();
+          }
+          const LadderEvaluate evaluate = makeJournalEvaluator(spec, held, journal, walk);
           while (int(run.rungs.size()) < max_rungs && !isLadderDone(spec, run) &&
                  !calcNextUnits(spec, s, run, o).empty()) {
-            searchNextRung(spec, s, run, walk, o);
+            searchNextRung(spec, s, run, evaluate, o);
             writeOutputs(e, spec, s, printed, run, dir, e.quick);
-            e.say(fmt::format("ladder: {} rungs, {} walks, {:.0f} s ({:.0f} walks per hour)",
-                              run.rungs.size(), run.evals.size(), elapsed(),
-                              3600.0 * double(run.evals.size()) / std::max(elapsed(), 1.0)));
+            e.say(fmt::format(
+                "ladder: {} rungs, {} walks ({} walked by this run), {:.0f} s ({:.0f} walks per "
+                "hour)",
+                run.rungs.size(), run.evals.size(), walked, elapsed(),
+                3600.0 * double(walked) / std::max(elapsed(), 1.0)));
           }
-          if (resume && run.rungs.size() > 0) writeOutputs(e, spec, s, printed, run, dir, e.quick);
+          journal.remove();
           e.say(fmt::format("search: {} rungs, {} walks, {:.0f} s", run.rungs.size(),
                             run.evals.size(), elapsed()));
           return;

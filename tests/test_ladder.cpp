@@ -84,6 +84,28 @@ TEST_CASE("the built-in ladder file parses: rung 0 every printed value as printe
   }
 }
 
+TEST_CASE("every departure admitted at paper.toml's values gives paper.toml's walk (the fall "
+          "rule aside): the leave-one-out searches start from the package's walk") {
+  const LadderSpec& spec = getLadder();
+  const Params printed = calcPrintedParams(defaultParams(), spec);
+  std::vector<std::string> all;
+  for (const auto& d : spec.departures) all.push_back(d.id);
+  const std::map<std::string, double> paper = getPaperValues(spec);
+  std::vector<double> u;
+  for (const auto& k : calcRungBox(spec, all)) u.push_back(calcBoxCoordinate(k, paper.at(k.key)));
+  Params p = calcRungParams(printed, spec, all, u);
+  p.sim = defaultParams().sim;  // the ladder's fall rule
+  CHECK(formatParams(p, "") == formatParams(defaultParams(), ""));
+  // leaving one out differs from paper.toml in that departure's values only
+  const std::vector<std::string> but = getDeparturesBut(spec, "A7");
+  std::vector<double> v;
+  for (const auto& k : calcRungBox(spec, but)) v.push_back(calcBoxCoordinate(k, paper.at(k.key)));
+  const Params q = calcRungParams(printed, spec, but, v);
+  CHECK(q.torque.output_scale == 1.0);
+  CHECK(q.torque.knee_scale_ratio == defaultParams().torque.knee_scale_ratio);
+  CHECK_THROWS_WITH(getDeparturesBut(spec, "A99"), Catch::Contains("no such departure"));
+}
+
 TEST_CASE("the ladder's fall rule is the trunk's fall: no posture the paper's limits allow ends a "
           "walk") {
   const Params printed = calcPrintedParams(defaultParams(), getLadder());

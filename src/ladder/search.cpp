@@ -361,6 +361,11 @@ std::vector<int> LadderRecord::getUnits(int rung) const {
   return out;
 }
 
+size_t LadderRecord::countWalks(int rung, int unit) const {
+  const auto it = rows_.find({rung, unit});
+  return it == rows_.end() ? 0 : it->second.size();
+}
+
 void LadderRecord::add(const LadderRecord& other) {
   for (const auto& [key, rows] : other.rows_) {
     if (rows_.count(key))

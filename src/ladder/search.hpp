@@ -136,6 +136,8 @@ class LadderRecord {
   int getRungs() const;
   // the units of rung r that have rows
   std::vector<int> getUnits(int rung) const;
+  // how many walks of unit `unit` of rung r the record holds
+  size_t countWalks(int rung, int unit) const;
   // adds another record's rows (a part); throws OutputError when a unit is in both
   void add(const LadderRecord& other);
   // An evaluator that gives each candidate the score and measures the record holds for it and
