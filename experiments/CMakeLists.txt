@@ -34,6 +34,37 @@ foreach(f ladder/ladder-search.csv ladder/ladder-rungs.csv ladder/ladder-populat
   set_tests_properties(experiment.ladder.shards_equal_single.${f} PROPERTIES
                        FIXTURES_REQUIRED "ladder_starts;ladder_sharded")
 endforeach()
+# a search stopped after rung 1 and resumed (its record taken as the journal) gives one run's bytes
+add_test(NAME experiment.ladder.partial
+         COMMAND ladder --quick --max-rungs 2 --data-dir ${shtmp}/resumed --fig-dir ${shtmp}/figures)
+set_tests_properties(experiment.ladder.partial PROPERTIES FIXTURES_SETUP ladder_partial)
+add_test(NAME experiment.ladder.resume
+         COMMAND ladder --quick --resume --data-dir ${shtmp}/resumed --fig-dir ${shtmp}/figures)
+set_tests_properties(experiment.ladder.resume PROPERTIES FIXTURES_REQUIRED ladder_partial
+                     FIXTURES_SETUP ladder_resumed)
+foreach(f ladder/ladder-search.csv ladder/ladder-rungs.csv ladder/ladder-population.csv)
+  add_test(NAME experiment.ladder.resume_equals_single.${f}
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${shtmp}/resumed/${f} ${shtmp}/single/${f})
+  set_tests_properties(experiment.ladder.resume_equals_single.${f} PROPERTIES
+                       FIXTURES_REQUIRED "ladder_starts;ladder_resumed")
+endforeach()
+# the leave-one-out searches, and their table again from their record alone (the best walks
+# walked again): the same bytes
+set(lootmp ${CMAKE_BINARY_DIR}/experiment-tests/ladder-loo)
+add_test(NAME experiment.ladder.leave_one_out
+         COMMAND ladder --quick --leave-one-out --data-dir ${lootmp}/run --fig-dir ${lootmp}/figures)
+set_tests_properties(experiment.ladder.leave_one_out PROPERTIES FIXTURES_SETUP ladder_loo)
+add_test(NAME experiment.ladder.leave_one_out_replay
+         COMMAND ladder --quick --leave-one-out --replay
+                 --record ${lootmp}/run/ladder/leave-one-out-search.csv
+                 --data-dir ${lootmp}/replay --fig-dir ${lootmp}/figures)
+set_tests_properties(experiment.ladder.leave_one_out_replay PROPERTIES FIXTURES_REQUIRED ladder_loo
+                     FIXTURES_SETUP ladder_loo_replay)
+add_test(NAME experiment.ladder.leave_one_out_replay_equals_run
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${lootmp}/replay/ladder/leave-one-out.csv
+                 ${lootmp}/run/ladder/leave-one-out.csv)
+set_tests_properties(experiment.ladder.leave_one_out_replay_equals_run PROPERTIES
+                     FIXTURES_REQUIRED ladder_loo_replay)
 add_test(NAME experiment.ladder_claims
          COMMAND ladder_claims --quick --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
 set_tests_properties(experiment.ladder_claims PROPERTIES FIXTURES_REQUIRED ladder_search

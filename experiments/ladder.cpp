@@ -324,9 +324,18 @@ std::string calcRungFileText(const Experiment& e, const LadderSpec& spec, const 
       rung.units.size(), rung.coverage.empty_radius);
   std::string text = updateParamText(std::string(getPaperToml()), updates);
   text = replaceMarkedLine(text, "# search_walk:", kRungMark + line.substr(5));
-  std::string header;  // the provenance as comment lines
-  std::istringstream prov(e.provenance.header(path));
-  for (std::string l; std::getline(prov, l);) header += "# " + l + "\n";
+  // the provenance as comment lines; the rerun line rewrites the rung files from the search's
+  // record without a walk (`--replay`, with the record's sidecar as its parameters)
+  Provenance prov = e.provenance;
+  prov.rerun.erase(std::remove(prov.rerun.begin(), prov.rerun.end(), "--resume"),
+                   prov.rerun.end());
+  if (std::find(prov.rerun.begin(), prov.rerun.end(), "--replay") == prov.rerun.end())
+    prov.rerun.push_back("--replay");
+  const std::string rerun = prov.calcRerunLine(e.dataPath("ladder/ladder-search.csv"));
+  prov.rerun.clear();
+  std::string header;
+  std::istringstream lines(prov.header(path) + (rerun.empty() ? "" : "rerun: " + rerun + "\n"));
+  for (std::string l; std::getline(lines, l);) header += "# " + l + "\n";
   return header + text;
 }
 

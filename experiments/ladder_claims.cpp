@@ -54,6 +54,39 @@ std::string calcHash(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
+// every verdict a claim can have
+const std::vector<Verdict> kVerdicts = {Verdict::kReproduced, Verdict::kPartly,
+                                        Verdict::kNotReproduced, Verdict::kReported};
+
+bool isVerdictWord(const std::string& w) {
+  for (Verdict v : kVerdicts)
+    if (w == getVerdictWord(v)) return true;
+  return false;
+}
+
+std::string getVerdictWords() {
+  std::string out;
+  for (Verdict v : kVerdicts) out += (out.empty() ? "" : ", ") + std::string(getVerdictWord(v));
+  return out;
+}
+
+// a number as formatNumber writes it: decimal digits, a sign, a point, an exponent, inf, nan
+bool isDecimalNumber(const std::string& s) {
+  if (s == "inf" || s == "-inf" || s == "nan") return true;
+  size_t used = 0;
+  try {
+    (void)std::stod(s, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used == s.size() && s.find_first_of("xXpP") == std::string::npos;
+}
+
+// a value cut for a message
+std::string cut(const std::string& s) {
+  return s.size() <= 40 ? s : s.substr(0, 40) + fmt::format("... ({} characters)", s.size());
+}
+
 std::string cellNumber(double x) {
   return std::isfinite(x) ? formatNumber(x) : std::string();
 }
@@ -155,6 +188,19 @@ int main(int argc, char** argv) {
                   "--merge: unit {} was judged on other inputs (hash {}, these rung files and "
                   "population give {})",
                   table.cells[k], table.get(table.cells[k], "inputs"), hash));
+          // every value as this program writes it: a verdict word, a number or empty
+          for (size_t k = 0; k < table.cells.size(); ++k)
+            for (const auto& c : claims) {
+              const std::string& w = table.get(table.cells[k], std::string("verdict_") + c.id);
+              if (!isVerdictWord(w))
+                throw ParamError(fmt::format(
+                    "--merge: unit {}: verdict_{} = '{}': not a verdict ({})", table.cells[k],
+                    c.id, cut(w), getVerdictWords()));
+              const std::string& v = table.get(table.cells[k], std::string("value_") + c.id);
+              if (!v.empty() && !isDecimalNumber(v))
+                throw ParamError(fmt::format("--merge: unit {}: value_{} = '{}': not a number",
+                                             table.cells[k], c.id, cut(v)));
+            }
           e.say(fmt::format("merged {} parts: {} units", parts.size(), units.size()));
         } else {
           MapRunOptions ro;
@@ -218,11 +264,15 @@ int main(int argc, char** argv) {
               Claim cl;
               cl.id = c.id;
               const std::string w = table.get(k, std::string("verdict_") + c.id);
-              for (Verdict v : {Verdict::kReproduced, Verdict::kPartly, Verdict::kNotReproduced,
-                                Verdict::kReported})
+              for (Verdict v : kVerdicts)
                 if (w == getVerdictWord(v)) cl.verdict = v;
               const std::string value = table.get(k, std::string("value_") + c.id);
-              if (!value.empty()) cl.numbers.push_back({c.headline, std::stod(value)});
+              if (!value.empty()) {
+                if (!isDecimalNumber(value))
+                  throw ParamError(fmt::format("unit {}: value_{} = '{}': not a number", k, c.id,
+                                               cut(value)));
+                cl.numbers.push_back({c.headline, std::stod(value)});
+              }
               judged.push_back(std::move(cl));
             }
             walks.push_back(std::move(judged));
