@@ -60,7 +60,9 @@
 #include <cmath>
 #include <map>
 #include <regex>
+#include <atomic>
 #include <fstream>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -192,6 +194,7 @@ class Journal {
       rows.addRow(row);
     }
     const std::string text = rows.str();
+    const std::lock_guard<std::mutex> lock(mutex_);  // units append from their threads
     std::ofstream out(path_, std::ios::app | std::ios::binary);
     out << text.substr(text.find('\n') + 1);
     out.flush();
@@ -209,6 +212,7 @@ class Journal {
   fs::path path_;
   const LadderSpec& spec_;
   std::vector<std::string> columns_, keys_;
+  std::mutex mutex_;
 };
 
 // An evaluator that takes a candidate's score from `journal` when it holds that walk (a resumed
@@ -588,11 +592,15 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         const Params printed = calcPrintedParams(e.params, spec);
         const double eval_duration = s.eval_duration;
-        size_t walked = 0;  // walks this run made (not taken from a journal or record)
+        // walks this run made (not taken from a journal or record)
+        std::atomic<size_t> walked{0};
+        // the Latin hypercube's batches walk on every thread; the CMA-ES units run `threads` at
+        // a time, each walking its generation on one
+        o.unit_threads = threads;
         const LadderEvaluate walk = [&](int, const LadderUnit& t, std::vector<LadderEval>& evals,
                                         size_t first) {
           walked += evals.size() - first;
-          runParallel(evals.size() - first, threads, [&](size_t k) {
+          runParallel(evals.size() - first, t.start == 0 ? threads : 1, [&](size_t k) {
             LadderEval& ev = evals[first + k];
             evaluateCandidate(calcRungParams(printed, spec, t.admitted, ev.u), eval_duration, ev);
           });
@@ -630,8 +638,8 @@ int main(int argc, char** argv) {
               e.say(fmt::format(
                   "leave-one-out: {} of {} entries, {} walks ({} walked by this run), {:.0f} s "
                   "({:.0f} walks per hour)",
-                  k + 1, entries, run.evals.size(), walked, elapsed(),
-                  3600.0 * double(walked) / std::max(elapsed(), 1.0)));
+                  k + 1, entries, run.evals.size(), walked.load(), elapsed(),
+                  3600.0 * double(walked.load()) / std::max(elapsed(), 1.0)));
             }
             journal.remove();
           }
@@ -679,8 +687,8 @@ int main(int argc, char** argv) {
             e.say(fmt::format(
                 "ladder: {} rungs, {} walks ({} walked by this run), {:.0f} s ({:.0f} walks per "
                 "hour)",
-                run.rungs.size(), run.evals.size(), walked, elapsed(),
-                3600.0 * double(walked) / std::max(elapsed(), 1.0)));
+                run.rungs.size(), run.evals.size(), walked.load(), elapsed(),
+                3600.0 * double(walked.load()) / std::max(elapsed(), 1.0)));
           }
           journal.remove();
           e.say(fmt::format("search: {} rungs, {} walks, {:.0f} s", run.rungs.size(),

@@ -34,8 +34,9 @@ LadderSearch getSearch() {
   return s;
 }
 
-LadderRun runAll(const LadderSearch& s, const LadderEvaluate& f) {
+LadderRun runAll(const LadderSearch& s, const LadderEvaluate& f, int unit_threads = 1) {
   LadderSearchOptions o;
+  o.unit_threads = unit_threads;
   LadderRun run;
   while (!isLadderDone(getLadder(), run)) searchNextRung(getLadder(), s, run, f, o);
   return run;
@@ -63,7 +64,10 @@ TEST_CASE("the ladder search climbs a made-up score to a planted rung", "[ladder
     REQUIRE(rung.units.size() == 3);
     CHECK(rung.units[0].start == 0);
     CHECK(rung.units[0].evals.size() == 40);
-    CHECK(rung.units[1].budget == 40);
+    // each start's share (40) in whole CMA-ES generations, rounded up
+    const int n_box = int(calcRungBox(getLadder(), rung.units[1].admitted).size());
+    const int generation = 4 + int(std::floor(3 * std::log(n_box)));
+    CHECK(rung.units[1].budget == generation * ((40 + generation - 1) / generation));
     CHECK(rung.units[2].start == 2);
     // the hypercube holds one point in each of its 40 strata of every axis
     const size_t n = rung.units[0].admitted.size() + getLadder().omitted.size();
@@ -73,9 +77,9 @@ TEST_CASE("the ladder search climbs a made-up score to a planted rung", "[ladder
       CHECK(std::count(strata.begin(), strata.end(), 1) == 40);
     }
     CHECK(rung.sample_coverage.points == 40);
-    // the CMA-ES starts stop where the rest of their share is smaller than a generation
-    CHECK(rung.coverage.points > 100);
-    CHECK(rung.coverage.points <= 120);
+    // at least the budget: the hypercube and two whole-generation shares
+    CHECK(rung.coverage.points >= 120);
+    CHECK(rung.coverage.points == 40 + 2 * rung.units[1].budget);
     CHECK(rung.coverage.empty_radius <= rung.sample_coverage.empty_radius);
   }
   // rung r admits the file's first r departures
@@ -102,8 +106,8 @@ TEST_CASE("the leave-one-out searches: each departure removed in turn, from pape
         units[0].admitted.end());
   size_t walks = 0;
   for (const auto& t : units) walks += t.evals.size();
-  CHECK(walks >= size_t(0.9 * spec.leave_one_out.evaluations));
-  CHECK(walks <= size_t(spec.leave_one_out.evaluations));
+  CHECK(walks >= size_t(spec.leave_one_out.evaluations));  // at least the budget
+  CHECK(walks < size_t(spec.leave_one_out.evaluations + 20 * spec.leave_one_out.starts));
   // start 1's first mean is paper.toml's point: its first candidates spread around it
   const auto box = calcRungBox(spec, units[1].admitted);
   CHECK(box.size() == run.evals[units[1].evals[0]].u.size());
@@ -135,6 +139,12 @@ TEST_CASE("a Latin hypercube covers the box; a clump does not", "[ladder]") {
   CHECK(a.cells_min > 0.8);      // every face's 10 x 10 cells nearly all hit
   CHECK(b.cells_min == Approx(0.04));  // 2 x 2 of them
   CHECK(calcBoxCoverage({}, 4, 10, 1).empty_radius == 1.0);
+}
+
+TEST_CASE("the ladder search's CMA-ES units on several threads give the one-thread record",
+          "[ladder]") {
+  const LadderSearch s = getSearch();
+  CHECK(tableOf(runAll(s, evaluateMadeUp, 3)) == tableOf(runAll(s, evaluateMadeUp, 1)));
 }
 
 TEST_CASE("the ladder search replays its record without a walk, bit for bit", "[ladder]") {

@@ -10,6 +10,7 @@
 #include "gait/criteria.hpp"
 #include "io/output.hpp"
 #include "optim/cmaes.hpp"
+#include "util/parallel.hpp"
 
 namespace cpgwalk {
 
@@ -127,8 +128,11 @@ std::vector<LadderUnit> makeUnits(const LadderSpec& spec, const LadderSearch& s,
     t.admitted = admitted;
     t.start = st;
     t.seed = seed + units.size();
+    // a CMA-ES unit's share in whole generations, rounded up: the search walks at least its
+    // budget (IPOP's larger restarts stop where a generation no longer fits)
+    const int share = (s.evaluations - s.space_filling) / starts;
     t.budget = st == 0 ? s.space_filling
-                       : std::max(generation, (s.evaluations - s.space_filling) / starts);
+                       : generation * std::max(1, (share + generation - 1) / generation);
     units.push_back(std::move(t));
   }
   return units;
@@ -143,7 +147,10 @@ void searchUnits(const LadderSpec& spec, const LadderSearch& s, int index,
   LadderRung rung;
   rung.index = index;
   rung.units = std::move(units);
-  bool any = false;
+  // the Latin hypercube first (its batches walk in parallel inside the evaluator), then the
+  // CMA-ES units, o.unit_threads at a time, each into its own candidates, appended to run.evals
+  // in unit order (the same record whatever the threads)
+  std::vector<size_t> cmaes;
   for (size_t k = 0; k < rung.units.size(); ++k) {
     if (k < o.skip.size() && o.skip[k]) continue;
     LadderUnit& t = rung.units[k];
@@ -151,16 +158,34 @@ void searchUnits(const LadderSpec& spec, const LadderSearch& s, int index,
     if (t.start == 0) {
       sampleUnit(rung.index, int(k), t, int(box.size()), run, evaluate, o, loo);
     } else {
-      Eigen::VectorXd x0(box.size());
-      for (size_t i = 0; i < box.size(); ++i) {
-        const auto it = warm.find(box[i].key);
-        const double printed_value = getSetValue(spec.printed, box[i].key);
-        x0[i] = it != warm.end()               ? it->second
-                : std::isfinite(printed_value) ? calcBoxCoordinate(box[i], printed_value)
-                                               : 0.5;
-      }
-      searchUnit(s, rung.index, int(k), t, x0, run, evaluate, o, loo);
+      cmaes.push_back(k);
     }
+  }
+  std::vector<LadderRun> parts(cmaes.size());
+  runParallel(cmaes.size(), std::max(1, o.unit_threads), [&](size_t j) {
+    const size_t k = cmaes[j];
+    LadderUnit& t = rung.units[k];
+    const std::vector<SearchKey> box = calcRungBox(spec, t.admitted);
+    Eigen::VectorXd x0(box.size());
+    for (size_t i = 0; i < box.size(); ++i) {
+      const auto it = warm.find(box[i].key);
+      const double printed_value = getSetValue(spec.printed, box[i].key);
+      x0[i] = it != warm.end()               ? it->second
+              : std::isfinite(printed_value) ? calcBoxCoordinate(box[i], printed_value)
+                                             : 0.5;
+    }
+    searchUnit(s, rung.index, int(k), t, x0, parts[j], evaluate, o, loo);
+  });
+  for (size_t j = 0; j < cmaes.size(); ++j) {  // renumber into run.evals
+    LadderUnit& t = rung.units[cmaes[j]];
+    const size_t offset = run.evals.size();
+    for (auto& i : t.evals) i += offset;
+    t.best += offset;
+    for (auto& ev : parts[j].evals) run.evals.push_back(std::move(ev));
+  }
+  bool any = false;
+  for (size_t k = 0; k < rung.units.size(); ++k) {
+    const LadderUnit& t = rung.units[k];
     if (t.evals.empty()) continue;
     // the unit whose best scores highest (ties: the lower unit)
     if (!any || run.evals[t.best].score > run.evals[rung.units[rung.chosen].best].score)

@@ -23,8 +23,9 @@
 //
 // Inputs: the ladder file (LadderSpec), an evaluator (walks, or a record). State: LadderRun,
 // every candidate and every rung so far. Limits: the units of a rung run one after the other
-// in one process (a shard runs a subset); the walks of one CMA-ES generation, and the Latin
-// hypercube's walks in batches, run in parallel inside the evaluator.
+// in one process (a shard runs a subset): the Latin hypercube first, its walks in batches in
+// parallel inside the evaluator, then the CMA-ES units, LadderSearchOptions::unit_threads at a
+// time (the evaluator called from that many threads), appended in unit order.
 
 #include <cstdint>
 #include <functional>
@@ -79,6 +80,7 @@ using LadderEvaluate = std::function<void(int rung, const LadderUnit& unit,
 
 struct LadderSearchOptions {
   int lambda = 0;          // CMA-ES population (0: its default 4 + 3 ln n)
+  int unit_threads = 1;    // CMA-ES units searched at once (the evaluator must be thread-safe)
   std::vector<bool> skip;  // units of the next rung not to search (a shard's others)
   std::function<void(const std::string&)> say;  // progress lines (may be empty)
 };
