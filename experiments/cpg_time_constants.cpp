@@ -4,7 +4,8 @@
 // membrane tau = 0.10 s, adaptation tau' = 0.15 s. Reading B (literal order): tau = 0.15 s,
 // tau' = 0.10 s. Both run the full network with zero feedback; the summary says which one
 // oscillates, its period and amplitude, and what Matsuoka's condition predicts for one isolated
-// oscillator.
+// oscillator. Its third row is the printed form: the literal order with eq. 2 driven by u (A3),
+// not drawn.
 //
 // data/cpg-time-constants.csv          t, theta_hat_<osc>_a, theta_hat_<osc>_b
 // data/cpg-time-constants-summary.csv  one row per reading
@@ -25,9 +26,9 @@ int main(int argc, char** argv) {
       nullptr, [](Experiment& e) {
         const double duration = e.quick ? 2.0 : 8.0, t_from = duration / 2;
         const double dt = e.params.sim.cpg_dt, every = 0.002;
-        CpgParams a = e.params.cpg;  // reading A: as in the parameter file
-        CpgParams b = a;             // reading B: the two constants swapped
-        std::swap(b.tau, b.tau_adapt);
+        // reading A: as in the parameter file; B: the two constants swapped; the printed form
+        const auto readings = calcTimeConstantParams(e.params.cpg);
+        const CpgParams &a = readings[0], &b = readings[1], &printed = readings[2];
 
         const auto ta = simulateCpg(a, duration, dt, every);
         const auto tb = simulateCpg(b, duration, dt, every);
@@ -46,18 +47,23 @@ int main(int argc, char** argv) {
         e.writeTable("cpg-time-constants.csv", series.setUnits(findColumnUnitOrDimensionless));
 
         CsvTable summary(getTimeConstantColumns());
+        const auto tp = simulateCpg(printed, duration, dt, every);
         int reading = 0;
-        for (const auto* cp : {&a, &b}) {
-          const auto& tr = reading == 0 ? ta : tb;
+        for (const auto* cp : {&a, &b, &printed}) {
+          const auto& tr = reading == 0 ? ta : reading == 1 ? tb : tp;
           const std::vector<double> row =
               calcTimeConstantReading(reading, *cp, tr, duration, t_from, dt);
           summary.addRow(row);
           const double w_ef_min = row[3], period = row[6], amplitude = row[7];
           const bool net_osc = row[5] > 0.5, iso_osc = row[8] > 0.5;
           e.say(fmt::format(
-              "reading {}: tau = {} s, tau' = {} s: Matsuoka needs w_ef > {:.3f} (w_ef = {}), "
-              "network {} (period {:.3f} s, amplitude {:.3f}), isolated NO {}",
-              reading == 0 ? "A" : "B", cp->tau, cp->tau_adapt, w_ef_min, cp->w_ef,
+              "reading {}: tau = {} s, tau' = {} s, eq. 2 by {}: Matsuoka needs w_ef > {:.3f} "
+              "(w_ef = {}), network {} (period {:.3f} s, amplitude {:.3f}), isolated NO {}",
+              reading == 0   ? "A"
+              : reading == 1 ? "B"
+                             : "as printed",
+              cp->tau, cp->tau_adapt,
+              cp->adaptation_input == AdaptationInput::kPotential ? "u" : "y", w_ef_min, cp->w_ef,
               net_osc ? "oscillates" : "is at rest", period, amplitude,
               iso_osc ? "oscillates" : "is at rest"));
           ++reading;

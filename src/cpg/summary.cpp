@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -123,6 +124,15 @@ std::string formatCpgSummary(const CpgSummary& s, const CpgParams& p) {
   return out;
 }
 
+std::array<CpgParams, 3> calcTimeConstantParams(const CpgParams& p) {
+  CpgParams b = p, printed = p;
+  std::swap(b.tau, b.tau_adapt);
+  printed.tau = std::max(p.tau, p.tau_adapt);  // Table II prints the larger one first
+  printed.tau_adapt = std::min(p.tau, p.tau_adapt);
+  printed.adaptation_input = AdaptationInput::kPotential;  // eq. 2 prints u
+  return {p, b, printed};
+}
+
 const std::vector<std::string>& getTimeConstantColumns() {
   static const std::vector<std::string> cols = {"reading",
                                                 "tau_s",
@@ -133,7 +143,8 @@ const std::vector<std::string>& getTimeConstantColumns() {
                                                 "network_period_s",
                                                 "network_amplitude",
                                                 "isolated_oscillates",
-                                                "lh_rh_phase_lag_cycles"};
+                                                "lh_rh_phase_lag_cycles",
+                                                "adaptation_by_u"};
   return cols;
 }
 
@@ -152,16 +163,16 @@ std::vector<double> calcTimeConstantReading(int reading, const CpgParams& cp, co
           net.period,
           net.amplitude,
           double(iso.oscillating),
-          lag};
+          lag,
+          double(cp.adaptation_input == AdaptationInput::kPotential)};
 }
 
 std::vector<std::map<std::string, double>> calcTimeConstantReadings(const CpgParams& p,
                                                                     double duration, double dt) {
-  CpgParams b = p;
-  std::swap(b.tau, b.tau_adapt);
+  const auto readings = calcTimeConstantParams(p);
   std::vector<std::map<std::string, double>> rows;
   int reading = 0;
-  for (const CpgParams* cp : std::vector<const CpgParams*>{&p, &b}) {
+  for (const CpgParams* cp : {&readings[0], &readings[1], &readings[2]}) {
     const CpgTrace tr = simulateCpg(*cp, duration, dt, 0.002);
     const auto v = calcTimeConstantReading(reading++, *cp, tr, duration, duration / 2, dt);
     std::map<std::string, double> row;

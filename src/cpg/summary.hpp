@@ -61,12 +61,17 @@ std::string formatPeriodValue(double period);
 // data/cpg-time-constants-summary.csv (getTimeConstantColumns(), "reading" first): Matsuoka's
 // condition w_ef_min = 1 + tau/tau', whether w_ef is inside the region, whether the network
 // (trace `tr`, zero feedback) and an isolated NO oscillate over t >= t_from, the network's period
-// and amplitude and the left-right hip phase lag. Both readings: calcTimeConstantReadings.
+// and amplitude, the left-right hip phase lag and whether eq. 2 is driven by u. Every reading:
+// calcTimeConstantReadings.
 const std::vector<std::string>& getTimeConstantColumns();
 std::vector<double> calcTimeConstantReading(int reading, const CpgParams& cp, const CpgTrace& tr,
                                             double duration, double t_from, double dt);
-// reading 0 (the parameters as given) and 1 (tau and tau' swapped), each simulated for
-// `duration` s, as rows by column name (what claim C10 reads)
+// the readings of Table II's time constants: 0 the parameters as given, 1 tau and tau' swapped,
+// 2 the printed form (the larger constant as the membrane's tau, as Table II's order prints it,
+// and eq. 2 driven by u, as printed)
+std::array<CpgParams, 3> calcTimeConstantParams(const CpgParams& p);
+// the readings of calcTimeConstantParams, each simulated for `duration` s, as rows by column
+// name (what claim C10 reads)
 std::vector<std::map<std::string, double>> calcTimeConstantReadings(const CpgParams& p,
                                                                     double duration, double dt);
 
