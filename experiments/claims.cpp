@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
         std::vector<Claim> claims = evaluateClaims(ctx);
         calcRobustness(ctx, claims);
 
-        int counts[4] = {0, 0, 0, 0}, consistent = 0, checks = 0;
+        int counts[std::size(kVerdicts)] = {}, consistent = 0, checks = 0;
         for (const auto& c : claims) {
           if (c.consistency) {
             ++checks;
@@ -172,9 +172,11 @@ int main(int argc, char** argv) {
             "the unit of the row's name (a measure's, or its last part: _s, _m, ...)";
         e.writeText("claims.csv", csv, units);
         const std::string tally = fmt::format(
-            "{} reproduced, {} partly, {} not reproduced, {} reported without a verdict; {} of {} "
-            "consistency checks pass",
-            counts[0], counts[1], counts[2], counts[3], consistent, checks);
+            "{} reproduced, {} partly, {} not reproduced, {} inconclusive, {} reported without a "
+            "verdict; {} of {} consistency checks pass",
+            counts[int(Verdict::kReproduced)], counts[int(Verdict::kPartly)],
+            counts[int(Verdict::kNotReproduced)], counts[int(Verdict::kInconclusive)],
+            counts[int(Verdict::kReported)], consistent, checks);
         // the faithfulness ladder, as make ladder left it
         std::string ladder_text, population_text;
         std::string judged_by;  // the first line of the ladder CSV's sidecar

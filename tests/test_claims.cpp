@@ -9,7 +9,9 @@
 #include "gait/cadence.hpp"
 #include "gait/walk_result.hpp"
 #include "report/claims.hpp"
+#include "report/ladder_section.hpp"
 #include "report/limit_use.hpp"
+#include "report/return_map.hpp"
 #include "report/variants.hpp"
 #include "sim/fall.hpp"
 
@@ -33,6 +35,7 @@ struct LogShape {
   // T from its touchdown, bouncing off for 65 ms late in every stance until `bounce_until`
   bool gait_columns = false;
   double bounce_until = 0.0;
+  double knee_bump_at = -1.0;  // [s] a 0.05 rad bump of both knees there (20 ms wide)
 };
 
 // normal force under a foot whose stance starts at phase offset `start` of cycle T [N]
@@ -84,6 +87,8 @@ DataTable makeLog(const Params& p, const LogShape& s) {
       q[i] = s.track ? ramp * ref[i] : 0.1 * ramp * rnd();
       if (i % 2 && !s.periodic_knees) q[i] = 0.2 * ramp * rnd();
       if (s.smooth_noise > 0) q[i] += s.smooth_noise * std::sqrt(12.0) * rnd();
+      if (i % 2 && s.knee_bump_at >= 0)
+        q[i] += 0.05 * std::exp(-std::pow((t - s.knee_bump_at) / 0.02, 2));
       qd[i] = k ? (q[i] - q_prev[i]) / dt : 0.0;
     }
     q_prev = q;
@@ -124,7 +129,9 @@ WalkOutcome outcome(const std::string& name, const std::string& word, double t_e
   w.reason = word == "completed" ? "" : "trunk tilted";
   w.t_end = t_end;
   w.walks = walks;
+  w.walks_as_paper = walks;  // planted walks walk as the paper says too
   w.measures = {{"distance_m", 6.0},
+                {"lateral_drift_m", 0.06},
                 {"speed_mps", 0.2},
                 {"stride_period_s", 0.6},
                 {"hip_period_s", 0.6},
@@ -290,6 +297,27 @@ TEST_CASE("C1: walks as the paper says it - a skate walks, a hop, a shuffle and 
   CHECK_THAT(run(c, "C1").measured, Catch::Contains("fell at 3.20 s"));
 }
 
+TEST_CASE("C1: a walk on one foot's steps is not reproduced, both feet stepping is partly") {
+  ClaimContext c = baseContext(baseLog());
+  // the left foot steps every 0.6 s, the right one stays down (its last touchdown at 9 s):
+  // the robot creeps on, no clean stride period
+  std::vector<Touchdown> left_only;
+  for (const Touchdown& d : c.gait.touchdowns)
+    if (d.side == kLeft || d.t < 9.0) left_only.push_back(d);
+  c.gait.touchdowns = left_only;
+  c.gait.stride_period_s = NAN;
+  c.gait.speed_mps = 0.002;
+  CHECK(verdictOf(c, "C1") == Verdict::kNotReproduced);
+  CHECK_THAT(run(c, "C1").why, Catch::Contains("the right foot touches down 0 times in the "
+                                               "second half (fewer than 3): it does not step"));
+  CHECK_THAT(run(c, "C1").measured, Catch::Contains("left 16, right 0 (>= 3 each)"));
+  // three right touchdowns in the second half: both feet step, the walk is irregular: partly
+  for (double t : {12.0, 15.0, 18.0}) c.gait.touchdowns.push_back({t, kRight, 3.0});
+  std::sort(c.gait.touchdowns.begin(), c.gait.touchdowns.end(),
+            [](const Touchdown& a, const Touchdown& b) { return a.t < b.t; });
+  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
+}
+
 TEST_CASE("C1p: reproduced, partly (completes, misses a criterion), not (falls)") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C1p") == Verdict::kReproduced);
@@ -412,12 +440,42 @@ TEST_CASE("C6, C8: a part is needed when the walk without it fails while the mai
     c.variants[v] = outcome(v, "completed", 30.0, true);
     CHECK(verdictOf(c, id) == Verdict::kNotReproduced);
     c = baseContext(baseLog());
-    failCheck(c.criteria, "roll");  // the main walk does not walk either
+    c.gait.flight_fraction = 0.05;  // the main walk hops: it does not walk as the paper says
     CHECK(verdictOf(c, id) == Verdict::kNotReproduced);
   }
   ClaimContext c = baseContext(baseLog());
   c.variants["no-feedback"].measures["stride_period_s"] = NAN;  // does not step cleanly
   CHECK_THAT(run(c, "C8").measured, Catch::Contains("stride period n/a"));
+}
+
+TEST_CASE("C6, C8: the ablations are judged by the paper's gate, the planted reading beside") {
+  for (const char* id : {"C6", "C8"}) {
+    const std::string v = std::string(id) == "C6" ? "no-ankle-controller" : "no-feedback";
+    // without the part the robot completes and walks on at 0.159 m/s but drifts 72 % of its
+    // distance sideways: no planted walk, a walk as the paper says it
+    ClaimContext c = baseContext(baseLog());
+    WalkOutcome drifting = outcome(v, "completed", 30.0, false);
+    drifting.walks_as_paper = true;
+    drifting.measures["speed_mps"] = 0.159;
+    drifting.measures["distance_m"] = 4.77;
+    drifting.measures["lateral_drift_m"] = 0.72 * 4.77;
+    c.variants[v] = drifting;
+    const Claim cl = run(c, id);
+    CHECK(cl.verdict == Verdict::kNotReproduced);
+    CHECK_THAT(cl.measured, Catch::Contains("completed 30.0 s, walks as the paper says (planted: "
+                                            "does not walk) (speed 0.159 m/s, drift 72.0 % of "
+                                            "the distance)"));
+    CHECK_THAT(cl.why, Catch::Contains("not with planted feet"));
+    // it completes but does not walk as the paper says (it stands): the part is needed
+    c.variants[v].walks_as_paper = false;
+    CHECK(verdictOf(c, id) == Verdict::kReproduced);
+    // a main walk that misses a planted criterion still walks as the paper says
+    failCheck(c.criteria, "drift");
+    CHECK(verdictOf(c, id) == Verdict::kReproduced);
+    // one that does not step alternately does not
+    c.gait.stride_period_s = NAN;
+    CHECK(verdictOf(c, id) == Verdict::kNotReproduced);
+  }
 }
 
 TEST_CASE("C7: every joint on a cycle reproduced - the hips only partly - a fallen walk not") {
@@ -431,11 +489,45 @@ TEST_CASE("C7: every joint on a cycle reproduced - the hips only partly - a fall
   CHECK(verdictOf(c, "C7") == Verdict::kNotReproduced);
 }
 
+TEST_CASE("C7: a knee that jumps three cycles before the end has not converged - five before has") {
+  // a 0.05 rad bump of both knees (about 10 % of their swing) 2.5 cycles before the log's end:
+  // the last cycle repeats the one before, the third-last does not
+  LogShape late;
+  late.knee_bump_at = 20.0 - 2.5 * 0.6;
+  const DataTable late_log = makeLog(defaultParams(), late);
+  const Claim cl = run(baseContext(late_log), "C7");
+  INFO(cl.measured);
+  CHECK(cl.verdict == Verdict::kPartly);  // the hips converge, the knees not yet
+  CHECK(cl.numbers[2].second > 0.02);     // other_mismatch
+  // 6.5 cycles before the end: outside the last five
+  LogShape early;
+  early.knee_bump_at = 20.0 - 6.5 * 0.6;
+  const DataTable early_log = makeLog(defaultParams(), early);
+  CHECK(verdictOf(baseContext(early_log), "C7") == Verdict::kReproduced);
+}
+
 TEST_CASE(
     "C10: inside the region and oscillating reproduced - oscillating only partly - else not") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C10") == Verdict::kReproduced);
   CHECK_THAT(run(c, "C10").measured, Catch::Contains("does not oscillate"));
+  // it holds by the departure A1: the printed order needs w_ef > 2.5
+  CHECK_THAT(run(c, "C10").check, Catch::Contains("w_ef > 2.5 against Table II's w_ef = 2"));
+  CHECK_THAT(calcVerdictText(run(c, "C10")), Catch::Contains("departures A1"));
+  // the printed form (that order, eq. 2 by u): the network oscillates at 0.625 s, one NO not
+  ClaimContext printed = c;
+  printed.cpg_readings.push_back({{"tau_s", 0.15},
+                                  {"tau_adapt_s", 0.1},
+                                  {"condition_w_ef_min", 2.5},
+                                  {"isolated_inside_region", 0},
+                                  {"network_oscillates", 1},
+                                  {"network_period_s", 0.625},
+                                  {"isolated_oscillates", 0},
+                                  {"adaptation_by_u", 1}});
+  CHECK_THAT(run(printed, "C10").measured,
+             Catch::Contains("(the printed form): tau = 0.15 s, tau' = 0.1 s: needs w_ef > 2.500, "
+                             "w_ef = 2: outside; the network oscillates (period 0.625 s) (one NO "
+                             "alone does not oscillate)"));
   c.cpg_readings[1]["network_oscillates"] = 1;  // the text follows the data
   CHECK_THAT(run(c, "C10").measured, !Catch::Contains("does not oscillate"));
   c.cpg_readings[0]["isolated_inside_region"] = 0;
@@ -455,6 +547,17 @@ TEST_CASE("C11: small lateral motion that needs the lateral PD reproduced, not n
   c.variants["no-lateral-pd"] = outcome("no-lateral-pd", "diverged", 1.24, false);
   CHECK(verdictOf(c, "C11") == Verdict::kReproduced);
   CHECK_THAT(run(c, "C11").measured, Catch::Contains("diverged at 1.24 s"));
+  // without the lateral PD it completes, rolling as little, but does not walk as the paper says
+  // (it shuffles): the PD is needed
+  c = baseContext(baseLog());
+  c.variants["no-lateral-pd"] = outcome("no-lateral-pd", "completed", 30.0, false);
+  CHECK(verdictOf(c, "C11") == Verdict::kReproduced);
+  CHECK_THAT(run(c, "C11").measured, Catch::Contains("does not walk as the paper says"));
+  // it walks as the paper says, without planted feet, rolling as little: not needed, partly
+  c.variants["no-lateral-pd"].walks_as_paper = true;
+  CHECK(verdictOf(c, "C11") == Verdict::kPartly);
+  CHECK_THAT(run(c, "C11").measured,
+             Catch::Contains("walks as the paper says (planted: does not walk)"));
 }
 
 TEST_CASE("C12 is reported, with no cost of transport for a walk that does not progress") {
@@ -475,25 +578,44 @@ TEST_CASE("one rule for readings: departures named apart, C4 a consistency check
   CHECK_THAT(calcVerdictText(c1), Catch::Contains("A7"));
   // C4 is a consistency check: its own class, its departures named, no reproduction
   CHECK(c4.consistency);
-  CHECK_THAT(calcVerdictText(c4),
-             Catch::StartsWith("consistent (a consistency check, no reproduction; departures A7"));
+  CHECK_THAT(calcVerdictText(c4), Catch::StartsWith("consistent (a consistency check, no "
+                                                    "reproduction; departures A1, A3, A7"));
   CHECK_THAT(c4.measured, Catch::Contains("not directly: departures A7"));
   CHECK(calcReadings(printedParams()).empty());
   Claim as_printed = c1;
   as_printed.readings = calcReadings(printedParams());
   CHECK(calcVerdictText(as_printed) == "reproduced as printed");
   // forced readings and choices are named apart from departures and do not make a departure
-  as_printed.readings = {"A1", "A2", "A12"};
+  as_printed.readings = {"A2", "A4", "A12"};
   CHECK(calcVerdictText(as_printed) ==
-        "reproduced as printed (forced readings A1, A2; chosen A12)");
-  as_printed.readings = {"A1", "A7", "A13", "A17"};
+        "reproduced as printed (forced readings A2, A4; chosen A12)");
+  as_printed.readings = {"A2", "A7", "A13", "A17"};
   CHECK(calcVerdictText(as_printed) ==
-        "reproduced with departures A7, A13, A17 (forced readings A1)");
+        "reproduced with departures A7, A13, A17 (forced readings A2)");
   as_printed.verdict = Verdict::kNotReproduced;
   CHECK(calcVerdictText(as_printed) ==
-        "not reproduced, with departures A7, A13, A17 (forced readings A1)");
+        "not reproduced, with departures A7, A13, A17 (forced readings A2)");
+  as_printed.verdict = Verdict::kInconclusive;
+  CHECK(calcVerdictText(as_printed) ==
+        "inconclusive, with departures A7, A13, A17 (forced readings A2)");
+  CHECK(std::string(getVerdictWord(Verdict::kInconclusive)) == "inconclusive");
+  // forced only where the printed form cannot run or contradicts the paper (A2, A4); A1 and A3
+  // (after the cited Matsuoka 1985: the printed forms oscillate too) and A18 (Sec. III-C says
+  // single support) are departures
+  for (const char* id : {"A2", "A4"}) CHECK(getReadingKind(id) == ReadingKind::kForced);
+  for (const char* id : {"A1", "A3", "A18"}) CHECK(getReadingKind(id) == ReadingKind::kDeparture);
   CHECK(getDepartures(calcReadings(defaultParams())) ==
-        std::vector<std::string>{"A7", "A8", "A13", "A15", "A16", "A17"});
+        std::vector<std::string>{"A1", "A3", "A7", "A8", "A13", "A15", "A16", "A17", "A18"});
+  Claim main = c1;
+  main.readings = calcReadings(defaultParams());
+  CHECK(calcVerdictText(main) ==
+        "reproduced with departures A1, A3, A7, A8, A13, A15, A16, A17, A18 (forced readings A2, "
+        "A4; chosen A12)");
+  // each printed form alone is the departure's absence
+  Params p = defaultParams();
+  p.ankle.support = SupportPhase::kSingle;
+  CHECK(getDepartures(calcReadings(p)) ==
+        std::vector<std::string>{"A1", "A3", "A7", "A8", "A13", "A15", "A16", "A17"});
 }
 
 TEST_CASE("the fall detector sees legs splayed, a knee bent back, the trunk below a hip") {
@@ -559,9 +681,17 @@ TEST_CASE("claims are judged on a walk that falls and on one that goes backwards
       CHECK(c1.verdict == Verdict::kPartly);
       CHECK(std::isnan(c.gait.stride_period_s));  // it does not step cleanly
     }
-    // a fall or a backward walk is no threshold's doing: C1 holds across the analysis range
+    // a fall is no threshold's doing: C1 holds across the analysis range; the backward shuffle
+    // (1 mm of swing clearance) is no walk at any threshold, and whether its left foot steps at
+    // all rests on analysis.min_swing (its swings last about that long)
     REQUIRE_NOTHROW(calcRobustness(c, claims));
-    CHECK_THAT(claims.front().robustness, Catch::StartsWith("holds"));
+    const std::string& robust = claims.front().robustness;
+    if (p == &fall) {
+      CHECK_THAT(robust, Catch::StartsWith("holds"));
+    } else {
+      CHECK_THAT(robust, !Catch::StartsWith("flips: reproduced") &&
+                             !Catch::Contains("; reproduced at") && !Catch::Contains("partly at"));
+    }
   }
 }
 
@@ -576,10 +706,11 @@ TEST_CASE("C9: the paper's limits judged on pairs of walks where they engage") {
   c.variants["u0-12-paper-limits-off"] = outcome("u0-12-paper-limits-off", "fell", 3.0, false);
   CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
   CHECK_THAT(run(c, "C9").why, Catch::Contains("hasten it in 1"));
-  // limits that never engage bear no evidence, whatever the outcomes
+  // limits that never engage bear no evidence, whatever the outcomes: inconclusive
   c = baseContext(baseLog());
   c.variants["literal-scale"] = outcome("literal-scale", "completed", 30.0, true, 0.0);
-  CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
+  CHECK(verdictOf(c, "C9") == Verdict::kInconclusive);
+  CHECK_THAT(run(c, "C9").why, Catch::Contains("no pair decides the claim"));
 }
 
 TEST_CASE(
@@ -600,8 +731,21 @@ TEST_CASE(
   c.limit_sweep = {cell(1, 1, 1), cell(1, 0, 0), cell(0, 1, 0)};  // as many: not shown
   CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
   c.limit_sweep = {cell(0, 1, 0), cell(0, 0, 0)};  // never engaged: untested
-  CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
+  CHECK(verdictOf(c, "C9") == Verdict::kInconclusive);
   CHECK_THAT(run(c, "C9").why, Catch::Contains("never engage"));
+  // engaged, but both walks of each pair fall within 1.25x of each other's time (the limits
+  // add 7.5 % at most) or both complete: no run is decided by the limits
+  auto close = cell(1, 0, 0);
+  close["with_t_end_s"] = 1.075, close["without_t_end_s"] = 1.0;
+  c.limit_sweep = {close, close, cell(1, 1, 1)};
+  CHECK(verdictOf(c, "C9") == Verdict::kInconclusive);
+  CHECK_THAT(run(c, "C9").measured, Catch::Contains("1.25x as long): 0"));
+  CHECK_THAT(run(c, "C9").why, Catch::Contains("does not decide the claim"));
+  // one pair where the limits make the robot stand 1.3x as long decides it (not reproduced:
+  // no more walks complete with the limits)
+  close["with_t_end_s"] = 1.3;
+  c.limit_sweep = {close, cell(1, 1, 1)};
+  CHECK(verdictOf(c, "C9") == Verdict::kNotReproduced);
 }
 
 TEST_CASE("C13: every map cell that keeps its posture periodic reproduced - one that stands not") {
@@ -615,6 +759,118 @@ TEST_CASE("C13: every map cell that keeps its posture periodic reproduced - one 
   CHECK_THAT(run(c, "C13").measured, Catch::Contains("a = 1, b = 1 (kh-kk"));
   c.maps.erase("u0-kh");  // without the maps: reported, untested
   CHECK(verdictOf(c, "C13") == Verdict::kReported);
+}
+
+TEST_CASE("the return map finds attracting cycles of 1 and 2 strides - a drift or a flip is none") {
+  // per-stride states: stride period [s], touchdown lag [s], hip angle at touchdown [rad]
+  const std::vector<double> c1 = {0.637, 0.318, 0.30}, c2 = {0.600, 0.290, 0.26};
+  const auto sequence = [&](int n, auto state) {
+    std::vector<std::vector<double>> x;
+    for (int k = 0; k < n; ++k) x.push_back(state(k));
+    return x;
+  };
+  const auto mix = [](const std::vector<double>& a, double f) {
+    std::vector<double> out;
+    for (double v : a) out.push_back(v * f);
+    return out;
+  };
+  // period 1, approached with multiplier 0.6 from 20 % away
+  const ReturnMap one =
+      calcReturnMap(sequence(30, [&](int k) { return mix(c1, 1 + 0.2 * std::pow(0.6, k)); }));
+  CHECK(one.period == 1);
+  CHECK(one.contraction == Approx(0.6).epsilon(0.01));  // |multiplier| per stride
+  // period 2: strides alternate between c1 and c2, approached with multiplier -0.7 per stride
+  // (0.49 per cycle of two)
+  const ReturnMap two = calcReturnMap(
+      sequence(30, [&](int k) { return mix(k % 2 ? c2 : c1, 1 + 0.1 * std::pow(-0.7, k)); }));
+  INFO(two.why);
+  CHECK(two.period == 2);
+  CHECK(two.contraction == Approx(0.49).epsilon(0.01));
+  CHECK(two.residual < 0.01);
+  // period 3 and exact: found; period 5: longer than the 4 strides looked for
+  const std::vector<std::vector<double>> cycle3 = {c1, c2, mix(c1, 1.1)};
+  CHECK(calcReturnMap(sequence(30, [&](int k) { return cycle3[k % 3]; })).period == 3);
+  const ReturnMap five =
+      calcReturnMap(sequence(40, [&](int k) { return mix(c1, 1 + 0.1 * (k % 5)); }));
+  CHECK(five.period == 0);
+  CHECK_THAT(five.why, Catch::Contains("no cycle of up to 4 strides"));
+  // on the cycle with 0.1 % noise throughout: noise is no drift
+  unsigned seed = 7;
+  const auto noise = [&] { return (seed = seed * 1103515245u + 12345u) / 4294967296.0 - 0.5; };
+  CHECK(calcReturnMap(sequence(30, [&](int) { return mix(c1, 1 + 0.002 * noise()); })).period == 1);
+  // a drift of 0.5 % of the stride per stride (8 % over the last 16): no cycle at any k
+  const ReturnMap drift =
+      calcReturnMap(sequence(30, [&](int k) { return mix(c1, 1 + 0.005 * k); }));
+  CHECK(drift.period == 0);
+  CHECK(drift.residual > 0.01);
+  // a flip that grows by 1.15 per stride (a period-doubling instability) from 0.1 %: no cycle
+  CHECK(calcReturnMap(sequence(30, [&](int k) {
+          return mix(c1, 1 + 1e-3 * std::pow(-1.15, k));
+        })).period == 0);
+  // too few strides to tell
+  CHECK(calcReturnMap(sequence(10, [&](int) { return c1; })).period == 0);
+  // an angle near 0 at the touchdown is measured against min_scale, not its own size
+  const auto small = sequence(30, [&](int) { return std::vector<double>{0.6, 1e-4 * noise()}; });
+  CHECK(calcReturnMap(small).period == 0);
+  CHECK(calcReturnMap(small, {}, {0.0, 0.1}).period == 1);
+}
+
+TEST_CASE(
+    "C13: the main walk's strides on an attracting cycle of 2 strides reproduced - a drift not") {
+  ClaimContext c = baseContext(baseLog());
+  CHECK_THAT(run(c, "C13").measured, Catch::Contains("an attracting cycle of 1 stride "));
+  // left strides alternate 0.55 s and 0.65 s (a period-2 gait): no clean stride period, a limit
+  // cycle of two strides
+  c.gait.touchdowns.clear();
+  double t = 0.3;
+  for (int k = 0; t < 19.5; ++k) {
+    c.gait.touchdowns.push_back({t, kLeft, 0.0});
+    c.gait.touchdowns.push_back({t + 0.27, kRight, 0.0});
+    t += k % 2 ? 0.55 : 0.65;
+  }
+  const Claim two = run(c, "C13");
+  INFO(two.measured);
+  CHECK(two.verdict == Verdict::kReproduced);
+  CHECK_THAT(two.measured, Catch::Contains("an attracting cycle of 2 strides"));
+  // the right touchdown drifting later by 1 ms a stride: no cycle
+  for (size_t i = 1; i < c.gait.touchdowns.size(); i += 2) c.gait.touchdowns[i].t += 0.001 * i;
+  const Claim drift = run(c, "C13");
+  CHECK(drift.verdict == Verdict::kNotReproduced);
+  CHECK_THAT(drift.why, Catch::Contains("settle onto no attracting cycle"));
+  // a main walk that falls bears no evidence: the maps decide
+  c.main = outcome("main", "fell", 3.2, false);
+  CHECK(verdictOf(c, "C13") == Verdict::kReproduced);
+}
+
+TEST_CASE("C13: a map cell with a return-map period of 2 has a limit cycle - of 0 has none") {
+  ClaimContext c = baseContext(baseLog());
+  const std::string head =
+      "cell,a,b,ia,ib,outcome,outcome_code,speed_mps,stride_period_s,limit_cycle_strides\n";
+  for (const char* name : {"u0-kh", "kh-kk", "tau-beta"})
+    c.maps[name] = parseMapTable(
+        head + "0,1,1,0,0,walks,2,0.2,0.6,1\n1,2,1,1,0,completes,1,0.12,nan,2\n", name);
+  const Claim cl = run(c, "C13");
+  CHECK(cl.verdict == Verdict::kReproduced);
+  CHECK_THAT(cl.measured, Catch::Contains("6 of the 6 map cells") &&
+                              Catch::Contains("by its return map's period"));
+  c.maps["kh-kk"] = parseMapTable(
+      head + "0,1,1,0,0,walks,2,0.2,0.6,1\n1,2,1,1,0,completes,1,0.12,nan,0\n", "kh-kk");
+  CHECK(verdictOf(c, "C13") == Verdict::kNotReproduced);
+}
+
+TEST_CASE("an inconclusive verdict is its own word in the claims x rungs section, and listed") {
+  const std::string ladder =
+      "claim,rung,file,departures,verdict,headline,value\n"
+      "C9,0,0-as-printed.toml,,inconclusive,helped_pairs,0\n"
+      "C9,1,1-output-scale.toml,A7,reproduced,helped_pairs,1\n";
+  Claim c9;
+  c9.id = "C9";
+  c9.verdict = Verdict::kInconclusive;
+  c9.readings = {"A2", "A7"};
+  const std::string s = calcLadderSection(parseLadderClaims(ladder, "l.csv"), {}, {c9});
+  CHECK_THAT(s, Catch::Contains("| C9 | inconclusive | **yes** | inconclusive |"));
+  CHECK_THAT(s, Catch::Contains("**C9** (inconclusive, with departures A7 (forced readings A2)): "
+                                "reproduced at rung 1 (departures A7)."));
 }
 
 TEST_CASE("C14: smooth repeating joint angles reproduced - noisy ones not") {

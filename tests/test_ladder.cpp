@@ -216,14 +216,14 @@ TEST_CASE("the claims x rungs section: each rung's verdict, population counts, w
   std::vector<Claim> pkg = {claimOf("C1", Verdict::kReproduced, 0.15),
                             claimOf("C5", Verdict::kNotReproduced, 0.3),
                             claimOf("C7", Verdict::kNotReproduced, 0.2)};
-  for (auto& c : pkg) c.readings = {"A1", "A7", "A13"};
+  for (auto& c : pkg) c.readings = {"A2", "A7", "A13"};
   const std::string s = calcLadderSection(parseLadderClaims(ladder, "l.csv"),
                                           parsePopulationClaims(population, "p.csv"), pkg);
   CHECK_THAT(s, Catch::Contains("| claim | rung 0: as printed | rung 1: + A7 | paper.toml |"));
   CHECK_THAT(s, Catch::Contains("| C1 | **yes** | **yes** (12/12) | **yes** |"));
   CHECK_THAT(s, Catch::Contains("| C5 | **yes** | no (0/12) | no |"));
   CHECK_THAT(s, Catch::Contains("**C5** (not reproduced, with departures A7, A13 (forced "
-                                "readings A1)): reproduced at rung 0 (departures none)."));
+                                "readings A2)): reproduced at rung 0 (departures none)."));
   CHECK_THAT(s, Catch::Contains("**C7**") &&
                     Catch::Contains("reproduced in 3 of 12 walks of rung 1 (departures A7)."));
   CHECK_THAT(s, Catch::Contains("rung 1: `data/params/ladder/1-output-scale.toml`, departures "

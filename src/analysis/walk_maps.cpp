@@ -14,10 +14,17 @@
 namespace cpgwalk {
 
 const std::vector<std::string>& getWalkMapMeasures() {
-  static const std::vector<std::string> k = {
-      "outcome",         "outcome_code",     "t_end_s",         "walks",
-      "speed_mps",       "stride_length_m",  "stride_period_s", "entrainment_step",
-      "entrained_as_c2", "cost_of_transport"};
+  static const std::vector<std::string> k = {"outcome",
+                                             "outcome_code",
+                                             "t_end_s",
+                                             "walks",
+                                             "speed_mps",
+                                             "stride_length_m",
+                                             "stride_period_s",
+                                             "entrainment_step",
+                                             "entrained_as_c2",
+                                             "cost_of_transport",
+                                             "limit_cycle_strides"};
   return k;
 }
 
@@ -48,6 +55,8 @@ std::vector<std::string> calcWalkRow(const Params& p, double duration) {
       row.push_back(std::to_string(code));
     else if (name == "walks")
       row.push_back(walks ? "1" : "0");
+    else if (name == "limit_cycle_strides")  // C13's return map of the strides' timing
+      row.push_back(std::to_string(calcLimitCycleStrides(r.gait)));
     else if (name == "entrained_as_c2")  // C2's own measure on every sample: locked by step 4
       row.push_back(isEntrainedAsPaper(calcEntrainment(r.no_up_crossings, r.gait, r.t_end,
                                                        calcEntrainmentOptions(p)))

@@ -28,7 +28,8 @@ constexpr int kFalls = 0, kCompletes = 1, kWalks = 2;
 
 // the measures of every walk map's cells, in their order after the map's own columns:
 // outcome, outcome_code, t_end_s, walks, speed_mps, stride_length_m, stride_period_s,
-// entrainment_step, entrained_as_c2 (C2 on its own measure), cost_of_transport (C12's)
+// entrainment_step, entrained_as_c2 (C2 on its own measure), cost_of_transport (C12's),
+// limit_cycle_strides (C13's: the period of the strides' attracting cycle, 0 none)
 const std::vector<std::string>& getWalkMapMeasures();
 
 // a number as the maps write it ("nan" when not finite)

@@ -20,6 +20,7 @@
 #include "params/units.hpp"
 #include "report/limit_use.hpp"
 #include "report/log_access.hpp"
+#include "report/return_map.hpp"
 #include "report/variants.hpp"
 
 namespace cpgwalk {
@@ -48,6 +49,11 @@ constexpr double kStart = 1e-9;             // C7: at the origin
 constexpr double kCycleMismatch = 0.02;     // C7: last cycle against the one before
 constexpr double kLongerUp = 1.25;          // C9: limits prolong standing by this factor
 constexpr double kRollFactor = 2.0;         // C11: without the lateral PD it rolls this much more
+constexpr int kMinFootSteps = 3;            // C1: touchdowns of each foot in the second half
+constexpr size_t kConvergedCycles = 5;      // C7: the last cycles, each against the one before
+constexpr double kMinAngleScale = 0.1;      // C13: the return map's angle unit at least [rad]
+// a walk map's column of each cell's return-map period [strides] (0: no cycle)
+constexpr const char* kCyclePeriodColumn = "limit_cycle_strides";
 
 std::string num(double x, const char* f = "{:.3f}") {
   return std::isfinite(x) ? fmt::format(fmt::runtime(f), x) : std::string("n/a");
@@ -106,8 +112,8 @@ struct ClaimText {
 };
 
 // checks of the package's own consistency, not reproductions of a result: C4 (the torques are
-// eqs. 6-9 of the logged outputs) and C10 (Table II inside Matsuoka's region, under the reading
-// A1 chosen for that reason)
+// eqs. 6-9 of the logged outputs) and C10 (Table II inside Matsuoka's region, under the
+// departure A1, which swaps the printed time constants after Matsuoka 1985)
 bool isConsistencyCheck(const std::string& id) {
   return id == "C4" || id == "C10";
 }
@@ -123,9 +129,10 @@ const std::vector<ClaimText>& getClaimTexts() {
              "forward (speed >= {} m/s), steps alternately (a clean stride period) lifting its "
              "feet (swing clearance >= {} mm, 10th percentile), has at least {} stances and "
              "flight < {} %; no slide, drift or roll limit (those are C1p's): reproduced if so, "
-             "partly if it completes without",
+             "partly if it completes without and each foot touches down at least {} times in the "
+             "second half, not reproduced if it falls or a foot does not step",
              w.paper_min_speed_mps, 1000 * w.paper_min_clearance_m, w.min_stances,
-             100 * w.max_flight_fraction);
+             100 * w.max_flight_fraction, kMinFootSteps);
        }()},
       {"C1p", "Sec. IV",
        "With the Table II parameters the robot walks continuously, with planted feet (the "
@@ -185,21 +192,24 @@ const std::vector<ClaimText>& getClaimTexts() {
                    kAnkleRise)},
       {"C6", "Sec. IV-B",
        "Before the CPG oscillates stably, the ankle controller keeps the posture.",
-       "the walk without the ankle posture controller (ablation): reproduced if it does "
-       "not walk while the main walk does"},
+       "the walk without the ankle posture controller (ablation, walk_variants' length): "
+       "reproduced if it does not walk as the paper says (src/gait/criteria.hpp, "
+       "calcPaperWalkVerdict, C1's gate) while the main walk does; the planted-walk criteria "
+       "(C1p's) reported beside, not judged"},
       {"C7", "Sec. IV-C",
        "The hip phase portraits start at the origin and converge to a constant oscillation; knee "
        "and ankle show similar limit cycles.",
        fmt::format("start: absolute hip angle and rate at t = 0 below {:g}; convergence: rms "
-                   "difference between the last cycle and the one before, over the cycle's range, "
-                   "below {} for hips, knees and ankles (both legs): reproduced if all, partly if "
-                   "the hips only",
-                   kStart, pct(kCycleMismatch))},
+                   "difference between each of the last {} cycles and the one before it, over "
+                   "the cycle's range, below {} (the largest of the {}) for hips, knees and "
+                   "ankles (both legs): reproduced if all, partly if the hips only",
+                   kStart, kConvergedCycles, pct(kCycleMismatch), kConvergedCycles)},
       {"C8", "Sec. II, III-B",
        "The sensory feedback is essential for the limit cycle and the entrainment.",
-       "the walk with k_h = k_k = 0 (ablation): reproduced if it does not walk while the "
-       "main walk does; its stride period (null if it does not step cleanly) and hip "
-       "rhythm reported beside"},
+       "the walk with k_h = k_k = 0 (ablation, walk_variants' length): reproduced if it does "
+       "not walk as the paper says (calcPaperWalkVerdict, C1's gate) while the main walk does; "
+       "the planted-walk criteria (C1p's), its stride period (null if it does not step "
+       "cleanly) and hip rhythm reported beside, not judged"},
       {"C9", "Sec. III-E",
        "The joint limits keep the robot stable when the CPG asks for an unrealizable pattern.",
        fmt::format(
@@ -208,7 +218,9 @@ const std::vector<ClaimText>& getClaimTexts() {
            "edge of what it recovers from), each 20 s walked with and without the paper's 30/50 "
            "deg limits (cpgwalk's knee "
            "stop kept in both); over the cells where the limits engage (at a limit for 1 % of "
-           "the walk or more), reproduced if more walks complete with the limits than without. "
+           "the walk or more), reproduced if more walks complete with the limits than without; "
+           "inconclusive if no engaged cell is decided by the limits (its two walks differ: one "
+           "completes and the other does not, or one stands {0}x as long). "
            "Without the sweep (the ladder's rungs): "
            "pairs of walks with and without the paper's 30/50 deg limits (cpgwalk's knee "
            "hyperextension stop kept in both; removed alone in `no-knee-stop`), in "
@@ -219,25 +231,45 @@ const std::vector<ClaimText>& getClaimTexts() {
            "with them it stands {0}x as long, harm when without them it stands {0}x as "
            "long: reproduced if they keep it up in an engaged pair and harm in none, "
            "partly if the pairs where they keep it up or help outnumber those where they "
-           "harm, not reproduced otherwise (also when they never engage)",
+           "harm, inconclusive if they keep it up, help or harm in no pair (also when they "
+           "never engage), not reproduced otherwise",
            kLongerUp)},
       {"C10", "Sec. II", "The Table II parameters satisfy Matsuoka's conditions for oscillation.",
-       "1 + tau/tau' < w_ef < 1 + beta for one NO, and the network oscillates, under the reading "
-       "used (A1); the literal order of the printed constants reported beside"},
+       "1 + tau/tau' < w_ef < 1 + beta for one NO, and the network oscillates, under the time "
+       "constants used. With the departure A1 (tau = 0.10 s, tau' = 0.15 s) it holds by that "
+       "reading: the printed order (tau = 0.15 s, tau' = 0.10 s) needs w_ef > 2.5 against "
+       "Table II's w_ef = 2, outside the one-oscillator condition. The printed order, and the "
+       "printed form (that order with eq. 2 driven by u), reported beside"},
       {"C11", "Sec. III-A", "The lateral PD keeps the motion in the lateral plane small.",
-       fmt::format("main walk: upright and straight by the walking criteria; and without the "
-                   "lateral PD (ablation) the walk must end early (fall or divergence) or roll "
-                   "{}x more: reproduced if both, partly if the first only",
+       fmt::format("main walk: upright and straight by the walking criteria (roll and drift); "
+                   "and without the lateral PD (ablation, walk_variants' length) the robot must "
+                   "not walk as the paper says (calcPaperWalkVerdict, C1's gate) or roll {}x "
+                   "more: reproduced if both, partly if the first only; the planted-walk "
+                   "criteria of the walk without it reported beside, not judged",
                    kRollFactor)},
       {"C12", "Sec. I",
        "Limit-cycle control is energy-efficient (a claim the paper cites, not one it measures).",
        "cost of transport: the integral of the sum of abs(tau dq/dt) over m g distance; reported"},
       {"C13", "Sec. IV-C",
        "A limit cycle is guaranteed given the robot's posture stability is not compromised.",
-       "every cell of the walk maps (u0 x k_h, k_h x k_k, tau x beta; make analysis) that "
-       "completes without a fall has a periodic gait: a clean stride period (feet alternating, "
-       "the later strides within analysis.stride_spread of their median); reproduced when every "
-       "such cell has one"},
+       [] {
+         const ReturnMapOptions o;
+         return fmt::format(
+             "a limit cycle judged by the stride-to-stride return map (src/report/return_map.hpp): "
+             "the per-stride states (at each left touchdown the left stride period, the right "
+             "touchdown's lag and the hip and knee angles, each in units of its rms over the last "
+             "{} strides, the angles' at least {} rad) settle onto a cycle of k <= {} strides (k = "
+             "2: two alternating strides) "
+             "that attracts: the last {} strides within {} of the last cycle's states, the "
+             "distance to it not growing and the change per cycle shrinking (or within {} "
+             "throughout). The main walk, if it completes, must have one; and every cell of the "
+             "walk maps (u0 x k_h, k_h x k_k, tau x beta; make analysis) that completes without a "
+             "fall: by its return-map period where the maps record it (column {}), else by a "
+             "clean stride period (period 1: feet alternating, the later strides within "
+             "analysis.stride_spread of their median). Reproduced when all have one",
+             o.window, kMinAngleScale, o.max_period, o.window / 2, pct(o.tolerance),
+             pct(o.tolerance), kCyclePeriodColumn);
+       }()},
       {"C14", "Abstract", "The CPG gives a smooth and continuous walking pattern.",
        "continuous: the main walk completes; smooth: for each hip and knee angle after the first "
        "3 s, the rms of its second difference over the log's 5 ms rows (x_k - (x_k-1 + x_k+1) / "
@@ -297,18 +329,26 @@ std::vector<double> zeroCrossingPeriods(const std::vector<double>& t,
   return p;
 }
 
-// rms of x(t) - x(t - T) over the last period T, over the range of x there
-double cycleMismatch(const std::vector<double>& t, const std::vector<double>& x, double T) {
-  const double t_end = t.back();
+// x at time tq, linearly interpolated between the rows of t (NaN outside them)
+double interpolateAt(const std::vector<double>& t, const std::vector<double>& x, double tq) {
+  const size_t j = std::lower_bound(t.begin(), t.end(), tq) - t.begin();
+  if (j >= t.size() || (j == 0 && tq < t.front())) return NAN;
+  if (j == 0) return x[0];
+  const double a = (tq - t[j - 1]) / (t[j] - t[j - 1]);
+  return x[j - 1] + a * (x[j] - x[j - 1]);
+}
+
+// rms of x(t) - x(t - T) over one period T, over the range of x there: the last period
+// (back = 0), or the one `back` periods before it
+double cycleMismatch(const std::vector<double>& t, const std::vector<double>& x, double T,
+                     size_t back = 0) {
+  const double t_end = t.back() - double(back) * T;
   double sum = 0.0, lo = 1e300, hi = -1e300;
   int n = 0;
-  for (size_t k = 0; k < t.size(); ++k) {
+  for (size_t k = 0; k < t.size() && t[k] <= t_end; ++k) {
     if (t[k] < t_end - T) continue;
-    const double tp = t[k] - T;  // one period earlier, linearly interpolated
-    const size_t j = std::lower_bound(t.begin(), t.end(), tp) - t.begin();
-    if (j == 0 || j >= t.size()) continue;
-    const double a = (tp - t[j - 1]) / (t[j] - t[j - 1]);
-    const double xp = x[j - 1] + a * (x[j] - x[j - 1]);
+    const double xp = interpolateAt(t, x, t[k] - T);  // one period earlier
+    if (std::isnan(xp)) continue;
     sum += (x[k] - xp) * (x[k] - xp);
     lo = std::min(lo, x[k]);
     hi = std::max(hi, x[k]);
@@ -331,25 +371,48 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
   return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : NAN;
 }
 
-// a claim that a part is needed: reproduced when the walk without it (an ablation variant)
-// does not walk while the main walk does
+// whether the main walk walks as the paper says it (calcPaperWalkVerdict)
+bool walksAsPaper(const ClaimContext& ctx) {
+  return calcPaperWalkVerdict(ctx.gait, ctx.main.completed(), ctx.params.criteria).walks();
+}
+
+// "walks as the paper says (planted: does not walk)": both readings of a walk
+std::string walkLevelsText(bool as_paper, bool planted) {
+  return fmt::format("{} as the paper says (planted: {})", as_paper ? "walks" : "does not walk",
+                     planted ? "walks" : "does not walk");
+}
+
+// a claim that a part is needed, asked as the paper asks it: reproduced when the walk without
+// it (an ablation variant) does not walk as the paper says (calcPaperWalkVerdict: completes,
+// progresses, steps alternately, no flight) while the main walk does; the planted reading
+// (calcWalkVerdict) is reported beside, not judged
 Claim checkNeeded(const ClaimContext& ctx, Claim c, const std::string& variant_name,
                   const std::string& without) {
   const WalkOutcome& v = variant(ctx, variant_name);
-  const bool main_walks = ctx.criteria.walks();
-  c.measured = fmt::format("main walk: {}; {}: {}", main_walks ? "walks" : "does not walk", without,
-                           outcomeText(v));
+  const bool main_walks = walksAsPaper(ctx);
+  const double distance = measure(v, "distance_m");
+  c.measured =
+      fmt::format("main walk: {}; {}: {}, {} (speed {} m/s, drift {} of the distance)",
+                  walkLevelsText(main_walks, ctx.criteria.walks()), without, calcOutcomeText(v),
+                  walkLevelsText(v.walks_as_paper, v.walks), num(measure(v, "speed_mps")),
+                  pct(distance > 0 ? measure(v, "lateral_drift_m") / distance : NAN));
   c.numbers = {{"main_walks", double(main_walks)},
-               {"variant_walks", double(v.walks)},
+               {"variant_walks", double(v.walks_as_paper)},
+               {"variant_walks_planted", double(v.walks)},
                {"variant_t_end_s", v.t_end}};
-  c.verdict = main_walks && !v.walks ? Verdict::kReproduced : Verdict::kNotReproduced;
-  c.why = !main_walks ? "The main walk does not walk, so the part's necessity is not shown."
-          : v.walks
+  c.verdict = main_walks && !v.walks_as_paper ? Verdict::kReproduced : Verdict::kNotReproduced;
+  c.why = !main_walks
+              ? "The main walk does not walk as the paper says, so the part's necessity is not "
+                "shown."
+          : v.walks_as_paper
               ? fmt::format(
-                    "The robot also walks {}: the part is not needed in cpgwalk's "
-                    "model.",
-                    without)
-              : fmt::format("{} the robot {}, while the main walk walks.", without, outcomeText(v));
+                    "The robot also walks as the paper says {}{}: the part is not needed in "
+                    "cpgwalk's model.",
+                    without, v.walks ? " (with planted feet too)" : " (not with planted feet)")
+              : fmt::format(
+                    "{} the robot {} and does not walk as the paper says, while the main "
+                    "walk does.",
+                    without, calcOutcomeText(v));
   if (!c.why.empty()) c.why[0] = char(std::toupper(c.why[0]));
   return c;
 }
@@ -381,16 +444,32 @@ Claim checkC1(const ClaimContext& ctx) {
     checks.push_back(k.text);
     if (!k.pass) failed.push_back(k.text);
   }
-  c.measured = calcOutcomeText(ctx.main) + "; " + joined(checks, ", ") + " (" +
-               calcGaitSourceText(ctx) + ")";
-  c.verdict = v.walks()              ? Verdict::kReproduced
-              : ctx.main.completed() ? Verdict::kPartly
-                                     : Verdict::kNotReproduced;
+  // the touchdowns of each foot over the second half: a walk that moves on one foot's steps
+  // alone (the other dragged or held) is no walk at any level
+  std::array<int, 2> foot_steps{0, 0};
+  for (const Touchdown& d : g.touchdowns)
+    if (d.t >= 0.5 * ctx.main.t_end) ++foot_steps[d.side];
+  const bool both_step = foot_steps[0] >= kMinFootSteps && foot_steps[1] >= kMinFootSteps;
+  c.thresholds.push_back({"min_foot_steps", double(kMinFootSteps)});
+  c.numbers.push_back({"left_steps", double(foot_steps[0])});
+  c.numbers.push_back({"right_steps", double(foot_steps[1])});
+  c.measured = calcOutcomeText(ctx.main) + "; " + joined(checks, ", ") +
+               fmt::format(", touchdowns in the second half: left {}, right {} (>= {} each)",
+                           foot_steps[0], foot_steps[1], kMinFootSteps) +
+               " (" + calcGaitSourceText(ctx) + ")";
+  c.verdict = v.walks()                           ? Verdict::kReproduced
+              : ctx.main.completed() && both_step ? Verdict::kPartly
+                                                  : Verdict::kNotReproduced;
+  const std::string one_foot = fmt::format(
+      "the {} foot touches down {} times in the second half (fewer than {}): it does not step",
+      foot_steps[0] < kMinFootSteps ? "left" : "right", std::min(foot_steps[0], foot_steps[1]),
+      kMinFootSteps);
   c.why = v.walks() ? "The main walk completes, progresses forward and steps alternately without "
                       "flight."
-          : ctx.main.completed()
-              ? "The main walk completes but misses: " + joined(failed, "; ") + "."
-              : "The main walk " + calcOutcomeText(ctx.main) + ".";
+          : !ctx.main.completed() ? "The main walk " + calcOutcomeText(ctx.main) + "."
+          : !both_step            ? "The main walk completes, but " + one_foot +
+                             "; it misses: " + joined(failed, "; ") + "."
+                       : "The main walk completes but misses: " + joined(failed, "; ") + ".";
   return c;
 }
 
@@ -714,7 +793,8 @@ Claim checkC6(const ClaimContext& ctx) {
 
 Claim checkC7(const ClaimContext& ctx) {
   Claim c = makeClaim("C7", ctx);
-  c.thresholds = {{"start", kStart}, {"cycle_mismatch", kCycleMismatch}};
+  c.thresholds = {
+      {"start", kStart}, {"cycle_mismatch", kCycleMismatch}, {"cycles", double(kConvergedCycles)}};
   if (judgeFailedWalk(ctx, c)) return c;
   const auto& t = column(ctx, walklog::time());
   const auto per = cyclePeriods(t, column(ctx, walklog::thetaHat(kLeftHip)));
@@ -730,15 +810,20 @@ Claim checkC7(const ClaimContext& ctx) {
   double start = 0, worst_hip = 0, worst_other = 0;
   for (int j : {kLHipPitch, kRHipPitch, kLKnee, kRKnee, kLAnklePitch, kRAnklePitch}) {
     const auto& q = column(ctx, walklog::q(j));
-    const double m = cycleMismatch(t, q, T);
+    double m = 0;  // the largest over the last cycles
+    for (size_t back = 0; back < kConvergedCycles; ++back) {
+      const double mb = cycleMismatch(t, q, T, back);
+      m = std::isfinite(mb) ? std::max(m, mb) : INFINITY;
+    }
     const bool hip = j == kLHipPitch || j == kRHipPitch;
     double& worst = hip ? worst_hip : worst_other;
     worst = std::isfinite(m) ? std::max(worst, m) : INFINITY;
     if (hip) start = std::max({start, std::fabs(q[0]), std::fabs(column(ctx, walklog::qd(j))[0])});
   }
   c.measured = fmt::format(
-      "start {:.1g}; last-cycle mismatch: hips {}, knees and ankles {} (cycle {:.3f} s)", start,
-      pct(worst_hip), pct(worst_other), T);
+      "start {:.1g}; largest mismatch of the last {} cycles, each against the one before: hips "
+      "{}, knees and ankles {} (cycle {:.3f} s)",
+      start, kConvergedCycles, pct(worst_hip), pct(worst_other), T);
   c.numbers = {{"start", start},
                {"hip_mismatch", worst_hip},
                {"other_mismatch", worst_other},
@@ -760,17 +845,17 @@ Claim checkC8(const ClaimContext& ctx) {
   Claim c = checkNeeded(ctx, makeClaim("C8", ctx), kNoFeedback, "without feedback");
   const WalkOutcome& v = variant(ctx, kNoFeedback);
   const double stride = measure(v, "stride_period_s"), hip = measure(v, "hip_period_s");
-  c.measured += fmt::format("; its stride period {} s, hip rhythm {} s, speed {} m/s", num(stride),
-                            num(hip), num(measure(v, "speed_mps")));
+  c.measured += fmt::format("; its stride period {} s, hip rhythm {} s", num(stride), num(hip));
   c.numbers.push_back({"variant_stride_period_s", stride});
   c.numbers.push_back({"variant_hip_period_s", hip});
   return c;
 }
 
 // C9 over limit_sweep's grid: the walks that complete with and without the paper's limits,
-// counted over the cells where the limits engage
+// counted over the cells where the limits engage; a cell is decided by the limits when its two
+// walks differ (one completes and the other does not, or one stands kLongerUp times as long)
 Claim checkC9Sweep(const ClaimContext& ctx, Claim c) {
-  int engaged = 0, with = 0, without = 0, longer = 0, pushed = 0, pushed_engaged = 0;
+  int engaged = 0, with = 0, without = 0, longer = 0, pushed = 0, pushed_engaged = 0, decided = 0;
   double gain = 0.0;
   for (const auto& row : ctx.limit_sweep) {
     const bool push = row.count("push") && row.at("push") >= 0;
@@ -778,26 +863,36 @@ Claim checkC9Sweep(const ClaimContext& ctx, Claim c) {
     if (row.at("engaged") < 1) continue;
     ++engaged;
     pushed_engaged += push;
-    with += row.at("with_completed") > 0;
-    without += row.at("without_completed") > 0;
+    const bool a_done = row.at("with_completed") > 0, b_done = row.at("without_completed") > 0;
+    with += a_done;
+    without += b_done;
     const double a = row.at("with_t_end_s"), b = row.at("without_t_end_s");
     if (a > b) ++longer, gain = std::max(gain, a / b - 1);
+    decided += a_done != b_done || a >= kLongerUp * b || b >= kLongerUp * a;
   }
   const WalkOutcome &stop = variant(ctx, kNoKneeStop), &none = variant(ctx, kNoLimits);
-  c.numbers = {{"cells", double(ctx.limit_sweep.size())},
-               {"engaged_cells", double(engaged)},
-               {"survive_with", double(with)},
-               {"survive_without", double(without)},
-               {"longer_with", double(longer)}};
+  c.numbers = {{"cells", double(ctx.limit_sweep.size())}, {"engaged_cells", double(engaged)},
+               {"decided_cells", double(decided)},        {"survive_with", double(with)},
+               {"survive_without", double(without)},      {"longer_with", double(longer)}};
   c.measured = fmt::format(
       "over {} cells of CPG demand (output scale x u0) and pushes ({} of them; limit_sweep), the "
       "limits engage (at a limit for >= 1 % of the walk) in {} ({} pushed): of those, {} "
       "complete with the paper's limits, {} without; with them the robot stands longer in {} (by "
-      "{} at most); without the knee stop alone: {}; without any limit or stop: {}",
+      "{} at most); decided by the limits (one walk of the pair completes and the other does "
+      "not, or one stands {}x as long): {}; without the knee stop alone: {}; without any limit "
+      "or stop: {}",
       ctx.limit_sweep.size(), pushed, engaged, pushed_engaged, with, without, longer, pct(gain),
-      outcomeText(stop), outcomeText(none));
-  c.verdict = engaged > 0 && with > without ? Verdict::kReproduced : Verdict::kNotReproduced;
+      kLongerUp, decided, outcomeText(stop), outcomeText(none));
+  c.verdict = decided == 0     ? Verdict::kInconclusive
+              : with > without ? Verdict::kReproduced
+                               : Verdict::kNotReproduced;
   c.why = engaged == 0 ? "The paper's limits never engage in the sweep, so the claim is untested."
+          : decided == 0
+              ? fmt::format(
+                    "The limits engage in {} cells, but no pair of walks differs by them (both "
+                    "complete or both fall within {}x of each other's time): the sweep does not "
+                    "decide the claim.",
+                    engaged, kLongerUp)
           : with > without
               ? fmt::format("Walks survive in {} of {} with the limits, {} without.", with, engaged,
                             without)
@@ -842,13 +937,16 @@ Claim checkC9(const ClaimContext& ctx) {
   c.numbers.push_back({"kept_up_pairs", double(kept)});
   c.numbers.push_back({"helped_pairs", double(helped)});
   c.numbers.push_back({"harmed_pairs", double(harmed)});
-  c.verdict = kept > 0 && harmed == 0  ? Verdict::kReproduced
-              : kept + helped > harmed ? Verdict::kPartly
-                                       : Verdict::kNotReproduced;
+  // a pair decides the claim when the limits keep the robot up, help or harm in it
+  c.verdict = kept + helped + harmed == 0 ? Verdict::kInconclusive
+              : kept > 0 && harmed == 0   ? Verdict::kReproduced
+              : kept + helped > harmed    ? Verdict::kPartly
+                                          : Verdict::kNotReproduced;
   c.why = fmt::format(
       "The paper's limits engage in {} of {} pairs; they keep the robot up in {}, only delay its "
-      "fall in {} and hasten it in {}. Without cpgwalk's knee stop alone the robot {}.",
-      engaged, getLimitPairs().size(), kept, helped, harmed, calcOutcomeText(stop));
+      "fall in {} and hasten it in {}{}. Without cpgwalk's knee stop alone the robot {}.",
+      engaged, getLimitPairs().size(), kept, helped, harmed,
+      kept + helped + harmed == 0 ? ": no pair decides the claim" : "", calcOutcomeText(stop));
   c.why += " (From the C9 limit pairs of the walk variants: limit_sweep was not run.)";
   return c;
 }
@@ -875,6 +973,13 @@ Claim checkC10(const ClaimContext& ctx) {
             : std::string("does not oscillate"));
   };
   c.measured = "reading used: " + describe(a) + ". Other order: " + describe(b);
+  if (ctx.cpg_readings.size() > 2)  // cpg_time_constants' third row: the printed form
+    c.measured +=
+        ". Other order with eq. 2 driven by u (the printed form): " +
+        describe(ctx.cpg_readings[2]) +
+        fmt::format(" (one NO alone {})", value(ctx.cpg_readings[2], "isolated_oscillates") > 0.5
+                                              ? "oscillates"
+                                              : "does not oscillate");
   const bool inside = value(a, "isolated_inside_region") > 0.5,
              osc = value(a, "network_oscillates") > 0.5;
   c.numbers = {{"w_ef_min", value(a, "condition_w_ef_min")},
@@ -903,20 +1008,27 @@ Claim checkC11(const ClaimContext& ctx) {
   const double drift = g.distance_m > 0 ? g.lateral_drift_m / g.distance_m : NAN;
   const double roll = g.max_abs_roll_rad * kDeg, v_roll = measure(v, "max_abs_trunk_roll_deg");
   c.measured = fmt::format(
-      "main walk {}: max roll {} deg, drift {}; without the lateral PD: {} (max roll {:.1f} deg)",
-      calcOutcomeText(ctx.main), num(roll, "{:.1f}"), pct(drift), outcomeText(v), v_roll);
+      "main walk {}: max roll {} deg, drift {}; without the lateral PD: {}, {} (max roll {:.1f} "
+      "deg)",
+      calcOutcomeText(ctx.main), num(roll, "{:.1f}"), pct(drift), calcOutcomeText(v),
+      walkLevelsText(v.walks_as_paper, v.walks), v_roll);
   c.numbers = {{"max_abs_roll_deg", roll},
                {"drift_ratio", drift},
                {"variant_t_end_s", v.t_end},
+               {"variant_walks", double(v.walks_as_paper)},
                {"variant_max_abs_roll_deg", v_roll}};
   const bool small =
       ctx.main.completed() && ctx.criteria.passes("roll") && ctx.criteria.passes("drift");
-  const bool needed = !v.completed() || v_roll > kRollFactor * roll;
+  const bool needed = !v.walks_as_paper || v_roll > kRollFactor * roll;
   c.verdict = small && needed ? Verdict::kReproduced
               : small         ? Verdict::kPartly
                               : Verdict::kNotReproduced;
-  c.why = fmt::format("The main walk's lateral motion is {}; without the lateral PD the robot {}.",
-                      small ? "small" : "not small (or the walk did not last)", calcOutcomeText(v));
+  c.why = fmt::format(
+      "The main walk's lateral motion is {}; without the lateral PD the robot {}{}.",
+      small ? "small" : "not small (or the walk did not last)", calcOutcomeText(v),
+      v.walks_as_paper ? fmt::format(" and walks as the paper says{}",
+                                     v_roll > kRollFactor * roll ? ", rolling more" : "")
+                       : " and does not walk as the paper says");
   return c;
 }
 
@@ -942,9 +1054,42 @@ Claim checkC12(const ClaimContext& ctx) {
 // the walk maps C13 reads, and the slope and friction maps of C15 (data/analysis/<name>.csv)
 const std::vector<std::string> kLimitCycleMaps = {"u0-kh", "kh-kk", "tau-beta"};
 
+// the main walk's per-stride states: the touchdowns' timing, then the hip and knee pitch
+// angles of both legs at each left touchdown (the log, linearly interpolated) [rad]
+std::vector<std::vector<double>> calcWalkStrideStates(const ClaimContext& ctx) {
+  const auto& t = column(ctx, walklog::time());
+  std::vector<const std::vector<double>*> q;
+  for (int side : {kLeft, kRight})
+    for (int joint : {kHipPitch, kKnee})
+      q.push_back(&column(ctx, walklog::q(legJoint(side, joint))));
+  return calcStrideStates(ctx.gait.touchdowns, [&](double t0) {
+    std::vector<double> x;
+    for (const auto* col : q) x.push_back(interpolateAt(t, *col, t0));
+    return x;
+  });
+}
+
 Claim checkC13(const ClaimContext& ctx) {
   Claim c = makeClaim("C13", ctx);
-  int completing = 0, periodic = 0;
+  const ReturnMapOptions ro;
+  c.thresholds = {{"max_period_strides", double(ro.max_period)},
+                  {"window_strides", double(ro.window)},
+                  {"cycle_tolerance", ro.tolerance}};
+  // the main walk's return map, its angles measured against a tenth of a radian at least
+  const ReturnMap walk =
+      calcReturnMap(calcWalkStrideStates(ctx), ro,
+                    {0, 0, kMinAngleScale, kMinAngleScale, kMinAngleScale, kMinAngleScale});
+  const bool main_ok = !ctx.main.completed() || walk.period > 0;
+  const std::string main_text =
+      !ctx.main.completed() ? "the main walk " + calcOutcomeText(ctx.main) + " (posture lost)"
+      : walk.period > 0
+          ? fmt::format(
+                "the main walk's return map (state at each left touchdown): an attracting cycle "
+                "of {} stride{} (last {} strides within {} of it, contraction {} per cycle)",
+                walk.period, walk.period > 1 ? "s" : "", ro.window / 2, pct(walk.residual),
+                num(walk.contraction, "{:.2g}"))
+          : "the main walk's return map (state at each left touchdown): " + walk.why;
+  int completing = 0, periodic = 0, by_map = 0;
   std::vector<std::string> missing, examples;
   for (const std::string& name : kLimitCycleMaps) {
     const auto it = ctx.maps.find(name);
@@ -953,10 +1098,15 @@ Claim checkC13(const ClaimContext& ctx) {
       continue;
     }
     const MapTable& m = it->second;
+    // the return map's period of each cell when the map records it, else its clean stride period
+    const bool has_period =
+        std::find(m.columns.begin(), m.columns.end(), kCyclePeriodColumn) != m.columns.end();
+    by_map += has_period;
     for (size_t cell : m.cells) {
       if (m.getNumber(cell, "outcome_code") < 1) continue;  // fell
       ++completing;
-      if (std::isfinite(m.getNumber(cell, "stride_period_s"))) {
+      if (has_period ? m.getNumber(cell, kCyclePeriodColumn) >= 1
+                     : std::isfinite(m.getNumber(cell, "stride_period_s"))) {
         ++periodic;
       } else if (examples.size() < 3) {
         std::string where;
@@ -969,26 +1119,38 @@ Claim checkC13(const ClaimContext& ctx) {
   }
   c.numbers = {{"completing_cells", double(completing)},
                {"periodic_cells", double(periodic)},
-               {"aperiodic_cells", double(completing - periodic)}};
+               {"aperiodic_cells", double(completing - periodic)},
+               {"main_cycle_strides", double(walk.period)},
+               {"main_cycle_residual", walk.residual},
+               {"main_cycle_contraction", walk.contraction}};
   if (!missing.empty()) {
     c.verdict = Verdict::kReported;
-    c.measured = "the walk maps " + joined(missing, ", ") + " are not there (make analysis)";
+    c.measured =
+        main_text + "; the walk maps " + joined(missing, ", ") + " are not there (make analysis)";
     c.why = "Without the maps the claim is not tested.";
     return c;
   }
+  const std::string how =
+      by_map == int(kLimitCycleMaps.size())
+          ? "by its return map's period"
+          : "by a clean stride period (period 1: these maps record no return-map period)";
   c.measured = fmt::format(
-      "{} of the {} map cells that complete without a fall have a periodic gait{}", periodic,
-      completing, examples.empty() ? std::string() : "; without one: " + joined(examples, "; "));
-  c.verdict =
-      completing > 0 && periodic == completing ? Verdict::kReproduced : Verdict::kNotReproduced;
+      "{}; {} of the {} map cells that complete without a fall have a limit cycle ({}){}",
+      main_text, periodic, completing, how,
+      examples.empty() ? std::string() : "; without one: " + joined(examples, "; "));
+  const bool cells_ok = completing > 0 && periodic == completing;
+  c.verdict = cells_ok && main_ok ? Verdict::kReproduced : Verdict::kNotReproduced;
   c.why = completing == 0 ? "No map cell completes, so the claim is not shown."
-          : periodic == completing
-              ? "Every cell whose posture holds walks with a periodic gait."
-              : fmt::format(
-                    "{} cells keep their posture for the whole run without settling into a "
-                    "periodic gait (they stand, shuffle or step irregularly): posture "
-                    "stability does not guarantee a limit cycle here.",
-                    completing - periodic);
+          : !main_ok
+              ? "The main walk keeps its posture but its strides settle onto no attracting cycle "
+                "of up to " +
+                    std::to_string(ro.max_period) + " strides: " + walk.why + "."
+          : cells_ok ? "Every walk whose posture holds settles onto an attracting cycle of strides."
+                     : fmt::format(
+                           "{} cells keep their posture for the whole run without settling into a "
+                           "limit cycle (they stand, shuffle or step irregularly): posture "
+                           "stability does not guarantee a limit cycle here.",
+                           completing - periodic);
   return c;
 }
 
@@ -1227,12 +1389,39 @@ int getEntrainedByStep() {
   return kEntrainedBy;
 }
 
+std::vector<std::vector<double>> calcStrideStates(
+    const std::vector<Touchdown>& d, const std::function<std::vector<double>(double)>& at) {
+  std::vector<std::vector<double>> states;
+  double last_left = NAN;
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (d[i].side != kLeft) continue;
+    const double t0 = d[i].t, period = t0 - last_left;
+    last_left = t0;
+    if (std::isnan(period) || i + 1 >= d.size() || d[i + 1].side != kRight) continue;
+    std::vector<double> x = {period, d[i + 1].t - t0};
+    if (at) {
+      const std::vector<double> more = at(t0);
+      x.insert(x.end(), more.begin(), more.end());
+    }
+    if (std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); }))
+      states.push_back(std::move(x));
+  }
+  return states;
+}
+
+int calcLimitCycleStrides(const GaitSummary& g) {
+  return calcReturnMap(calcStrideStates(g.touchdowns)).period;
+}
+
 ReadingKind getReadingKind(const std::string& id) {
-  // A1 lost primes, A2 eq. 7's typo, A3 eq. 2 against the model it cites, A4 "roll" against
-  // eq. 11: the paper forces a reading
-  static const std::vector<std::string> forced = {"A1", "A2", "A3", "A4"};
-  // printed or stated values the package departs from
-  static const std::vector<std::string> departures = {"A7", "A8", "A13", "A15", "A16", "A17"};
+  // A2 eq. 7's typo (as printed the knee NO drives nothing, against Sec. IV-A), A4 "roll"
+  // against eq. 11's sagittal sum: the printed form contradicts the paper itself
+  static const std::vector<std::string> forced = {"A2", "A4"};
+  // printed or stated values the package departs from, A1 and A3 after the model the paper
+  // cites (Matsuoka 1985; the printed forms oscillate too), A18 against "during the single
+  // support phase" (Sec. III-C)
+  static const std::vector<std::string> departures = {"A1",  "A3",  "A7",  "A8", "A13",
+                                                      "A15", "A16", "A17", "A18"};
   if (std::find(forced.begin(), forced.end(), id) != forced.end()) return ReadingKind::kForced;
   if (std::find(departures.begin(), departures.end(), id) != departures.end())
     return ReadingKind::kDeparture;
@@ -1274,12 +1463,15 @@ std::string calcVerdictText(const Claim& c) {
       return (dep.empty() ? "not reproduced" : "not reproduced, with departures " + dep) + paren;
     case Verdict::kReported:
       return "reported (no verdict)";
+    case Verdict::kInconclusive:
+      return (dep.empty() ? "inconclusive" : "inconclusive, with departures " + dep) + paren;
   }
   return "?";
 }
 
 const char* getVerdictWord(Verdict v) {
-  static const char* words[] = {"reproduced", "partly", "not-reproduced", "reported"};
+  static const char* words[] = {"reproduced", "partly", "not-reproduced", "reported",
+                                "inconclusive"};
   return words[int(v)];
 }
 

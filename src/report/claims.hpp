@@ -30,25 +30,31 @@ class ClaimError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Verdict { kReproduced, kPartly, kNotReproduced, kReported };
+// kInconclusive: the runs of the check never decide the question (C9: no run of its sweep is
+// decided by the limits); counted apart from the verdicts in the summaries
+enum class Verdict { kReproduced, kPartly, kNotReproduced, kReported, kInconclusive };
 
 // what a reading or departure does to a verdict, stated in claims.md
 inline constexpr const char* kVerdictRule =
     "Every entry of paper/ambiguities.md in effect is of one of three kinds. A **forced "
-    "reading** is one the paper leaves no way around (A1 the lost primes of Table II, A2 eq. 7's "
-    "typo, A3 eq. 2 against the model it cites, A4 'ankle roll' against eq. 11). A **choice** "
-    "picks one faithful reading where the paper is silent or unclear (A5, A6 and the omitted "
-    "values, A9, A10, A12, A14, A18). A **departure** changes a printed or stated value (A7 the "
-    "output scale, A8 trunk-roll feedback, A13 the gain scale, A15 the flexed start, A16 the "
-    "knees' own scale, A17 the knee hyperextension stop). A claim is **reproduced as printed** "
-    "when its check passes on runs without departures, **reproduced with departures A..** when "
-    "it passes on runs with them (named), **partly reproduced** when only part of the check "
-    "passes, **not reproduced** when it fails; forced readings and choices are named in "
-    "brackets. Departures never change the level of a verdict: they are named beside it, and "
-    "the faithfulness ladder (paper/claims.md) shows which claims hold with fewer of them. C4 "
-    "and C10 are **consistency checks** (consistent or inconsistent), not reproductions: C4 "
-    "recomputes the logged torques from the logged outputs, C10 holds by the choice of A1; they "
-    "are counted apart.";
+    "reading** is one the paper leaves no way around: the printed form cannot run or contradicts "
+    "the paper itself (A2 eq. 7's typo, which leaves the knee NO unused against Sec. IV-A; A4 "
+    "'ankle roll' against eq. 11's sagittal sum). A **choice** picks one faithful reading where "
+    "the paper is silent or unclear (A5, A6 and the omitted values, A9, A10, A12, A14). A "
+    "**departure** changes a printed or stated value, also where a cited source justifies it: "
+    "A1 Table II's time constants swapped and A3 eq. 2 driven by y (both after Matsuoka 1985, "
+    "which the paper cites; the printed forms oscillate too), A7 the output scale, A8 trunk-roll "
+    "feedback, A13 the gain scale, A15 the flexed start, A16 the knees' own scale, A17 the knee "
+    "hyperextension stop, A18 eq. 10's trunk terms on every loaded foot (Sec. III-C says "
+    "'during the single support phase'). A claim is **reproduced as printed** when its check "
+    "passes on runs without departures, **reproduced with departures A..** when it passes on "
+    "runs with them (named), **partly reproduced** when only part of the check passes, **not "
+    "reproduced** when it fails, **inconclusive** when none of its runs decides the question "
+    "(counted apart); forced readings and choices are named in brackets. Departures never "
+    "change the level of a verdict: they are named beside it, and the faithfulness ladder "
+    "(paper/claims.md) shows which claims hold with fewer of them. C4 and C10 are **consistency "
+    "checks** (consistent or inconsistent), not reproductions: C4 recomputes the logged torques "
+    "from the logged outputs, C10 holds by the departure A1; they are counted apart.";
 
 // the three kinds of an ambiguity entry (kVerdictRule)
 enum class ReadingKind { kForced, kChoice, kDeparture };
@@ -74,10 +80,14 @@ struct Claim {
 // "consistent (a consistency check, no reproduction; departures A7)" for C4 and C10; else
 // "reproduced as printed (forced readings A1, A2)", "reproduced with departures A7, A13
 // (forced readings A1; chosen A12)", "partly reproduced, with departures A7", "not reproduced",
-// "reported (no verdict)"
+// "reported (no verdict)", "inconclusive, with departures A7"
 std::string calcVerdictText(const Claim& c);
-// one word for tables and CSV: reproduced, partly, not-reproduced, reported
+// one word for tables and CSV: reproduced, partly, not-reproduced, reported, inconclusive
 const char* getVerdictWord(Verdict v);
+// every verdict, in the enum's order (to read a word back: the one whose getVerdictWord it is)
+inline constexpr Verdict kVerdicts[] = {Verdict::kReproduced, Verdict::kPartly,
+                                        Verdict::kNotReproduced, Verdict::kReported,
+                                        Verdict::kInconclusive};
 
 // the CPG alone (no feedback), for C3
 struct CpgRun {
@@ -119,6 +129,17 @@ bool isEntrainedAsPaper(const Entrainment& e);
 int getEntrainedByStep();
 // the stride period settled (GaitSummary::entrainment_step, C2's third measure) by that step
 bool isStrideSettledAsPaper(const GaitSummary& g);
+
+// C13's per-stride states (the return map's, report/return_map.hpp): one at each left
+// touchdown followed by a right one before the next left, from the second left touchdown on:
+// the left stride period and the right touchdown's lag after the left one [s], then at(t) of
+// that touchdown's time when given (the main walk: its hip and knee angles from the log)
+std::vector<std::vector<double>> calcStrideStates(
+    const std::vector<Touchdown>& touchdowns,
+    const std::function<std::vector<double>(double)>& at = {});
+// the period of the attracting cycle of a walk's strides from its touchdowns' timing alone (the
+// walk maps' column limit_cycle_strides, read by C13) [strides]; 0: none
+int calcLimitCycleStrides(const GaitSummary& g);
 
 // the entries of ambiguities.md in effect for a run with these parameters (kVerdictRule)
 std::vector<std::string> calcReadings(const Params& p);

@@ -57,10 +57,11 @@ int toInt(const std::string& s, const std::string& source) {
 }
 
 const char* shortVerdict(const std::string& word) {
-  return word == "reproduced" ? "**yes**"
-         : word == "partly"   ? "partly"
-         : word == "reported" ? "reported"
-                              : "no";
+  return word == "reproduced"     ? "**yes**"
+         : word == "partly"       ? "partly"
+         : word == "reported"     ? "reported"
+         : word == "inconclusive" ? "inconclusive"
+                                  : "no";
 }
 
 std::string joinIds(const std::string& departures) {
@@ -159,11 +160,13 @@ std::string calcLadderSection(const std::vector<LadderClaimRow>& ladder,
                            : std::string("none"));
   }
   out +=
-      "\nWhat the package's walk does not reproduce, and whether any rung or population walk "
-      "does:\n\n";
+      "\nWhat the package's walk does not reproduce or leaves inconclusive, and whether any "
+      "rung or population walk reproduces it:\n\n";
   int listed = 0;
   for (const auto& c : claims) {
-    if (c.verdict != Verdict::kNotReproduced && c.verdict != Verdict::kPartly) continue;
+    if (c.verdict != Verdict::kNotReproduced && c.verdict != Verdict::kPartly &&
+        c.verdict != Verdict::kInconclusive)
+      continue;
     ++listed;
     std::vector<std::string> where;
     for (const auto& [r, fd] : rungs) {

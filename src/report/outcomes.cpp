@@ -38,6 +38,7 @@ WalkOutcome fromJson(const json& j) {
   w.reason = j.value("reason", "");
   w.t_end = j.at("t_end").get<double>();
   w.walks = j.value("walks", false);
+  w.walks_as_paper = j.value("walks_as_paper", false);
   if (j.contains("measures"))
     for (const auto& [k, v] : j.at("measures").items())
       w.measures[k] = v.is_null() ? NAN : v.get<double>();
@@ -85,6 +86,7 @@ std::string writeOutcomesJson(const std::vector<WalkOutcome>& walks) {
     j["reason"] = w.reason;
     j["t_end"] = w.t_end;
     j["walks"] = w.walks;
+    j["walks_as_paper"] = w.walks_as_paper;
     ordered_json m = ordered_json::object();
     for (const auto& [k, v] : w.measures)
       m[k] = std::isfinite(v) ? ordered_json(v) : ordered_json();

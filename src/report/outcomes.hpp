@@ -3,7 +3,8 @@
 // why), with its gait measures by name; written and read as JSON (nlohmann-json).
 //
 // data/walk-variants.json   {"variants": [{"name", "label", "sets", "about", "outcome", "reason",
-//                            "t_end", "walks", "measures": {name: number or null}}]}
+//                            "t_end", "walks", "walks_as_paper", "measures": {name: number or
+//                            null}}]}
 // data/walk-summary.json    the main walk (`cpgwalk walk --summary`): "outcome", "reason",
 //                           "t_end" are read from it
 
@@ -25,6 +26,7 @@ struct WalkOutcome {
   double t_end = 0.0;                      // [s]
   bool walks = false;                      // meets the walking criteria
   std::map<std::string, double> measures;  // by name; NaN where not defined
+  bool walks_as_paper = false;             // walks as the paper says it (calcPaperWalkVerdict)
 
   bool completed() const { return outcome == "completed"; }
   // a measure by name; throws OutputError naming it when absent

@@ -1,6 +1,7 @@
 #include "report/variant_runs.hpp"
 
 #include "gait/cadence.hpp"
+#include "gait/criteria.hpp"
 #include "gait/measures.hpp"
 #include "io/walk_log.hpp"
 #include "report/limit_use.hpp"
@@ -39,6 +40,9 @@ WalkOutcome calcVariantOutcome(const Variant& v, const Params& base, const Param
                 r.reason, r.t_end, false,  {}};
   // by the one rule (judgeWalk: at a robustness friction by the robustness criteria)
   o.walks = r.verdict.walks();
+  // and as the paper says it (the question of the ablations C6, C8, C11)
+  o.walks_as_paper =
+      calcPaperWalkVerdict(r.gait, r.outcome == Outcome::kCompleted, vp.criteria).walks();
   // the limits measured against the base's (the paper's 30/50 deg)
   const DataTable log = DataTable::parse(r.log.str(), v.name);
   const LimitUse lu = calcLimitUse(log, base.limits, vp.torque.output_scale);
