@@ -779,6 +779,7 @@ TEST_CASE("the return map finds attracting cycles of 1 and 2 strides - a drift o
       calcReturnMap(sequence(30, [&](int k) { return mix(c1, 1 + 0.2 * std::pow(0.6, k)); }));
   CHECK(one.period == 1);
   CHECK(one.contraction == Approx(0.6).epsilon(0.01));  // |multiplier| per stride
+  CHECK(one.settled);  // within 1 % from the window's start (0.2 x 0.6^14 = 0.016 %)
   // period 2: strides alternate between c1 and c2, approached with multiplier -0.7 per stride
   // (0.49 per cycle of two)
   const ReturnMap two = calcReturnMap(
@@ -787,6 +788,13 @@ TEST_CASE("the return map finds attracting cycles of 1 and 2 strides - a drift o
   CHECK(two.period == 2);
   CHECK(two.contraction == Approx(0.49).epsilon(0.01));
   CHECK(two.residual < 0.01);
+  // approached from 30 % away, the multiplier 0.8 per stride: not on the cycle at the window's
+  // start (0.3 x 0.8^14 = 1.3 %), on it at its end, the contraction measured
+  const ReturnMap slow =
+      calcReturnMap(sequence(30, [&](int k) { return mix(c1, 1 + 0.3 * std::pow(0.8, k)); }));
+  CHECK(slow.period == 1);
+  CHECK(!slow.settled);
+  CHECK(slow.contraction == Approx(0.8).epsilon(0.01));
   // period 3 and exact: found; period 5: longer than the 4 strides looked for
   const std::vector<std::vector<double>> cycle3 = {c1, c2, mix(c1, 1.1)};
   CHECK(calcReturnMap(sequence(30, [&](int k) { return cycle3[k % 3]; })).period == 3);

@@ -256,8 +256,9 @@ const std::vector<ClaimText>& getClaimTexts() {
          const ReturnMapOptions o;
          return fmt::format(
              "a limit cycle judged by the stride-to-stride return map (src/report/return_map.hpp): "
-             "the per-stride states (at each left touchdown the left stride period, the right "
-             "touchdown's lag and the hip and knee angles, each in units of its rms over the last "
+             "the per-stride states (at each left touchdown the left stride period and the right "
+             "touchdown's lag, and the hip and knee angles at the left hip NO's next upward zero "
+             "crossing, each in units of its rms over the last "
              "{} strides, the angles' at least {} rad) settle onto a cycle of k <= {} strides (k = "
              "2: two alternating strides) "
              "that attracts: the last {} strides within {} of the last cycle's states, the "
@@ -1055,16 +1056,21 @@ Claim checkC12(const ClaimContext& ctx) {
 const std::vector<std::string> kLimitCycleMaps = {"u0-kh", "kh-kk", "tau-beta"};
 
 // the main walk's per-stride states: the touchdowns' timing, then the hip and knee pitch
-// angles of both legs at each left touchdown (the log, linearly interpolated) [rad]
+// angles of both legs [rad] at the left hip NO's first upward zero crossing after each left
+// touchdown (the log, linearly interpolated; the crossing interpolated too): a section of the
+// CPG's state, where the angles are free of the touchdown's sampling (a knee moving at 3 rad/s
+// moves 1.5 mrad in one 0.5 ms sample)
 std::vector<std::vector<double>> calcWalkStrideStates(const ClaimContext& ctx) {
   const auto& t = column(ctx, walklog::time());
   std::vector<const std::vector<double>*> q;
   for (int side : {kLeft, kRight})
     for (int joint : {kHipPitch, kKnee})
       q.push_back(&column(ctx, walklog::q(legJoint(side, joint))));
+  const std::vector<double> up = calcUpCrossings(t, column(ctx, walklog::thetaHat(kLeftHip)));
   return calcStrideStates(ctx.gait.touchdowns, [&](double t0) {
+    const auto next = std::upper_bound(up.begin(), up.end(), t0);
     std::vector<double> x;
-    for (const auto* col : q) x.push_back(interpolateAt(t, *col, t0));
+    for (const auto* col : q) x.push_back(next == up.end() ? NAN : interpolateAt(t, *col, *next));
     return x;
   });
 }
@@ -1084,11 +1090,13 @@ Claim checkC13(const ClaimContext& ctx) {
       !ctx.main.completed() ? "the main walk " + calcOutcomeText(ctx.main) + " (posture lost)"
       : walk.period > 0
           ? fmt::format(
-                "the main walk's return map (state at each left touchdown): an attracting cycle "
-                "of {} stride{} (last {} strides within {} of it, contraction {} per cycle)",
+                "the main walk's return map (a state per stride): an attracting cycle "
+                "of {} stride{} (last {} strides within {} of it; {})",
                 walk.period, walk.period > 1 ? "s" : "", ro.window / 2, pct(walk.residual),
-                num(walk.contraction, "{:.2g}"))
-          : "the main walk's return map (state at each left touchdown): " + walk.why;
+                walk.settled
+                    ? fmt::format("on it through the last {} strides", ro.window)
+                    : "approached by a factor " + num(walk.contraction, "{:.2g}") + " per cycle")
+          : "the main walk's return map (a state per stride): " + walk.why;
   int completing = 0, periodic = 0, by_map = 0;
   std::vector<std::string> missing, examples;
   for (const std::string& name : kLimitCycleMaps) {

@@ -66,6 +66,7 @@ ReturnMap calcReturnMap(const std::vector<std::vector<double>>& states, const Re
     r.period = int(k);
     r.residual = late;
     r.contraction = contraction;
+    r.settled = early <= o.tolerance;
     return r;
   }
   r.why = r.residual > o.tolerance

@@ -37,6 +37,7 @@ struct ReturnMap {
   double residual = NAN;     // [-] the window's second half's largest distance to the cycle, at
                              // `period` (at the k with the smallest one when there is none)
   double contraction = NAN;  // [-] per k strides, at that k (NaN: not measured)
+  bool settled = false;      // on the cycle through the whole window (its change is noise)
   std::string why;           // "" when there is a cycle; else what fails
 };
 
