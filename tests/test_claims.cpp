@@ -824,6 +824,47 @@ TEST_CASE("the return map finds attracting cycles of 1 and 2 strides - a drift o
 }
 
 TEST_CASE(
+    "the stride states count the other foot's steps: a double step and a one-foot walk show") {
+  // left touchdowns every 0.6 s, the right one 0.3 s after each, twice (0.25 s and 0.45 s) in
+  // every third stride
+  std::vector<Touchdown> d;
+  for (int k = 0; k < 12; ++k) {
+    d.push_back({0.6 * k, kLeft, 0.0});
+    if (k % 3 == 2) {
+      d.push_back({0.6 * k + 0.25, kRight, 0.0});
+      d.push_back({0.6 * k + 0.45, kRight, 0.0});
+    } else {
+      d.push_back({0.6 * k + 0.3, kRight, 0.0});
+    }
+  }
+  const auto x = calcStrideStates(d);
+  REQUIRE(x.size() == 11);  // from the second left touchdown on
+  CHECK(x[0][0] == Approx(0.6));
+  CHECK(x[0][1] == Approx(0.3));
+  CHECK(x[0][2] == 1.0);
+  CHECK(x[2][1] == Approx(0.25));  // the stride from k = 2 to k = 3
+  CHECK(x[2][2] == 2.0);
+  // a periodic gait with a double step every third stride: a cycle of 3 strides
+  std::vector<Touchdown> longer = d;
+  for (int k = 12; k < 40; ++k) {
+    longer.push_back({0.6 * k, kLeft, 0.0});
+    if (k % 3 == 2) {
+      longer.push_back({0.6 * k + 0.25, kRight, 0.0});
+      longer.push_back({0.6 * k + 0.45, kRight, 0.0});
+    } else {
+      longer.push_back({0.6 * k + 0.3, kRight, 0.0});
+    }
+  }
+  CHECK(calcReturnMap(calcStrideStates(longer)).period == 3);
+  // a foot that never steps: its count is 0 and its lag the stride period
+  std::vector<Touchdown> left;
+  for (int k = 0; k < 5; ++k) left.push_back({0.6 * k, kLeft, 0.0});
+  const auto one = calcStrideStates(left);
+  CHECK(one[1][1] == Approx(0.6));
+  CHECK(one[1][2] == 0.0);
+}
+
+TEST_CASE(
     "C13: the main walk's strides on an attracting cycle of 2 strides reproduced - a drift not") {
   ClaimContext c = baseContext(baseLog());
   CHECK_THAT(run(c, "C13").measured, Catch::Contains("an attracting cycle of 1 stride "));

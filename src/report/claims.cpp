@@ -256,9 +256,10 @@ const std::vector<ClaimText>& getClaimTexts() {
          const ReturnMapOptions o;
          return fmt::format(
              "a limit cycle judged by the stride-to-stride return map (src/report/return_map.hpp): "
-             "the per-stride states (at each left touchdown the left stride period and the right "
-             "touchdown's lag, and the hip and knee angles at the left hip NO's next upward zero "
-             "crossing, each in units of its rms over the last "
+             "the per-stride states (at each left touchdown the left stride period, the right "
+             "foot's touchdowns within it (their number and the first one's lag), and the hip and "
+             "knee angles at the left hip NO's next upward zero crossing, each in units of its "
+             "rms over the last "
              "{} strides, the angles' at least {} rad) settle onto a cycle of k <= {} strides (k = "
              "2: two alternating strides) "
              "that attracts: the last {} strides within {} of the last cycle's states, the "
@@ -1084,7 +1085,7 @@ Claim checkC13(const ClaimContext& ctx) {
   // the main walk's return map, its angles measured against a tenth of a radian at least
   const ReturnMap walk =
       calcReturnMap(calcWalkStrideStates(ctx), ro,
-                    {0, 0, kMinAngleScale, kMinAngleScale, kMinAngleScale, kMinAngleScale});
+                    {0, 0, 0, kMinAngleScale, kMinAngleScale, kMinAngleScale, kMinAngleScale});
   const bool main_ok = !ctx.main.completed() || walk.period > 0;
   const std::string main_text =
       !ctx.main.completed() ? "the main walk " + calcOutcomeText(ctx.main) + " (posture lost)"
@@ -1400,19 +1401,26 @@ int getEntrainedByStep() {
 std::vector<std::vector<double>> calcStrideStates(
     const std::vector<Touchdown>& d, const std::function<std::vector<double>(double)>& at) {
   std::vector<std::vector<double>> states;
-  double last_left = NAN;
-  for (size_t i = 0; i < d.size(); ++i) {
-    if (d[i].side != kLeft) continue;
-    const double t0 = d[i].t, period = t0 - last_left;
-    last_left = t0;
-    if (std::isnan(period) || i + 1 >= d.size() || d[i + 1].side != kRight) continue;
-    std::vector<double> x = {period, d[i + 1].t - t0};
-    if (at) {
-      const std::vector<double> more = at(t0);
-      x.insert(x.end(), more.begin(), more.end());
+  double last_left = NAN, first_right = NAN;
+  int rights = 0;  // right touchdowns since the last left one
+  for (const Touchdown& td : d) {
+    if (td.side == kRight) {
+      if (rights++ == 0) first_right = td.t;
+      continue;
     }
-    if (std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); }))
-      states.push_back(std::move(x));
+    if (std::isfinite(last_left)) {
+      const double period = td.t - last_left;
+      std::vector<double> x = {period, rights > 0 ? first_right - last_left : period,
+                               double(rights)};
+      if (at) {
+        const std::vector<double> more = at(td.t);
+        x.insert(x.end(), more.begin(), more.end());
+      }
+      if (std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); }))
+        states.push_back(std::move(x));
+    }
+    last_left = td.t;
+    rights = 0;
   }
   return states;
 }

@@ -131,9 +131,10 @@ int getEntrainedByStep();
 bool isStrideSettledAsPaper(const GaitSummary& g);
 
 // C13's per-stride states (the return map's, report/return_map.hpp): one at each left
-// touchdown followed by a right one before the next left, from the second left touchdown on:
-// the left stride period and the right touchdown's lag after the left one [s], then at(t) of
-// that touchdown's time when given (the main walk: its hip and knee angles from the log)
+// touchdown from the second on: the left stride period [s], the right foot's touchdowns within
+// that stride (since the previous left one): the first one's lag after the previous left
+// touchdown [s] (the stride period when there is none) and their number [-] (1 in a walk), then
+// at(t) of the touchdown's time t when given (the main walk: its hip and knee angles)
 std::vector<std::vector<double>> calcStrideStates(
     const std::vector<Touchdown>& touchdowns,
     const std::function<std::vector<double>(double)>& at = {});
