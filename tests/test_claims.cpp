@@ -900,8 +900,9 @@ TEST_CASE("C13: a map cell with a return-map period of 2 has a limit cycle - of 
         head + "0,1,1,0,0,walks,2,0.2,0.6,1\n1,2,1,1,0,completes,1,0.12,nan,2\n", name);
   const Claim cl = run(c, "C13");
   CHECK(cl.verdict == Verdict::kReproduced);
-  CHECK_THAT(cl.measured, Catch::Contains("6 of the 6 map cells") &&
-                              Catch::Contains("by its return map's period"));
+  CHECK_THAT(cl.measured,
+             Catch::Contains("6 of the 6 map cells") &&
+                 Catch::Contains("by its return map's period: 3 of 1 stride, 3 of 2 strides"));
   c.maps["kh-kk"] = parseMapTable(
       head + "0,1,1,0,0,walks,2,0.2,0.6,1\n1,2,1,1,0,completes,1,0.12,nan,0\n", "kh-kk");
   CHECK(verdictOf(c, "C13") == Verdict::kNotReproduced);

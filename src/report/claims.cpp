@@ -1099,6 +1099,7 @@ Claim checkC13(const ClaimContext& ctx) {
                     : "approached by a factor " + num(walk.contraction, "{:.2g}") + " per cycle")
           : "the main walk's return map (a state per stride): " + walk.why;
   int completing = 0, periodic = 0, by_map = 0;
+  std::map<int, int> by_period;  // cells by the period of their cycle [strides]
   std::vector<std::string> missing, examples;
   for (const std::string& name : kLimitCycleMaps) {
     const auto it = ctx.maps.find(name);
@@ -1114,9 +1115,11 @@ Claim checkC13(const ClaimContext& ctx) {
     for (size_t cell : m.cells) {
       if (m.getNumber(cell, "outcome_code") < 1) continue;  // fell
       ++completing;
-      if (has_period ? m.getNumber(cell, kCyclePeriodColumn) >= 1
-                     : std::isfinite(m.getNumber(cell, "stride_period_s"))) {
+      const int k = has_period ? int(m.getNumber(cell, kCyclePeriodColumn))
+                               : std::isfinite(m.getNumber(cell, "stride_period_s"));
+      if (k >= 1) {
         ++periodic;
+        ++by_period[k];
       } else if (examples.size() < 3) {
         std::string where;
         for (size_t i = 0; i < m.columns.size() && m.columns[i] != "ia"; ++i)
@@ -1139,9 +1142,12 @@ Claim checkC13(const ClaimContext& ctx) {
     c.why = "Without the maps the claim is not tested.";
     return c;
   }
+  std::vector<std::string> periods;
+  for (const auto& [k, n] : by_period)
+    periods.push_back(fmt::format("{} of {} stride{}", n, k, k > 1 ? "s" : ""));
   const std::string how =
       by_map == int(kLimitCycleMaps.size())
-          ? "by its return map's period"
+          ? "by its return map's period: " + joined(periods, ", ")
           : "by a clean stride period (period 1: these maps record no return-map period)";
   c.measured = fmt::format(
       "{}; {} of the {} map cells that complete without a fall have a limit cycle ({}){}",
