@@ -8,6 +8,7 @@
 #include "control/controllers.hpp"
 #include "gait/cadence.hpp"
 #include "gait/walk_result.hpp"
+#include "ladder/population.hpp"
 #include "report/claims.hpp"
 #include "report/ladder_section.hpp"
 #include "report/limit_use.hpp"
@@ -921,6 +922,26 @@ TEST_CASE("an inconclusive verdict is its own word in the claims x rungs section
   CHECK_THAT(s, Catch::Contains("| C9 | inconclusive | **yes** | inconclusive |"));
   CHECK_THAT(s, Catch::Contains("**C9** (inconclusive, with departures A7 (forced readings A2)): "
                                 "reproduced at rung 1 (departures A7)."));
+}
+
+TEST_CASE("a population counts its inconclusive walks apart from those where a claim holds") {
+  std::vector<std::vector<Claim>> walks;
+  for (Verdict v : {Verdict::kReproduced, Verdict::kInconclusive, Verdict::kInconclusive,
+                    Verdict::kNotReproduced}) {
+    std::vector<Claim> claims;
+    for (const auto& spec : getClaimTable()) {
+      Claim c;
+      c.id = spec.id;
+      c.verdict = v;
+      claims.push_back(c);
+    }
+    walks.push_back(claims);
+  }
+  const PopulationRow c9 = calcPopulationRows(walks)[9];
+  REQUIRE(c9.claim == "C9");
+  CHECK(c9.holds == 1);
+  CHECK(c9.inconclusive == 2);
+  CHECK(calcPopulationText(c9) == "holds in 1 of 4 walks, inconclusive in 2");
 }
 
 TEST_CASE("C14: smooth repeating joint angles reproduced - noisy ones not") {

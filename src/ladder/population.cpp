@@ -46,6 +46,7 @@ std::vector<PopulationRow> calcPopulationRows(const std::vector<std::vector<Clai
       r.holds += c.verdict == Verdict::kReproduced;
       r.partly += c.verdict == Verdict::kPartly;
       r.reported += c.verdict == Verdict::kReported;
+      r.inconclusive += c.verdict == Verdict::kInconclusive;
       for (const auto& [name, x] : c.numbers)
         if (name == r.headline && std::isfinite(x)) values.push_back(x);
     }
@@ -67,6 +68,7 @@ std::string calcPopulationText(const PopulationRow& r) {
   if (r.reported == r.walks) return fmt::format("reported in {} walks", r.walks);
   std::string out = fmt::format("holds in {} of {} walks", r.holds, r.walks);
   if (r.partly > 0) out += fmt::format(", partly in {}", r.partly);
+  if (r.inconclusive > 0) out += fmt::format(", inconclusive in {}", r.inconclusive);
   return out;
 }
 

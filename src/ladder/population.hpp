@@ -33,6 +33,7 @@ struct PopulationRow {
   int holds = 0;                              // reproduced (with whatever departures the rung has)
   int partly = 0;                             // partly reproduced
   int reported = 0;                           // reported without a verdict
+  int inconclusive = 0;                       // no run of its check decides it
   std::string headline;                       // the number spread below
   int defined = 0;                            // walks where it is a finite number
   double min = 0.0, median = 0.0, max = 0.0;  // NaN when defined == 0
@@ -41,7 +42,8 @@ struct PopulationRow {
 // one row per claim of getClaimTable(), over walks each judged on every claim (same order)
 std::vector<PopulationRow> calcPopulationRows(const std::vector<std::vector<Claim>>& walks);
 
-// "holds in 37 of 40 walks" / "reported in 20 walks" / "no walk"
+// "holds in 37 of 40 walks" (", partly in 2", ", inconclusive in 1") / "reported in 20 walks" /
+// "no walk"
 std::string calcPopulationText(const PopulationRow& r);
 
 }  // namespace cpgwalk
