@@ -280,9 +280,10 @@ int main(int argc, char** argv) {
               o.getMeasure("t_at_paper_limits_s"), v.about);
         }
         r += "\n![variants](../figures/walk-variants.png)\n\n";
-        r += "## What did not reproduce, and why\n\n";
+        r += "## What did not reproduce or stayed inconclusive, and why\n\n";
         for (const auto& c : claims)
-          if (c.verdict == Verdict::kNotReproduced || c.verdict == Verdict::kPartly)
+          if (c.verdict == Verdict::kNotReproduced || c.verdict == Verdict::kPartly ||
+              c.verdict == Verdict::kInconclusive)
             r += fmt::format("- **{}** ({}): {} Measured: {}. {}\n", c.id, calcVerdictText(c),
                              c.paper, c.measured, c.why);
         r += "\n## Why each verdict\n\n";
