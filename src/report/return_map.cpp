@@ -71,7 +71,8 @@ ReturnMap calcReturnMap(const std::vector<std::vector<double>>& states, const Re
   }
   r.why = r.residual > o.tolerance
               ? fmt::format(
-                    "no cycle of up to {} strides: the last {} strides stay {:.1f} % of their rms "
+                    "no cycle of up to {} strides: the last {} strides stay {:.1f} % of their size "
+                    "(rms) "
                     "from one at best (tolerance {:.1f} %)",
                     o.max_period, w / 2, 100 * r.residual, 100 * o.tolerance)
               : fmt::format(
