@@ -56,7 +56,8 @@ std::string calcHash(const std::string& text) {
 
 // every verdict a claim can have
 const std::vector<Verdict> kVerdicts = {Verdict::kReproduced, Verdict::kPartly,
-                                        Verdict::kNotReproduced, Verdict::kReported};
+                                        Verdict::kNotReproduced, Verdict::kReported,
+                                        Verdict::kInconclusive};
 
 bool isVerdictWord(const std::string& w) {
   for (Verdict v : kVerdicts)
