@@ -1,7 +1,7 @@
-# cpgwalk: `make figures` (the main job) and `make test`. `make figures` installs missing Debian
-# packages first when run as root (`make deps`); every other target only checks them and, when
-# some are missing, prints the exact apt-get line and fails (a missing optional package of
-# OPTIONAL_PACKAGES is only reported).
+# cpgwalk: `make figures` (the main job) and `make test`. Both install missing Debian packages
+# first when run as root (`make deps`), so that either is a fresh machine's first command; every
+# other target only checks them and, when some are missing, prints the exact apt-get line and
+# fails (a missing optional package of OPTIONAL_PACKAGES is only reported).
 #
 #   make deps      check / install the Debian packages (installs only as root)
 #   make build     configure and build into build/ (main program: build/cpgwalk)
@@ -112,7 +112,7 @@ FIND_MISSING = missing=""; optional=""; \
 	if [ "$$(id -u)" = 0 ]; then apt_line="apt-get install -y$$missing$$optional"; \
 	else apt_line="sudo apt-get install -y$$missing$$optional"; fi
 
-# the only target that installs packages (as root; `make figures` runs it first)
+# the only target that installs packages (as root; `make figures` and `make test` run it first)
 deps:
 	@$(FIND_MISSING); \
 	if [ -z "$$missing$$optional" ]; then \
@@ -155,7 +155,9 @@ build: check-deps $(BUILD)/Makefile
 	@if [ -x $(BUILD)/cpgwalk ]; then cmake --build $(BUILD) -j$(JOBS); \
 	else $(TIMED) build 0 cmake --build $(BUILD) -j$(JOBS); fi
 
-test: build
+# (the packages first, as make figures: the first command on a fresh machine)
+test: deps
+	@$(MAKE) --no-print-directory build
 	@cd $(BUILD) && $(CURDIR)/$(TIMED) test 30 ctest -j$(JOBS) --output-on-failure
 
 # The tests not labelled slow (tests/CMakeLists.txt, experiments/CMakeLists.txt), built with

@@ -7,7 +7,9 @@
 # `paper_figures --figure ID` and simulates the main walk first exactly when the list marks the
 # figure "walk"; `make figure-files` (what `make figures` makes) runs every figure once and no
 # other; `make analysis` runs every map of `analysis_maps --list` once, in its order, and no
-# other. Prints the first difference and exits 1.
+# other; `make test` and `make figures` both run the install step of `make deps` (as root) before
+# they build, so that either is the first command on a fresh machine. Prints the first difference
+# and exits 1.
 set -eu
 src=$1
 build=$2
@@ -40,4 +42,13 @@ run=$(dry analysis-maps | sed -n 's/.*\/analysis_maps .*--map \([^ ]*\).*/\1/p')
 maps=$("$build/experiments/analysis_maps" --list)
 [ -n "$maps" ] || fail "analysis_maps --list printed nothing"
 [ "$run" = "$maps" ] || fail "make analysis runs the maps $(echo $run), the list has $(echo $maps)"
+# the two commands of README's "Two commands": the install step of make deps, before the build
+for goal in test figures; do
+  steps=$(dry "$goal") || fail "make -n $goal failed"
+  echo "$steps" | grep -q -- "apt-get install -y -q --no-install-recommends" ||
+    fail "make $goal does not run make deps' install step (a fresh machine's first command)"
+  [ "$(echo "$steps" | grep -n -m1 -- "apt-get install -y -q" | cut -d: -f1)" -lt \
+    "$(echo "$steps" | grep -n -m1 -- "cmake " | cut -d: -f1)" ] ||
+    fail "make $goal builds before it installs the packages"
+done
 echo "makefile-check: $(echo "$listed" | wc -l) figures and $(echo "$maps" | wc -l) maps as listed"
