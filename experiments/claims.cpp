@@ -136,6 +136,17 @@ int main(int argc, char** argv) {
       [&](Experiment& e) {
         if (report_dir.empty())
           report_dir = e.data_dir == fs::path("data") ? "paper" : e.data_dir.string();
+        // the files read (--readme is updated in place: not one of them)
+        for (const auto& [file, option] :
+             std::vector<std::pair<std::string, std::string>>{{walk_file, "--walk"},
+                                                              {summary_file, "--walk-summary"},
+                                                              {samples_file, "--walk-samples"},
+                                                              {variants_file, "--variants"},
+                                                              {cpg_file, "--cpg-summary"},
+                                                              {ladder_file, "--ladder"},
+                                                              {population_file, "--population"},
+                                                              {sweep_file, "--limit-sweep"}})
+          declareRunInput(file, option);
         ensureWritableDir(report_dir);
         const DataTable walk = DataTable::read(walk_file);
         const std::string summary_text = readTextFile(summary_file),

@@ -63,6 +63,7 @@ int runExperiment(int argc, char** argv, const std::string& name, const std::str
     e.fig_dir = fig_dir;
     e.quick = quick;
     e.provenance = makeProvenance(app, argc, argv);
+    declareRunInput(popts.params_file, "--params");
     ensureWritableDir(e.data_dir);
     ensureWritableDir(e.fig_dir);
     const auto start = std::chrono::steady_clock::now();

@@ -600,6 +600,8 @@ int main(int argc, char** argv) {
         const fs::path data = e.dataPath(f.stem + ".csv");
         DataTable log;
         if (f.needs_walk) {
+          declareRunInput(walk_file, "--walk");
+          declareRunInput(sidecarPath(walk_file), "the sidecar of --walk");
           log = DataTable::read(walk_file);
           // a walk's figure is drawn with, and its sidecar records, the parameters of that walk
           // (its own sidecar, when it has one) rather than this program's

@@ -373,9 +373,9 @@ int main(int argc, char** argv) {
               updates.push_back({set.substr(0, eq), set.substr(eq + 1),
                                  fmt::format("chosen: search_walk (seed {})", seed)});
             }
-            writeTextFile(write_params,
-                          replaceMarkedLine(updateParamText(readTextFile(write_params), updates),
-                                            "# search_walk:", "# search_walk: " + run));
+            writeParamFile(write_params,
+                           replaceMarkedLine(updateParamText(readTextFile(write_params), updates),
+                                             "# search_walk:", "# search_walk: " + run));
             e.say("wrote the chosen values into " + write_params);
           }
         }

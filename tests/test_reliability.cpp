@@ -8,14 +8,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "analysis/map.hpp"
+#include "analysis/walk_maps.hpp"
 #include "cli_runner.hpp"
 #include "cpg/network.hpp"
 #include "cpg/summary.hpp"
@@ -358,6 +361,21 @@ TEST_CASE("a merge refuses parts of other parameters or options, and junk values
                     Catch::Contains("is not a label"));
   CHECK_THROWS_WITH(validateMapValues(parseMapTable(head + "0,1,falls,0\n1,1,walks,0\n", "j"), "j"),
                     Catch::Contains("outcome = 'walks' where outcome_code 0 is 'falls'"));
+  // every label one of its column's, by its code; every number decimal as the maps write them
+  const MapLabels& walk_labels = getWalkMapLabels();
+  CHECK_NOTHROW(validateMapValues(
+      parseMapTable(head + "0,0.3,falls,0\n1,1e-3,completes,1\n2,-2.5,walks,2\n", "ok"), "ok",
+      walk_labels));
+  CHECK_THROWS_WITH(
+      validateMapValues(parseMapTable(head + "0,1,exploded,9\n", "j"), "j", walk_labels),
+      Catch::Contains("outcome_code = '9' is not a code (0 .. 2)"));
+  CHECK_THROWS_WITH(
+      validateMapValues(parseMapTable(head + "0,1,exploded,0\n", "j"), "j", walk_labels),
+      Catch::Contains("outcome = 'exploded' where outcome_code 0 is 'falls'"));
+  for (const std::string& junk : {"0x1p-3", "1e", "+1", "1,5", " 1", "infinity", "nan(1)"})
+    CHECK_THROWS_WITH(
+        validateMapValues(parseMapTable(head + "0," + junk + ",falls,0\n", "j"), "j", walk_labels),
+        Catch::Contains("is not a number") || Catch::Contains("is not a row"));
 }
 
 TEST_CASE("a rerun from a sidecar alone gives the same bytes: walk, summary, cpg, exercise") {
@@ -387,16 +405,326 @@ TEST_CASE("a rerun from a sidecar alone gives the same bytes: walk, summary, cpg
       REQUIRE(line.rfind("cpgwalk ", 0) == 0);
       CHECK(line.find("--set") == std::string::npos);
       fs::remove(out);
-      const std::string sidecar_copy = (d / "copy.params.toml").string();
-      fs::copy_file(sidecarPath(out), sidecar_copy, fs::copy_options::overwrite_existing);
-      // the rerun reads its parameters from the sidecar it is about to rewrite: use a copy
-      const std::string from = sidecarPath(out).string();
-      line.replace(line.find(from), from.size(), sidecar_copy);
-      REQUIRE(clitest::shellStatus(bin + line.substr(7) + " >/dev/null 2>&1") == 0);
+      // the line as printed: it reads its parameters from the sidecar it rewrites
       INFO(c.args);
+      REQUIRE(clitest::shellStatus(bin + line.substr(7) + " >/dev/null 2>&1") == 0);
       CHECK(slurp(out) == first);
     }
   }
   // the walk's summary has its own sidecar, naming it
   CHECK(slurp(d / "w.json.params.toml").find("# output: w.json") != std::string::npos);
+}
+
+namespace {
+
+// the program `name` of the experiments beside cpgwalk
+std::string experimentBinary(const std::string& name) {
+  return (fs::path(CPGWALK_BINARY).parent_path() / "experiments" / name).string();
+}
+
+// a shell command's stderr and exit status (its stdout discarded)
+std::string runShellForMessage(const std::string& cmd, int& status) {
+  const fs::path err = kTmp / fmt::format("stderr-{}.txt", ::getpid());
+  fs::create_directories(kTmp);
+  status = clitest::shellStatus("{ " + cmd + " ; } >/dev/null 2>" + err.string());
+  return slurp(err);
+}
+
+// the files of a folder other than those named
+std::vector<std::string> listOthers(const fs::path& dir, const std::vector<std::string>& known) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string f = e.path().filename().string();
+    if (std::find(known.begin(), known.end(), f) == known.end()) out.push_back(f);
+  }
+  return out;
+}
+
+// a short walk log (and its sidecar) as `out`
+void writeShortWalk(const fs::path& out, const std::string& duration = "0.3") {
+  REQUIRE(clitest::runCpgwalk(
+              fmt::format("walk --quiet --duration {} --out {}", duration, out.string())) == 0);
+}
+
+}  // namespace
+
+TEST_CASE("what is printed reaches standard output, or the run fails naming the cause") {
+  int status = 0;
+  std::string m = runShellForMessage(std::string(CPGWALK_BINARY) + " params >/dev/full", status);
+  CHECK(status == 1);
+  CHECK(m == "cpgwalk: standard output: write failed (No space left on device)\n");
+  // the grades of a folder, printed
+  const fs::path d = freshDir("stdout-grades");
+  REQUIRE(clitest::runCpgwalk(fmt::format("exercise 1 --student alice --template {}",
+                                          (d / "alice-1.toml").string())) == 0);
+  m = runShellForMessage(fmt::format("{} exercise grade {} >/dev/full", CPGWALK_BINARY, d.string()),
+                         status);
+  CHECK(status == 1);
+  CHECK(m.find("cpgwalk: standard output: write failed (No space left on device)\n") !=
+        std::string::npos);
+}
+
+TEST_CASE("a file-size limit fails the write with its cause and leaves no temporary") {
+  const fs::path d = freshDir("fsize");
+  int status = 0;
+  const std::string m =
+      runShellForMessage(fmt::format("(ulimit -f 100; exec {} walk --quiet --duration 2 --out {})",
+                                     CPGWALK_BINARY, (d / "a.csv").string()),
+                         status);
+  CHECK(status == 1);  // not killed by SIGXFSZ (153)
+  CHECK(m.find("a.csv: write failed (File too large)") != std::string::npos);
+  CHECK(std::count(m.begin(), m.end(), '\n') == 1);
+  CHECK(listOthers(d, {}).empty());  // no temporary, nothing half-written
+}
+
+TEST_CASE("a temporary is a new file: an existing file of any name is never replaced") {
+  const fs::path d = freshDir("exclusive");
+  // the name a temporary of the first output of the process would have had by its pid and count
+  const std::string cmd = fmt::format(
+      "cd {} && echo PRECIOUS > a.csv.tmp.$$.0 && exec {} walk --quiet --duration 0.05 --out "
+      "a.csv",
+      d.string(), CPGWALK_BINARY);
+  REQUIRE(clitest::shellStatus(cmd + " >/dev/null 2>&1") == 0);
+  int found = 0;
+  for (const auto& e : fs::directory_iterator(d))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) {
+      ++found;
+      CHECK(slurp(e.path()) == "PRECIOUS\n");
+    }
+  CHECK(found == 1);
+  // two temporaries of one target are two files
+  TempPath a, b;
+  const int fa = createTempFile(d / "x.csv", a), fb = createTempFile(d / "x.csv", b);
+  CHECK(a.path() != b.path());
+  CHECK(fs::exists(a.path()));
+  CHECK(fs::exists(b.path()));
+  ::close(fa);
+  ::close(fb);
+}
+
+TEST_CASE("a signal to the program while gnuplot runs leaves no file of the figure") {
+  const fs::path d = freshDir("plot-signal");
+  writeShortWalk(d / "w.csv");
+  const std::vector<std::string> known = {"w.csv", "w.csv.params.toml"};
+  int stopped_while_drawing = 0;
+  for (int round = 0; round < 8; ++round) {
+    for (int sig : {SIGTERM, SIGINT}) {
+      const pid_t pid = ::fork();
+      if (pid == 0) {
+        ::signal(SIGINT, SIG_DFL);  // a background job of a shell ignores it
+        ::execl(CPGWALK_BINARY, "cpgwalk", "plot", (d / "w.csv").c_str(), "--columns",
+                "q_l_hip_pitch,q_r_hip_pitch", "--out", (d / "p.png").c_str(), "--force",
+                static_cast<char*>(nullptr));
+        ::_exit(127);
+      }
+      // the signal as soon as the figure's first file appears
+      bool seen = false;
+      for (int i = 0; i < 20000 && !seen; ++i) {
+        seen = !listOthers(d, known).empty();
+        if (!seen) ::usleep(200);
+      }
+      ::kill(pid, sig);
+      int status = 0;
+      ::waitpid(pid, &status, 0);
+      stopped_while_drawing += seen && WIFSIGNALED(status);
+      ::usleep(300000);  // what gnuplot or a shell might still write
+      const auto left = listOthers(d, known);
+      INFO("left behind: " << (left.empty() ? std::string() : left.front()));
+      CHECK((left.empty() || (left.size() == 1 && left[0] == "p.png")));
+      fs::remove(d / "p.png");
+    }
+  }
+  CHECK(stopped_while_drawing > 0);
+}
+
+TEST_CASE("an input that is not a regular file is refused before any work") {
+  const fs::path d = freshDir("input-kinds");
+  const fs::path fifo = d / "f.toml";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  fs::create_directories(d / "folder.toml");
+  for (const std::string& extra : {"", " --student alice"})
+    for (const fs::path& in : {fifo, fs::path("/dev/zero"), d / "folder.toml"}) {
+      int status = 0;
+      const std::string m = runShellForMessage(
+          fmt::format("timeout 60 {} exercise 3 --check {}{}", CPGWALK_BINARY, in.string(), extra),
+          status);
+      INFO(in.string() << extra << ": " << m);
+      CHECK(status == 2);  // refused, not graded as empty (1) nor blocked (124)
+      CHECK(m.find("not a regular file") != std::string::npos);
+      CHECK(m.find("computing") == std::string::npos);  // before any work
+    }
+  RunFiles f;
+  f.addInput(fifo, "--walk");
+  CHECK_THROWS_WITH(f.check(), "--walk: '" + fifo.string() +
+                                   "' is a FIFO, not a regular file; give a regular file");
+}
+
+TEST_CASE(
+    "no output replaces an input of its run, or a file of answers the program did not write") {
+  const fs::path d = freshDir("own-inputs");
+  int status = 0;
+  // a figure's CSV over the walk it is drawn from
+  writeShortWalk(d / "fig10-hip-angles.csv");
+  const std::string walk = slurp(d / "fig10-hip-angles.csv");
+  std::string m = runShellForMessage(
+      fmt::format("cd {} && {} --figure 10 --walk fig10-hip-angles.csv --data-dir . --fig-dir .",
+                  d.string(), experimentBinary("paper_figures")),
+      status);
+  CHECK(status == 2);
+  CHECK(m.find("is the same file as --walk 'fig10-hip-angles.csv', an input of this run") !=
+        std::string::npos);
+  CHECK(slurp(d / "fig10-hip-angles.csv") == walk);
+
+  // the grades over an answer file of the folder graded
+  const fs::path g = d / "g3";
+  fs::create_directories(g);
+  const std::string answers = "student = \"bob\"\nexercise = 1\nperiod_s = 0.8\n";
+  writeFile(g / "bob-3.toml", answers);
+  m = runForMessage(
+      fmt::format("exercise grade {} --out {}", g.string(), (g / "bob-3.toml").string()), status);
+  CHECK(status == 2);
+  CHECK(slurp(g / "bob-3.toml") == answers);
+
+  // a student's parameter file over the parameters read
+  const fs::path params = d / "P.toml";
+  REQUIRE(clitest::runCpgwalk("params --out " + params.string()) == 0);
+  const std::string params_text = slurp(params);
+  m = runForMessage(
+      fmt::format("exercise 3 --params {0} --student alice --params-out {0}", params.string()),
+      status);
+  CHECK(status == 2);
+  CHECK(m.find("an input of this run") != std::string::npos);
+  CHECK(slurp(params) == params_text);
+
+  // a filled-in answer file under any output of the exercise
+  const fs::path filled = d / "alice-1.toml";
+  writeFile(filled, answers);
+  for (const std::string& option : {"--solutions", "--reference", "--params-out", "--template"}) {
+    m = runForMessage(fmt::format("exercise 1 --student alice {} {}", option, filled.string()),
+                      status);
+    INFO(option << ": " << m);
+    CHECK(status == 2);
+    CHECK(m.find("holds answers") != std::string::npos);
+    CHECK(slurp(filled) == answers);
+  }
+  // the program's own outputs are replaced: a reference and a parameter file written again
+  for (const std::string& option : {"--reference", "--params-out"})
+    for (int i = 0; i < 2; ++i)
+      CHECK(clitest::runCpgwalk(fmt::format("exercise 1 --student alice {} {}", option,
+                                            (d / ("own" + option + ".toml")).string())) == 0);
+
+  // a page over a file that is not one
+  writeFile(d / "notes.html", "my notes\n");
+  m = runForMessage("lab --out " + (d / "notes.html").string(), status);
+  CHECK(status == 2);
+  CHECK(m.find("is not a file cpgwalk wrote") != std::string::npos);
+  CHECK(slurp(d / "notes.html") == "my notes\n");
+}
+
+TEST_CASE("a sidecar that became something else at commit replaces nothing") {
+  const fs::path d = freshDir("commit-kinds");
+  const fs::path f = d / "a.csv";
+  writeWithSidecar(f, "old\n", defaultParams(), provenanceNamed("old run"));
+  OutputSet out;
+  out.addWithSidecar(f, "new\n", defaultParams(), provenanceNamed("new run"));
+  // the sidecar replaced by a link to another file meanwhile
+  writeFile(d / "elsewhere.toml", "x = 1\n");
+  fs::remove(sidecarPath(f));
+  fs::create_symlink(d / "elsewhere.toml", sidecarPath(f));
+  CHECK_THROWS_WITH(out.commit(), Catch::Contains("is a symbolic link"));
+  CHECK(slurp(f) == "old\n");
+  CHECK(fs::is_symlink(sidecarPath(f)));
+  CHECK(slurp(d / "elsewhere.toml") == "x = 1\n");
+}
+
+TEST_CASE("a walk whose outputs do not all fit replaces none of them") {
+  const fs::path d = freshDir("walk-fits");
+  const std::string outputs =
+      fmt::format("--out {} --summary {} --samples {}", (d / "a.csv").string(),
+                  (d / "a.json").string(), (d / "s.csv").string());
+  REQUIRE(clitest::runCpgwalk("walk --quiet --duration 0.02 " + outputs) == 0);
+  const std::string log = slurp(d / "a.csv"), summary = slurp(d / "a.json");
+  // the log (a row every 5 ms) fits the limit, the gait record (every 0.5 ms sample) does not
+  int status = 0;
+  const std::string m = runShellForMessage(
+      fmt::format("(ulimit -f 200; exec {} walk --quiet --duration 1 --log-every 0.05 {})",
+                  CPGWALK_BINARY, outputs),
+      status);
+  CHECK(status == 1);
+  CHECK(m.find("s.csv: write failed (File too large)") != std::string::npos);
+  CHECK(slurp(d / "a.csv") == log);
+  CHECK(slurp(d / "a.json") == summary);
+  CHECK(countLeftovers(d) == 0);
+}
+
+TEST_CASE("a file and its sidecar never disagree when a signal stops the renames") {
+  // strace delays the first rename's return; the signal comes while the program waits there
+  if (clitest::shellStatus("strace -o /dev/null -f true >/dev/null 2>&1") != 0) {
+    WARN("strace cannot trace here: the stopped commit is not checked");
+    return;
+  }
+  const fs::path d = freshDir("signal-pair");
+  const fs::path a = d / "a.csv";
+  REQUIRE(clitest::runCpgwalk("walk --quiet --duration 0.1 --out " + a.string()) == 0);
+  const std::string old_log = slurp(a);
+  // the shell writes its process id and becomes the program: the signal goes to it alone
+  const fs::path pid_file = d / "pid";
+  const int status = clitest::shellStatus(fmt::format(
+      "strace -o /dev/null -e inject=rename:delay_exit=3000000:when=1 sh -c 'echo $$ > {}; exec "
+      "{} walk --quiet --duration 0.2 --log-every 0.01 --out {}' & sleep 2; kill -TERM $(cat {}); "
+      "wait",
+      pid_file.string(), CPGWALK_BINARY, a.string(), pid_file.string()));
+  fs::remove(pid_file);
+  INFO("strace's status " << status);
+  const bool old_pair = slurp(a) == old_log;
+  if (fs::exists(sidecarPath(a))) {
+    // the sidecar there is the log's own: its run's log interval
+    const bool new_side = slurp(sidecarPath(a)).find("log_every = 0.01 ") != std::string::npos;
+    CHECK(new_side == !old_pair);
+  }
+  CHECK(countLeftovers(d) == 0);
+}
+
+TEST_CASE("an error is one line: control characters escaped, long values cut, the cause named") {
+  int status = 0;
+  std::string m = runForMessage("params --set 'cpg.adaptation_input=\"y\\nx\"'", status);
+  CHECK(status == 2);
+  CHECK(std::count(m.begin(), m.end(), '\n') == 1);
+  CHECK(m.find("\\x0a") != std::string::npos);
+  m = runForMessage("exercise 1 --student \"$(printf 'nl\\nz')\"", status);
+  CHECK(status == 2);
+  CHECK(std::count(m.begin(), m.end(), '\n') == 1);
+  m = runForMessage("exercise 1 --student " + std::string(100000, 'x'), status);
+  CHECK(status == 2);
+  CHECK(m.size() < 1000);
+  CHECK(m.find("... (100000 characters)") != std::string::npos);
+  CHECK(formatOneLine("a\tb " + std::string(300, 'y')) ==
+        "a\\x09b " + std::string(200, 'y') + "... (300 characters)");
+  // an output named as a folder, or not named
+  const fs::path d = freshDir("out-names");
+  m = runForMessage("walk --quiet --duration 0.01 --out " + (d / "x/").string(), status);
+  CHECK(status == 2);
+  CHECK(m.find("names a folder") != std::string::npos);
+  CHECK_FALSE(fs::exists(d / "x"));
+  m = runForMessage("walk --quiet --duration 0.01 --out ''", status);
+  CHECK(status == 2);
+  CHECK(m == "cpgwalk: --out: an empty value; give one\n");
+}
+
+TEST_CASE("a map where every cell falls is a result: its figure says so") {
+  const fs::path d = freshDir("map-all-fall");
+  int status = 0;
+  const std::string m = runShellForMessage(
+      fmt::format(
+          "{} --map friction --quick --set init.hip_pitch_deg=30 --data-dir {} --fig-dir {}",
+          experimentBinary("analysis_maps"), d.string(), d.string()),
+      status);
+  INFO(m);
+  CHECK(status == 0);
+  CHECK(m.find("gnuplot") == std::string::npos);
+  const std::string csv = slurp(d / "friction.csv");
+  CHECK(csv.find(",walks,") == std::string::npos);
+  CHECK(csv.find(",completes,") == std::string::npos);
+  CHECK(fs::file_size(d / "analysis-friction.png") > 1000);
+  CHECK(fs::exists(d / "friction.md"));
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <vector>
 
@@ -91,18 +92,23 @@ Provenance makeProvenance(const CLI::App& app, int argc, char** argv) {
 
 int runGuarded(const std::string& program, const std::function<int()>& fn) {
   try {
-    return fn();
+    const int status = fn();
+    checkStandardOutput();  // what was printed reached its file, or the run failed
+    return status;
   } catch (const ParamError& e) {
-    fmt::print(stderr, "{}: {}\n", program, e.what());
+    fmt::print(stderr, "{}: {}\n", program, formatOneLine(e.what()));
     return kExitBadInput;
+  } catch (const WriteError& e) {
+    fmt::print(stderr, "{}: {}\n", program, formatOneLine(e.what()));
+    return kExitFailure;
   } catch (const OutputError& e) {
-    fmt::print(stderr, "{}: {}\n", program, e.what());
+    fmt::print(stderr, "{}: {}\n", program, formatOneLine(e.what()));
     return kExitBadInput;
   } catch (const InputError& e) {
-    fmt::print(stderr, "{}: {}\n", program, e.what());
+    fmt::print(stderr, "{}: {}\n", program, formatOneLine(e.what()));
     return kExitBadInput;
   } catch (const PlotError& e) {
-    fmt::print(stderr, "{}: {}\n", program, e.what());
+    fmt::print(stderr, "{}: {}\n", program, formatOneLine(e.what()));
     return kExitFailure;
   } catch (const std::bad_alloc&) {
     fmt::print(stderr,
@@ -111,7 +117,7 @@ int runGuarded(const std::string& program, const std::function<int()>& fn) {
                program);
     return kExitFailure;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "{}: error: {}\n", program, e.what());
+    fmt::print(stderr, "{}: error: {}\n", program, formatOneLine(e.what()));
     return kExitFailure;
   } catch (...) {
     fmt::print(stderr, "{}: error: an unknown exception\n", program);
@@ -153,7 +159,27 @@ std::string unknownSubcommandMessage(const CLI::App& app, const std::string& wor
   return fmt::format("unknown subcommand '{}'{} (subcommands: {})", word, hint, names);
 }
 
+namespace {
+
+// throws ParamError for the first option given an empty value (`--out ""` would write nothing)
+void refuseEmptyValues(const CLI::App& app) {
+  for (const CLI::App* level = &app; level;) {
+    for (const CLI::Option* o : level->get_options())
+      if (o->get_items_expected_max() > 0)
+        for (const auto& r : o->results())
+          if (r.empty())
+            throw ParamError(fmt::format("{}: an empty value; give one", o->get_name()));
+    const auto subs = level->get_subcommands();
+    level = subs.empty() ? nullptr : subs.front();
+  }
+}
+
+}  // namespace
+
 int parseAndRun(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  // a file-size limit fails the write (EFBIG: its message names it) instead of killing the
+  // program with its temporaries left behind
+  std::signal(SIGXFSZ, SIG_IGN);
   if (argc > 1)
     if (const std::string m = unknownSubcommandMessage(app, argv[1]); !m.empty()) {
       fmt::print(stderr, "{}: {}\n", app.get_name(), m);
@@ -165,7 +191,10 @@ int parseAndRun(CLI::App& app, int argc, char** argv, const std::function<int()>
     const int code = app.exit(e);  // prints help or the one-line error
     return code == 0 ? kExitOk : kExitBadInput;
   }
-  return runGuarded(app.get_name(), body);
+  return runGuarded(app.get_name(), [&] {
+    refuseEmptyValues(app);
+    return body();
+  });
 }
 
 }  // namespace cpgwalk

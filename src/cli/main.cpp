@@ -118,8 +118,12 @@ int main(int argc, char** argv) {
   std::string lab_out = "run/lab.html";
   double lab_duration = kCpgRunDuration;
   addParamOptions(*lab, popts);
+  bool lab_force = false;
   lab->add_option("--out", lab_out, "HTML file to write; open it in a browser")
       ->capture_default_str();
+  lab->add_flag("--force", lab_force,
+                "replace --out even when it is not a lab page cpgwalk wrote (without it such a "
+                "file is never replaced)");
   lab->add_option("--duration", lab_duration,
                   "the run the page measures its periods on [s] (as cpg --duration)")
       ->check(kFinite & CLI::Range(1e-3, 3600.0))
@@ -147,6 +151,8 @@ int main(int argc, char** argv) {
     if (*params) files.addOutput(params_out, "--out", false);
     if (*lab) files.addOutput(lab_out, "--out", false);
     files.check();
+    // an existing page is replaced only when it is one this program wrote
+    if (*lab && !lab_force) refuseForeignFile(lab_out, "--out", kLabPageStart);
     if (*cpg) {
       if (out.empty() && !cpg_summary && !cpg_single)
         throw ParamError("cpg: --out FILE.csv, --summary or --single is required");
@@ -193,9 +199,12 @@ int main(int argc, char** argv) {
       Provenance wp = prov;
       wp.outcome = fmt::format("{} at t = {:.3f} s{}", outcomeName(r.outcome), r.t_end,
                                r.reason.empty() ? "" : " (" + r.reason + ")");
-      if (!walk_out.empty()) r.log.write(walk_out, p, wp);
-      if (!walk_summary.empty()) writeWithSidecar(walk_summary, r.summaryJson(), p, wp);
-      if (!walk_samples.empty()) calcGaitSampleTable(r.samples).write(walk_samples, p, wp);
+      // every output written whole before any is renamed into place
+      OutputSet outputs;
+      if (!walk_out.empty()) r.log.addTo(outputs, walk_out, p, wp);
+      if (!walk_summary.empty()) outputs.addWithSidecar(walk_summary, r.summaryJson(), p, wp);
+      if (!walk_samples.empty()) calcGaitSampleTable(r.samples).addTo(outputs, walk_samples, p, wp);
+      outputs.commit();
       fmt::print(
           "walk: {} at t = {:.3f} s{}: distance {:.3f} m, speed {:.3f} m/s, {} steps, "
           "stride {:.3f} s, flight {:.1f} %, {:.1f}x real time\n",

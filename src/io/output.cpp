@@ -8,12 +8,13 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <future>
+#include <iostream>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <system_error>
 
@@ -61,28 +62,99 @@ class FolderLock {
 
 }  // namespace
 
+std::string formatOneLine(const std::string& text) {
+  std::string out;
+  size_t at = 0;
+  while (at < text.size()) {
+    const size_t end = std::min(text.find(' ', at), text.size());
+    const size_t n = end - at, shown = std::min(n, kMaxMessageWord);
+    for (size_t i = at; i < at + shown; ++i) {
+      const auto c = static_cast<unsigned char>(text[i]);
+      if (c < 0x20 || c == 0x7f)
+        out += fmt::format("\\x{:02x}", c);
+      else
+        out += char(c);
+    }
+    if (n > shown) out += fmt::format("... ({} characters)", n);
+    if (end < text.size()) out += ' ';
+    at = end + 1;
+  }
+  return out;
+}
+
+void checkStandardOutput() {
+  errno = 0;
+  std::cout.flush();  // through stdio's buffer: its fflush sets errno
+  int err = errno;
+  const bool flushed = std::fflush(stdout) == 0;
+  if (err == 0) err = errno;
+  if (flushed && !std::ferror(stdout) && std::cout) return;
+  throw WriteError(
+      fmt::format("standard output: write failed ({})", std::strerror(err != 0 ? err : EIO)));
+}
+
 std::string describeNonRegularFile(const fs::path& path) {
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) return "";  // a new name
   return S_ISREG(st.st_mode) ? "" : describeFileMode(st.st_mode);
 }
 
-void checkOutputPath(const fs::path& path, const std::string& option) {
+namespace {
+
+// the inputs of this run (RunFiles::check, declareRunInput): each file's identity and option
+struct RunInput {
+  dev_t dev;
+  ino_t ino;
+  std::string role;
+  bool params;  // read by --params: a parameter file, read whole before any work
+};
+
+// the option that reads a run's parameter file
+const char* const kParamsOption = "--params";
+std::mutex g_inputs_mutex;
+std::vector<RunInput> g_inputs;
+
+}  // namespace
+
+void declareRunInput(const fs::path& path, const std::string& option) {
+  struct stat st {};
+  if (path.empty() || ::stat(path.c_str(), &st) != 0) return;  // a missing input: its reader says
+  if (!S_ISREG(st.st_mode))
+    throw InputError(fmt::format("{}: '{}' is {}, not a regular file; give a regular file", option,
+                                 path.string(), describeFileMode(st.st_mode)));
+  const std::lock_guard<std::mutex> lock(g_inputs_mutex);
+  g_inputs.push_back({st.st_dev, st.st_ino, fmt::format("{} '{}'", option, path.string()),
+                      option == kParamsOption});
+}
+
+void checkOutputPath(const fs::path& path, const std::string& option, bool params_file) {
   if (path.empty()) throw OutputError(fmt::format("{}: empty file name", option));
+  const std::string name = path.string();
+  if (name.back() == '/' || path.filename() == "." || path.filename() == "..")
+    throw OutputError(fmt::format("{}: '{}' names a folder; give a file name", option, name));
   if (const std::string kind = describeNonRegularFile(path); !kind.empty())
     throw OutputError(fmt::format("{}: '{}' is {}; give a new file name or a regular file", option,
                                   path.string(), kind));
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return;
+  const std::lock_guard<std::mutex> lock(g_inputs_mutex);
+  for (const auto& in : g_inputs)
+    if (in.dev == st.st_dev && in.ino == st.st_ino && !(params_file && in.params))
+      throw OutputError(
+          fmt::format("{} '{}' is the same file as {}, an input of this run; give "
+                      "another name",
+                      option, path.string(), in.role));
 }
 
 RunFiles& RunFiles::addInput(const fs::path& path, const std::string& option) {
-  if (!path.empty()) files_.push_back({path, option, false});
+  if (!path.empty()) files_.push_back({path, option, false, false});
   return *this;
 }
 
 RunFiles& RunFiles::addOutput(const fs::path& path, const std::string& option, bool with_sidecar) {
   if (path.empty()) return *this;
-  files_.push_back({path, option, true});
-  if (with_sidecar) files_.push_back({sidecarPath(path), "the sidecar of " + option, true});
+  files_.push_back({path, option, true, false});
+  if (with_sidecar) files_.push_back({sidecarPath(path), "the sidecar of " + option, true, true});
   return *this;
 }
 
@@ -95,14 +167,26 @@ void RunFiles::check() const {
     const fs::path full = fs::weakly_canonical(fs::absolute(p, ec), ec);
     return "path " + (ec ? p.lexically_normal().string() : full.string());
   };
+  // the inputs first (a FIFO, a device or a folder is refused before any work), recorded for
+  // every output of the run (checkOutputPath)
+  for (const auto& f : files_)
+    if (!f.output) declareRunInput(f.path, f.role);
   std::vector<std::string> ids;
   for (const auto& f : files_) {
-    if (f.output) checkOutputPath(f.path, f.role);
+    if (f.output) checkOutputPath(f.path, f.role, f.sidecar);
     ids.push_back(identity(f.path));
   }
+  // a sidecar may replace the parameter file read (a rerun line's --params is the sidecar of the
+  // output it makes again): the file is read whole before any work, the sidecar written anew
+  auto rereads = [](const Entry& a, const Entry& b) {
+    return (a.sidecar && !b.output && b.role == kParamsOption) ||
+           (b.sidecar && !a.output && a.role == kParamsOption);
+  };
   for (size_t i = 0; i < files_.size(); ++i)
     for (size_t j = 0; j < i; ++j)
-      if (ids[i] == ids[j] && (files_[i].output || files_[j].output))  // one input read twice: fine
+      if (ids[i] == ids[j] &&
+          (files_[i].output || files_[j].output) &&  // an input read twice: fine
+          !rereads(files_[i], files_[j]))
         throw OutputError(fmt::format("{} '{}' is the same file as {} '{}'; give another name",
                                       files_[i].role, files_[i].path.string(), files_[j].role,
                                       files_[j].path.string()));
@@ -112,9 +196,8 @@ FdBuffer::~FdBuffer() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-bool FdBuffer::open(const fs::path& path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  return fd_ >= 0;
+void FdBuffer::adopt(int fd) {
+  fd_ = fd;
 }
 
 bool FdBuffer::writeAll(const char* s, size_t n) {
@@ -168,15 +251,10 @@ bool FdBuffer::close() {
   return error_ == 0;
 }
 
-AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)) {
-  checkOutputPath(path_, "output");
-  fs::path tmp = path_;
-  // the pid and a count: two outputs of one process never share a temporary
-  static std::atomic<unsigned> count{0};
-  tmp += fmt::format(".tmp.{}.{}", ::getpid(), count++);
-  tmp_ = TempPath(tmp);
-  if (!buf_.open(tmp))
-    throw OutputError(fmt::format("{}: cannot write ({})", path_.string(), std::strerror(errno)));
+AtomicFile::AtomicFile(fs::path path, bool params_file)
+    : path_(std::move(path)), params_file_(params_file) {
+  checkOutputPath(path_, "output", params_file_);
+  buf_.adopt(createTempFile(path_, tmp_));
 }
 
 AtomicFile::~AtomicFile() = default;  // tmp_ removes the temporary unless it was renamed
@@ -185,8 +263,8 @@ void AtomicFile::finish() {
   if (finished_) return;
   out_.flush();
   if (!buf_.close() || !out_)
-    throw OutputError(fmt::format("{}: write failed ({})", path_.string(),
-                                  describeWriteFailure(path_, buf_.error())));
+    throw WriteError(fmt::format("{}: write failed ({})", path_.string(),
+                                 describeWriteFailure(path_, buf_.error())));
   finished_ = true;
 }
 
@@ -195,6 +273,7 @@ void AtomicFile::commit() {
 }
 
 void commitTogether(const std::vector<AtomicFile*>& files) {
+  // every file written whole before any is renamed (a full disk fails here: nothing replaced)
   for (AtomicFile* f : files) f->finish();
   // lock every folder involved (sorted, so that two runs lock in the same order)
   std::vector<std::string> dirs;
@@ -207,35 +286,79 @@ void commitTogether(const std::vector<AtomicFile*>& files) {
   dirs.erase(std::unique(dirs.begin(), dirs.end()), dirs.end());
   std::vector<std::unique_ptr<FolderLock>> locks;
   for (const auto& d : dirs) locks.push_back(std::make_unique<FolderLock>(d));
-  // a hard link to every target that exists, to restore it if a later rename fails
-  std::vector<TempPath> backups(files.size());
+  // every target checked before any is renamed: it may have become something else since the
+  // run started (a symbolic link, a folder)
+  for (AtomicFile* f : files) checkOutputPath(f->path_, "output", f->params_file_);
+  auto renameIntoPlace = [](AtomicFile* f) {
+    if (::rename(f->tmp_.path().c_str(), f->path_.c_str()) != 0)
+      throw WriteError(fmt::format("{}: cannot rename into place ({})", f->path_.string(),
+                                   std::strerror(errno)));
+    f->tmp_.release();
+  };
+  // each data file with its sidecar: the old sidecar moved aside, the data renamed, then the
+  // new sidecar. Stopped anywhere (a signal, a failure), a data file has its own run's sidecar
+  // or none, never another run's; a failed data rename puts the old sidecar back.
+  std::vector<bool> done(files.size(), false);
+  auto isSidecarOfAnother = [&](size_t i) {
+    for (size_t j = 0; j < files.size(); ++j)
+      if (j != i && files[i]->path_ == sidecarPath(files[j]->path_)) return true;
+    return false;
+  };
   for (size_t i = 0; i < files.size(); ++i) {
-    fs::path b = files[i]->path_;
-    b += fmt::format(".old.{}", ::getpid());
-    TempPath guard(b);
-    if (::link(files[i]->path_.c_str(), b.c_str()) == 0)
-      backups[i] = std::move(guard);
-    else
-      guard.release();  // no old file (or no hard links here): nothing to restore
-  }
-  for (size_t i = 0; i < files.size(); ++i) {
-    // the target may have become something else since the run started
-    checkOutputPath(files[i]->path_, "output");
-    if (::rename(files[i]->tmp_.path().c_str(), files[i]->path_.c_str()) != 0) {
-      const int err = errno;
-      for (size_t j = 0; j < i; ++j) {  // undo the renames before this one
-        if (!backups[j].path().empty() &&
-            ::rename(backups[j].path().c_str(), files[j]->path_.c_str()) == 0)
-          backups[j].release();
-        else if (backups[j].path().empty())
-          ::unlink(files[j]->path_.c_str());
-      }
-      throw OutputError(fmt::format("{}: cannot rename into place ({})", files[i]->path_.string(),
-                                    std::strerror(err)));
+    if (done[i] || isSidecarOfAnother(i)) continue;  // a sidecar goes with its file
+    size_t side = files.size();
+    for (size_t j = 0; j < files.size(); ++j)
+      if (j != i && files[j]->path_ == sidecarPath(files[i]->path_)) side = j;
+    TempPath aside;  // removed at the end of the pair, and on a signal
+    if (side < files.size()) {
+      ::close(createTempFile(files[side]->path_, aside, ".old"));
+      if (::rename(files[side]->path_.c_str(), aside.path().c_str()) != 0 && errno != ENOENT)
+        throw WriteError(fmt::format("{}: cannot move the old sidecar aside ({})",
+                                     files[side]->path_.string(), std::strerror(errno)));
     }
-    files[i]->tmp_.release();
+    try {
+      renameIntoPlace(files[i]);
+    } catch (...) {
+      if (side < files.size() && ::rename(aside.path().c_str(), files[side]->path_.c_str()) == 0)
+        aside.release();
+      throw;
+    }
+    done[i] = true;
+    if (side < files.size()) {
+      renameIntoPlace(files[side]);
+      done[side] = true;
+    }
   }
-}  // the backups are removed here
+}
+
+void refuseForeignFile(const fs::path& path, const std::string& option,
+                       const std::string& own_start) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return;  // a new name
+  std::string start(own_start.size(), '\0');
+  std::ifstream in(path, std::ios::binary);
+  in.read(start.data(), std::streamsize(start.size()));
+  if (S_ISREG(st.st_mode) && in.gcount() == std::streamsize(start.size()) && start == own_start)
+    return;
+  throw OutputError(fmt::format(
+      "{}: '{}' exists and is not a file cpgwalk wrote; give another name or --force to replace "
+      "it",
+      option, path.string()));
+}
+
+bool isOwnOutput(const fs::path& path) {
+  const fs::path side = sidecarPath(path);
+  std::error_code ec;
+  if (!fs::is_regular_file(side, ec)) return false;
+  std::string text;
+  try {
+    text = readInputText(side, "sidecar");
+  } catch (const InputError&) {
+    return false;
+  }
+  return text.rfind("# written by cpgwalk ", 0) == 0 &&
+         text.find("\n# output: " + path.filename().string() + "\n") != std::string::npos;
+}
 
 void ensureWritableDir(const fs::path& dir_in) {
   const fs::path dir = dir_in.empty() ? fs::path(".") : dir_in;
@@ -292,18 +415,57 @@ std::string formatUnitsTable(const ColumnUnits& units) {
   return fmt::format("\n{}\n[{}]\n", kUnitsComment, kUnitsSection) + out;
 }
 
+void OutputSet::add(const fs::path& path, const std::function<void(std::ostream&)>& fill,
+                    bool params_file) {
+  files_.push_back(std::make_unique<AtomicFile>(path, params_file));
+  fill(files_.back()->stream());
+  files_.back()->finish();
+}
+
+void OutputSet::addSidecar(const fs::path& path, const Params& p, const Provenance& prov,
+                           const ColumnUnits& units) {
+  add(
+      sidecarPath(path),
+      [&](std::ostream& out) {
+        out << formatParams(p, prov.header(path)) << formatUnitsTable(units);
+      },
+      true);
+}
+
+void OutputSet::addWithSidecar(const fs::path& path, const std::string& text, const Params& p,
+                               const Provenance& prov, const ColumnUnits& units) {
+  addText(path, text);
+  addSidecar(path, p, prov, units);
+}
+
+void OutputSet::addText(const fs::path& path, const std::string& text) {
+  add(path, [&](std::ostream& out) { out << text; });
+}
+
+void OutputSet::commit() {
+  std::vector<AtomicFile*> files;
+  for (const auto& f : files_) files.push_back(f.get());
+  commitTogether(files);
+}
+
 void writeWithSidecar(const fs::path& path, const std::string& text, const Params& p,
                       const Provenance& prov, const ColumnUnits& units) {
-  AtomicFile data(path), side(sidecarPath(path));
-  data.stream() << text;
-  side.stream() << formatParams(p, prov.header(path)) << formatUnitsTable(units);
-  commitTogether({&data, &side});
+  OutputSet out;
+  out.addWithSidecar(path, text, p, prov, units);
+  out.commit();
 }
 
 void writeTextFile(const fs::path& path, const std::string& text) {
-  AtomicFile f(path);
-  f.stream() << text;
-  f.commit();
+  OutputSet out;
+  out.addText(path, text);
+  out.commit();
+}
+
+void writeParamFile(const fs::path& path, const std::string& text) {
+  OutputSet out;
+  out.add(
+      path, [&](std::ostream& o) { o << text; }, true);
+  out.commit();
 }
 
 std::string readTextFile(const fs::path& path) {
@@ -533,13 +695,18 @@ std::string CsvTable::str() const {
   return out.str();
 }
 
+void CsvTable::addTo(OutputSet& outputs, const fs::path& path, const Params& p,
+                     const Provenance& prov, const UnitLookup& fallback) const {
+  outputs.add(path, [&](std::ostream& out) { writeTo(out); });
+  outputs.addSidecar(path, p, prov, units(fallback));
+}
+
 void CsvTable::write(const fs::path& path, const Params& p, const Provenance& prov,
                      const UnitLookup& fallback) const {
   // both files are complete before either is renamed into place
-  AtomicFile data(path), side(sidecarPath(path));
-  writeTo(data.stream());
-  side.stream() << formatParams(p, prov.header(path)) << formatUnitsTable(units(fallback));
-  commitTogether({&data, &side});
+  OutputSet outputs;
+  addTo(outputs, path, p, prov, fallback);
+  outputs.commit();
 }
 
 }  // namespace cpgwalk

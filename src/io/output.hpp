@@ -1,12 +1,13 @@
 #pragma once
 // Output files that are never half-written, each with the parameters that produced it.
 //
-// AtomicFile writes to "<path>.tmp.<pid>" and renames onto <path> in commit(); if it is
-// destroyed uncommitted (an exception, a failed run, SIGINT or SIGTERM: io/temp_file.hpp) the
-// temporary is removed. Every data file gets a sidecar "<file>.params.toml" (walk.csv ->
-// walk.csv.params.toml: two outputs never share one) with the program version, the command,
-// the command that reruns it from the sidecar alone and the fully resolved parameters. A file
-// and its sidecar are renamed into place together (commitTogether): both or neither.
+// AtomicFile writes to a new temporary "<path>.tmp.<pid>.<random>" (created with O_EXCL:
+// io/temp_file.hpp) and renames onto <path> in commit(); if it is destroyed uncommitted (an
+// exception, a failed run, SIGINT or SIGTERM: io/temp_file.hpp) the temporary is removed.
+// Every data file gets a sidecar "<file>.params.toml" (walk.csv -> walk.csv.params.toml: two
+// outputs never share one) with the program version, the command, the command that reruns it
+// from the sidecar alone and the fully resolved parameters. A file and its sidecar are renamed
+// into place together (commitTogether): the file never sits beside another run's sidecar.
 //
 // An output path must be a regular file or a new name (never a device, FIFO, folder or
 // symbolic link: renaming onto one would replace it), and no two files of one run (inputs,
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,15 +31,33 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A write that failed once the run was done (a full disk, a file-size limit, standard output
+// closed or full): not bad input but a run that could not be completed (exit status 1); the
+// message names the cause
+class WriteError : public OutputError {
+ public:
+  using OutputError::OutputError;
+};
+
+// An error's text as one line: every control character (a newline too) as \xNN, and every
+// word (a run without spaces) longer than kMaxMessageWord characters cut there, its length
+// stated: "aaaa... (100000 characters)".
+constexpr size_t kMaxMessageWord = 200;
+std::string formatOneLine(const std::string& text);
+
+// Flushes standard output (std::cout and stdio) and throws WriteError "standard output: write
+// failed (<cause>)" when anything written to it was lost.
+void checkStandardOutput();
+
 // A stream buffer over a file descriptor that keeps the errno of its first failed write, so
 // that a failure names its cause ("No space left on device"), which std::ofstream loses.
 class FdBuffer : public std::streambuf {
  public:
   FdBuffer() { setp(buf_, buf_ + sizeof buf_); }
   ~FdBuffer() override;
-  bool open(const std::filesystem::path& path);  // creates or truncates; false: see errno
-  bool close();                                  // flushes and closes; false: error() says why
-  int error() const { return error_; }           // errno of the first failure, 0 if none
+  void adopt(int fd);                   // writes to fd, which it closes
+  bool close();                         // flushes and closes; false: error() says why
+  int error() const { return error_; }  // errno of the first failure, 0 if none
 
  protected:
   int_type overflow(int_type c) override;
@@ -54,8 +74,9 @@ class FdBuffer : public std::streambuf {
 
 class AtomicFile {
  public:
-  // checks the target (checkOutputPath) and opens the temporary; throws OutputError
-  explicit AtomicFile(std::filesystem::path path);
+  // checks the target (checkOutputPath; params_file: a parameter file, a sidecar or an update of
+  // --params, which may replace the run's --params) and opens the temporary; throws OutputError
+  explicit AtomicFile(std::filesystem::path path, bool params_file = false);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -74,26 +95,40 @@ class AtomicFile {
   TempPath tmp_;
   FdBuffer buf_;
   std::ostream out_{&buf_};
+  bool params_file_ = false;
   bool finished_ = false;
 };
 
 // Renames the finished temporaries of several outputs into place as one step: every file is
-// first written whole (finish()); the renames run under an exclusive lock of each folder, so
-// that two runs writing the same outputs at once leave one run's pair, never a mix; if a rename
-// fails the files renamed before it are restored. Throws OutputError.
+// first written whole (finish()) and every target checked, before any is renamed; the renames
+// run under an exclusive lock of each folder, so that two runs writing the same outputs at
+// once leave one run's pair, never a mix. A file and its sidecar (both in `files`): the old
+// sidecar is moved aside, then the file renamed, then its new sidecar, so that a signal or a
+// failure at any point leaves the file with its own sidecar or without one (detectable), never
+// with another run's. Throws OutputError (WriteError for a failed write or rename).
 void commitTogether(const std::vector<AtomicFile*>& files);
 
 // "" when `path` is a regular file or does not exist, else what it is ("a character device",
 // "a FIFO", "a folder", "a symbolic link", "a socket", "a block device")
 std::string describeNonRegularFile(const std::filesystem::path& path);
 
-// throws OutputError "<option>: '<path>' is a character device; give a new file name or a
-// regular file" unless describeNonRegularFile(path) is ""
-void checkOutputPath(const std::filesystem::path& path, const std::string& option);
+// Records `path` as an input of this run, read by `option`: no output of the run may replace
+// it (checkOutputPath). Throws InputError when it is not a regular file (a FIFO would block, a
+// device or a folder read as empty); a missing file is left to its reader.
+void declareRunInput(const std::filesystem::path& path, const std::string& option);
 
-// The files one run reads and writes, checked before the run: every output a regular file or a
-// new name, and no output (or its sidecar) the same file as another file of the run (an input
-// may be read twice: `compare A.csv A.csv`).
+// throws OutputError "<option>: '<path>' is a character device; give a new file name or a
+// regular file" unless describeNonRegularFile(path) is "", and when `path` names a folder
+// ("x/") or is an input of this run (declareRunInput). A parameter file (`params_file`: a
+// sidecar) may replace the run's --params: a rerun line reads the sidecar of the output it makes
+// again, the file read whole before any work.
+void checkOutputPath(const std::filesystem::path& path, const std::string& option,
+                     bool params_file = false);
+
+// The files one run reads and writes, checked before the run: every input a regular file (or
+// missing, for its reader to say), recorded as an input of the run (declareRunInput); every
+// output a regular file or a new name, and no output (or its sidecar) the same file as another
+// file of the run (an input may be read twice: `compare A.csv A.csv`).
 class RunFiles {
  public:
   RunFiles& addInput(const std::filesystem::path& path, const std::string& option);
@@ -108,9 +143,20 @@ class RunFiles {
     std::filesystem::path path;
     std::string role;  // e.g. "--out", "the sidecar of --out", "--params"
     bool output;
+    bool sidecar;  // the sidecar of an output
   };
   std::vector<Entry> files_;
 };
+
+// Throws OutputError "<option>: '<path>' exists and is not a file cpgwalk wrote; give another
+// name or --force to replace it" unless `path` is new or begins with `own_start` (how every file
+// of that kind the program writes begins).
+void refuseForeignFile(const std::filesystem::path& path, const std::string& option,
+                       const std::string& own_start);
+
+// whether `path` has the sidecar this program writes beside its outputs, naming it ("# written
+// by cpgwalk", "# output: <its name>"): the file is one the program wrote
+bool isOwnOutput(const std::filesystem::path& path);
 
 // Makes sure `dir` exists (creating it) and that a file can be created in it; throws
 // OutputError naming the folder. Call before a long run so that it fails early.
@@ -164,8 +210,33 @@ std::string formatUnitsTable(const ColumnUnits& units);
 void writeWithSidecar(const std::filesystem::path& path, const std::string& text, const Params& p,
                       const Provenance& prov, const ColumnUnits& units = {});
 
+// The outputs of one run, each written whole to its temporary as it is added, and renamed into
+// place together by commit() (commitTogether): a full disk or a failure while writing any of
+// them replaces none. Throws OutputError (WriteError for a failed write).
+class OutputSet {
+ public:
+  // text as `path` with its sidecar (the CSV's column units, if given, in its [units] table)
+  void addWithSidecar(const std::filesystem::path& path, const std::string& text, const Params& p,
+                      const Provenance& prov, const ColumnUnits& units = {});
+  // a text file of its own (no sidecar)
+  void addText(const std::filesystem::path& path, const std::string& text);
+  // a file whose text `fill` writes (params_file: a parameter file, AtomicFile), and the
+  // sidecar of a file
+  void add(const std::filesystem::path& path, const std::function<void(std::ostream&)>& fill,
+           bool params_file = false);
+  void addSidecar(const std::filesystem::path& path, const Params& p, const Provenance& prov,
+                  const ColumnUnits& units);
+  void commit();
+
+ private:
+  std::vector<std::unique_ptr<AtomicFile>> files_;
+};
+
 // writes a whole text file atomically; throws OutputError
 void writeTextFile(const std::filesystem::path& path, const std::string& text);
+// ... a parameter file, which may be the run's own --params (an update in place: search_walk
+// --write-params)
+void writeParamFile(const std::filesystem::path& path, const std::string& text);
 // reads a whole text file (io/input.hpp's readInputText, capped at kMaxInputBytes); throws
 // OutputError naming it
 std::string readTextFile(const std::filesystem::path& path);
@@ -205,6 +276,9 @@ class CsvTable {
   // the table and its sidecar, with the units (`fallback` for those without one)
   void write(const std::filesystem::path& path, const Params& p, const Provenance& prov,
              const UnitLookup& fallback = {}) const;
+  // ... as one of the outputs of a run, renamed into place with the others
+  void addTo(OutputSet& outputs, const std::filesystem::path& path, const Params& p,
+             const Provenance& prov, const UnitLookup& fallback = {}) const;
 
  private:
   void writeTo(std::ostream& out) const;                           // the header row, then every row

@@ -311,6 +311,7 @@ std::string makeLabHtml(const Params& p, const LabOptions& o) {
       fmt::format("{{\"title\":{},\"duration\":{},\"values\":{},\"sliders\":{}}}",
                   makeJsonString(o.title), o.duration, valuesJson(p), slidersJson());
   std::string page = kPage;
+  if (page.rfind(kLabPageStart, 0) != 0) throw std::logic_error("the lab page's start changed");
   replacePlaceholder(page, "@ERRORS@", kPageErrorScript);
   replacePlaceholder(page, "@CONFIG@", makeScriptSafe(config));
   replacePlaceholder(page, "@MODULE@", makeScriptSafe(module));

@@ -29,6 +29,11 @@ class LabUnavailable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// how every lab page begins: `cpgwalk lab --out` replaces only a file that begins so (or with
+// --force)
+constexpr const char* kLabPageStart =
+    "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>cpgwalk lab</title>";
+
 // the build compiled the lab's module (Emscripten's em++ was found)
 bool hasLabModule();
 

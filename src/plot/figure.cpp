@@ -1,16 +1,26 @@
 #include "plot/figure.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
-#include <gnuplot-iostream.h>
+#include <pthread.h>
+#include <spawn.h>
+#include <sys/statvfs.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "io/output.hpp"
 #include "io/temp_file.hpp"
+
+extern char** environ;
 
 namespace cpgwalk {
 
@@ -43,44 +53,129 @@ std::string gpQuote(const fs::path& p) {
 
 namespace {
 
-// runs one gnuplot process writing `target`; throws PlotError with gnuplot's errors
+// writes text whole to fd (a temporary of ours) and closes it; throws WriteError naming target
+void writeWhole(int fd, const std::string& text, const fs::path& target) {
+  FdBuffer buf;
+  buf.adopt(fd);
+  std::ostream out(&buf);
+  out << text;
+  out.flush();
+  if (!buf.close() || !out)
+    throw WriteError(fmt::format("{}: write failed ({})", target.string(),
+                                 std::strerror(buf.error() != 0 ? buf.error() : EIO)));
+}
+
+// gnuplot's messages in one line: the error (the last line naming a line of the script, else
+// the last line), the script's temporary name replaced by what it is
+std::string summarizeGnuplotLog(const std::string& log, const fs::path& script) {
+  std::string last, error;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    const auto a = line.find_first_not_of(" \t\r^");
+    if (a == std::string::npos) continue;
+    line = line.substr(a);
+    if (const auto at = line.find("\"" + script.string() + "\""); at != std::string::npos)
+      line.replace(at, script.string().size() + 2, "the figure's script,");
+    last = line;
+    if (line.find("the figure's script,") != std::string::npos) error = line;
+  }
+  return formatOneLine(error.empty() ? last : error);
+}
+
+// whether the file system of `path` has no space left (gnuplot then names a symptom, e.g. an
+// empty range of a data file it could not read whole, not the cause)
+bool isDiskFull(const fs::path& path) {
+  struct statvfs vfs {};
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  return ::statvfs(dir.c_str(), &vfs) == 0 && vfs.f_bavail == 0;
+}
+
+// runs one gnuplot process (a child of this program, in its process group) writing `target`
+// through a temporary; throws PlotError with gnuplot's error in one line. Its script, its
+// messages and its output are temporaries created with O_EXCL; on SIGINT, SIGTERM or SIGHUP
+// the child is killed and reaped before they are removed (io/temp_file.hpp).
 void renderOne(const fs::path& target, const std::string& terminal, const Figure& f) {
   checkOutputPath(target, "figure");
-  fs::path tmp = target, log = target;
-  tmp += fmt::format(".tmp.{}", ::getpid());
-  log += fmt::format(".log.{}", ::getpid());
-  fs::path status = target;
-  status += fmt::format(".status.{}", ::getpid());
-  // removed on every way out, a signal included (io/temp_file.hpp)
-  TempPath tmp_guard(tmp), log_guard(log), status_guard(status);
-  {
-    // the shell records gnuplot's exit status: gnuplot-iostream does not report it
-    Gnuplot gp("gnuplot 2>" + gpQuote(log) + "; echo $? >" + gpQuote(status));
-    gp << terminal << "\nset output " << gpQuote(tmp) << "\n"
-       << plotStyle() << f.script << "\nunset output\nexit\n";
-  }  // the destructor closes the pipe and waits for gnuplot
-  std::ifstream in(log);
-  std::stringstream messages;
-  messages << in.rdbuf();
-  int exit_status = -1;
-  std::ifstream(status) >> exit_status;
-  std::error_code ec;
-  fs::remove(log, ec);
-  fs::remove(status, ec);
-  const std::string text = messages.str();
-  // gnuplot's exit status says whether it failed (its text may mention "error" harmlessly)
-  const bool failed = exit_status != 0 || !fs::exists(tmp) || fs::file_size(tmp, ec) == 0;
-  if (failed) {
-    fs::remove(tmp, ec);
-    throw PlotError(fmt::format("{}: gnuplot failed: {}", target.string(),
-                                text.empty() ? std::string("no output") : text));
+  TempPath out_tmp, script_tmp, log_tmp;
+  ::close(createTempFile(target, out_tmp));  // gnuplot writes it (set output)
+  writeWhole(createTempFile(target, script_tmp, ".gp"),
+             terminal + "\nset output " + gpQuote(out_tmp.path()) + "\n" + plotStyle() + f.script +
+                 "\nunset output\nexit\n",
+             target);
+  const int log_fd = createTempFile(target, log_tmp, ".log");
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, 1);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, 2);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  // the stopping signals are held until the child is registered, so that the handler kills it
+  sigset_t stops, before;
+  sigemptyset(&stops);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&stops, sig);
+  pthread_sigmask(SIG_BLOCK, &stops, &before);
+  posix_spawnattr_setsigmask(&attr, &before);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+  std::string program = "gnuplot", script = script_tmp.path().string();
+  char* argv[] = {program.data(), script.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, &attr, argv, environ);
+  std::optional<TempChild> child;
+  if (spawned == 0) {
+    try {
+      child.emplace(pid);
+    } catch (...) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+      pthread_sigmask(SIG_SETMASK, &before, nullptr);
+      throw;
+    }
   }
-  if (!text.empty()) fmt::print(stderr, "{}: gnuplot says: {}", target.string(), text);
-  fs::rename(tmp, target, ec);
-  if (ec)
+  pthread_sigmask(SIG_SETMASK, &before, nullptr);
+  posix_spawnattr_destroy(&attr);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(log_fd);
+  if (spawned != 0)
     throw PlotError(
-        fmt::format("{}: cannot rename into place ({})", target.string(), ec.message()));
-  tmp_guard.release();
+        fmt::format("{}: cannot run gnuplot ({})", target.string(), std::strerror(spawned)));
+  // wait for its end without reaping it, forget it, then reap it: the handler never signals a
+  // process id that may have been given to another process
+  siginfo_t info{};
+  while (::waitid(P_PID, id_t(pid), &info, WEXITED | WNOWAIT) != 0 && errno == EINTR) {
+  }
+  child.reset();
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::string text;
+  {
+    std::ifstream in(log_tmp.path());
+    std::stringstream messages;
+    messages << in.rdbuf();
+    text = messages.str();
+  }
+  std::error_code ec;
+  // gnuplot's exit status says whether it failed (its text may mention "error" harmlessly)
+  const bool failed = !WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
+                      fs::file_size(out_tmp.path(), ec) == 0 || ec;
+  if (failed) {
+    if (isDiskFull(target))
+      throw WriteError(
+          fmt::format("{}: write failed ({})", target.string(), std::strerror(ENOSPC)));
+    throw PlotError(fmt::format(
+        "{}: gnuplot failed: {}", target.string(),
+        text.empty() ? std::string("no output") : summarizeGnuplotLog(text, script_tmp.path())));
+  }
+  if (!text.empty())
+    fmt::print(stderr, "{}: gnuplot says: {}\n", target.string(),
+               summarizeGnuplotLog(text, script_tmp.path()));
+  checkOutputPath(target, "figure");  // it may have become something else meanwhile
+  if (::rename(out_tmp.path().c_str(), target.c_str()) != 0)
+    throw WriteError(
+        fmt::format("{}: cannot rename into place ({})", target.string(), std::strerror(errno)));
+  out_tmp.release();
 }
 
 }  // namespace

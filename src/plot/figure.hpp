@@ -1,10 +1,11 @@
 #pragma once
-// Figures: gnuplot scripts rendered headless through gnuplot-iostream to PDF (vector) and PNG.
+// Figures: gnuplot scripts rendered headless by a gnuplot child process to PDF (vector) and PNG.
 //
 // A figure is a gnuplot script body (everything after the terminal is set) plus a size. The
 // shared style (fonts, Okabe-Ito colours as line styles 1-8, grid, CSV input) comes first, so
 // every figure of the package looks alike. Output goes to "<dir>/<stem>.pdf" and ".png" through
-// temporaries; a gnuplot error throws PlotError with gnuplot's message and leaves no file.
+// temporaries; a gnuplot error throws PlotError with gnuplot's message in one line and leaves
+// no file (a full disk: WriteError naming it).
 //
 // Data is read by gnuplot from the CSV files the experiments write (columns by name, e.g.
 // using "t":"theta_hat_lh"), so every figure can be re-plotted from data/.
