@@ -169,16 +169,29 @@ struct StudentOptions {
   bool student_given = false;         // --student was on the command line (even as "")
 };
 
-// whether an answer file holds an answer (a `key = value` line other than the identity keys)
+// whether a file holds answers: a `key = number` line (an answer file's form) before any
+// [table] (a parameter file's keys are in tables)
 bool hasAnswers(const fs::path& file) {
   std::ifstream in(file);
-  static const std::regex kAnswer(R"(^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=)");
+  static const std::regex kAnswer(
+      R"(^\s*([A-Za-z_][A-Za-z0-9_]*)\s*=\s*[-+]?(\d[\d_]*\.?\d*([eE][-+]?\d+)?|inf|nan)\s*(#.*)?$)");
+  static const std::regex kTable(R"(^\s*\[)");
   std::smatch m;
-  for (std::string line; std::getline(in, line);)
+  for (std::string line; std::getline(in, line);) {
+    if (std::regex_search(line, kTable)) return false;
     if (std::regex_search(line, m, kAnswer) && m[1] != "student" && m[1] != "exercise" &&
         m[1] != "sets")
       return true;
+  }
   return false;
+}
+
+// An output of `cpgwalk exercise` never replaces a file of answers (a filled-in template) that
+// this program did not write (a --reference of its own has its sidecar)
+void refuseAnswerFile(const std::string& file, const std::string& option) {
+  if (file.empty() || !fs::is_regular_file(file) || !hasAnswers(file) || isOwnOutput(file)) return;
+  throw ParamError(fmt::format(
+      "{} {}: the file exists and holds answers: give another name (or remove it)", option, file));
 }
 
 // "data/params/paper.toml --set a=1" or "the built-in parameters"
@@ -214,7 +227,9 @@ int runJoint(const Params& p, double period) {
 // `cpgwalk exercise grade DIR [--out FILE]`
 int runGrades(const Params& p, const Provenance& prov, const std::string& dir,
               const std::string& out) {
+  // the answer files read are never the grades written
   RunFiles files;
+  for (const auto& f : listAnswerFiles(dir)) files.addInput(f, "the answer file");
   files.addOutput(out, "--out");
   files.check();
   if (!out.empty()) ensureWritableDir(fs::path(out).parent_path());
@@ -258,6 +273,20 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
     throw ParamError(fmt::format("exercise {}: a folder only with grade", which));
   if (!so.grades_out.empty()) throw ParamError("exercise: --out only with grade");
   if (so.student_given) validateStudentId(so.student);  // "" too
+  // the answers read are never one of the files written (a --reference over them would grade
+  // the package's answers as the student's), nor is a file of answers: checked before any is
+  // read
+  RunFiles files;
+  files.addInput(check, "--check")
+      .addOutput(templ, "--template", false)
+      .addOutput(reference, "--reference")
+      .addOutput(solutions, "--solutions")
+      .addOutput(so.params_out, "--params-out", false);
+  files.check();
+  refuseAnswerFile(templ, "--template");
+  refuseAnswerFile(reference, "--reference");
+  refuseAnswerFile(solutions, "--solutions");
+  refuseAnswerFile(so.params_out, "--params-out");
   // the student: --student, else the one the answer file names
   std::string student = so.student;
   AnswerIdentity checked;
@@ -290,19 +319,6 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
           fmt::format("--check {}: exercise = {}: an answer file of exercise {}, not {}", check,
                       checked.exercise, checked.exercise, n));
   }
-  if (!templ.empty() && fs::exists(templ) && hasAnswers(templ))
-    throw ParamError(fmt::format(
-        "--template {}: the file exists and holds answers: give another name (or remove it)",
-        templ));
-  // the answers read are never one of the files written (a --reference over them would grade
-  // the package's answers as the student's)
-  RunFiles files;
-  files.addInput(check, "--check")
-      .addOutput(templ, "--template", false)
-      .addOutput(reference, "--reference")
-      .addOutput(solutions, "--solutions")
-      .addOutput(so.params_out, "--params-out", false);
-  files.check();
   for (const auto& f : {templ, reference, solutions, so.params_out})
     if (!f.empty()) ensureWritableDir(fs::path(f).parent_path());
   if (reveal && check.empty())

@@ -10,6 +10,7 @@
 #include "cpg/summary.hpp"
 #include "exercise/single_joint.hpp"
 #include "gait/walk_result.hpp"
+#include "io/input.hpp"
 #include "io/table.hpp"
 #include "params/units.hpp"
 #include "tools/run_log.hpp"
@@ -19,6 +20,9 @@ namespace cpgwalk {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// the largest answer file read (a filled-in template is a few hundred bytes)
+constexpr std::uintmax_t kMaxAnswerFileBytes = std::uintmax_t(1) << 20;  // [byte] 1 MiB
 
 // every CPG exercise runs 20 s and measures the second half (as `cpgwalk cpg --duration 20`)
 constexpr double kCpgSeconds = 20.0;
@@ -577,8 +581,15 @@ namespace {
 
 // an answer file's TOML; ParamError naming the file and line for a syntax error
 toml::table parseAnswerToml(const std::string& file) {
+  std::string text;
   try {
-    return toml::parse_file(file);
+    // a regular file of bounded size (a FIFO would block, a device or a folder read as empty)
+    text = readInputText(file, "answer file", kMaxAnswerFileBytes);
+  } catch (const InputError& e) {
+    throw ParamError(e.what());
+  }
+  try {
+    return toml::parse(text, file);
   } catch (const toml::parse_error& err) {
     throw ParamError(fmt::format("{}:{}: TOML syntax error: {}", file, err.source().begin.line,
                                  std::string(err.description())));

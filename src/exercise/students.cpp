@@ -197,8 +197,7 @@ std::string formatStudentSets(const std::vector<std::string>& sets) {
   return out;
 }
 
-Grades calcGrades(const fs::path& dir, const Params& p,
-                  const std::function<void(int, int)>& progress) {
+std::vector<fs::path> listAnswerFiles(const fs::path& dir) {
   if (!fs::is_directory(dir))
     throw ParamError(fmt::format("exercise grade: {}: not a folder", dir.string()));
   std::vector<fs::path> files;
@@ -209,6 +208,12 @@ Grades calcGrades(const fs::path& dir, const Params& p,
       files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+Grades calcGrades(const fs::path& dir, const Params& p,
+                  const std::function<void(int, int)>& progress) {
+  const std::vector<fs::path> files = listAnswerFiles(dir);
   if (files.empty())
     throw ParamError(
         fmt::format("exercise grade: {}: no answer files (*.toml) in the folder", dir.string()));

@@ -96,6 +96,10 @@ struct Grades {
 // student and exercise, a key that is not an answer, another parameter set) is a row with its
 // error, the rest are graded. Throws ParamError for a folder without answer files. `progress`
 // is called before each file with its index and the count.
+// the files of a folder that calcGrades reads: its *.toml but the sidecars (*.params.toml),
+// sorted; throws ParamError when `dir` is not a folder
+std::vector<std::filesystem::path> listAnswerFiles(const std::filesystem::path& dir);
+
 Grades calcGrades(const std::filesystem::path& dir, const Params& p,
                   const std::function<void(int, int)>& progress = {});
 
