@@ -86,6 +86,30 @@ Figure walkMapFigure(const Experiment& e, const WalkMap& m, const MapTable& t, d
     const auto& v = m.a.values;
     const double margin = v.size() > 1 ? 0.5 * (v[1] - v[0]) : 0.5;
     const double x0 = v.front() - margin, x1 = v.back() + margin;
+    size_t completing = 0;
+    for (size_t c : t.cells) completing += t.getNumber(c, "outcome_code") > 0;
+    if (completing == 0) {  // a result too: the figure says so (nothing to draw a speed of)
+      const std::string script = fmt::format(
+          R"gp(set multiplot layout 1,2 title {title}
+set xlabel {xl}
+set xrange [{x0}:{x1}]
+set key below font ',9'
+set bmargin 7
+set ylabel 'forward speed, second half [m/s]'
+set yrange [-1:1]
+set label 1 'every cell falls' at graph 0.5,0.75 center font ',12'
+plot {f} using (column("outcome_code")==0 ? column("{x}") : NaN):(0) with points ls 6 pt 2 ps 1.8 lw 2 title 'falls (at speed 0)'
+unset label 1
+set ylabel 'cost of transport (C12) [-]'
+set yrange [0:1]
+set label 2 'every cell falls: no walk to measure' at graph 0.5,0.5 center font ',12'
+plot NaN notitle
+unset multiplot
+)gp",
+          fmt::arg("title", gpQuote(title)), fmt::arg("xl", gpQuote(m.a.label)),
+          fmt::arg("f", file), fmt::arg("x", x), fmt::arg("x0", x0), fmt::arg("x1", x1));
+      return {"analysis-" + m.name, script, 12.0, 4.6};
+    }
     const std::string script = fmt::format(
         R"gp(set multiplot layout 1,2 title {title}
 set xlabel {xl}
@@ -445,6 +469,7 @@ int main(int argc, char** argv) {
         const MapShard shard = parseMapShard(shard_text);
         if (!merge.empty() && !shard.whole())
           throw ParamError("--merge and --shard: give one of them");
+        for (const auto& part : merge) declareRunInput(part, "--merge");
         if (e.quick) {
           duration = std::min(duration, 2.0);
           pm = {2, 2, pm.max_impulse, 2.0};
@@ -503,7 +528,8 @@ int main(int argc, char** argv) {
           table = mergeMapParts(parts, n_cells);
           if (table.columns != columns)
             throw ParamError("--merge: the parts' columns are not those of map " + map_name);
-          validateMapValues(table, "--merge");
+          validateMapValues(table, "--merge",
+                            map_name == "push" ? getPushLabels() : getWalkMapLabels());
           e.say(fmt::format("merged {} parts: {} cells", parts.size(), n_cells));
         } else {
           if (map_name == "push") {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -115,11 +116,11 @@ MapTable runMap(const std::vector<std::string>& columns, size_t n_cells,
 
 namespace {
 
+// a decimal number as the maps write them: [-]digits[.digits][e[+-]digits], nan, inf
 bool isNumberText(const std::string& v) {
   if (v == "nan" || v == "-nan" || v == "inf" || v == "-inf") return true;
-  char* end = nullptr;
-  std::strtod(v.c_str(), &end);
-  return !v.empty() && end == v.c_str() + v.size() && v.find_first_of(" \t") == std::string::npos;
+  static const std::regex kDecimal(R"(-?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
+  return std::regex_match(v, kDecimal);
 }
 
 bool isLabelText(const std::string& v) {
@@ -133,7 +134,7 @@ bool isLabelText(const std::string& v) {
 
 }  // namespace
 
-void validateMapValues(const MapTable& t, const std::string& source) {
+void validateMapValues(const MapTable& t, const std::string& source, const MapLabels& labels) {
   std::vector<bool> label(t.columns.size(), false);
   std::vector<size_t> code_of(t.columns.size(), 0);
   for (size_t c = 0; c < t.columns.size(); ++c) {
@@ -148,6 +149,20 @@ void validateMapValues(const MapTable& t, const std::string& source) {
         if (!isLabelText(v))
           throw ParamError(fmt::format("{}: cell {}: {} = '{}' is not a label", source, t.cells[r],
                                        t.columns[c], v.substr(0, 40)));
+        if (const auto known = labels.find(t.columns[c]); known != labels.end()) {
+          const std::string& code = t.rows[r][code_of[c]];
+          const auto& words = known->second;
+          size_t k = 0;
+          while (k < words.size() && std::to_string(k) != code) ++k;
+          if (k == words.size())
+            throw ParamError(fmt::format("{}: cell {}: {}_code = '{}' is not a code (0 .. {})",
+                                         source, t.cells[r], t.columns[c], code.substr(0, 40),
+                                         words.size() - 1));
+          if (v != words[k])
+            throw ParamError(fmt::format("{}: cell {}: {} = '{}' where {}_code {} is '{}'", source,
+                                         t.cells[r], t.columns[c], v.substr(0, 40), t.columns[c],
+                                         code, words[k]));
+        }
         const std::string key = t.columns[c] + "=" + t.rows[r][code_of[c]];
         const auto [it, fresh] = seen.emplace(key, v);
         if (!fresh && it->second != v)

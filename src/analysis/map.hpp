@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -61,10 +62,15 @@ MapTable runMap(const std::vector<std::string>& columns, size_t n_cells,
 // reads a map CSV written by MapTable::str(); throws ParamError naming the file and line
 MapTable parseMapTable(const std::string& text, const std::string& source);
 
-// checks a map's values: every value a number (nan and inf included), except the labels of a
-// column X that has a column X_code: a lowercase word, one label for each code throughout the
-// table; throws ParamError naming the source, cell, column and value
-void validateMapValues(const MapTable& t, const std::string& source);
+// the labels a column X of a map may hold, by their code (its column X_code): {"falls",
+// "completes", "walks"} for an outcome coded 0, 1, 2
+using MapLabels = std::map<std::string, std::vector<std::string>>;
+
+// checks a map's values: every value a decimal number as the maps write them (nan and inf
+// included; no hexadecimal, no spaces), except the labels of a column X that has a column
+// X_code: a lowercase word, one label for each code throughout the table, and for a column of
+// `labels` its code's label there; throws ParamError naming the source, cell, column and value
+void validateMapValues(const MapTable& t, const std::string& source, const MapLabels& labels = {});
 
 // the options that may differ between a shard and the merge that joins it
 const std::vector<std::string>& getShardOptions();

@@ -40,7 +40,7 @@ PushOutcome classifyPushedWalk(const std::vector<Touchdown>& touchdowns, bool co
   PushOutcome o;
   if (!completed) {
     o.code = kPushFalls;
-    o.word = "falls";
+    o.word = getPushLabels().at("outcome")[kPushFalls];
     o.fall_after_s = t_end - t_push;
     return o;
   }
@@ -57,9 +57,18 @@ PushOutcome classifyPushedWalk(const std::vector<Touchdown>& touchdowns, bool co
   }
   const bool recovers = std::isfinite(back) && back <= t_push + kRecoverStrides * ref_stride_s;
   o.code = recovers ? kPushRecovers : kPushWalksOn;
-  o.word = recovers ? "recovers" : "walks-on";
+  o.word = getPushLabels().at("outcome")[size_t(o.code)];
   if (recovers) o.recovered_after_s = back - t_push;
   return o;
+}
+
+const MapLabels& getPushLabels() {
+  static const MapLabels k = [] {
+    MapLabels labels = {{"outcome", {"falls", "walks-on", "recovers"}}};
+    for (const auto& d : getPushDirections()) labels["direction"].push_back(d.name);
+    return labels;
+  }();
+  return k;
 }
 
 const ColumnUnits& getPushColumnUnits() {

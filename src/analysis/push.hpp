@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/map.hpp"
 #include "gait/gait.hpp"
 #include "io/output.hpp"
 #include "params/params.hpp"
@@ -65,6 +66,10 @@ struct PushOutcome {
 // touchdowns, against the unpushed walk's stride period ref_stride_s.
 PushOutcome classifyPushedWalk(const std::vector<Touchdown>& touchdowns, bool completed,
                                double t_end, double t_push, double ref_stride_s);
+
+// the labels of the push map's coded columns: direction (getPushDirections' order) and outcome
+// (kPushFalls, kPushWalksOn, kPushRecovers)
+const MapLabels& getPushLabels();
 
 // the CSV's columns after `cell`, and each one's unit (the sidecar's [units] table)
 const std::vector<std::string>& getPushColumns();

@@ -31,6 +31,11 @@ std::string formatMapTime(double t) {
 
 // the measures of getWalkMapMeasures(): the outcome, the verdict and C2's own measure here, the
 // others as gait/measures.hpp reads them
+const MapLabels& getWalkMapLabels() {
+  static const MapLabels k = {{"outcome", {"falls", "completes", "walks"}}};
+  return k;
+}
+
 std::vector<std::string> calcWalkRow(const Params& p, double duration) {
   WalkOptions o(p);
   o.duration = duration;
@@ -43,7 +48,7 @@ std::vector<std::string> calcWalkRow(const Params& p, double duration) {
   std::vector<std::string> row;
   for (const std::string& name : getWalkMapMeasures()) {
     if (name == "outcome")
-      row.push_back(code == kWalks ? "walks" : code == kCompletes ? "completes" : "falls");
+      row.push_back(getWalkMapLabels().at("outcome")[size_t(code)]);
     else if (name == "outcome_code")
       row.push_back(std::to_string(code));
     else if (name == "walks")

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/map.hpp"
 #include "io/output.hpp"
 #include "params/params.hpp"
 
@@ -25,6 +26,8 @@ namespace cpgwalk {
 
 // a walk map cell's outcome, as its outcome_code
 constexpr int kFalls = 0, kCompletes = 1, kWalks = 2;
+// the labels of a walk map's coded columns (outcome, by kFalls, kCompletes, kWalks)
+const MapLabels& getWalkMapLabels();
 
 // the measures of every walk map's cells, in their order after the map's own columns:
 // outcome, outcome_code, t_end_s, walks, speed_mps, stride_length_m, stride_period_s,
