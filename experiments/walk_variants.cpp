@@ -103,14 +103,17 @@ int main(int argc, char** argv) {
                           "max knee {:.1f} deg, {:.2f} s at the limits",
                           v.name, calcOutcomeText(o), g.distance_m, g.speed_mps, g.steps, max_hip,
                           max_knee, at_limits));
+          // the trunk every kTraceEvery samples; its sidecar says that interval
+          constexpr size_t kTraceEvery = 20;
           CsvTable trace({"t", "trunk_x", "trunk_z", "trunk_pitch", "trunk_roll"});
-          for (size_t k = 0; k < r.samples.size(); k += 20) {
+          for (size_t k = 0; k < r.samples.size(); k += kTraceEvery) {
             const auto& s = r.samples[k];
             trace.addRow({s.t, s.x, s.z, s.pitch, s.roll});
           }
           const std::string file = "walk-variant-" + variants[i].name + ".csv";
           Params variant = params[i];
           variant.sim.duration = duration;
+          variant.sim.log_every = double(kTraceEvery) * variant.sim.ts;
           e.writeTable(file, trace, variant);
           files.push_back(file);
         }
