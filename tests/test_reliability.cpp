@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -372,7 +373,7 @@ TEST_CASE("a merge refuses parts of other parameters or options, and junk values
   CHECK_THROWS_WITH(
       validateMapValues(parseMapTable(head + "0,1,exploded,0\n", "j"), "j", walk_labels),
       Catch::Contains("outcome = 'exploded' where outcome_code 0 is 'falls'"));
-  for (const std::string& junk : {"0x1p-3", "1e", "+1", "1,5", " 1", "infinity", "nan(1)"})
+  for (const char* junk : {"0x1p-3", "1e", "+1", "1,5", " 1", "infinity", "nan(1)"})
     CHECK_THROWS_WITH(
         validateMapValues(parseMapTable(head + "0," + junk + ",falls,0\n", "j"), "j", walk_labels),
         Catch::Contains("is not a number") || Catch::Contains("is not a row"));
@@ -542,7 +543,7 @@ TEST_CASE("an input that is not a regular file is refused before any work") {
   const fs::path fifo = d / "f.toml";
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
   fs::create_directories(d / "folder.toml");
-  for (const std::string& extra : {"", " --student alice"})
+  for (const char* extra : {"", " --student alice"})
     for (const fs::path& in : {fifo, fs::path("/dev/zero"), d / "folder.toml"}) {
       int status = 0;
       const std::string m = runShellForMessage(
@@ -599,7 +600,7 @@ TEST_CASE(
   // a filled-in answer file under any output of the exercise
   const fs::path filled = d / "alice-1.toml";
   writeFile(filled, answers);
-  for (const std::string& option : {"--solutions", "--reference", "--params-out", "--template"}) {
+  for (const char* option : {"--solutions", "--reference", "--params-out", "--template"}) {
     m = runForMessage(fmt::format("exercise 1 --student alice {} {}", option, filled.string()),
                       status);
     INFO(option << ": " << m);
@@ -608,10 +609,11 @@ TEST_CASE(
     CHECK(slurp(filled) == answers);
   }
   // the program's own outputs are replaced: a reference and a parameter file written again
-  for (const std::string& option : {"--reference", "--params-out"})
+  for (const char* option : {"--reference", "--params-out"})
     for (int i = 0; i < 2; ++i)
-      CHECK(clitest::runCpgwalk(fmt::format("exercise 1 --student alice {} {}", option,
-                                            (d / ("own" + option + ".toml")).string())) == 0);
+      CHECK(clitest::runCpgwalk(
+                fmt::format("exercise 1 --student alice {} {}", option,
+                            (d / (std::string("own") + option + ".toml")).string())) == 0);
 
   // a page over a file that is not one
   writeFile(d / "notes.html", "my notes\n");
@@ -722,9 +724,13 @@ TEST_CASE("a map where every cell falls is a result: its figure says so") {
   INFO(m);
   CHECK(status == 0);
   CHECK(m.find("gnuplot") == std::string::npos);
-  const std::string csv = slurp(d / "friction.csv");
-  CHECK(csv.find(",walks,") == std::string::npos);
-  CHECK(csv.find(",completes,") == std::string::npos);
+  // every cell fell: each row's outcome
+  std::istringstream csv(slurp(d / "friction.csv"));
+  std::string line;
+  std::getline(csv, line);
+  int rows = 0;
+  for (; std::getline(csv, line); ++rows) CHECK(line.find(",falls,0,") != std::string::npos);
+  CHECK(rows > 0);
   CHECK(fs::file_size(d / "analysis-friction.png") > 1000);
   CHECK(fs::exists(d / "friction.md"));
 }

@@ -63,10 +63,12 @@ class FolderLock {
 }  // namespace
 
 std::string formatOneLine(const std::string& text) {
+  // a value ends at a space, a quote, '=' or ','
+  const char* const kEnds = " '\"=,";
   std::string out;
   size_t at = 0;
   while (at < text.size()) {
-    const size_t end = std::min(text.find(' ', at), text.size());
+    const size_t end = std::min(text.find_first_of(kEnds, at), text.size());
     const size_t n = end - at, shown = std::min(n, kMaxMessageWord);
     for (size_t i = at; i < at + shown; ++i) {
       const auto c = static_cast<unsigned char>(text[i]);
@@ -76,21 +78,23 @@ std::string formatOneLine(const std::string& text) {
         out += char(c);
     }
     if (n > shown) out += fmt::format("... ({} characters)", n);
-    if (end < text.size()) out += ' ';
+    if (end < text.size()) out += text[end];
     at = end + 1;
   }
   return out;
 }
 
 void checkStandardOutput() {
+  // a write that failed before left its errno (printing is what a program does last)
+  const int earlier = std::ferror(stdout) || !std::cout ? errno : 0;
   errno = 0;
-  std::cout.flush();  // through stdio's buffer: its fflush sets errno
-  int err = errno;
-  const bool flushed = std::fflush(stdout) == 0;
-  if (err == 0) err = errno;
+  std::cout.flush();  // through stdio's buffer
+  const int at_cout = errno;
+  const bool flushed = std::fflush(stdout) == 0 && at_cout == 0;
+  const int now = at_cout != 0 ? at_cout : errno;
   if (flushed && !std::ferror(stdout) && std::cout) return;
-  throw WriteError(
-      fmt::format("standard output: write failed ({})", std::strerror(err != 0 ? err : EIO)));
+  const int err = !flushed && now != 0 ? now : earlier != 0 ? earlier : EIO;
+  throw WriteError(fmt::format("standard output: write failed ({})", std::strerror(err)));
 }
 
 std::string describeNonRegularFile(const fs::path& path) {

@@ -40,8 +40,8 @@ class WriteError : public OutputError {
 };
 
 // An error's text as one line: every control character (a newline too) as \xNN, and every
-// word (a run without spaces) longer than kMaxMessageWord characters cut there, its length
-// stated: "aaaa... (100000 characters)".
+// value (a run without spaces, quotes, '=' and ',') longer than kMaxMessageWord characters cut
+// there, its length stated: "aaaa... (100000 characters)".
 constexpr size_t kMaxMessageWord = 200;
 std::string formatOneLine(const std::string& text);
 
