@@ -33,7 +33,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -45,6 +47,7 @@
 #include "gait/criteria.hpp"
 #include "gait/stats.hpp"
 #include "harness.hpp"
+#include "io/temp_file.hpp"
 #include "report/analysis_section.hpp"
 #include "report/claims.hpp"
 
@@ -76,8 +79,9 @@ std::string indexTics(const std::vector<double>& v) {
 // fall grey. Speed has a sign (< 0: the robot goes backward), so it is drawn on a diverging
 // map centred on 0 (red backward, blue forward, symmetric range); the settling step and the cost
 // of transport only grow, on a sequential one.
-Figure walkMapFigure(const Experiment& e, const WalkMap& m, const MapTable& t, double duration) {
-  const std::string file = gpQuote(e.dataPath(m.name + ".csv"));
+// the figure of a walk map drawn from its CSV `csv`
+Figure walkMapFigure(const WalkMap& m, const MapTable& t, double duration, const fs::path& csv) {
+  const std::string file = gpQuote(csv);
   const std::string title = fmt::format(
       "{} ({} s walks from standing; the parameter file's walk otherwise)", m.title, duration);
   if (!m.b) {
@@ -275,8 +279,9 @@ std::string walkMapFragment(const WalkMap& m, const MapTable& t, const Params& p
 
 // --- push recovery (analysis/push.hpp) ---
 
-Figure pushFigure(const Experiment& e, const PushMap& pm) {
-  const std::string file = gpQuote(e.dataPath("push.csv"));
+// the push map's figure drawn from its CSV `csv`
+Figure pushFigure(const PushMap& pm, const fs::path& csv) {
+  const std::string file = gpQuote(csv);
   // three outcomes, three colours: a key of three boxes below the panels (no colour scale)
   struct Category {
     int code;
@@ -483,7 +488,9 @@ int main(int argc, char** argv) {
         ColumnUnits units = {{"cell", "-"}};
         size_t n_cells = 0;
         MapCellFunction cell;
-        std::function<void(const MapTable&)> draw, finish;
+        // the map's figure from a CSV of its table, and its fragment of the report
+        std::function<Figure(const MapTable&, const fs::path&)> figure;
+        std::function<std::string(const MapTable&)> fragment;
         PushReference ref;
         const std::vector<WalkMap> walk_maps = makeWalkMaps(e.params, e.quick);
         if (map_name == "push") {
@@ -491,11 +498,8 @@ int main(int argc, char** argv) {
           units.insert(units.end(), getPushColumnUnits().begin(), getPushColumnUnits().end());
           n_cells = pm.cellCount();
           cell = [&](size_t c) { return calcPushRow(e.params, pm, ref, c); };
-          draw = [&](const MapTable&) { e.render(pushFigure(e, pm)); };
-          finish = [&](const MapTable& t) {
-            draw(t);
-            writeTextFile(e.dataPath("push.md"), pushFragment(t, pm));
-          };
+          figure = [&](const MapTable&, const fs::path& csv) { return pushFigure(pm, csv); };
+          fragment = [&](const MapTable& t) { return pushFragment(t, pm); };
         } else {
           const auto it = std::find_if(walk_maps.begin(), walk_maps.end(),
                                        [&](const WalkMap& m) { return m.name == map_name; });
@@ -506,10 +510,11 @@ int main(int argc, char** argv) {
           units.insert(units.end(), mu.begin(), mu.end());
           n_cells = cellCount(m);
           cell = [&, m](size_t c) { return calcWalkMapRow(m, e.params, duration, c); };
-          draw = [&, m](const MapTable& t) { e.render(walkMapFigure(e, m, t, duration)); };
-          finish = [&, m](const MapTable& t) {
-            draw(t);
-            writeTextFile(e.dataPath(m.name + ".md"), walkMapFragment(m, t, e.params, duration));
+          figure = [&, m](const MapTable& t, const fs::path& csv) {
+            return walkMapFigure(m, t, duration, csv);
+          };
+          fragment = [&, m](const MapTable& t) {
+            return walkMapFragment(m, t, e.params, duration);
           };
         }
         if (redraw) {  // the committed CSV, drawn again: nothing else is written
@@ -520,7 +525,7 @@ int main(int argc, char** argv) {
           if (t.columns != columns)
             throw ParamError(fmt::format("--redraw: {}: its columns are not those of map {}",
                                          csv.string(), map_name));
-          return draw(t);
+          return e.render(figure(t, csv));
         }
         MapTable table;
         if (!merge.empty()) {
@@ -547,10 +552,31 @@ int main(int argc, char** argv) {
         const std::string stem =
             shard.whole() ? map_name
                           : fmt::format("{}.part-{}-of-{}", map_name, shard.index, shard.count);
-        e.writeText(stem + ".csv", table.str(), units);
-        e.say(fmt::format("wrote {} ({} cells)", e.dataPath(stem + ".csv").string(),
-                          table.cells.size()));
-        if (shard.whole()) finish(table);
+        const fs::path csv = e.dataPath(stem + ".csv");
+        const std::string text = table.str();
+        if (!shard.whole()) {
+          e.writeText(stem + ".csv", text, units);
+        } else {
+          // the CSV and the fragment written whole, the figure drawn from a copy of the CSV, then
+          // the CSV and the fragment renamed into place: a failure anywhere leaves the old ones
+          OutputSet outputs;
+          outputs.addWithSidecar(csv, text, e.params, e.provenance, units);
+          outputs.addText(e.dataPath(map_name + ".md"), fragment(table));
+          {
+            TempPath copy;
+            FdBuffer buf;
+            buf.adopt(createTempFile(csv, copy, ".csv"));
+            std::ostream out(&buf);
+            out << text;
+            out.flush();
+            if (!buf.close() || !out)
+              throw WriteError(fmt::format("{}: write failed ({})", copy.path().string(),
+                                           std::strerror(buf.error() != 0 ? buf.error() : EIO)));
+            e.render(figure(table, copy.path()));
+          }
+          outputs.commit();
+        }
+        e.say(fmt::format("wrote {} ({} cells)", csv.string(), table.cells.size()));
       },
       {"print the maps' names (one per line, in the report's order), then exit",
        [] { return kMapNames; }});

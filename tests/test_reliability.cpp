@@ -734,3 +734,22 @@ TEST_CASE("a map where every cell falls is a result: its figure says so") {
   CHECK(fs::file_size(d / "analysis-friction.png") > 1000);
   CHECK(fs::exists(d / "friction.md"));
 }
+
+TEST_CASE("a map whose figure cannot be drawn replaces none of its files") {
+  const fs::path d = freshDir("map-no-figure");
+  const std::string run = fmt::format("{} --map friction --quick --data-dir {} --fig-dir {}",
+                                      experimentBinary("analysis_maps"), d.string(), d.string());
+  REQUIRE(clitest::shellStatus(run + " >/dev/null 2>&1") == 0);
+  const std::string csv = slurp(d / "friction.csv"), md = slurp(d / "friction.md"),
+                    side = slurp(d / "friction.csv.params.toml");
+  // another map, and no gnuplot to draw it
+  int status = 0;
+  const std::string m =
+      runShellForMessage("PATH=/nonexistent " + run + " --set init.hip_pitch_deg=30", status);
+  CHECK(status == 1);
+  CHECK(m.find("cannot run gnuplot (No such file or directory)") != std::string::npos);
+  CHECK(slurp(d / "friction.csv") == csv);
+  CHECK(slurp(d / "friction.md") == md);
+  CHECK(slurp(d / "friction.csv.params.toml") == side);
+  CHECK(countLeftovers(d) == 0);
+}
