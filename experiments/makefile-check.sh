@@ -48,7 +48,7 @@ for goal in test figures; do
   echo "$steps" | grep -q -- "apt-get install -y -q --no-install-recommends" ||
     fail "make $goal does not run make deps' install step (a fresh machine's first command)"
   [ "$(echo "$steps" | grep -n -m1 -- "apt-get install -y -q" | cut -d: -f1)" -lt \
-    "$(echo "$steps" | grep -n -m1 -- "cmake " | cut -d: -f1)" ] ||
+    "$(echo "$steps" | grep -n -m1 -E -- "cmake (-S|--build)" | cut -d: -f1)" ] ||
     fail "make $goal builds before it installs the packages"
 done
 echo "makefile-check: $(echo "$listed" | wc -l) figures and $(echo "$maps" | wc -l) maps as listed"
