@@ -56,13 +56,13 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <map>
-#include <regex>
-#include <atomic>
 #include <fstream>
+#include <map>
 #include <mutex>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -83,9 +83,9 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kMeasures = {
-    "t_end_s",  "speed_mps",     "flight_percent", "stances",          "stride_period_s",
-    "slide_percent", "clearance_mm", "hops",       "scuffs",           "drift_percent",
-    "robust_frictions"};
+    "t_end_s",         "speed_mps",     "flight_percent",  "stances",
+    "stride_period_s", "slide_percent", "clearance_mm",    "hops",
+    "scuffs",          "drift_percent", "robust_frictions"};
 
 // the marked line of every rung file: a rung file is a file that holds it
 constexpr const char* kRungMark = "# ladder: rung ";
@@ -112,9 +112,8 @@ void evaluateCandidate(const Params& rp, double duration, LadderEval& ev) {
   const WalkResult res = runGaitWalk(rp, duration);
   ev.score = calcLadderScore(res.gait, res.outcome == Outcome::kCompleted, res.t_end, duration,
                              calcJudgingCriteria(rp));
-  ev.measures = calcWalkMeasures(
-      std::vector<std::string>(kMeasures.begin(), kMeasures.end() - 1),
-      {res.gait, res.t_end, res.outcome == Outcome::kCompleted});
+  ev.measures = calcWalkMeasures(std::vector<std::string>(kMeasures.begin(), kMeasures.end() - 1),
+                                 {res.gait, res.t_end, res.outcome == Outcome::kCompleted});
   double robust = NAN;
   if (getLadderLevel(ev.score) >= 3) {
     int passed = 0, total = 0;
@@ -124,9 +123,9 @@ void evaluateCandidate(const Params& rp, double duration, LadderEval& ev) {
       q.ground.mu = mu;
       const WalkResult r = runGaitWalk(q, rp.criteria.robust_duration_s);
       ++total;
-      passed += calcWalkVerdict(r.gait, r.outcome == Outcome::kCompleted,
-                                calcRobustCriteria(rp.criteria))
-                    .walks();
+      passed +=
+          calcWalkVerdict(r.gait, r.outcome == Outcome::kCompleted, calcRobustCriteria(rp.criteria))
+              .walks();
     }
     ev.score = calcRobustLadderScore(ev.score, passed, total);
     robust = passed;
@@ -252,7 +251,8 @@ std::string describeUnits(const std::vector<LadderUnit>& units) {
 int countStartsAtBest(const LadderRun& run, const LadderRung& rung) {
   const int level = getLadderLevel(getRungBest(run, rung).score);
   int n = 0;
-  for (const auto& t : rung.units) n += !t.evals.empty() && getLadderLevel(run.evals[t.best].score) == level;
+  for (const auto& t : rung.units)
+    n += !t.evals.empty() && getLadderLevel(run.evals[t.best].score) == level;
   return n;
 }
 
@@ -270,9 +270,9 @@ CsvTable calcUnitTable(const LadderSpec& spec, const LadderRun& run, const char*
                     double(tj.seed), double(tj.evals.size()), double(tj.restarts),
                     tj.evals.empty() ? NAN : run.evals[tj.best].score,
                     tj.evals.empty() ? NAN : double(getLadderLevel(run.evals[tj.best].score)),
-                    double(j == rung.chosen), double(walks),
-                    double(countStartsAtBest(run, rung)), rung.sample_coverage.empty_radius,
-                    rung.coverage.empty_radius, rung.coverage.cells_min});
+                    double(j == rung.chosen), double(walks), double(countStartsAtBest(run, rung)),
+                    rung.sample_coverage.empty_radius, rung.coverage.empty_radius,
+                    rung.coverage.cells_min});
     }
   }
   (void)spec;
@@ -282,8 +282,7 @@ CsvTable calcUnitTable(const LadderSpec& spec, const LadderRun& run, const char*
 // a rung file's text: paper.toml with the rung's values and their notes, the provenance and the
 // ladder's marked line
 std::string calcRungFileText(const Experiment& e, const LadderSpec& spec, const LadderRun& run,
-                             const LadderRung& rung, const fs::path& path,
-                             const Params& printed) {
+                             const LadderRung& rung, const fs::path& path, const Params& printed) {
   const LadderUnit& t = rung.units[rung.chosen];
   const LadderEval& best = run.evals[t.best];
   const std::vector<std::string> sets = calcRungSets(printed, spec, t.admitted, best.u);
@@ -331,8 +330,7 @@ std::string calcRungFileText(const Experiment& e, const LadderSpec& spec, const 
   // the provenance as comment lines; the rerun line rewrites the rung files from the search's
   // record without a walk (`--replay`, with the record's sidecar as its parameters)
   Provenance prov = e.provenance;
-  prov.rerun.erase(std::remove(prov.rerun.begin(), prov.rerun.end(), "--resume"),
-                   prov.rerun.end());
+  prov.rerun.erase(std::remove(prov.rerun.begin(), prov.rerun.end(), "--resume"), prov.rerun.end());
   if (std::find(prov.rerun.begin(), prov.rerun.end(), "--replay") == prov.rerun.end())
     prov.rerun.push_back("--replay");
   const std::string rerun = prov.calcRerunLine(e.dataPath("ladder/ladder-search.csv"));
@@ -449,22 +447,25 @@ void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearc
 // its best walk walked again for `duration` s and judged (C1: walks as the paper says, C1p:
 // planted at the file's friction and at every robustness friction).
 void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params& printed,
-                      const LadderRun& run, double duration, int threads) {
-  e.writeTable("ladder/leave-one-out-search.csv",
-               calcLadderSearchTable(spec, run, -1, kMeasures));
+                      const LadderRun& run, double duration, int threads,
+                      std::vector<LadderEval>& again) {
+  e.writeTable("ladder/leave-one-out-search.csv", calcLadderSearchTable(spec, run, -1, kMeasures));
   e.writeTable("ladder/leave-one-out-units.csv", calcUnitTable(spec, run, "entry"));
   std::vector<std::string> keys;  // every key of every entry's box
   for (const auto& rung : run.rungs)
     for (const auto& k : calcRungBox(spec, rung.units[0].admitted))
       if (std::find(keys.begin(), keys.end(), k.key) == keys.end()) keys.push_back(k.key);
-  std::vector<std::string> cols = {"entry",    "departure",     "walks",         "starts",
-                                   "starts_at_best", "empty_radius", "best_score", "level",
-                                   "c1",       "c1p",           "robust_frictions", "t_end_s",
-                                   "speed_mps", "slide_percent", "clearance_mm", "hops"};
+  std::vector<std::string> cols = {
+      "entry",      "departure",     "walks",        "starts", "starts_at_best",   "empty_radius",
+      "best_score", "level",         "c1",           "c1p",    "robust_frictions", "t_end_s",
+      "speed_mps",  "slide_percent", "clearance_mm", "hops"};
   cols.insert(cols.end(), keys.begin(), keys.end());
   CsvTable table(cols);
-  std::vector<LadderEval> again(run.rungs.size());
-  runParallel(run.rungs.size(), threads, [&](size_t k) {
+  // the best walk of each entry walked again (once: `again` keeps the entries walked before)
+  const size_t walked = again.size();
+  again.resize(run.rungs.size());
+  runParallel(run.rungs.size() - walked, threads, [&](size_t j) {
+    const size_t k = walked + j;
     const LadderRung& rung = run.rungs[k];
     const LadderEval& best = getRungBest(run, rung);
     again[k].u = best.u;
@@ -481,13 +482,23 @@ void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params&
       const auto it = std::find(kMeasures.begin(), kMeasures.end(), name);
       return again[k].measures[size_t(it - kMeasures.begin())];
     };
-    std::vector<double> row = {double(k), double(&getDeparture(spec, rung.units[0].departure) -
-                                                 spec.departures.data()),
-                               double(walks), double(rung.units.size()),
-                               double(countStartsAtBest(run, rung)), rung.coverage.empty_radius,
-                               again[k].score, double(level), double(level >= 2),
-                               double(level >= 3), m("robust_frictions"), m("t_end_s"),
-                               m("speed_mps"), m("slide_percent"), m("clearance_mm"), m("hops")};
+    std::vector<double> row = {
+        double(k),
+        double(&getDeparture(spec, rung.units[0].departure) - spec.departures.data()),
+        double(walks),
+        double(rung.units.size()),
+        double(countStartsAtBest(run, rung)),
+        rung.coverage.empty_radius,
+        again[k].score,
+        double(level),
+        double(level >= 2),
+        double(level >= 3),
+        m("robust_frictions"),
+        m("t_end_s"),
+        m("speed_mps"),
+        m("slide_percent"),
+        m("clearance_mm"),
+        m("hops")};
     const std::vector<SearchKey> box = calcRungBox(spec, rung.units[0].admitted);
     for (const auto& key : keys) {
       double v = NAN;
@@ -508,8 +519,7 @@ void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params&
 }  // namespace
 
 int main(int argc, char** argv) {
-  int threads = 2, evaluations = 0, starts = 0, space_filling = -1, max_rungs = 100,
-      only_rung = -1;
+  int threads = 2, evaluations = 0, starts = 0, space_filling = -1, max_rungs = 100, only_rung = -1;
   std::string rung_dir, shard_text = "0/1", record_file;
   std::vector<std::string> merge;
   bool replay = false, resume = false, leave_one_out = false;
@@ -617,7 +627,8 @@ int main(int argc, char** argv) {
                                            : fs::path(record_file);
           const std::map<std::string, double> paper = getPaperValues(spec);
           const int entries = e.quick ? 2 : int(spec.departures.size());
-          if (replay) {  // the record's entries, no walk
+          std::vector<LadderEval> again;  // each entry's best walk walked again
+          if (replay) {                   // the record's entries, no walk
             const LadderRecord record = readRecord(record_path, nullptr);
             LadderSearchOptions quiet = o;
             quiet.say = nullptr;
@@ -633,8 +644,9 @@ int main(int argc, char** argv) {
             const LadderEvaluate evaluate = makeJournalEvaluator(spec, held, journal, walk);
             for (int k = 0; k < entries; ++k) {
               searchLeaveOneOut(spec, run, k, paper, evaluate, o);
-              e.writeTable("ladder/leave-one-out-search.csv",
-                           calcLadderSearchTable(spec, run, -1, kMeasures));
+              // every output after each entry: a run stopped later leaves the entries done
+              writeLeaveOneOut(e, spec, printed, run, e.quick ? 1.0 : s.walk_duration, threads,
+                               again);
               e.say(fmt::format(
                   "leave-one-out: {} of {} entries, {} walks ({} walked by this run), {:.0f} s "
                   "({:.0f} walks per hour)",
@@ -644,10 +656,13 @@ int main(int argc, char** argv) {
             journal.remove();
           }
           if (int(run.rungs.size()) < entries)
-            e.say(fmt::format("--replay: {} holds {} of {} entries; `ladder --leave-one-out "
-                              "--resume` searches the rest",
-                              record_path.string(), run.rungs.size(), entries));
-          writeLeaveOneOut(e, spec, printed, run, e.quick ? 1.0 : s.walk_duration, threads);
+            e.say(
+                fmt::format("--replay: {} holds {} of {} entries; `ladder --leave-one-out "
+                            "--resume` searches the rest",
+                            record_path.string(), run.rungs.size(), entries));
+          if (replay)
+            writeLeaveOneOut(e, spec, printed, run, e.quick ? 1.0 : s.walk_duration, threads,
+                             again);
           return;
         }
 
@@ -675,7 +690,8 @@ int main(int argc, char** argv) {
           LadderRecord held;
           if (resume) {
             held = journal.resume(record_path);
-            e.say(fmt::format("resuming from {} (its walks are not rerun)", journal.path().string()));
+            e.say(
+                fmt::format("resuming from {} (its walks are not rerun)", journal.path().string()));
           } else {
             journal.start();
           }

@@ -194,9 +194,9 @@ int main(int argc, char** argv) {
             for (const auto& c : claims) {
               const std::string& w = table.get(table.cells[k], std::string("verdict_") + c.id);
               if (!isVerdictWord(w))
-                throw ParamError(fmt::format(
-                    "--merge: unit {}: verdict_{} = '{}': not a verdict ({})", table.cells[k],
-                    c.id, cut(w), getVerdictWords()));
+                throw ParamError(
+                    fmt::format("--merge: unit {}: verdict_{} = '{}': not a verdict ({})",
+                                table.cells[k], c.id, cut(w), getVerdictWords()));
               const std::string& v = table.get(table.cells[k], std::string("value_") + c.id);
               if (!v.empty() && !isDecimalNumber(v))
                 throw ParamError(fmt::format("--merge: unit {}: value_{} = '{}': not a number",
@@ -270,8 +270,8 @@ int main(int argc, char** argv) {
               const std::string value = table.get(k, std::string("value_") + c.id);
               if (!value.empty()) {
                 if (!isDecimalNumber(value))
-                  throw ParamError(fmt::format("unit {}: value_{} = '{}': not a number", k, c.id,
-                                               cut(value)));
+                  throw ParamError(
+                      fmt::format("unit {}: value_{} = '{}': not a number", k, c.id, cut(value)));
                 cl.numbers.push_back({c.headline, std::stod(value)});
               }
               judged.push_back(std::move(cl));
@@ -279,11 +279,10 @@ int main(int argc, char** argv) {
             walks.push_back(std::move(judged));
           }
           for (const PopulationRow& row : calcPopulationRows(walks))
-            pop_csv +=
-                fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", row.claim, r, s.population,
-                            row.walks, row.holds, row.partly, row.headline, row.defined,
-                            cellNumber(row.min), cellNumber(row.median), cellNumber(row.max),
-                            kChecksFingerprint);
+            pop_csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", row.claim, r,
+                                   s.population, row.walks, row.holds, row.partly, row.headline,
+                                   row.defined, cellNumber(row.min), cellNumber(row.median),
+                                   cellNumber(row.max), kChecksFingerprint);
         }
         e.writeText("claims-population.csv", pop_csv);
         e.say(fmt::format("wrote {} and {}", e.dataPath("claims-ladder.csv").string(),

@@ -1,8 +1,8 @@
 // The faithfulness ladder: its file validated, a rung's parameters built from it, the ladder's
 // score ordering the two levels of a walk, the population picked and judged on made-up walks,
 // the report's claims x rungs section computed from made-up CSVs.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "gait/criteria.hpp"
@@ -10,11 +10,11 @@
 #include "ladder/ladder.hpp"
 #include "ladder/population.hpp"
 #include "made_up_gait.hpp"
-#include "robot/joints.hpp"
-#include "sim/fall.hpp"
 #include "report/claims.hpp"
 #include "report/ladder_search_section.hpp"
 #include "report/ladder_section.hpp"
+#include "robot/joints.hpp"
+#include "sim/fall.hpp"
 
 using namespace cpgwalk;
 
@@ -84,8 +84,9 @@ TEST_CASE("the built-in ladder file parses: rung 0 every printed value as printe
   }
 }
 
-TEST_CASE("every departure admitted at paper.toml's values gives paper.toml's walk (the fall "
-          "rule aside): the leave-one-out searches start from the package's walk") {
+TEST_CASE(
+    "every departure admitted at paper.toml's values gives paper.toml's walk (the fall "
+    "rule aside): the leave-one-out searches start from the package's walk") {
   const LadderSpec& spec = getLadder();
   const Params printed = calcPrintedParams(defaultParams(), spec);
   std::vector<std::string> all;
@@ -106,8 +107,9 @@ TEST_CASE("every departure admitted at paper.toml's values gives paper.toml's wa
   CHECK_THROWS_WITH(getDeparturesBut(spec, "A99"), Catch::Contains("no such departure"));
 }
 
-TEST_CASE("the ladder's fall rule is the trunk's fall: no posture the paper's limits allow ends a "
-          "walk") {
+TEST_CASE(
+    "the ladder's fall rule is the trunk's fall: no posture the paper's limits allow ends a "
+    "walk") {
   const Params printed = calcPrintedParams(defaultParams(), getLadder());
   FallPose pose;
   pose.trunk_z = pose.trunk_z0 = 0.3;

@@ -1,8 +1,8 @@
 // The ladder's search on a made-up score: it climbs the rungs to a planted level, replays from
 // its own record bit for bit, refuses a record that another search made, and gives the same
 // record when split into shards rung by rung; its space-filling sample covers the box.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "gait/criteria.hpp"
@@ -135,8 +135,8 @@ TEST_CASE("a Latin hypercube covers the box; a clump does not", "[ladder]") {
   }
   const BoxCoverage a = calcBoxCoverage(lhs, 4, 5000, 1), b = calcBoxCoverage(clump, 4, 5000, 1);
   CHECK(a.empty_radius < 0.35);
-  CHECK(b.empty_radius > 0.75);  // the far corner is 0.8 from the clump
-  CHECK(a.cells_min > 0.8);      // every face's 10 x 10 cells nearly all hit
+  CHECK(b.empty_radius > 0.75);        // the far corner is 0.8 from the clump
+  CHECK(a.cells_min > 0.8);            // every face's 10 x 10 cells nearly all hit
   CHECK(b.cells_min == Approx(0.04));  // 2 x 2 of them
   CHECK(calcBoxCoverage({}, 4, 10, 1).empty_radius == 1.0);
 }

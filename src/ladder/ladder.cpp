@@ -70,15 +70,13 @@ LadderSpec parseLadderText(const std::string& text, const std::string& source) {
   {
     const TableReader r(source, "search", table("search"), -1,
                         {"seed", "evaluations", "space_filling", "starts", "eval_duration",
-                         "sigma0", "population",
-                         "distinct", "walk_duration", "population_duration", "variant_duration",
-                         "population_variant_duration"});
+                         "sigma0", "population", "distinct", "walk_duration", "population_duration",
+                         "variant_duration", "population_variant_duration"});
     LadderSearch& s = spec.search;
     s.seed = uint64_t(r.getInteger("seed", 0, 1LL << 40));
     s.evaluations = int(r.getInteger("evaluations", 2, 1000000));
     s.space_filling = int(r.getInteger("space_filling", 0, s.evaluations - 1));
-    if (r.has("starts"))
-      s.starts = int(r.getInteger("starts", 1, s.evaluations - s.space_filling));
+    if (r.has("starts")) s.starts = int(r.getInteger("starts", 1, s.evaluations - s.space_filling));
     s.eval_duration = r.getNumber("eval_duration", 0.5, 3600.0);
     s.sigma0 = r.getNumber("sigma0", 1e-3, 1.0);
     s.population = int(r.getInteger("population", 1, 10000));

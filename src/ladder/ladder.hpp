@@ -6,9 +6,9 @@
 // A rung's parameters: the parameter file (data/params/paper.toml) with the [printed] overrides
 // (every value the package departs from set back to the paper's, and the ladder's fall rule: a
 // fall is the trunk's fall), the fixed `sets` of each admitted departure (rung r admits the
-// file's first r departures), then a point u in [0, 1]^n of the rung's search box mapped to the box's
-// keys (linearly, or in the logarithm for `log` keys). The box is the [[omitted]] keys (values
-// the paper does not give), then each admitted departure's keys in the order admitted. A
+// file's first r departures), then a point u in [0, 1]^n of the rung's search box mapped to the
+// box's keys (linearly, or in the logarithm for `log` keys). The box is the [[omitted]] keys
+// (values the paper does not give), then each admitted departure's keys in the order admitted. A
 // searched standing posture keeps the sole flat: init.ankle_pitch_deg = init.knee_deg -
 // init.hip_pitch_deg (eq. 11's reading, A4); the printed start has all three at 0.
 
@@ -58,10 +58,10 @@ struct LadderSearch {
 // the leave-one-out search ([leave_one_out]): each departure removed in turn, the box searched
 // again from paper.toml's values
 struct LeaveOneOut {
-  uint64_t seed = 1;       // [-] departure k (file order), unit j: seed + 1000 k + j
-  int evaluations = 0;     // [-] walks per departure left out
-  int space_filling = 0;   // [-] of them, the Latin hypercube
-  int starts = 1;          // [-] CMA-ES starts (the first from paper.toml's values)
+  uint64_t seed = 1;      // [-] departure k (file order), unit j: seed + 1000 k + j
+  int evaluations = 0;    // [-] walks per departure left out
+  int space_filling = 0;  // [-] of them, the Latin hypercube
+  int starts = 1;         // [-] CMA-ES starts (the first from paper.toml's values)
 };
 
 struct LadderSpec {
@@ -75,8 +75,8 @@ struct LadderSpec {
 
 // Parses and validates a ladder file's text: known keys only, every box lo < hi (lo > 0 for log),
 // keys and sets that apply to defaultParams(), unique departure ids and names, no key in two
-// places, a space-filling sample smaller than the budget and at least one walk per start. Throws ParamError, one line naming `source`, the table, key,
-// value and what is allowed.
+// places, a space-filling sample smaller than the budget and at least one walk per start. Throws
+// ParamError, one line naming `source`, the table, key, value and what is allowed.
 LadderSpec parseLadderText(const std::string& text, const std::string& source);
 // data/params/ladder.toml as embedded, parsed once
 std::string_view getLadderToml();

@@ -27,13 +27,14 @@ void say(const LadderSearchOptions& o, const std::string& text) {
   if (o.say) o.say(text);
 }
 
-constexpr int kSampleBatch = 64;         // Latin hypercube walks per call of the evaluator
-constexpr int kCoverageProbes = 20000;   // probe points of the largest empty ball
+constexpr int kSampleBatch = 64;        // Latin hypercube walks per call of the evaluator
+constexpr int kCoverageProbes = 20000;  // probe points of the largest empty ball
 
 std::string unitLabel(int rung, const LadderUnit& t, bool leave_one_out) {
-  const std::string what = leave_one_out ? fmt::format("without {}", t.departure)
-                                         : fmt::format("rung {}", rung);
-  return t.start == 0 ? what + ", space-filling sample" : fmt::format("{}, start {}", what, t.start);
+  const std::string what =
+      leave_one_out ? fmt::format("without {}", t.departure) : fmt::format("rung {}", rung);
+  return t.start == 0 ? what + ", space-filling sample"
+                      : fmt::format("{}, start {}", what, t.start);
 }
 
 // appends candidates at `points` to run.evals as unit k's, scores them, updates t's best
@@ -131,8 +132,8 @@ std::vector<LadderUnit> makeUnits(const LadderSpec& spec, const LadderSearch& s,
     // a CMA-ES unit's share in whole generations, rounded up: the search walks at least its
     // budget (IPOP's larger restarts stop where a generation no longer fits)
     const int share = (s.evaluations - s.space_filling) / starts;
-    t.budget = st == 0 ? s.space_filling
-                       : generation * std::max(1, (share + generation - 1) / generation);
+    t.budget =
+        st == 0 ? s.space_filling : generation * std::max(1, (share + generation - 1) / generation);
     units.push_back(std::move(t));
   }
   return units;
@@ -211,8 +212,7 @@ void searchUnits(const LadderSpec& spec, const LadderSearch& s, int index,
   const double best = run.evals[t.best].score;
   int at_best = 0;  // units whose best reaches the level of the rung's best
   for (const auto& u : rung.units)
-    at_best += !u.evals.empty() &&
-               getLadderLevel(run.evals[u.best].score) == getLadderLevel(best);
+    at_best += !u.evals.empty() && getLadderLevel(run.evals[u.best].score) == getLadderLevel(best);
   say(o, fmt::format("{}: {} walks from {} units, best score {:.4f} ({}, reached by {} units); "
                      "largest empty ball {:.3f} of the box",
                      loo ? "without " + t.departure : fmt::format("rung {}", rung.index),
@@ -239,8 +239,7 @@ std::vector<LadderUnit> calcNextUnits(const LadderSpec& spec, const LadderSearch
   const int r = int(run.rungs.size());
   if (r > int(spec.departures.size())) return {};
   const std::string departure = r == 0 ? std::string() : spec.departures[size_t(r - 1)].id;
-  return makeUnits(spec, s, departure, getRungDepartures(spec, r), s.seed + 1000 * uint64_t(r),
-                   o);
+  return makeUnits(spec, s, departure, getRungDepartures(spec, r), s.seed + 1000 * uint64_t(r), o);
 }
 
 LadderSearch getLeaveOneOutSearch(const LadderSpec& spec) {
@@ -284,10 +283,11 @@ void searchLeaveOneOut(const LadderSpec& spec, LadderRun& run, int k,
                        const std::map<std::string, double>& warm, const LadderEvaluate& evaluate,
                        const LadderSearchOptions& o) {
   if (k != int(run.rungs.size()))
-    throw std::logic_error(fmt::format("leave-one-out entry {} after {} entries", k,
-                                       run.rungs.size()));
+    throw std::logic_error(
+        fmt::format("leave-one-out entry {} after {} entries", k, run.rungs.size()));
   std::map<std::string, double> u;  // box coordinates
-  for (const auto& key : calcRungBox(spec, getDeparturesBut(spec, spec.departures.at(size_t(k)).id)))
+  for (const auto& key :
+       calcRungBox(spec, getDeparturesBut(spec, spec.departures.at(size_t(k)).id)))
     if (const auto it = warm.find(key.key); it != warm.end())
       u[key.key] = calcBoxCoordinate(key, it->second);
   searchUnits(spec, getLeaveOneOutSearch(spec), k, calcLeaveOneOutUnits(spec, k, o), u, run,

@@ -42,8 +42,7 @@ std::vector<BoxPoint> calcLatinHypercube(int count, int n, uint64_t seed) {
   return pts;
 }
 
-BoxCoverage calcBoxCoverage(const std::vector<BoxPoint>& points, int n, int probes,
-                            uint64_t seed) {
+BoxCoverage calcBoxCoverage(const std::vector<BoxPoint>& points, int n, int probes, uint64_t seed) {
   BoxCoverage c;
   c.points = int(points.size());
   c.probes = probes + 1;
@@ -57,7 +56,8 @@ BoxCoverage calcBoxCoverage(const std::vector<BoxPoint>& points, int n, int prob
     double nearest = INFINITY;
     for (const auto& p : points) {
       double d = 0.0;
-      for (int j = 0; j < n && d < nearest; ++j) d = std::max(d, std::fabs(p[size_t(j)] - probe[size_t(j)]));
+      for (int j = 0; j < n && d < nearest; ++j)
+        d = std::max(d, std::fabs(p[size_t(j)] - probe[size_t(j)]));
       nearest = std::min(nearest, d);
     }
     radius = std::max(radius, nearest);
@@ -67,7 +67,8 @@ BoxCoverage calcBoxCoverage(const std::vector<BoxPoint>& points, int n, int prob
   std::vector<double> fractions;
   const auto face = [&](int a, int b) {
     std::vector<char> hit(kCells * kCells, 0);
-    for (const auto& p : points) hit[size_t(cell(p[size_t(a)]) * kCells + (b < 0 ? 0 : cell(p[size_t(b)])))] = 1;
+    for (const auto& p : points)
+      hit[size_t(cell(p[size_t(a)]) * kCells + (b < 0 ? 0 : cell(p[size_t(b)])))] = 1;
     const int cells = b < 0 ? kCells : kCells * kCells;
     fractions.push_back(double(std::count(hit.begin(), hit.end(), 1)) / cells);
   };

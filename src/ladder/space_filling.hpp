@@ -24,11 +24,11 @@ using BoxPoint = std::vector<double>;  // coordinates in [0, 1]
 std::vector<BoxPoint> calcLatinHypercube(int count, int n, uint64_t seed);
 
 struct BoxCoverage {
-  int points = 0;              // in the set
-  int probes = 0;              // probe points used for the empty ball
-  double empty_radius = 1.0;   // [-] largest empty max-norm ball found, box units
-  double cells_min = 0.0;      // [-] smallest 2-D face's fraction of its 10 x 10 cells hit
-  double cells_mean = 0.0;     // [-] mean of that fraction over the faces
+  int points = 0;             // in the set
+  int probes = 0;             // probe points used for the empty ball
+  double empty_radius = 1.0;  // [-] largest empty max-norm ball found, box units
+  double cells_min = 0.0;     // [-] smallest 2-D face's fraction of its 10 x 10 cells hit
+  double cells_mean = 0.0;    // [-] mean of that fraction over the faces
 };
 
 BoxCoverage calcBoxCoverage(const std::vector<BoxPoint>& points, int n, int probes, uint64_t seed);

@@ -48,8 +48,8 @@ std::vector<RungSearchRow> readRungSearch(const DataTable& t, const LadderSpec& 
 std::string calcLadderBudgetText(const std::vector<RungSearchRow>& rows, double eval_duration) {
   int walks = 0, units = 0;
   for (const auto& r : rows) walks += r.walks, units += r.units;
-  return fmt::format("{} walks of {:g} s in {} rungs, {} units", walks, eval_duration,
-                     rows.size(), units);
+  return fmt::format("{} walks of {:g} s in {} rungs, {} units", walks, eval_duration, rows.size(),
+                     units);
 }
 
 std::string calcLadderSearchSection(const std::vector<RungSearchRow>& rows, const DataTable* loo,
@@ -74,11 +74,10 @@ std::string calcLadderSearchSection(const std::vector<RungSearchRow>& rows, cons
   s += "\n**Leave-one-out from the package's walk** (data/ladder/leave-one-out.csv): each "
        "departure of data/params/paper.toml removed in turn (its printed value back), every other "
        "departure kept, the box searched again from paper.toml's values (" +
-       fmt::format("{} walks: a {}-walk Latin hypercube and {} CMA-ES starts", 
+       fmt::format("{} walks: a {}-walk Latin hypercube and {} CMA-ES starts",
                    spec.leave_one_out.evaluations, spec.leave_one_out.space_filling,
                    spec.leave_one_out.starts) +
-       "); the best walk found walked again for " +
-       fmt::format("{:g}", spec.search.walk_duration) +
+       "); the best walk found walked again for " + fmt::format("{:g}", spec.search.walk_duration) +
        " s. Needed for C1: without it no walk found walks as the paper says; needed for C1p: "
        "none is planted at the file's friction and at every robustness friction.\n\n"
        "| departure | needed for C1 | needed for C1p | walks | best walk without it |\n"

@@ -16,10 +16,10 @@ namespace cpgwalk {
 // the per-rung search, summed over each rung's units
 struct RungSearchRow {
   int rung = 0;
-  std::string departures;   // "A7, A16" or "none"
+  std::string departures;  // "A7, A16" or "none"
   int walks = 0, units = 0, starts_at_best = 0;
-  double best_score = 0.0;  // [-] calcLadderScore
-  int level = 0;            // getLadderLevel
+  double best_score = 0.0;                                                // [-] calcLadderScore
+  int level = 0;                                                          // getLadderLevel
   double sample_empty_radius = 0.0, empty_radius = 0.0, cells_min = 0.0;  // [-] box units
 };
 std::vector<RungSearchRow> readRungSearch(const DataTable& rungs, const LadderSpec& spec);
