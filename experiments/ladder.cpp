@@ -313,8 +313,19 @@ std::string calcRungFileText(const Experiment& e, const LadderSpec& spec, const 
     if (!value.count(key)) order.push_back(key);
     value[key] = set.substr(set.find('=') + 1);
   }
+  // each value as TOML: a number or a boolean as written, a choice's word quoted
+  const auto toml = [](const std::string& v) {
+    if (v == "true" || v == "false" || (!v.empty() && v.front() == '"')) return v;
+    size_t used = 0;
+    try {
+      (void)std::stod(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    return used == v.size() && !v.empty() ? v : "\"" + v + "\"";
+  };
   std::vector<ParamUpdate> updates;
-  for (const auto& key : order) updates.push_back({key, value[key], note[key]});
+  for (const auto& key : order) updates.push_back({key, toml(value[key]), note[key]});
   size_t walks = 0;
   for (const auto& u : rung.units) walks += u.evals.size();
   const std::string line = fmt::format(

@@ -54,11 +54,6 @@ std::string calcHash(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
-// every verdict a claim can have
-const std::vector<Verdict> kVerdicts = {Verdict::kReproduced, Verdict::kPartly,
-                                        Verdict::kNotReproduced, Verdict::kReported,
-                                        Verdict::kInconclusive};
-
 bool isVerdictWord(const std::string& w) {
   for (Verdict v : kVerdicts)
     if (w == getVerdictWord(v)) return true;

@@ -88,8 +88,9 @@ LadderSpec parseLadderText(const std::string& text, const std::string& source) {
   }
   {
     const TableReader r(source, "leave_one_out", table("leave_one_out"), -1,
-                        {"seed", "evaluations", "space_filling", "starts"});
+                        {"seed", "evaluations", "space_filling", "starts", "warm_sigma0"});
     LeaveOneOut& l = spec.leave_one_out;
+    if (r.has("warm_sigma0")) l.warm_sigma0 = r.getNumber("warm_sigma0", 1e-3, 1.0);
     l.seed = uint64_t(r.getInteger("seed", 0, 1LL << 40));
     l.evaluations = int(r.getInteger("evaluations", 2, 1000000));
     l.space_filling = int(r.getInteger("space_filling", 0, l.evaluations - 1));

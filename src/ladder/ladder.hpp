@@ -47,6 +47,7 @@ struct LadderSearch {
   int starts = 1;              // [-] CMA-ES starts per rung (units 1..starts; ladder/search.hpp)
   double eval_duration = 0.0;  // [s] each candidate's walk
   double sigma0 = 0.0;         // [-] CMA-ES initial step in box units
+  double warm_sigma0 = 0.0;    // [-] ... of the first start, from the warm start (0: sigma0)
   int population = 0;          // [-] walks judged per rung
   double distinct = 0.0;       // [-] min. largest key difference between two of them, box units
   double walk_duration = 0.0;  // [s] a rung's main walk
@@ -62,6 +63,7 @@ struct LeaveOneOut {
   int evaluations = 0;    // [-] walks per departure left out
   int space_filling = 0;  // [-] of them, the Latin hypercube
   int starts = 1;         // [-] CMA-ES starts (the first from paper.toml's values)
+  double warm_sigma0 = 0;  // [-] the first start's CMA-ES step, box units (0: search.sigma0)
 };
 
 struct LadderSpec {

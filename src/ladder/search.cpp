@@ -82,7 +82,8 @@ void searchUnit(const LadderSearch& s, int rung, int k, LadderUnit& t, Eigen::Ve
   const std::string label = unitLabel(rung, t, loo);
   while (used < t.budget) {
     CmaesOptions c;
-    c.sigma0 = s.sigma0;
+    // the first start's first run may search locally around its warm start
+    c.sigma0 = t.start == 1 && t.restarts == 0 && s.warm_sigma0 > 0 ? s.warm_sigma0 : s.sigma0;
     c.seed = t.seed + 7919 * uint64_t(t.restarts);
     c.max_evaluations = t.budget - used;
     c.lambda = pop;
@@ -248,6 +249,7 @@ LadderSearch getLeaveOneOutSearch(const LadderSpec& spec) {
   s.evaluations = spec.leave_one_out.evaluations;
   s.space_filling = spec.leave_one_out.space_filling;
   s.starts = spec.leave_one_out.starts;
+  s.warm_sigma0 = spec.leave_one_out.warm_sigma0;
   return s;
 }
 
