@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
         std::vector<Claim> claims = evaluateClaims(ctx);
         calcRobustness(ctx, claims);
 
-        int counts[std::size(kVerdicts)] = {}, consistent = 0, checks = 0;
+        int counts[std::size(kAllVerdicts)] = {}, consistent = 0, checks = 0;
         for (const auto& c : claims) {
           if (c.consistency) {
             ++checks;

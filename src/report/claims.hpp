@@ -85,9 +85,9 @@ std::string calcVerdictText(const Claim& c);
 // one word for tables and CSV: reproduced, partly, not-reproduced, reported, inconclusive
 const char* getVerdictWord(Verdict v);
 // every verdict, in the enum's order (to read a word back: the one whose getVerdictWord it is)
-inline constexpr Verdict kVerdicts[] = {Verdict::kReproduced, Verdict::kPartly,
-                                        Verdict::kNotReproduced, Verdict::kReported,
-                                        Verdict::kInconclusive};
+inline constexpr Verdict kAllVerdicts[] = {Verdict::kReproduced, Verdict::kPartly,
+                                           Verdict::kNotReproduced, Verdict::kReported,
+                                           Verdict::kInconclusive};
 
 // the CPG alone (no feedback), for C3
 struct CpgRun {
