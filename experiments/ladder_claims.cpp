@@ -12,10 +12,13 @@
 // joins the parts (every unit once, the same inputs: each row carries a hash of the rung files,
 // the population file and the program version) into the same bytes as one run.
 //
-// data/claims-ladder.csv       claim, rung, file, departures, verdict, headline, value
+// data/claims-ladder.csv       claim, rung, file, departures, verdict, headline, value, checks
 // data/claims-population.csv   claim, rung, asked, walks, walks_where_it_holds, partly, headline,
 //                              defined, min, median, max (the headline number's spread over the
-//                              walks where it is defined); a rung without walks has walks = 0
+//                              walks where it is defined), checks; a rung without walks has
+//                              walks = 0. checks: the fingerprint of the checks that judged it
+//                              (kChecksFingerprint); the report shows no judgement older than a
+//                              check.
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -25,6 +28,7 @@
 #include <regex>
 
 #include "analysis/map.hpp"
+#include "cpgwalk/checks_fingerprint.hpp"
 #include "cpgwalk/version.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
@@ -48,6 +52,40 @@ std::string calcHash(const std::string& text) {
   unsigned long long h = 1469598103934665603ull;
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   return fmt::format("{:016x}", h);
+}
+
+// every verdict a claim can have
+const std::vector<Verdict> kVerdicts = {Verdict::kReproduced, Verdict::kPartly,
+                                        Verdict::kNotReproduced, Verdict::kReported,
+                                        Verdict::kInconclusive};
+
+bool isVerdictWord(const std::string& w) {
+  for (Verdict v : kVerdicts)
+    if (w == getVerdictWord(v)) return true;
+  return false;
+}
+
+std::string getVerdictWords() {
+  std::string out;
+  for (Verdict v : kVerdicts) out += (out.empty() ? "" : ", ") + std::string(getVerdictWord(v));
+  return out;
+}
+
+// a number as formatNumber writes it: decimal digits, a sign, a point, an exponent, inf, nan
+bool isDecimalNumber(const std::string& s) {
+  if (s == "inf" || s == "-inf" || s == "nan") return true;
+  size_t used = 0;
+  try {
+    (void)std::stod(s, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used == s.size() && s.find_first_of("xXpP") == std::string::npos;
+}
+
+// a value cut for a message
+std::string cut(const std::string& s) {
+  return s.size() <= 40 ? s : s.substr(0, 40) + fmt::format("... ({} characters)", s.size());
 }
 
 std::string cellNumber(double x) {
@@ -151,6 +189,19 @@ int main(int argc, char** argv) {
                   "--merge: unit {} was judged on other inputs (hash {}, these rung files and "
                   "population give {})",
                   table.cells[k], table.get(table.cells[k], "inputs"), hash));
+          // every value as this program writes it: a verdict word, a number or empty
+          for (size_t k = 0; k < table.cells.size(); ++k)
+            for (const auto& c : claims) {
+              const std::string& w = table.get(table.cells[k], std::string("verdict_") + c.id);
+              if (!isVerdictWord(w))
+                throw ParamError(
+                    fmt::format("--merge: unit {}: verdict_{} = '{}': not a verdict ({})",
+                                table.cells[k], c.id, cut(w), getVerdictWords()));
+              const std::string& v = table.get(table.cells[k], std::string("value_") + c.id);
+              if (!v.empty() && !isDecimalNumber(v))
+                throw ParamError(fmt::format("--merge: unit {}: value_{} = '{}': not a number",
+                                             table.cells[k], c.id, cut(v)));
+            }
           e.say(fmt::format("merged {} parts: {} units", parts.size(), units.size()));
         } else {
           MapRunOptions ro;
@@ -191,19 +242,19 @@ int main(int argc, char** argv) {
         }
 
         // claim x rung, each rung judged on its own walks
-        std::string ladder_csv = "claim,rung,file,departures,verdict,headline,value\n";
+        std::string ladder_csv = "claim,rung,file,departures,verdict,headline,value,checks\n";
         for (const auto& c : claims)
           for (size_t r = 0; r < files.size(); ++r)
             ladder_csv += fmt::format(
-                "{},{},{},{},{},{},{}\n", c.id, r, files[r].second.filename().string(),
+                "{},{},{},{},{},{},{},{}\n", c.id, r, files[r].second.filename().string(),
                 table.get(r, "departures"), table.get(r, std::string("verdict_") + c.id),
-                c.headline, table.get(r, std::string("value_") + c.id));
+                c.headline, table.get(r, std::string("value_") + c.id), kChecksFingerprint);
         e.writeText("claims-ladder.csv", ladder_csv);
 
         // claim x rung over the population walks
         std::string pop_csv =
             "claim,rung,asked,walks,walks_where_it_holds,partly,headline,defined,min,median,"
-            "max\n";
+            "max,checks\n";
         std::vector<std::vector<PopulationRow>> by_rung;
         for (size_t r = 0; r < files.size(); ++r) {
           std::vector<std::vector<Claim>> walks;
@@ -214,20 +265,24 @@ int main(int argc, char** argv) {
               Claim cl;
               cl.id = c.id;
               const std::string w = table.get(k, std::string("verdict_") + c.id);
-              for (Verdict v : {Verdict::kReproduced, Verdict::kPartly, Verdict::kNotReproduced,
-                                Verdict::kReported})
+              for (Verdict v : kVerdicts)
                 if (w == getVerdictWord(v)) cl.verdict = v;
               const std::string value = table.get(k, std::string("value_") + c.id);
-              if (!value.empty()) cl.numbers.push_back({c.headline, std::stod(value)});
+              if (!value.empty()) {
+                if (!isDecimalNumber(value))
+                  throw ParamError(
+                      fmt::format("unit {}: value_{} = '{}': not a number", k, c.id, cut(value)));
+                cl.numbers.push_back({c.headline, std::stod(value)});
+              }
               judged.push_back(std::move(cl));
             }
             walks.push_back(std::move(judged));
           }
           for (const PopulationRow& row : calcPopulationRows(walks))
-            pop_csv +=
-                fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", row.claim, r, s.population,
-                            row.walks, row.holds, row.partly, row.headline, row.defined,
-                            cellNumber(row.min), cellNumber(row.median), cellNumber(row.max));
+            pop_csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", row.claim, r,
+                                   s.population, row.walks, row.holds, row.partly, row.headline,
+                                   row.defined, cellNumber(row.min), cellNumber(row.median),
+                                   cellNumber(row.max), kChecksFingerprint);
         }
         e.writeText("claims-population.csv", pop_csv);
         e.say(fmt::format("wrote {} and {}", e.dataPath("claims-ladder.csv").string(),
