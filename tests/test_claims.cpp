@@ -10,6 +10,7 @@
 #include "gait/walk_result.hpp"
 #include "ladder/population.hpp"
 #include "report/claims.hpp"
+#include "report/ladder_search_section.hpp"
 #include "report/ladder_section.hpp"
 #include "report/limit_use.hpp"
 #include "report/return_map.hpp"
@@ -911,9 +912,9 @@ TEST_CASE("C13: a map cell with a return-map period of 2 has a limit cycle - of 
 
 TEST_CASE("an inconclusive verdict is its own word in the claims x rungs section, and listed") {
   const std::string ladder =
-      "claim,rung,file,departures,verdict,headline,value\n"
-      "C9,0,0-as-printed.toml,,inconclusive,helped_pairs,0\n"
-      "C9,1,1-output-scale.toml,A7,reproduced,helped_pairs,1\n";
+      "claim,rung,file,departures,verdict,headline,value,checks\n"
+      "C9,0,0-as-printed.toml,,inconclusive,helped_pairs,0,f1\n"
+      "C9,1,1-output-scale.toml,A7,reproduced,helped_pairs,1,f1\n";
   Claim c9;
   c9.id = "C9";
   c9.verdict = Verdict::kInconclusive;
@@ -922,6 +923,27 @@ TEST_CASE("an inconclusive verdict is its own word in the claims x rungs section
   CHECK_THAT(s, Catch::Contains("| C9 | inconclusive | **yes** | inconclusive |"));
   CHECK_THAT(s, Catch::Contains("**C9** (inconclusive, with departures A7 (forced readings A2)): "
                                 "reproduced at rung 1 (departures A7)."));
+  // where each claim is settled: a claim inconclusive at every rung is said to be so
+  const std::string never =
+      "claim,rung,file,departures,verdict,headline,value,checks\n"
+      "C9,0,0-as-printed.toml,,inconclusive,helped_pairs,0,f1\n"
+      "C9,1,1-output-scale.toml,A7,inconclusive,helped_pairs,0,f1\n";
+  RungSearchRow r0{0, "none", 3000, 11, 4, 1.5, 1, 0.4, 0.35, 0.97};
+  RungSearchRow r1{1, "A7", 3000, 11, 2, 2.6, 2, 0.4, 0.35, 0.97};
+  CHECK_THAT(calcSettledLines(parseLadderClaims(never, "l.csv"), {}, {r0, r1}, 20.0),
+             Catch::Contains("- **C9**: inconclusive at every rung (0..1): no run of its check "
+                             "decides it; reproduced in none of 0 admissible population walks "
+                             "(budget: 6000 walks of 20 s in 2 rungs, 22 units)."));
+  // inconclusive at one rung, not reproduced at the other: both said
+  const std::string once =
+      "claim,rung,file,departures,verdict,headline,value,checks\n"
+      "C9,0,0-as-printed.toml,,inconclusive,helped_pairs,0,f1\n"
+      "C9,1,1-output-scale.toml,A7,not-reproduced,helped_pairs,0,f1\n";
+  CHECK_THAT(calcSettledLines(parseLadderClaims(once, "l.csv"), {}, {r0, r1}, 20.0),
+             Catch::Contains("- **C9**: not reproduced at any rung (0..1) nor in any of 0 "
+                             "admissible population walks (budget: 6000 walks of 20 s in 2 rungs, "
+                             "22 units); inconclusive at rung 0 (no run of its check decides "
+                             "it)."));
 }
 
 TEST_CASE("a population counts its inconclusive walks apart from those where a claim holds") {

@@ -130,11 +130,17 @@ std::string calcSettledLines(const std::vector<LadderClaimRow>& ladder,
   for (const auto& spec : getClaimTable()) {
     const std::string id = spec.id;
     int at = -1, partly = -1;
+    std::vector<std::string> undecided;  // the rungs where it is inconclusive
+    size_t judged = 0;                   // the rungs that judged it
     for (const auto& r : ladder) {
       if (r.claim != id) continue;
+      ++judged;
       if (r.verdict == "reproduced" && (at < 0 || r.rung < at)) at = r.rung;
       if (r.verdict == "partly" && (partly < 0 || r.rung < partly)) partly = r.rung;
+      if (r.verdict == "inconclusive") undecided.push_back(std::to_string(r.rung));
     }
+    std::string undecided_text;
+    for (const auto& r : undecided) undecided_text += (undecided_text.empty() ? "" : ", ") + r;
     int walks = 0, holds_rung = -1, holds = 0, holds_of = 0;
     std::map<int, std::pair<int, int>> by;  // rung -> (holds, walks)
     for (const auto& p : population)
@@ -162,12 +168,20 @@ std::string calcSettledLines(const std::vector<LadderClaimRow>& ladder,
           "partly reproduced at rung {} (departures {}), reproduced at no rung (0..{}) nor in "
           "any of {} admissible population walks (budget: {})",
           partly, depText(partly), last, walks, budget);
+    } else if (!undecided.empty() && undecided.size() == judged) {
+      line = fmt::format(
+          "inconclusive at every rung (0..{}): no run of its check decides it; reproduced in "
+          "none of {} admissible population walks (budget: {})",
+          last, walks, budget);
     } else {
       line = fmt::format(
           "not reproduced at any rung (0..{}) nor in any of {} admissible population walks "
           "(budget: {})",
           last, walks, budget);
     }
+    if (at < 0 && !undecided.empty() && undecided.size() < judged)
+      line += fmt::format("; inconclusive at rung{} {} (no run of its check decides it)",
+                          undecided.size() > 1 ? "s" : "", undecided_text);
     s += fmt::format("- **{}**: {}.\n", id, line);
   }
   return s;
