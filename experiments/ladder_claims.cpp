@@ -55,14 +55,14 @@ std::string calcHash(const std::string& text) {
 }
 
 bool isVerdictWord(const std::string& w) {
-  for (Verdict v : kVerdicts)
+  for (Verdict v : kAllVerdicts)
     if (w == getVerdictWord(v)) return true;
   return false;
 }
 
 std::string getVerdictWords() {
   std::string out;
-  for (Verdict v : kVerdicts) out += (out.empty() ? "" : ", ") + std::string(getVerdictWord(v));
+  for (Verdict v : kAllVerdicts) out += (out.empty() ? "" : ", ") + std::string(getVerdictWord(v));
   return out;
 }
 
@@ -260,7 +260,7 @@ int main(int argc, char** argv) {
               Claim cl;
               cl.id = c.id;
               const std::string w = table.get(k, std::string("verdict_") + c.id);
-              for (Verdict v : kVerdicts)
+              for (Verdict v : kAllVerdicts)
                 if (w == getVerdictWord(v)) cl.verdict = v;
               const std::string value = table.get(k, std::string("value_") + c.id);
               if (!value.empty()) {
