@@ -21,7 +21,8 @@
 #   make clean     remove build/
 #
 # SIMBODY=release makes test, figures and bench use that source build (they build it first if
-# needed); the default SIMBODY=package uses Debian's libsimbody-dev. Both give the same bytes.
+# needed); the default SIMBODY=package uses Debian's libsimbody-dev. The figures' bytes are the
+# same with both; single walks may differ in the last digits (README, Speed).
 
 SIMBODY ?= package
 SIMBODY_SRC_BUILD := build/simbody-release
@@ -39,7 +40,7 @@ else
 $(error SIMBODY=$(SIMBODY): allowed values are package and release)
 endif
 # the long runs (make search, ladder, analysis) take the source build when it is there and
-# SIMBODY is not given: the same bytes, in less time
+# SIMBODY is not given: in less time (the last digits of a walk may differ: README, Speed)
 ifeq ($(origin SIMBODY)$(wildcard $(SIMBODY_PREFIX)/FLAGS),file$(SIMBODY_PREFIX)/FLAGS)
 LONG_SIMBODY := release
 else
@@ -285,7 +286,7 @@ MAP_OPTIONS.tau-beta := --duration 15
 MAP_OPTIONS.kh-kk := --duration 15
 ifneq ($(LONG_SIMBODY),$(SIMBODY))
 analysis search ladder:
-	@echo "$@: with the source-built Simbody of make simbody-release ($(SIMBODY_PREFIX)): the same bytes, faster; SIMBODY=package runs Debian's"
+	@echo "$@: with the source-built Simbody of make simbody-release ($(SIMBODY_PREFIX)): faster (a walk's last digits may differ); SIMBODY=package runs Debian's"
 	@$(MAKE) --no-print-directory $@ SIMBODY=$(LONG_SIMBODY)
 else
 analysis: build

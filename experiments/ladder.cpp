@@ -462,14 +462,23 @@ void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params&
                       std::vector<LadderEval>& again) {
   e.writeTable("ladder/leave-one-out-search.csv", calcLadderSearchTable(spec, run, -1, kMeasures));
   e.writeTable("ladder/leave-one-out-units.csv", calcUnitTable(spec, run, "entry"));
-  std::vector<std::string> keys;  // every key of every entry's box
-  for (const auto& rung : run.rungs)
-    for (const auto& k : calcRungBox(spec, rung.units[0].admitted))
-      if (std::find(keys.begin(), keys.end(), k.key) == keys.end()) keys.push_back(k.key);
+  // every key each entry's best walk sets, as it was walked (the box's values at 6 significant
+  // digits, the derived standing ankle): a row reruns with `--set key=value` of its columns
+  std::vector<std::vector<std::string>> sets;
+  std::vector<std::string> keys;
+  for (const auto& rung : run.rungs) {
+    sets.push_back(calcRungSets(printed, spec, rung.units[0].admitted, getRungBest(run, rung).u));
+    for (const auto& set : sets.back()) {
+      const std::string key = set.substr(0, set.find('='));
+      if (key.find('.') != std::string::npos && std::isfinite(getSetValue(sets.back(), key)) &&
+          std::find(keys.begin(), keys.end(), key) == keys.end())
+        keys.push_back(key);
+    }
+  }
   std::vector<std::string> cols = {
       "entry",      "departure",     "walks",        "starts", "starts_at_best",   "empty_radius",
       "best_score", "level",         "c1",           "c1p",    "robust_frictions", "t_end_s",
-      "speed_mps",  "slide_percent", "clearance_mm", "hops"};
+      "speed_mps",  "flight_percent", "slide_percent", "clearance_mm", "hops"};
   cols.insert(cols.end(), keys.begin(), keys.end());
   CsvTable table(cols);
   // the best walk of each entry walked again (once: `again` keeps the entries walked before)
@@ -485,7 +494,6 @@ void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params&
   });
   for (size_t k = 0; k < run.rungs.size(); ++k) {
     const LadderRung& rung = run.rungs[k];
-    const LadderEval& best = getRungBest(run, rung);
     size_t walks = 0;
     for (const auto& t : rung.units) walks += t.evals.size();
     const int level = getLadderLevel(again[k].score);
@@ -507,21 +515,17 @@ void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params&
         m("robust_frictions"),
         m("t_end_s"),
         m("speed_mps"),
+        m("flight_percent"),
         m("slide_percent"),
         m("clearance_mm"),
         m("hops")};
-    const std::vector<SearchKey> box = calcRungBox(spec, rung.units[0].admitted);
-    for (const auto& key : keys) {
-      double v = NAN;
-      for (size_t i = 0; i < box.size(); ++i)
-        if (box[i].key == key) v = calcBoxValue(box[i], best.u[i]);
-      row.push_back(v);
-    }
+    for (const auto& key : keys) row.push_back(getSetValue(sets[k], key));
     table.addRow(row);
     e.say(fmt::format(
         "without {}: best of {} walks scores {:.4f} in its search; {} s again: {} (C1 {}, C1p "
         "{})",
-        rung.units[0].departure, walks, best.score, duration, getLadderLevelName(level),
+        rung.units[0].departure, walks, getRungBest(run, rung).score, duration,
+        getLadderLevelName(level),
         level >= 2 ? "holds" : "fails", level >= 3 ? "holds" : "fails"));
   }
   e.writeTable("ladder/leave-one-out.csv", table);
