@@ -457,6 +457,15 @@ void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearc
 // The leave-one-out outputs: the record, the units, and one row per departure left out with
 // its best walk walked again for `duration` s and judged (C1: walks as the paper says, C1p:
 // planted at the file's friction and at every robustness friction).
+// the number a set gives a key, NaN for none or a word (a departure's choice: ankle.support)
+double numberOf(const std::vector<std::string>& sets, const std::string& key) {
+  try {
+    return getSetValue(sets, key);
+  } catch (const std::exception&) {
+    return NAN;
+  }
+}
+
 void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params& printed,
                       const LadderRun& run, double duration, int threads,
                       std::vector<LadderEval>& again) {
@@ -470,15 +479,28 @@ void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params&
     sets.push_back(calcRungSets(printed, spec, rung.units[0].admitted, getRungBest(run, rung).u));
     for (const auto& set : sets.back()) {
       const std::string key = set.substr(0, set.find('='));
-      if (key.find('.') != std::string::npos && std::isfinite(getSetValue(sets.back(), key)) &&
+      if (key.find('.') != std::string::npos && std::isfinite(numberOf(sets.back(), key)) &&
           std::find(keys.begin(), keys.end(), key) == keys.end())
         keys.push_back(key);
     }
   }
-  std::vector<std::string> cols = {
-      "entry",      "departure",     "walks",        "starts", "starts_at_best",   "empty_radius",
-      "best_score", "level",         "c1",           "c1p",    "robust_frictions", "t_end_s",
-      "speed_mps",  "flight_percent", "slide_percent", "clearance_mm", "hops"};
+  std::vector<std::string> cols = {"entry",
+                                   "departure",
+                                   "walks",
+                                   "starts",
+                                   "starts_at_best",
+                                   "empty_radius",
+                                   "best_score",
+                                   "level",
+                                   "c1",
+                                   "c1p",
+                                   "robust_frictions",
+                                   "t_end_s",
+                                   "speed_mps",
+                                   "flight_percent",
+                                   "slide_percent",
+                                   "clearance_mm",
+                                   "hops"};
   cols.insert(cols.end(), keys.begin(), keys.end());
   CsvTable table(cols);
   // the best walk of each entry walked again (once: `again` keeps the entries walked before)
@@ -519,14 +541,13 @@ void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params&
         m("slide_percent"),
         m("clearance_mm"),
         m("hops")};
-    for (const auto& key : keys) row.push_back(getSetValue(sets[k], key));
+    for (const auto& key : keys) row.push_back(numberOf(sets[k], key));
     table.addRow(row);
     e.say(fmt::format(
         "without {}: best of {} walks scores {:.4f} in its search; {} s again: {} (C1 {}, C1p "
         "{})",
         rung.units[0].departure, walks, getRungBest(run, rung).score, duration,
-        getLadderLevelName(level),
-        level >= 2 ? "holds" : "fails", level >= 3 ? "holds" : "fails"));
+        getLadderLevelName(level), level >= 2 ? "holds" : "fails", level >= 3 ? "holds" : "fails"));
   }
   e.writeTable("ladder/leave-one-out.csv", table);
 }
