@@ -98,10 +98,13 @@ endfunction()
 cpgwalk_embed(data/params/paper.toml kPaperTomlText paper_toml.hpp)
 cpgwalk_embed(data/params/variants.toml kVariantsTomlText variants_toml.hpp)
 cpgwalk_embed(data/params/ladder.toml kLadderTomlText ladder_toml.hpp)
+cpgwalk_embed(data/params/claims.toml kClaimsTomlText claims_toml.hpp)
 # the checks' fingerprint (src/fingerprint.cmake): what a ladder judgement must have been made with
 file(GLOB CPGWALK_CHECK_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/report/*.cpp
      ${CMAKE_SOURCE_DIR}/src/report/*.hpp ${CMAKE_SOURCE_DIR}/src/gait/*.cpp
      ${CMAKE_SOURCE_DIR}/src/gait/*.hpp)
+# how the report shows the judgements is not part of them
+list(FILTER CPGWALK_CHECK_FILES EXCLUDE REGEX "src/report/ladder(_search)?_section\\.(cpp|hpp)$")
 list(SORT CPGWALK_CHECK_FILES)
 list(APPEND CPGWALK_CHECK_FILES ${CMAKE_SOURCE_DIR}/data/params/paper.toml
      ${CMAKE_SOURCE_DIR}/data/params/variants.toml)

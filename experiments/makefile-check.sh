@@ -37,8 +37,9 @@ listed=$(echo "$figures" | cut -d' ' -f1)
 [ "$(echo "$made" | sort)" = "$(echo "$listed" | sort)" ] ||
   fail "make figure-files runs --figure $(echo $made), the list has $(echo $listed)"
 
-# make analysis: its second make, which runs the maps
-run=$(dry analysis-maps | sed -n 's/.*\/analysis_maps .*--map \([^ ]*\).*/\1/p')
+# make analysis: its second make, which runs the maps (its rules are those of the Simbody build
+# the long runs use; LONG_SIMBODY as SIMBODY names them whether or not a source build is there)
+run=$(dry LONG_SIMBODY=package SIMBODY=package analysis-maps | sed -n 's/.*\/analysis_maps .*--map \([^ ]*\).*/\1/p')
 maps=$("$build/experiments/analysis_maps" --list)
 [ -n "$maps" ] || fail "analysis_maps --list printed nothing"
 [ "$run" = "$maps" ] || fail "make analysis runs the maps $(echo $run), the list has $(echo $maps)"

@@ -15,6 +15,7 @@ inline GaitSummary makePlantedGait() {
   g.stride_period_s = 0.6;  // alternating touchdowns
   g.footfall.stances = 30;
   g.footfall.stride_length = 0.12;
+  g.footfall.step_length = 0.06;  // half the stride: the feet alternate evenly
   g.footfall.slide_p90 = 0.002;
   g.footfall.clearance_p10 = 0.015;
   return g;

@@ -175,6 +175,7 @@ ClaimContext baseContext(const DataTable& log) {
   c.gait.footfall.stances = 32;
   c.gait.footfall.max_contacts = 1;
   c.gait.footfall.stride_length = 0.12;
+  c.gait.footfall.step_length = 0.06;
   c.gait.footfall.slide_p90 = 0.002;
   c.gait.footfall.clearance_p10 = 0.015;
   c.gait.footfall.duty_factor = 0.55;
@@ -274,10 +275,29 @@ TEST_CASE("the synthetic context reproduces every claim (C12 is reported)") {
   }
 }
 
+TEST_CASE("every check has its text from data/params/claims.toml, every value it names filled in") {
+  const auto claims = evaluateClaims(baseContext(baseLog()));
+  REQUIRE(claims.size() == getClaimTable().size());
+  for (size_t i = 0; i < claims.size(); ++i) {
+    INFO(claims[i].id);
+    CHECK(claims[i].id == getClaimTable()[i].id);
+    CHECK_FALSE(claims[i].section.empty());
+    CHECK_FALSE(claims[i].paper.empty());
+    CHECK(claims[i].check.find_first_of("{}") == std::string::npos);
+  }
+  // the criteria's numbers as the parameter file has them
+  const std::string c1 = claims[0].check;
+  CHECK_THAT(c1, Catch::Contains("speed >= 0.02 m/s") &&
+                     Catch::Contains("slides at most 0.5 of a step") &&
+                     Catch::Contains("at most 0.1 swing-foot touches per stance"));
+  CHECK_THAT(claims[1].check, Catch::Contains("roll < 10 deg"));
+}
+
 TEST_CASE("C1: walks as the paper says it - a skate walks, a hop, a shuffle and a stand do not") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C1") == Verdict::kReproduced);
-  // a skate: the loaded feet slide a fifth of the stride; the paper's words do not exclude it
+  // a slide: the loaded feet slide a fifth of the stride (42 % of a step), within the paper-level
+  // gate; only the planted criteria exclude it
   c.gait.footfall.slide_p90 = 0.025;
   c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
   CHECK(verdictOf(c, "C1") == Verdict::kReproduced);

@@ -186,7 +186,7 @@ TEST_CASE("bad ladder files: one line naming the file, table, key and what is al
 TEST_CASE("the ladder score orders fell < completes < walks as the paper says < planted") {
   const WalkCriteria c = defaultParams().criteria;
   const GaitSummary planted = makePlantedGait();
-  GaitSummary skate = planted;  // the loaded feet slide a fifth of the stride
+  GaitSummary skate = planted;  // the loaded feet slide a fifth of the stride (40 % of a step)
   skate.footfall.slide_p90 = 0.025;
   GaitSummary hop = planted;  // both feet off the ground 5 % of the time
   hop.flight_fraction = 0.05;
@@ -207,23 +207,30 @@ TEST_CASE("the ladder score orders fell < completes < walks as the paper says < 
   CHECK_FALSE(calcWalkVerdict(skate, true, c).walks());
   CHECK(getLadderLevel(calcLadderScore(skate, true, d, d, c)) == 2);
   CHECK(getLadderLevel(calcLadderScore(planted, true, d, d, c)) == 3);
-  // the paper-level gate excludes skating and hopping: a foot that slides more than half a
-  // stride per stance, or in-stance hops in more than one stance of ten
-  GaitSummary skater = planted;
-  skater.footfall.slide_p90 = 1.2 * planted.footfall.stride_length;
+  // the paper-level gate excludes skating, hopping and dragging: a foot that slides more than
+  // half a step per stance, in-stance hops or swing-foot touches in more than one stance of ten
+  GaitSummary skater = planted;  // the stance foot slides 80 % of a step: a skate
+  skater.footfall.slide_p90 = 0.8 * planted.footfall.step_length;
   GaitSummary hopper = planted;
   hopper.footfall.hops = planted.footfall.stances / 2;
-  for (const GaitSummary* g : {&skater, &hopper}) {
+  GaitSummary dragger = planted;  // the swing foot touches the ground in half the swings
+  dragger.footfall.scuffs = planted.footfall.stances / 2;
+  for (const GaitSummary* g : {&skater, &hopper, &dragger}) {
     const WalkVerdict v = calcPaperWalkVerdict(*g, true, c);
     CHECK_FALSE(v.walks());
     CHECK(getLadderLevel(calcLadderScore(*g, true, d, d, c)) == 1);
   }
   CHECK_FALSE(calcPaperWalkVerdict(skater, true, c).passes("no skate"));
   CHECK(calcPaperWalkVerdict(skater, true, c).passes("no hops"));
+  CHECK(calcPaperWalkVerdict(skater, true, c).passes("no drag"));
   CHECK_FALSE(calcPaperWalkVerdict(hopper, true, c).passes("no hops"));
-  GaitSummary edge = planted;  // exactly half a stride and one hop in ten stances still walk
-  edge.footfall.slide_p90 = 0.5 * planted.footfall.stride_length;
+  CHECK_FALSE(calcPaperWalkVerdict(dragger, true, c).passes("no drag"));
+  CHECK(calcPaperWalkVerdict(dragger, true, c).passes("no skate"));
+  // exactly half a step, one hop and one scuff in ten stances still walk
+  GaitSummary edge = planted;
+  edge.footfall.slide_p90 = 0.5 * planted.footfall.step_length;
   edge.footfall.hops = planted.footfall.stances / 10;
+  edge.footfall.scuffs = planted.footfall.stances / 10;
   CHECK(calcPaperWalkVerdict(edge, true, c).walks());
   // planted at the file's friction but not at every robustness friction: level 2
   const double p3 = calcLadderScore(planted, true, d, d, c);

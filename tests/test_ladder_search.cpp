@@ -114,7 +114,7 @@ TEST_CASE("the leave-one-out searches: each departure removed in turn, from pape
   CHECK_THROWS(searchLeaveOneOut(spec, run, 5, paper, evaluateMadeUp, o));
 }
 
-TEST_CASE("a Latin hypercube covers the box; a clump does not", "[ladder]") {
+TEST_CASE("a Latin hypercube covers the box and a clump does not", "[ladder]") {
   const std::vector<BoxPoint> lhs = calcLatinHypercube(200, 4, 7);
   CHECK(lhs == calcLatinHypercube(200, 4, 7));  // seeded
   CHECK(lhs != calcLatinHypercube(200, 4, 8));

@@ -753,3 +753,35 @@ TEST_CASE("a map whose figure cannot be drawn replaces none of its files") {
   CHECK(slurp(d / "friction.csv.params.toml") == side);
   CHECK(countLeftovers(d) == 0);
 }
+
+TEST_CASE("no output of a run replaces a file another output of the run wrote") {
+  const fs::path d = freshDir("written-once");
+  const fs::path f = d / "a.csv";
+  const int status = runInChild([&] {
+    startRunOutputs();  // as every program's run (parseAndRun)
+    writeWithSidecar(f, "first\n", defaultParams(), provenanceNamed("one run"));
+    try {
+      writeTextFile(d / "." / "a.csv", "second\n");
+    } catch (const OutputError& e) {
+      return std::string(e.what()).find("which another output of this run wrote") !=
+                     std::string::npos
+                 ? 7
+                 : 8;
+    }
+    return 9;
+  });
+  CHECK(status == 7);
+  CHECK(slurp(f) == "first\n");
+  // one output rewritten under its own name (a record updated as a run goes on) is allowed
+  const int again = runInChild([&] {
+    startRunOutputs();
+    writeWithSidecar(f, "first\n", defaultParams(), provenanceNamed("one run"));
+    writeWithSidecar(f, "again\n", defaultParams(), provenanceNamed("one run"));
+    return 7;
+  });
+  CHECK(again == 7);
+  CHECK(slurp(f) == "again\n");
+  // a file of another run is replaced as before
+  writeTextFile(f, "third\n");
+  CHECK(slurp(f) == "third\n");
+}

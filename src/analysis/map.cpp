@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "io/table.hpp"
 #include "params/params.hpp"
 #include "util/parallel.hpp"
 
@@ -177,23 +178,15 @@ void validateMapValues(const MapTable& t, const std::string& source, const MapLa
 }
 
 MapTable parseMapTable(const std::string& text, const std::string& source) {
-  auto split = [](const std::string& line) {
-    std::vector<std::string> f;
-    size_t a = 0;
-    for (size_t b; (b = line.find(',', a)) != std::string::npos; a = b + 1)
-      f.push_back(line.substr(a, b - a));
-    f.push_back(line.substr(a));
-    return f;
-  };
   MapTable t;
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || line.rfind("cell,", 0) != 0)
     throw ParamError(source + ": not a map table (its header must start with 'cell,')");
-  t.columns = split(line);
+  t.columns = splitCsvLine(line);
   t.columns.erase(t.columns.begin());
   for (int n = 2; std::getline(in, line); ++n) {
-    std::vector<std::string> f = split(line);
+    std::vector<std::string> f = splitCsvLine(line);
     size_t cell = 0, used = 0;
     try {
       cell = std::stoul(f[0], &used);

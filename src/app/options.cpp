@@ -180,6 +180,7 @@ int parseAndRun(CLI::App& app, int argc, char** argv, const std::function<int()>
   // a file-size limit fails the write (EFBIG: its message names it) instead of killing the
   // program with its temporaries left behind
   std::signal(SIGXFSZ, SIG_IGN);
+  startRunOutputs();  // no output of the run replaces another's
   if (argc > 1)
     if (const std::string m = unknownSubcommandMessage(app, argv[1]); !m.empty()) {
       fmt::print(stderr, "{}: {}\n", app.get_name(), m);

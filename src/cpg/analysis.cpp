@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "util/crossing.hpp"
+
 namespace cpgwalk {
 
 MatsuokaRegion calcMatsuokaRegion(double w_ef, double beta, double tau, double tau_adapt) {
@@ -36,10 +38,8 @@ OscillationStats calcOscillationStats(const std::vector<double>& t, const std::v
   s.mean = sum / double(n - first);
   const double level = 0.5 * (hi + lo);
   for (size_t k = first + 1; k < n; ++k)
-    if (x[k - 1] < level && x[k] >= level) {
-      const double a = (level - x[k - 1]) / (x[k] - x[k - 1]);
-      s.crossings.push_back(t[k - 1] + a * (t[k] - t[k - 1]));
-    }
+    if (isUpCrossing(x[k - 1], x[k], level))
+      s.crossings.push_back(calcCrossingTime(t[k - 1], x[k - 1], t[k], x[k], level));
   s.cycles = s.crossings.size() >= 2 ? int(s.crossings.size()) - 1 : 0;
   if (s.cycles >= 1) s.period = (s.crossings.back() - s.crossings.front()) / s.cycles;
   s.oscillating = s.cycles >= 2 && s.amplitude > amplitude_min;

@@ -4,6 +4,7 @@
 
 #include "gait/stats.hpp"
 #include "params/params.hpp"
+#include "util/crossing.hpp"
 
 namespace cpgwalk {
 
@@ -31,10 +32,7 @@ GaitSummary calcSteppingGait(GaitSummary g, double spread) {
 double calcRhythmPeriod(const std::vector<double>& t, const std::vector<double>& x) {
   if (t.size() < 2 || t.size() != x.size()) return NAN;
   const double t_mid = 0.5 * (t.front() + t.back());
-  std::vector<double> up;
-  for (size_t k = 1; k < t.size(); ++k)
-    if (t[k] >= t_mid && x[k - 1] < 0.0 && x[k] >= 0.0)
-      up.push_back(t[k - 1] + (t[k] - t[k - 1]) * (-x[k - 1]) / (x[k] - x[k - 1]));
+  const std::vector<double> up = calcUpCrossings(t, x, 0.0, t_mid);
   if (up.size() < 3) return NAN;
   std::vector<double> periods;
   for (size_t i = 1; i < up.size(); ++i) periods.push_back(up[i] - up[i - 1]);

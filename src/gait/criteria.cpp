@@ -90,8 +90,9 @@ WalkVerdict calcPaperWalkVerdict(const GaitSummary& g, bool completed, const Wal
   v.completed = completed;
   const bool alternates = std::isfinite(g.stride_period_s) && g.stride_period_s > 0;
   const FootfallSummary& f = g.footfall;
-  const double slide = f.stride_length > 0 ? f.slide_p90 / f.stride_length : std::nan("");
+  const double slide = f.step_length > 0 ? f.slide_p90 / f.step_length : std::nan("");
   const double hops = f.stances > 0 ? double(f.hops) / f.stances : std::nan("");
+  const double scuffs = f.stances > 0 ? double(f.scuffs) / f.stances : std::nan("");
   v.checks = {
       atLeast("speed", g.speed_mps, c.paper_min_speed_mps, "speed {:.3f} m/s >= {} m/s"),
       below("flight", 100 * g.flight_fraction, 100 * c.max_flight_fraction,
@@ -104,9 +105,11 @@ WalkVerdict calcPaperWalkVerdict(const GaitSummary& g, bool completed, const Wal
               "swing clearance {:.1f} mm (10th percentile) >= {} mm"),
       // at most the limits: below() is strict, so each limit is widened by round-off only
       below("no skate", 100 * slide, 100 * c.paper_max_slide_ratio * (1 + 1e-12),
-            "slide {:.1f} % of the stride per stance (90th percentile) <= {:.3g} %"),
+            "slide {:.1f} % of a step per stance (90th percentile) <= {:.3g} %"),
       below("no hops", hops, c.paper_max_hops * (1 + 1e-12),
             "{:.2f} in-stance hops per stance <= {:.3g}"),
+      below("no drag", scuffs, c.paper_max_scuffs * (1 + 1e-12),
+            "{:.2f} swing-foot touches (scuffs) per stance <= {:.3g}"),
   };
   return v;
 }

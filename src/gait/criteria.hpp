@@ -61,8 +61,10 @@ WalkVerdict calcWalkVerdict(const GaitSummary& g, bool completed, const WalkCrit
 // steps alternately (a clean stride period: the later touchdowns alternate feet within
 // analysis.stride_spread, gait/cadence.hpp); lifts its swing feet (10th percentile of the swing
 // clearance >= [paper_min_clearance]: a foot dragged along the ground takes no step); does not
-// skate (each stance slides at most [paper_max_slide] of the stride, 90th percentile) nor hop
-// (at most [paper_max_hops] in-stance airborne gaps per stance). No drift or roll limit.
+// skate (each stance slides at most [paper_max_slide] of a step, the median distance between
+// consecutive touchdowns of the two feet, 90th percentile), hop (at most [paper_max_hops]
+// in-stance airborne gaps per stance) nor drag its swing feet (at most [paper_max_scuffs]
+// touches of a swing foot per stance). No drift or roll limit.
 WalkVerdict calcPaperWalkVerdict(const GaitSummary& g, bool completed, const WalkCriteria& c);
 
 // How far a walk climbs the two levels, higher is better (the ladder's objective):

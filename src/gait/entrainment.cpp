@@ -30,14 +30,6 @@ double calcPhaseMedian(const std::vector<double>& phases) {
 
 }  // namespace
 
-std::vector<double> calcUpCrossings(const std::vector<double>& t, const std::vector<double>& x) {
-  std::vector<double> up;
-  for (size_t k = 1; k < t.size() && k < x.size(); ++k)
-    if (x[k - 1] < 0 && x[k] >= 0)
-      up.push_back(t[k - 1] + (t[k] - t[k - 1]) * -x[k - 1] / (x[k] - x[k - 1]));
-  return up;
-}
-
 Entrainment calcEntrainment(const std::vector<double>& no_up, const GaitSummary& g, double t_end,
                             const EntrainmentOptions& o) {
   Entrainment e;

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "gait/gait.hpp"
+#include "util/crossing.hpp"
 
 namespace cpgwalk {
 
@@ -64,8 +65,5 @@ struct Entrainment {
 // touchdowns, stride period and entrainment step); `t_end`: the walk's end [s]
 Entrainment calcEntrainment(const std::vector<double>& no_up, const GaitSummary& g, double t_end,
                             const EntrainmentOptions& o);
-
-// the upward zero crossings of x(t), linearly interpolated (x[k-1] < 0 <= x[k])
-std::vector<double> calcUpCrossings(const std::vector<double>& t, const std::vector<double>& x);
 
 }  // namespace cpgwalk

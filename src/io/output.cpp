@@ -21,6 +21,7 @@
 #include "cpgwalk/version.hpp"
 #include "io/input.hpp"
 #include "io/memory.hpp"
+#include "io/table.hpp"
 
 namespace cpgwalk {
 
@@ -117,6 +118,12 @@ struct RunInput {
 const char* const kParamsOption = "--params";
 std::mutex g_inputs_mutex;
 std::vector<RunInput> g_inputs;
+// the files this run wrote (startRunOutputs), by the names they were written under: a file
+// written again under its own name is the same output rewritten (a record updated as a search
+// goes on), under another name a second output that would replace the first. Compared by what
+// each name is now (a replaced file's inode may be reused by a later one).
+bool g_one_run = false;
+std::vector<std::string> g_written;
 
 }  // namespace
 
@@ -129,6 +136,17 @@ void declareRunInput(const fs::path& path, const std::string& option) {
   const std::lock_guard<std::mutex> lock(g_inputs_mutex);
   g_inputs.push_back({st.st_dev, st.st_ino, fmt::format("{} '{}'", option, path.string()),
                       option == kParamsOption});
+}
+
+void startRunOutputs() {
+  const std::lock_guard<std::mutex> lock(g_inputs_mutex);
+  g_one_run = true;
+}
+
+void noteRunOutput(const fs::path& path) {
+  const std::lock_guard<std::mutex> lock(g_inputs_mutex);
+  if (g_one_run && std::find(g_written.begin(), g_written.end(), path.string()) == g_written.end())
+    g_written.push_back(path.string());
 }
 
 void checkOutputPath(const fs::path& path, const std::string& option, bool params_file) {
@@ -148,6 +166,14 @@ void checkOutputPath(const fs::path& path, const std::string& option, bool param
           fmt::format("{} '{}' is the same file as {}, an input of this run; give "
                       "another name",
                       option, path.string(), in.role));
+  for (const std::string& w : g_written) {
+    struct stat ws {};
+    if (w != path.string() && ::stat(w.c_str(), &ws) == 0 && ws.st_dev == st.st_dev &&
+        ws.st_ino == st.st_ino)
+      throw OutputError(
+          fmt::format("{} '{}' is '{}', which another output of this run wrote; give another name",
+                      option, path.string(), w));
+  }
 }
 
 RunFiles& RunFiles::addInput(const fs::path& path, const std::string& option) {
@@ -298,6 +324,7 @@ void commitTogether(const std::vector<AtomicFile*>& files) {
       throw WriteError(fmt::format("{}: cannot rename into place ({})", f->path_.string(),
                                    std::strerror(errno)));
     f->tmp_.release();
+    noteRunOutput(f->path_);
   };
   // each data file with its sidecar: the old sidecar moved aside, the data renamed, then the
   // new sidecar. Stopped anywhere (a signal, a failure), a data file has its own run's sidecar
@@ -406,8 +433,8 @@ std::string Provenance::header(const fs::path& output) const {
 
 ColumnUnits calcHeaderUnits(const std::string& csv_text, const UnitLookup& unit_of) {
   ColumnUnits out;
-  std::istringstream header(csv_text.substr(0, csv_text.find('\n')));
-  for (std::string c; std::getline(header, c, ',');) out.push_back({c, unit_of(c)});
+  for (const std::string& c : splitCsvLine(csv_text.substr(0, csv_text.find('\n'))))
+    out.push_back({c, unit_of(c)});
   return out;
 }
 

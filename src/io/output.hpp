@@ -117,9 +117,18 @@ std::string describeNonRegularFile(const std::filesystem::path& path);
 // device or a folder read as empty); a missing file is left to its reader.
 void declareRunInput(const std::filesystem::path& path, const std::string& option);
 
+// One run of a program (parseAndRun starts it): from here on no output replaces a file another
+// output of the run wrote (noteRunOutput; checkOutputPath refuses it). A file written again
+// under the name it was written under is the same output rewritten (a search's record after
+// each rung) and is allowed.
+void startRunOutputs();
+// records a file this run has just written (commitTogether, a figure)
+void noteRunOutput(const std::filesystem::path& path);
+
 // throws OutputError "<option>: '<path>' is a character device; give a new file name or a
 // regular file" unless describeNonRegularFile(path) is "", and when `path` names a folder
-// ("x/") or is an input of this run (declareRunInput). A parameter file (`params_file`: a
+// ("x/"), is an input of this run (declareRunInput) or a file another output of the run wrote
+// (startRunOutputs). A parameter file (`params_file`: a
 // sidecar) may replace the run's --params: a rerun line reads the sidecar of the output it makes
 // again, the file read whole before any work.
 void checkOutputPath(const std::filesystem::path& path, const std::string& option,

@@ -10,6 +10,15 @@
 
 namespace cpgwalk {
 
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> cells;
+  size_t a = 0;
+  for (size_t b; (b = line.find(',', a)) != std::string::npos; a = b + 1)
+    cells.push_back(line.substr(a, b - a));
+  cells.push_back(line.substr(a));
+  return cells;
+}
+
 DataTable DataTable::read(const std::filesystem::path& path) {
   try {
     return parse(readInputText(path, "data file"), path.string());
@@ -24,8 +33,7 @@ DataTable DataTable::parse(const std::string& text, const std::string& name) {
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) throw OutputError(fmt::format("{}: empty data file", t.file_));
-  std::istringstream hs(line);
-  for (std::string name; std::getline(hs, name, ',');) {
+  for (const std::string& name : splitCsvLine(line)) {
     t.index_[name] = t.names_.size();
     t.names_.push_back(name);
   }

@@ -8,6 +8,10 @@
 
 namespace cpgwalk {
 
+// One line of the package's CSV files (no quoting): the cells between its commas; a trailing
+// comma gives an empty last cell. The one splitter of every CSV reader of the package.
+std::vector<std::string> splitCsvLine(const std::string& line);
+
 class DataTable {
  public:
   // reads `path`; throws OutputError naming the file and line on a malformed row

@@ -59,10 +59,10 @@ struct LadderSearch {
 // the leave-one-out search ([leave_one_out]): each departure removed in turn, the box searched
 // again from paper.toml's values
 struct LeaveOneOut {
-  uint64_t seed = 1;      // [-] departure k (file order), unit j: seed + 1000 k + j
-  int evaluations = 0;    // [-] walks per departure left out
-  int space_filling = 0;  // [-] of them, the Latin hypercube
-  int starts = 1;         // [-] CMA-ES starts (the first from paper.toml's values)
+  uint64_t seed = 1;       // [-] departure k (file order), unit j: seed + 1000 k + j
+  int evaluations = 0;     // [-] walks per departure left out
+  int space_filling = 0;   // [-] of them, the Latin hypercube
+  int starts = 1;          // [-] CMA-ES starts (the first from paper.toml's values)
   double warm_sigma0 = 0;  // [-] the first start's CMA-ES step, box units (0: search.sigma0)
 };
 

@@ -220,8 +220,9 @@ struct WalkCriteria {
   int min_stances;                  // stances over the second half [-]
   double paper_min_speed_mps;       // "walks continuously" (C1 as the paper says it) [m/s]
   double paper_min_clearance_m;     // ... its swing feet leave the ground: 10th percentile [m]
-  double paper_max_slide_ratio;     // ... a stance slides at most this of the stride (p90) [-]
+  double paper_max_slide_ratio;     // ... a stance slides at most this of a step (p90) [-]
   double paper_max_hops;            // ... in-stance hops per stance, at most [-]
+  double paper_max_scuffs;          // ... swing-foot touches (scuffs) per stance, at most [-]
   std::array<double, 4> robust_mu;  // frictions of the robustness criterion [-]
   double robust_duration_s;         // walk at each of them [s]
   double robust_slide_ratio;        // slide limit there (instead of max_slide_ratio) [-]
@@ -417,6 +418,7 @@ void visitParams(P& p, F&& f) {
   crit("paper_min_clearance", range(0.0, 1.0), w.paper_min_clearance_m);
   crit("paper_max_slide", range(0.0, 100.0), w.paper_max_slide_ratio);
   crit("paper_max_hops", range(0.0, 100.0), w.paper_max_hops);
+  crit("paper_max_scuffs", range(0.0, 100.0), w.paper_max_scuffs);
   for (size_t i = 0; i < w.robust_mu.size(); ++i)
     crit("robust_mu_" + std::to_string(i + 1), positive(10.0), w.robust_mu[i]);
   crit("robust_duration", positive(3600.0), w.robust_duration_s);

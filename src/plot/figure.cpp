@@ -176,6 +176,7 @@ void renderOne(const fs::path& target, const std::string& terminal, const Figure
     throw WriteError(
         fmt::format("{}: cannot rename into place ({})", target.string(), std::strerror(errno)));
   out_tmp.release();
+  noteRunOutput(target);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "report/claims.hpp"
 
+#include <fmt/args.h>
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cctype>
@@ -10,6 +12,7 @@
 #include "control/controllers.hpp"
 #include "cpg/analysis.hpp"
 #include "cpg/network.hpp"
+#include "cpgwalk/claims_toml.hpp"
 #include "gait/cadence.hpp"
 #include "gait/criteria.hpp"
 #include "gait/entrainment.hpp"
@@ -17,11 +20,14 @@
 #include "gait/stats.hpp"
 #include "io/output.hpp"
 #include "io/walk_log.hpp"
+#include "params/toml_reader.hpp"
+#include "params/toml_text.hpp"
 #include "params/units.hpp"
 #include "report/limit_use.hpp"
 #include "report/log_access.hpp"
 #include "report/return_map.hpp"
 #include "report/variants.hpp"
+#include "util/crossing.hpp"
 
 namespace cpgwalk {
 
@@ -103,11 +109,12 @@ std::string outcomeText(const WalkOutcome& w) {
   return calcOutcomeText(w) + (w.walks ? ", walks" : ", does not walk");
 }
 
-// what the paper claims, where, and the check with its threshold (one row per claim, C1..C12)
+// what the paper claims, where, and the check with its thresholds: data/params/claims.toml, one
+// [[claim]] per claim in the report's order
 struct ClaimText {
-  const char* id;
-  const char* section;
-  const char* paper;
+  std::string id;
+  std::string section;
+  std::string paper;
   std::string check;
 };
 
@@ -118,182 +125,97 @@ bool isConsistencyCheck(const std::string& id) {
   return id == "C4" || id == "C10";
 }
 
+// the values a claim's check text names ({name}, data/params/claims.toml): the checks' thresholds
+// and the parameter file's walking criteria
+fmt::dynamic_format_arg_store<fmt::format_context> calcClaimTextArgs() {
+  const WalkCriteria w = defaultParams().criteria;
+  const ReturnMapOptions o;
+  fmt::dynamic_format_arg_store<fmt::format_context> a;
+  // C1, C1p: the walking criteria ([criteria])
+  a.push_back(fmt::arg("paper_min_speed", w.paper_min_speed_mps));
+  a.push_back(fmt::arg("paper_min_clearance_mm", 1000 * w.paper_min_clearance_m));
+  a.push_back(fmt::arg("paper_max_slide", w.paper_max_slide_ratio));
+  a.push_back(fmt::arg("paper_max_hops", w.paper_max_hops));
+  a.push_back(fmt::arg("paper_max_scuffs", w.paper_max_scuffs));
+  a.push_back(fmt::arg("min_stances", w.min_stances));
+  a.push_back(fmt::arg("min_speed", w.min_speed_mps));
+  a.push_back(fmt::arg("max_flight_pct", 100 * w.max_flight_fraction));
+  a.push_back(fmt::arg("max_drift_pct", 100 * w.max_drift_ratio));
+  a.push_back(fmt::arg("max_roll_deg", w.max_roll * kDeg));
+  a.push_back(fmt::arg("max_slide_pct", 100 * w.max_slide_ratio));
+  a.push_back(fmt::arg("min_clearance_mm", 1000 * w.min_clearance_m));
+  a.push_back(fmt::arg("robust_slide_pct", 100 * w.robust_slide_ratio));
+  a.push_back(fmt::arg("friction_variants", joined(getFrictionVariants(), ", ")));
+  a.push_back(fmt::arg("min_foot_steps", kMinFootSteps));
+  // the checks' own thresholds (the constants above)
+  a.push_back(fmt::arg("entrained_by", kEntrainedBy));
+  a.push_back(fmt::arg("entrained_late", kEntrainedLate));
+  a.push_back(fmt::arg("jerky", pct(kJerky)));
+  a.push_back(fmt::arg("steady", pct(kSteady)));
+  a.push_back(fmt::arg("residual", kResidual));
+  a.push_back(fmt::arg("ankle_rise", kAnkleRise));
+  a.push_back(fmt::arg("start", kStart));
+  a.push_back(fmt::arg("converged_cycles", kConvergedCycles));
+  a.push_back(fmt::arg("cycle_mismatch", pct(kCycleMismatch)));
+  a.push_back(fmt::arg("longer_up", kLongerUp));
+  a.push_back(fmt::arg("roll_factor", kRollFactor));
+  // C13: the return map's options
+  a.push_back(fmt::arg("window", o.window));
+  a.push_back(fmt::arg("half_window", o.window / 2));
+  a.push_back(fmt::arg("max_period", o.max_period));
+  a.push_back(fmt::arg("tolerance", pct(o.tolerance)));
+  a.push_back(fmt::arg("min_angle_scale", kMinAngleScale));
+  a.push_back(fmt::arg("cycle_period_column", kCyclePeriodColumn));
+  return a;
+}
+
+std::vector<ClaimText> parseClaimTexts(const std::string& text, const std::string& source) {
+  const toml::table doc = parseTomlText(text, source);
+  for (auto&& [k, v] : doc)
+    if (k != "claim")
+      throw ParamError(fmt::format("{}: {} = {}: unknown key (allowed: [[claim]])", source, k.str(),
+                                   calcNodeText(v)));
+  const auto args = calcClaimTextArgs();
+  std::vector<ClaimText> texts;
+  const auto tables = getTablesOf(doc, "claim", source);
+  for (size_t i = 0; i < tables.size(); ++i) {
+    const TableReader r(source, "claim", *tables[i], int(i), {"id", "section", "paper", "check"});
+    ClaimText t{r.getString("id"), r.getString("section"), r.getString("paper"),
+                r.getString("check")};
+    try {
+      t.check = fmt::vformat(t.check, args);
+    } catch (const fmt::format_error& e) {
+      r.fail("check", r.textOf("check").substr(0, 60),
+             fmt::format("must name only the values of calcClaimTextArgs ({})", e.what()));
+    }
+    for (const auto& earlier : texts)
+      if (earlier.id == t.id) r.fail("id", r.textOf("id"), "must be unique");
+    texts.push_back(std::move(t));
+  }
+  return texts;
+}
+
+// the built-in texts, one for each check of getClaimTable in its order (else a logic_error:
+// the data file and the checks disagree)
 const std::vector<ClaimText>& getClaimTexts() {
-  static const std::vector<ClaimText> texts = {
-      {"C1", "Sec. IV", "With the Table II parameters the robot walks continuously.",
-       [] {
-         const WalkCriteria w = defaultParams().criteria;
-         return fmt::format(
-             "the main walk (from standing, the length `make figures` runs) walks as the paper "
-             "says it (src/gait/criteria.hpp, calcPaperWalkVerdict): it completes, progresses "
-             "forward (speed >= {} m/s), steps alternately (a clean stride period) lifting its "
-             "feet (swing clearance >= {} mm, 10th percentile), has at least {} stances and "
-             "flight < {} %; no slide, drift or roll limit (those are C1p's): reproduced if so, "
-             "partly if it completes without and each foot touches down at least {} times in the "
-             "second half, not reproduced if it falls or a foot does not step",
-             w.paper_min_speed_mps, 1000 * w.paper_min_clearance_m, w.min_stances,
-             100 * w.max_flight_fraction, kMinFootSteps);
-       }()},
-      {"C1p", "Sec. IV",
-       "With the Table II parameters the robot walks continuously, with planted feet (the "
-       "package's reading of a walk, not the paper's words).",
-       [] {
-         const WalkCriteria w = defaultParams().criteria;
-         return fmt::format(
-             "the main walk (from standing, the length `make figures` runs) completes and meets "
-             "every walking criterion (src/gait/criteria.hpp: speed >= {} m/s, flight < {} %, "
-             "drift < {} %, roll < {:.3g} deg, at least {} stances, planted: no in-stance hop or "
-             "scuff, slide <= {} % of the stride, swing clearance >= {} mm), and so do the walks "
-             "of the variants {} (walk_variants' length, judged by the robustness criteria: slide "
-             "up to {} % of the stride there): reproduced if all, partly if the main walk "
-             "completes but misses a criterion or a friction",
-             w.min_speed_mps, 100 * w.max_flight_fraction, 100 * w.max_drift_ratio,
-             w.max_roll * kDeg, w.min_stances, 100 * w.max_slide_ratio, 1000 * w.min_clearance_m,
-             joined(getFrictionVariants(), ", "), 100 * w.robust_slide_ratio);
-       }()},
-      {"C2", "Sec. IV",
-       "The first steps are awkward; the CPG entrains with the robot within about three steps, "
-       "after which a stable limit-cycle walk emerges.",
-       fmt::format("the CPG's entrainment on every 0.5 ms sample (src/gait/entrainment.hpp): the "
-                   "left hip NO's cycle period (from the free CPG's to the walking period) and "
-                   "each touchdown's phase within its NO cycle, each settled from the step after "
-                   "which every later one is within analysis.entrain_period_tolerance / "
-                   "entrain_phase_tolerance of its final value; the CPG locked when its final "
-                   "period is the stride period. The verdict rests on these two (the claim is "
-                   "the CPG's); the stride period settling within analysis.stride_tolerance is "
-                   "reported as the body's. Reproduced if locked and both settle by step {} on a "
-                   "walk as the paper says, partly if by step {} or without such a walk",
-                   kEntrainedBy, kEntrainedLate)},
-      {"C3", "Sec. IV-A",
-       "The oscillator outputs are jerky at the start and then stabilize, because of the sensory "
-       "feedback.",
-       fmt::format("cycle periods of the left hip NO output between its upward zero crossings "
-                   "(its rise from rest is no cycle): reproduced if the first three "
-                   "deviate more than {} from the final period, the last ten less than {}, and "
-                   "the start-up deviation is larger than that of the CPG alone (no feedback); "
-                   "partly if it only settles",
-                   pct(kJerky), pct(kSteady))},
-      {"C4", "Sec. IV-A",
-       "The four oscillator outputs drive the hip and knee torque generators directly.",
-       fmt::format("the logged hip and knee torques against eqs. 6-9 recomputed from the logged "
-                   "NO outputs, angles and rates through the controller's own functions "
-                   "(calcJointReferences, calcCpgJointTorques; limits.mode and torque.knee_from_"
-                   "hip honoured). This checks that the walk ran these equations with these "
-                   "parameters and that nothing else enters those torques, not the arithmetic "
-                   "(the unit tests check that). Reproduced if the largest residual is below {:g} "
-                   "of the largest torque at the hips and at the knees, partly if at one of them; "
-                   "how well each joint follows its reference (correlation) is reported, not "
-                   "judged",
-                   kResidual)},
-      {"C5", "Sec. IV-B", "The ankle torque rises sharply in both legs during the first step.",
-       fmt::format("peak absolute ankle torque from the start to the first touchdown, over the "
-                   "median of the per-stride peaks of the second half: reproduced if >= {} in "
-                   "both legs, partly in one",
-                   kAnkleRise)},
-      {"C6", "Sec. IV-B",
-       "Before the CPG oscillates stably, the ankle controller keeps the posture.",
-       "the walk without the ankle posture controller (ablation, walk_variants' length): "
-       "reproduced if it does not walk as the paper says (src/gait/criteria.hpp, "
-       "calcPaperWalkVerdict, C1's gate) while the main walk does; the planted-walk criteria "
-       "(C1p's) reported beside, not judged"},
-      {"C7", "Sec. IV-C",
-       "The hip phase portraits start at the origin and converge to a constant oscillation; knee "
-       "and ankle show similar limit cycles.",
-       fmt::format("start: absolute hip angle and rate at t = 0 below {:g}; convergence: rms "
-                   "difference between each of the last {} cycles and the one before it, over "
-                   "the cycle's range, below {} (the largest of the {}) for hips, knees and "
-                   "ankles (both legs): reproduced if all, partly if the hips only",
-                   kStart, kConvergedCycles, pct(kCycleMismatch), kConvergedCycles)},
-      {"C8", "Sec. II, III-B",
-       "The sensory feedback is essential for the limit cycle and the entrainment.",
-       "the walk with k_h = k_k = 0 (ablation, walk_variants' length): reproduced if it does "
-       "not walk as the paper says (calcPaperWalkVerdict, C1's gate) while the main walk does; "
-       "the planted-walk criteria (C1p's), its stride period (null if it does not step "
-       "cleanly) and hip rhythm reported beside, not judged"},
-      {"C9", "Sec. III-E",
-       "The joint limits keep the robot stable when the CPG asks for an unrealizable pattern.",
-       fmt::format(
-           "limit_sweep (make figures): a grid of CPG demand (torque.output_scale x cpg.u0, 16 "
-           "cells) and 9 pushes of the parameter file's walk (forward, backward, sideways, at the "
-           "edge of what it recovers from), each 20 s walked with and without the paper's 30/50 "
-           "deg limits (cpgwalk's knee "
-           "stop kept in both); over the cells where the limits engage (at a limit for 1 % of "
-           "the walk or more), reproduced if more walks complete with the limits than without; "
-           "inconclusive if no engaged cell is decided by the limits (its two walks differ: one "
-           "completes and the other does not, or one stands {0}x as long). "
-           "Without the sweep (the ladder's rungs): "
-           "pairs of walks with and without the paper's 30/50 deg limits (cpgwalk's knee "
-           "hyperextension stop kept in both; removed alone in `no-knee-stop`), in "
-           "conditions where the CPG asks for more (a larger output scale or u0: the C9 "
-           "limit pairs of data/params/variants.toml) and in the main reading; a pair counts "
-           "where the limits engage (time at them > 0). The limits keep the robot up when "
-           "with them it completes and without them it falls or diverges; they help when "
-           "with them it stands {0}x as long, harm when without them it stands {0}x as "
-           "long: reproduced if they keep it up in an engaged pair and harm in none, "
-           "partly if the pairs where they keep it up or help outnumber those where they "
-           "harm, inconclusive if they keep it up, help or harm in no pair (also when they "
-           "never engage), not reproduced otherwise",
-           kLongerUp)},
-      {"C10", "Sec. II", "The Table II parameters satisfy Matsuoka's conditions for oscillation.",
-       "1 + tau/tau' < w_ef < 1 + beta for one NO, and the network oscillates, under the time "
-       "constants used. With the departure A1 (tau = 0.10 s, tau' = 0.15 s) it holds by that "
-       "reading: the printed order (tau = 0.15 s, tau' = 0.10 s) needs w_ef > 2.5 against "
-       "Table II's w_ef = 2, outside the one-oscillator condition. The printed order, and the "
-       "printed form (that order with eq. 2 driven by u), reported beside"},
-      {"C11", "Sec. III-A", "The lateral PD keeps the motion in the lateral plane small.",
-       fmt::format("main walk: upright and straight by the walking criteria (roll and drift); "
-                   "and without the lateral PD (ablation, walk_variants' length) the robot must "
-                   "not walk as the paper says (calcPaperWalkVerdict, C1's gate) or roll {}x "
-                   "more: reproduced if both, partly if the first only; the planted-walk "
-                   "criteria of the walk without it reported beside, not judged",
-                   kRollFactor)},
-      {"C12", "Sec. I",
-       "Limit-cycle control is energy-efficient (a claim the paper cites, not one it measures).",
-       "cost of transport: the integral of the sum of abs(tau dq/dt) over m g distance; reported"},
-      {"C13", "Sec. IV-C",
-       "A limit cycle is guaranteed given the robot's posture stability is not compromised.",
-       [] {
-         const ReturnMapOptions o;
-         return fmt::format(
-             "a limit cycle judged by the stride-to-stride return map (src/report/return_map.hpp): "
-             "the per-stride states (at each left touchdown the left stride period, the right "
-             "foot's touchdowns within it (their number and the first one's lag), and the hip and "
-             "knee angles at the left hip NO's next upward zero crossing, each in units of its "
-             "rms over the last "
-             "{} strides, the angles' at least {} rad) settle onto a cycle of k <= {} strides (k = "
-             "2: two alternating strides) "
-             "that attracts: the last {} strides within {} of the last cycle's states, the "
-             "distance to it not growing and the change per cycle shrinking (or within {} "
-             "throughout). The main walk, if it completes, must have one; and every cell of the "
-             "walk maps (u0 x k_h, k_h x k_k, tau x beta; make analysis) that completes without a "
-             "fall: by its return-map period where the maps record it (column {}), else by a "
-             "clean stride period (period 1: feet alternating, the later strides within "
-             "analysis.stride_spread of their median). Reproduced when all have one",
-             o.window, kMinAngleScale, o.max_period, o.window / 2, pct(o.tolerance),
-             pct(o.tolerance), kCyclePeriodColumn);
-       }()},
-      {"C14", "Abstract", "The CPG gives a smooth and continuous walking pattern.",
-       "continuous: the main walk completes; smooth: for each hip and knee angle after the first "
-       "3 s, the rms of its second difference over the log's 5 ms rows (x_k - (x_k-1 + x_k+1) / "
-       "2) is below 1 % of the angle's range (a jump or noise shows in it, a smooth swing leaves "
-       "0.1 %); and the last stride repeats the one before within 5 % (rms over range)"},
-      {"C15", "Sec. V", "The CPG achieves global entrainment with the environment.",
-       "the stride period follows the environment: over the slope map's cells that complete "
-       "(make analysis), the stride period changes with the slope in one direction only, by more "
-       "than 2 ms (four samples); friction is reported beside it"},
-      {"C16", "Sec. II",
-       "The neurons with the dynamic system give NO outputs of fixed period and phase difference.",
-       "over the main walk's second half (its log, crossings interpolated) each NO's period "
-       "varies by less than 1 % ((max - min) / median) and each NO's phase behind the left hip "
-       "NO by less than 0.01 cycle; the CPG alone (no feedback, from its fourth cycle) beside it"},
-  };
+  static const std::vector<ClaimText> texts = [] {
+    auto t = parseClaimTexts(std::string(kClaimsTomlText), "data/params/claims.toml (built in)");
+    const auto& table = getClaimTable();
+    bool same = t.size() == table.size();
+    for (size_t i = 0; same && i < t.size(); ++i) same = t[i].id == table[i].id;
+    if (!same)
+      throw std::logic_error(
+          "data/params/claims.toml: its [[claim]] ids must be the checks' (getClaimTable), in "
+          "order");
+    return t;
+  }();
   return texts;
 }
 
 Claim makeClaim(const char* id, const ClaimContext& ctx) {
   Claim c;
   for (const auto& t : getClaimTexts())
-    if (std::string(t.id) == id)
+    if (t.id == id)
       c.id = t.id, c.section = t.section, c.paper = t.paper, c.check = t.check,
       c.consistency = isConsistencyCheck(t.id);
   c.readings = calcReadings(ctx.params);
@@ -323,10 +245,8 @@ std::vector<double> cyclePeriods(const std::vector<double>& t, const std::vector
 // output theta_hat = y_e - y_f swings about 0, and its start from rest is no crossing (C3)
 std::vector<double> zeroCrossingPeriods(const std::vector<double>& t,
                                         const std::vector<double>& x) {
-  std::vector<double> up, p;
-  for (size_t k = 1; k < t.size() && k < x.size(); ++k)
-    if (x[k - 1] < 0 && x[k] >= 0)
-      up.push_back(t[k - 1] + (t[k] - t[k - 1]) * -x[k - 1] / (x[k] - x[k - 1]));
+  const std::vector<double> up = calcUpCrossings(t, x);
+  std::vector<double> p;
   for (size_t i = 1; i < up.size(); ++i) p.push_back(up[i] - up[i - 1]);
   return p;
 }

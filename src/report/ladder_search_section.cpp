@@ -125,16 +125,21 @@ std::string calcSettledLines(const std::vector<LadderClaimRow>& ladder,
     for (char c : d) out += c == ',' ? std::string(", ") : std::string(1, c);
     return out;
   };
-  const std::string budget = calcLadderBudgetText(rungs, eval_duration);
+  // the search behind the judged rungs only (a rung searched but not yet judged is not counted)
+  std::vector<RungSearchRow> judged_rungs;
+  for (const auto& r : rungs)
+    if (r.rung <= last) judged_rungs.push_back(r);
+  const std::string budget = calcLadderBudgetText(judged_rungs, eval_duration);
   std::string s;
   for (const auto& spec : getClaimTable()) {
     const std::string id = spec.id;
     int at = -1, partly = -1;
     std::vector<std::string> undecided;  // the rungs where it is inconclusive
-    size_t judged = 0;                   // the rungs that judged it
+    size_t judged = 0, reported = 0;     // the rungs that judged it, without a verdict
     for (const auto& r : ladder) {
       if (r.claim != id) continue;
       ++judged;
+      reported += r.verdict == "reported";
       if (r.verdict == "reproduced" && (at < 0 || r.rung < at)) at = r.rung;
       if (r.verdict == "partly" && (partly < 0 || r.rung < partly)) partly = r.rung;
       if (r.verdict == "inconclusive") undecided.push_back(std::to_string(r.rung));
@@ -168,6 +173,12 @@ std::string calcSettledLines(const std::vector<LadderClaimRow>& ladder,
           "partly reproduced at rung {} (departures {}), reproduced at no rung (0..{}) nor in "
           "any of {} admissible population walks (budget: {})",
           partly, depText(partly), last, walks, budget);
+    } else if (judged > 0 && reported == judged) {
+      line = fmt::format(
+          "reported without a verdict at every rung (0..{}): the claim has no check there (its "
+          "check needs what a rung does not run, e.g. the maps of `make analysis`, or it has "
+          "none)",
+          last);
     } else if (!undecided.empty() && undecided.size() == judged) {
       line = fmt::format(
           "inconclusive at every rung (0..{}): no run of its check decides it; reproduced in "

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/output.hpp"
+#include "io/table.hpp"
 
 namespace cpgwalk {
 
@@ -25,11 +26,7 @@ std::vector<std::vector<std::string>> readCsvCells(const std::string& text,
   const size_t n = size_t(std::count(header.begin(), header.end(), ',')) + 1;
   std::vector<std::vector<std::string>> rows;
   for (int k = 2; std::getline(in, line); ++k) {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream ls(line);
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
+    std::vector<std::string> cells = splitCsvLine(line);
     if (cells.size() != n)
       throw OutputError(
           fmt::format("{}:{}: {} cells where the header has {}", source, k, cells.size(), n));
@@ -91,8 +88,7 @@ std::vector<PopulationClaimRow> parsePopulationClaims(const std::string& text,
                                     "defined,min,median,max,checks"))
     out.push_back({c[0], toInt(c[1], source), toInt(c[2], source), toInt(c[3], source),
                    toInt(c[4], source), toInt(c[5], source), c[6], toInt(c[7], source),
-                   toNumber(c[8], source), toNumber(c[9], source), toNumber(c[10], source),
-                   c[11]});
+                   toNumber(c[8], source), toNumber(c[9], source), toNumber(c[10], source), c[11]});
   return out;
 }
 
@@ -157,9 +153,9 @@ std::string calcLadderSection(const std::vector<LadderClaimRow>& ladder,
       "rung's search that walk as the paper says; no bracket where its search found none).";
   if (!judged_by.empty())
     out += fmt::format(
-        " The rungs and populations were judged by {}: a claim whose check changed since is "
-        "judged there by its earlier check, and a claim added since shows '-' (`make ladder` "
-        "judges every rung again).",
+        " The rungs and populations were judged by {} with the checks of this version (each "
+        "row carries their fingerprint); a judgement made with other checks is not shown "
+        "(`make ladder` judges every rung again).",
         judged_by);
   out += "\n\n";
   for (const auto& [r, fd] : rungs) {

@@ -37,7 +37,8 @@ struct PopulationClaimRow {
 
 // whether every row was judged with these checks (`fingerprint`, kChecksFingerprint)
 bool isJudgedWith(const std::vector<LadderClaimRow>& ladder,
-                  const std::vector<PopulationClaimRow>& population, const std::string& fingerprint);
+                  const std::vector<PopulationClaimRow>& population,
+                  const std::string& fingerprint);
 
 // parse the two CSVs; throw OutputError naming `source`, the line and what is wrong
 std::vector<LadderClaimRow> parseLadderClaims(const std::string& text, const std::string& source);

@@ -7,6 +7,7 @@
 
 #include "io/memory.hpp"
 #include "io/walk_log.hpp"
+#include "util/crossing.hpp"
 
 namespace cpgwalk {
 
@@ -115,9 +116,8 @@ class SampleRecorder {
     const RobotSample& smp = ws.robot;
     const Controller::Output& out = ws.out;
     const double t = ws.t, theta = out.theta_hat[kLeftHip];
-    if (k > 0 && prev_theta_ < 0 && theta >= 0)
-      rec_.no_up_crossings.push_back(prev_t_ +
-                                     (t - prev_t_) * -prev_theta_ / (theta - prev_theta_));
+    if (k > 0 && isUpCrossing(prev_theta_, theta))
+      rec_.no_up_crossings.push_back(calcCrossingTime(prev_t_, prev_theta_, t, theta));
     prev_theta_ = theta;
     prev_t_ = t;
     // the running slide integral (rectangle rule at the loop's sample time)
