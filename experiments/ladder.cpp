@@ -419,11 +419,13 @@ void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearc
                              ev.score, double(getLadderLevel(ev.score))});
     }
   }
+  // the members' number keys (a departure's choice, a word, is the rung's and not a column)
   std::vector<std::string> member_keys;
   for (const auto& sets : member_sets)
     for (const auto& set : sets) {
       const std::string key = set.substr(0, set.find('='));
-      if (std::find(member_keys.begin(), member_keys.end(), key) == member_keys.end())
+      if (std::isfinite(getSetValue(sets, key)) &&
+          std::find(member_keys.begin(), member_keys.end(), key) == member_keys.end())
         member_keys.push_back(key);
     }
   std::vector<std::string> mcols = {"rung", "member", "unit", "evaluation", "score", "level"};
@@ -457,15 +459,6 @@ void writeOutputs(const Experiment& e, const LadderSpec& spec, const LadderSearc
 // The leave-one-out outputs: the record, the units, and one row per departure left out with
 // its best walk walked again for `duration` s and judged (C1: walks as the paper says, C1p:
 // planted at the file's friction and at every robustness friction).
-// the number a set gives a key, NaN for none or a word (a departure's choice: ankle.support)
-double numberOf(const std::vector<std::string>& sets, const std::string& key) {
-  try {
-    return getSetValue(sets, key);
-  } catch (const std::exception&) {
-    return NAN;
-  }
-}
-
 void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params& printed,
                       const LadderRun& run, double duration, int threads,
                       std::vector<LadderEval>& again) {
@@ -479,7 +472,7 @@ void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params&
     sets.push_back(calcRungSets(printed, spec, rung.units[0].admitted, getRungBest(run, rung).u));
     for (const auto& set : sets.back()) {
       const std::string key = set.substr(0, set.find('='));
-      if (key.find('.') != std::string::npos && std::isfinite(numberOf(sets.back(), key)) &&
+      if (key.find('.') != std::string::npos && std::isfinite(getSetValue(sets.back(), key)) &&
           std::find(keys.begin(), keys.end(), key) == keys.end())
         keys.push_back(key);
     }
@@ -541,7 +534,7 @@ void writeLeaveOneOut(const Experiment& e, const LadderSpec& spec, const Params&
         m("slide_percent"),
         m("clearance_mm"),
         m("hops")};
-    for (const auto& key : keys) row.push_back(numberOf(sets[k], key));
+    for (const auto& key : keys) row.push_back(getSetValue(sets[k], key));
     table.addRow(row);
     e.say(fmt::format(
         "without {}: best of {} walks scores {:.4f} in its search; {} s again: {} (C1 {}, C1p "

@@ -43,6 +43,7 @@
 #include "harness.hpp"
 #include "io/output.hpp"
 #include "util/parallel.hpp"
+#include "util/random.hpp"
 
 using namespace cpgwalk;
 
@@ -81,17 +82,6 @@ const std::vector<Dim> kBox = {
 };
 // the standing ankle keeps the sole flat under an upright trunk (eq. 11's reading, A4)
 constexpr const char* kAnkleKey = "init.ankle_pitch_deg";
-
-// platform-independent uniform and normal draws from a 64-bit Mersenne twister
-struct Rng {
-  std::mt19937_64 gen;
-  explicit Rng(uint64_t seed) : gen(seed) {}
-  double uniform() { return double(gen() >> 11) * 0x1.0p-53; }
-  double normal() {
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
-  }
-};
 
 struct Evaluation {
   std::vector<double> x;
@@ -195,7 +185,7 @@ int main(int argc, char** argv) {
           crit.robust_duration_s = 1.0;
         }
         const auto t0 = std::chrono::steady_clock::now();
-        Rng rng{static_cast<uint64_t>(seed)};
+        RandomEngine rng{static_cast<uint64_t>(seed)};
         std::vector<Evaluation> all, batch(1);
         // candidate 0 is the centre of the box (not the file's values, which this search
         // produced: the search must not depend on its own result)
@@ -240,8 +230,8 @@ int main(int argc, char** argv) {
               }
               const double lo = d.log ? std::log(d.lo) : d.lo, hi = d.log ? std::log(d.hi) : d.hi;
               const double b = d.log ? std::log(best ? best->x[i] : d.lo) : (best ? best->x[i] : 0);
-              const double v = c.phase == 1 ? lo + (hi - lo) * rng.uniform()
-                                            : b + sigma * (hi - lo) * rng.normal();
+              const double v = c.phase == 1 ? lo + (hi - lo) * drawUniform(rng)
+                                            : b + sigma * (hi - lo) * drawNormalPair(rng).first;
               const double w = std::clamp(v, lo, hi);
               c.x.push_back(d.log ? std::exp(w) : w);
             }

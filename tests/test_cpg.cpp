@@ -1,6 +1,8 @@
 // The CPG on its own: Matsuoka's conditions, the network's phase relations, numerics.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <string>
+#include <thread>
 
 #include "cpg/analysis.hpp"
 #include "cpg/network.hpp"
@@ -109,9 +111,11 @@ TEST_CASE("two odeint steppers agree") {
   CHECK(worst < 1e-4);
 }
 
-TEST_CASE("the same run twice gives identical bytes") {
-  auto run = [] {
-    const auto trace = simulateCpg(defaultParams().cpg, 3.0, 5e-4, 5e-3);
+TEST_CASE("runs in two threads at once give one run's bytes: no state is shared") {
+  auto run = [](double u0) {
+    CpgParams cp = defaultParams().cpg;
+    cp.u0 = u0;
+    const auto trace = simulateCpg(cp, 3.0, 5e-4, 5e-3);
     CsvTable t({"t", "th_lh", "th_rk"});
     for (size_t k = 0; k < trace.t.size(); ++k) {
       const auto th = CpgNetwork::calcThetaHat(trace.x[k]);
@@ -119,7 +123,14 @@ TEST_CASE("the same run twice gives identical bytes") {
     }
     return t.str();
   };
-  CHECK(run() == run());
+  const std::string alone = run(5.0), other_alone = run(3.0);
+  REQUIRE(alone != other_alone);  // the two runs differ, so a leak between them would show
+  std::string a, b;
+  std::thread ta([&] { a = run(5.0); }), tb([&] { b = run(3.0); });
+  ta.join();
+  tb.join();
+  CHECK(a == alone);
+  CHECK(b == other_alone);
 }
 
 TEST_CASE("the stretch reflex of eqs. 4-5 against hand-computed values") {

@@ -209,3 +209,12 @@ TEST_CASE("the ladder search split into shards gives the one run's record", "[la
   LadderRecord b = recordOf(tableOf(whole, 0));
   CHECK_THROWS_WITH(b.add(a), Catch::Contains("rung 0 try 0 is also in"));
 }
+
+TEST_CASE("a set's number is read, a departure's choice word is no number") {
+  const std::vector<std::string> sets = {"feedback.k_h=7.4", "cpg.adaptation_input=y",
+                                         "torque.output_scale=1e-05"};
+  CHECK(getSetValue(sets, "feedback.k_h") == 7.4);
+  CHECK(getSetValue(sets, "torque.output_scale") == 1e-05);
+  CHECK(std::isnan(getSetValue(sets, "cpg.adaptation_input")));
+  CHECK(std::isnan(getSetValue(sets, "ankle.kp1")));
+}

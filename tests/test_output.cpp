@@ -1,6 +1,9 @@
 // Output files: a long table's text does not depend on how its formatting is split between
 // threads, and preparing a large buffer's pages leaves its contents alone (io/output.hpp,
 // io/memory.hpp).
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <charconv>
 #include <cmath>
@@ -70,8 +73,29 @@ TEST_CASE("the pages prepared for a buffer lie inside it") {
   CHECK(h.last <= at + 5 * (1 << 20));
 }
 
-TEST_CASE("preparing a buffer's pages keeps what it holds") {
-  // 5 MB: whole huge pages inside, partial pages at both ends
+TEST_CASE("populating pages maps them now and keeps what a buffer holds") {
+  const std::size_t page = std::size_t(::sysconf(_SC_PAGESIZE)), n = 64 * page;
+  void* m = ::mmap(nullptr, n, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  REQUIRE(m != MAP_FAILED);
+  const auto resident = [&] {  // pages 1..63 mapped in memory now
+    std::vector<unsigned char> in(n / page);
+    REQUIRE(::mincore(m, n, in.data()) == 0);
+    int k = 0;
+    for (std::size_t i = 1; i < in.size(); ++i) k += in[i] & 1;
+    return k;
+  };
+#ifdef MADV_POPULATE_WRITE
+  const bool kernel_populates = ::madvise(m, page, MADV_POPULATE_WRITE) == 0;
+#else
+  const bool kernel_populates = false;
+#endif
+  if (kernel_populates) {
+    CHECK(resident() == 0);  // untouched anonymous pages are not there yet
+    populatePages(static_cast<char*>(m) + page, n - page);
+    CHECK(resident() == 63);
+  }
+  ::munmap(m, n);
+  // 5 MB: whole huge pages inside, partial pages at both ends; the values stay
   std::vector<std::uint64_t> v(5 * (1 << 20) / 8 + 123);
   for (size_t i = 0; i < v.size(); ++i) v[i] = i * 0x9E3779B97F4A7C15ull;
   adviseHugePages(v);
@@ -79,6 +103,7 @@ TEST_CASE("preparing a buffer's pages keeps what it holds") {
   bool same = true;
   for (size_t i = 0; i < v.size(); ++i) same = same && v[i] == i * 0x9E3779B97F4A7C15ull;
   CHECK(same);
+  if (!kernel_populates) WARN("this kernel has no MADV_POPULATE_WRITE: populatePages does nothing");
 }
 
 TEST_CASE("a table's column units go into its sidecar, which still loads as a parameter file") {

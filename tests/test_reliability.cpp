@@ -274,6 +274,12 @@ TEST_CASE("jobs run when the system refuses threads: fewer threads, the same res
     const rlim_t now = rlim_t(pages) * rlim_t(::sysconf(_SC_PAGESIZE));
     const rlimit lim{now + (2 << 20), now + (2 << 20)};
     ::setrlimit(RLIMIT_AS, &lim);
+    try {  // the limit must refuse a thread, or this test shows nothing
+      std::thread t([] {});
+      t.join();
+      return 6;
+    } catch (const std::system_error&) {
+    }
     std::vector<int> done(50, 0);
     try {
       runParallel(done.size(), 4, [&](size_t i) { done[i] = int(i) + 1; });

@@ -15,6 +15,7 @@
 #include <type_traits>
 
 #include "gait/walk_result.hpp"
+#include "util/random.hpp"
 
 namespace cpgwalk {
 
@@ -85,11 +86,11 @@ int groupOf(int n) {
 }
 
 std::vector<std::string> drawSets(int n, const std::string& student, int draw) {
-  std::mt19937_64 rng(hashText(fmt::format("{}/{}/{}", student, groupOf(n), draw)));
+  RandomEngine rng(hashText(fmt::format("{}/{}/{}", student, groupOf(n), draw)));
   std::vector<std::string> sets;
   for (const auto& v : getStudentVariations(n)) {
     const StudentRange r = calcStudentRange(v);
-    const double u = double(rng() >> 11) * 0x1.0p-53;  // [0, 1)
+    const double u = drawUniform(rng);  // [0, 1)
     const double k = std::pow(10.0, r.decimals);
     const double value = std::round((r.lo + u * (r.hi - r.lo)) * k) / k;
     sets.push_back(fmt::format("{}={:.{}f}", r.key, value, r.decimals));

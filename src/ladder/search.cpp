@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <random>
 
@@ -11,15 +12,16 @@
 #include "io/output.hpp"
 #include "optim/cmaes.hpp"
 #include "util/parallel.hpp"
+#include "util/random.hpp"
 
 namespace cpgwalk {
 
 namespace {
 
-// a uniform point of [0, 1]^n from rng (the same draws as CMA-ES's uniforms)
-Eigen::VectorXd drawUniform(std::mt19937_64& rng, int n) {
+// a uniform point of [0, 1)^n from rng (the same draws as CMA-ES's uniforms)
+Eigen::VectorXd drawUniformPoint(RandomEngine& rng, int n) {
   Eigen::VectorXd x(n);
-  for (int i = 0; i < n; ++i) x[i] = double(rng() >> 11) * 0x1.0p-53;
+  for (int i = 0; i < n; ++i) x[i] = drawUniform(rng);
   return x;
 }
 
@@ -76,8 +78,8 @@ void searchUnit(const LadderSearch& s, int rung, int k, LadderUnit& t, Eigen::Ve
                 bool loo) {
   const int n = int(x0.size());
   const Eigen::VectorXd lo = Eigen::VectorXd::Zero(n), hi = Eigen::VectorXd::Ones(n);
-  std::mt19937_64 restart_rng(t.seed);
-  if (t.start > 1) x0 = drawUniform(restart_rng, n);
+  RandomEngine restart_rng(t.seed);
+  if (t.start > 1) x0 = drawUniformPoint(restart_rng, n);
   int used = 0, pop = o.lambda;
   const std::string label = unitLabel(rung, t, loo);
   while (used < t.budget) {
@@ -107,7 +109,7 @@ void searchUnit(const LadderSearch& s, int rung, int k, LadderUnit& t, Eigen::Ve
     // restart: twice the population from a uniform point (IPOP)
     ++t.restarts;
     pop = 2 * cm.getLambda();
-    x0 = drawUniform(restart_rng, n);
+    x0 = drawUniformPoint(restart_rng, n);
     say(o, fmt::format("{}: restart {} ({}), population {}", label, t.restarts, cm.getStopReason(),
                        pop));
   }
@@ -231,7 +233,12 @@ const char* getLadderLevelName(int level) {
 
 double getSetValue(const std::vector<std::string>& sets, const std::string& key) {
   for (const auto& s : sets)
-    if (s.rfind(key + "=", 0) == 0) return std::stod(s.substr(key.size() + 1));
+    if (s.rfind(key + "=", 0) == 0) {
+      const std::string v = s.substr(key.size() + 1);
+      double x = NAN;
+      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+      return ec == std::errc() && end == v.data() + v.size() ? x : NAN;
+    }
   return NAN;
 }
 

@@ -87,7 +87,8 @@ struct LadderSearchOptions {
 
 // "falls", "completes", "walks as the paper says", "planted" (getLadderLevel's 0..3)
 const char* getLadderLevelName(int level);
-// the value of a key in `sets` ("key=value"), NaN when absent
+// the number a key has in `sets` ("key=value"), NaN when absent or a word (a departure's
+// choice: cpg.adaptation_input=y)
 double getSetValue(const std::vector<std::string>& sets, const std::string& key);
 
 // the units of the rung after `run`'s last (not searched yet); empty when none is left

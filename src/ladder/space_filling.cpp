@@ -5,23 +5,11 @@
 #include <random>
 #include <stdexcept>
 
+#include "util/random.hpp"
+
 namespace cpgwalk {
 
 namespace {
-
-// a uniform double in [0, 1) from the top 53 bits
-double drawUniform(std::mt19937_64& rng) {
-  return double(rng() >> 11) * 0x1.0p-53;
-}
-
-// a uniform index in [0, n) without modulo bias (rejection)
-uint64_t drawIndex(std::mt19937_64& rng, uint64_t n) {
-  const uint64_t limit = UINT64_MAX - UINT64_MAX % n;
-  uint64_t x;
-  do x = rng();
-  while (x >= limit);
-  return x % n;
-}
 
 constexpr int kCells = 10;  // per axis, for the 2-D cell coverage
 
@@ -29,7 +17,7 @@ constexpr int kCells = 10;  // per axis, for the 2-D cell coverage
 
 std::vector<BoxPoint> calcLatinHypercube(int count, int n, uint64_t seed) {
   if (count < 0 || n < 1) throw std::invalid_argument("calcLatinHypercube: count >= 0, n >= 1");
-  std::mt19937_64 rng(seed);
+  RandomEngine rng(seed);
   std::vector<BoxPoint> pts(static_cast<size_t>(count), BoxPoint(static_cast<size_t>(n)));
   std::vector<int> perm(static_cast<size_t>(count));
   for (int j = 0; j < n; ++j) {
@@ -47,7 +35,7 @@ BoxCoverage calcBoxCoverage(const std::vector<BoxPoint>& points, int n, int prob
   c.points = int(points.size());
   c.probes = probes + 1;
   if (points.empty()) return c;
-  std::mt19937_64 rng(seed);
+  RandomEngine rng(seed);
   BoxPoint probe(size_t(n), 0.5);  // the centre first
   double radius = 0.0;
   for (int k = 0; k <= probes; ++k) {

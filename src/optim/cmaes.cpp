@@ -8,13 +8,14 @@
 #include <stdexcept>
 #include <utility>
 
+#include "util/random.hpp"
+
 namespace cpgwalk {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxCondition = 1e14;  // cond(C) beyond which the run stops
-constexpr double kTwoPi = 6.283185307179586476925;
 
 [[noreturn]] void throwBadOption(const char* field, double value, const char* range) {
   std::ostringstream s;
@@ -119,7 +120,7 @@ Cmaes::Cmaes(Eigen::VectorXd x0, Eigen::VectorXd lo, Eigen::VectorXd hi, CmaesOp
 }
 
 double Cmaes::calcUniform() {
-  return double(gen_() >> 11) * 0x1.0p-53;
+  return drawUniform(gen_);
 }
 
 double Cmaes::calcNormal() {
@@ -127,13 +128,10 @@ double Cmaes::calcNormal() {
     has_spare_normal_ = false;
     return spare_normal_;
   }
-  const double u1 = 1.0 - calcUniform();  // in (0, 1]: log finite
-  const double u2 = calcUniform();
-  const double r = std::sqrt(-2.0 * std::log(u1));
-  const double a = kTwoPi * u2;
-  spare_normal_ = r * std::sin(a);
+  const auto [first, second] = drawNormalPair(gen_);
+  spare_normal_ = second;
   has_spare_normal_ = true;
-  return r * std::cos(a);
+  return first;
 }
 
 Eigen::VectorXd Cmaes::calcRepaired(Eigen::VectorXd y) const {

@@ -66,6 +66,8 @@
 #include <string>
 #include <vector>
 
+#include "util/random.hpp"
+
 namespace cpgwalk {
 
 struct CmaesOptions {
@@ -135,7 +137,7 @@ class Cmaes {
   Eigen::MatrixXd inv_sqrt_C_;     // B D^-1 B^T
   int eigen_evaluations_ = 0;      // evaluations at the last decomposition
   Eigen::VectorXd p_s_, p_c_;      // evolution paths of CSA and of the rank-one update
-  std::mt19937_64 gen_;            // the random number generator
+  RandomEngine gen_;               // the random number generator (util/random.hpp)
   bool has_spare_normal_ = false;  // spare_normal_ not yet used
   double spare_normal_ = 0.0;      // second value of the last Box-Muller pair
   std::vector<Eigen::VectorXd> candidates_;  // the pending generation (repaired points)
