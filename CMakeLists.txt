@@ -120,7 +120,7 @@ set(CPGWALK_EMBEDDED ${CPGWALK_EMBEDDED} ${CMAKE_BINARY_DIR}/generated/cpgwalk/c
 
 # The layers, as link targets (src/README.md, "Layers"); a layer's sources include its own and
 # lower layers' headers only (the ctest style.layers checks every #include):
-#   cpgwalk_util      src/util                    header-only helpers (parallel jobs)
+#   cpgwalk_util      src/util                    header-only helpers (parallel jobs, crossings, random draws)
 #   cpgwalk_model     params cpg contact robot control io sim linalg
 #                     the paper's model and its loop; a walk's record, never its verdict
 #   cpgwalk_analysis  gait analysis report ladder optim
