@@ -119,7 +119,7 @@ TEST_CASE("the exercise's physics: Matsuoka, the network and the sample-and-hold
   CHECK(ref(four, "ts_max_ms") > 1e3 * p.sim.ts);
 }
 
-TEST_CASE("the known mistakes the review found are refused with their hint") {
+TEST_CASE("the known mistakes are refused with their hint") {
   const Params p = defaultParams();
   const Exercise one = calcExercise(1, p), three = calcExercise(3, p), five = calcExercise(5, p),
                  eight = calcExercise(8, p);
@@ -184,7 +184,7 @@ TEST_CASE("a lag counts modulo 1: x - 1 and x + 1 are x") {
     CHECK(isAccepted(a, a.reference - 1) == isAccepted(a, a.reference));
     CHECK(isAccepted(a, a.reference + 0.5 - 1) == isAccepted(a, a.reference + 0.5));
   }
-  // the review's case: -0.112 is the right knee's 0.888
+  // a known mistake: -0.112 is the right knee's 0.888
   const auto& rk = answerOf(three, "lag_rk");
   CHECK(rk.reference == Approx(0.888).margin(0.005));
   CHECK(checkOne(three, "lag_rk", -0.112).status == AnswerStatus::kRight);
