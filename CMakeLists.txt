@@ -142,13 +142,13 @@ endfunction()
 cpgwalk_layer_sources(CPGWALK_MODEL_SOURCES ${CPGWALK_LAYER_MODEL})
 cpgwalk_layer_sources(CPGWALK_ANALYSIS_SOURCES ${CPGWALK_LAYER_ANALYSIS})
 cpgwalk_layer_sources(CPGWALK_APP_SOURCES ${CPGWALK_LAYER_APP})
-# every folder of src/ is in one layer (or is src/cli, the program)
+# every folder of src/ is in one layer (or is src/cli, the program, or src/python, the module)
 file(GLOB CPGWALK_SRC_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/src/*)
 foreach(dir ${CPGWALK_SRC_DIRS})
   get_filename_component(name ${dir} NAME)
   if(IS_DIRECTORY ${dir} AND NOT name IN_LIST CPGWALK_LAYER_MODEL
      AND NOT name IN_LIST CPGWALK_LAYER_ANALYSIS AND NOT name IN_LIST CPGWALK_LAYER_APP
-     AND NOT name STREQUAL "util" AND NOT name STREQUAL "cli")
+     AND NOT name STREQUAL "util" AND NOT name STREQUAL "cli" AND NOT name STREQUAL "python")
     message(FATAL_ERROR "src/${name}: in no layer; add it to one of CPGWALK_LAYER_* in CMakeLists.txt")
   endif()
 endforeach()
@@ -283,6 +283,48 @@ endfunction()
 add_executable(cpgwalk ${CPGWALK_CLI_SOURCES})
 target_link_libraries(cpgwalk PRIVATE cpgwalk_core)
 cpgwalk_walking_program(cpgwalk)
+
+# The Python module (src/python/): pybind11 over the same libraries, built into
+# <build>/python/cpgwalk with the package's Python files, for Debian's python3 (numpy,
+# nbclient and matplotlib are Debian's too: `make deps`). A shared module needs
+# position-independent code in the libraries it links, hence the libraries of this build are
+# compiled with -fPIC (-fno-semantic-interposition keeps GCC's inlining across their functions;
+# the numbers are the same bytes). Not with the source-built Simbody (static, not PIC) nor under
+# the sanitizers (an instrumented module needs the runtime preloaded into python3).
+set(CPGWALK_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the python3 the module is built for")
+option(CPGWALK_PYTHON "build the Python module (src/python)" ON)
+if(CPGWALK_PYTHON AND NOT CPGWALK_SIMBODY_DIR AND NOT CPGWALK_SANITIZE
+   AND EXISTS ${CPGWALK_PYTHON_EXECUTABLE})
+  set(Python_EXECUTABLE ${CPGWALK_PYTHON_EXECUTABLE})
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG)
+endif()
+if(pybind11_FOUND)
+  message(STATUS "the Python module: ${CMAKE_BINARY_DIR}/python/cpgwalk for ${Python_EXECUTABLE}")
+  foreach(lib cpgwalk_model cpgwalk_analysis cpgwalk_app)
+    set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(${lib} PRIVATE -fno-semantic-interposition)
+  endforeach()
+  pybind11_add_module(cpgwalk_python MODULE ${CMAKE_SOURCE_DIR}/src/python/module.cpp)
+  target_link_libraries(cpgwalk_python PRIVATE cpgwalk_core)
+  set(CPGWALK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/cpgwalk)
+  set_target_properties(cpgwalk_python PROPERTIES OUTPUT_NAME _core
+                        LIBRARY_OUTPUT_DIRECTORY ${CPGWALK_PYTHON_DIR})
+  file(GLOB CPGWALK_PY_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/python/cpgwalk/*.py)
+  set(copies "")
+  foreach(py ${CPGWALK_PY_FILES})
+    get_filename_component(name ${py} NAME)
+    add_custom_command(OUTPUT ${CPGWALK_PYTHON_DIR}/${name}
+                       COMMAND ${CMAKE_COMMAND} -E copy ${py} ${CPGWALK_PYTHON_DIR}/${name}
+                       DEPENDS ${py})
+    list(APPEND copies ${CPGWALK_PYTHON_DIR}/${name})
+  endforeach()
+  add_custom_target(cpgwalk_python_files ALL DEPENDS ${copies})
+  add_dependencies(cpgwalk_python cpgwalk_python_files)
+else()
+  message(STATUS "the Python module: skipped (Debian's pybind11-dev and python3-dev, or "
+                 "CPGWALK_PYTHON=OFF, the source-built Simbody or the sanitizers)")
+endif()
 
 enable_testing()
 add_subdirectory(experiments)

@@ -12,6 +12,8 @@
 #   make analysis-figures   the maps' figures again from their committed CSVs (seconds)
 #   make ladder    the faithfulness ladder: every claim from the printed values to the planted
 #                  walk, and over populations of walks (results committed)
+#   make python    the Python module into build/python (PYTHONPATH=build/python python3)
+#   make lessons   the student notebooks of src/python/notebooks again from their solutions
 #   make bench     speed benchmarks (with both Simbodies once the source build exists)
 #   make simbody-release   optional: Simbody from Debian's source with -DNDEBUG, static, with
 #                  the walk's profile (PGO), link-time optimisation and x86-64-v3 where the CPU
@@ -67,6 +69,10 @@ PACKAGES := cmake make g++ git libsimbody-dev libeigen3-dev libboost-dev \
             libfmt-dev nlohmann-json3-dev fonts-dejavu-core libjs-three
 # for `make test`: the viewer's test opens `cpgwalk view` pages in a headless browser
 PACKAGES += chromium
+# the Python module and its lessons (src/python): pybind11 for Debian's python3, numpy, and the
+# notebooks' execution (nbclient, nbformat, ipykernel) and plots (matplotlib)
+PACKAGES += pybind11-dev python3-dev python3-numpy python3-nbclient python3-nbformat \
+            python3-ipykernel python3-matplotlib
 # optional: installed by `make deps`, reported but not required by every other target (the
 # build skips what needs them): emscripten compiles the CPG lab (`cpgwalk lab`, test_lab)
 OPTIONAL_PACKAGES := emscripten
@@ -96,6 +102,19 @@ FIGURES := $(foreach f,$(PAPER_FIGURE_IDS),$(PAPER_FIGURE_OUTPUT.$(f))) \
 N := $(words $(FIGURES))
 # a figure's place in FIGURES, for the progress lines: $(call place,figures/x.png)
 place = $(firstword $(foreach i,$(shell seq $(N)),$(if $(filter $(1),$(word $(i),$(FIGURES))),$(i))))
+
+.PHONY: python lessons
+# the module is part of the build (CMakeLists.txt: where Debian's pybind11 is); this says how to
+# import it, and opens the lessons when jupyter-notebook is installed
+python: build
+	@echo "python: the module is in $(BUILD)/python: PYTHONPATH=$(BUILD)/python /usr/bin/python3 -c 'import cpgwalk'"
+	@echo "python: the lessons: PYTHONPATH=$(CURDIR)/$(BUILD)/python jupyter notebook src/python/notebooks"
+
+LESSONS := $(wildcard src/python/notebooks/*.solutions.ipynb)
+lessons: python
+	@for s in $(LESSONS); do \
+	  PYTHONPATH=$(BUILD)/python /usr/bin/python3 -m cpgwalk.lesson $$s $${s%.solutions.ipynb}.ipynb && \
+	  echo "lessons: $${s%.solutions.ipynb}.ipynb"; done
 
 .PHONY: all deps check-deps build test test-sanitize figures figure-files figure-outputs search \
         bench simbody-release clean solutions analysis analysis-run analysis-maps \
@@ -266,11 +285,14 @@ solutions: build paper/solutions.md
 # REVEAL=1 adds the accepted ranges (for the lecturer); `cpgwalk exercise 3 --template
 # run/exercise-3.toml` writes the file to fill in. The build's lines go to a log, shown only
 # when the build fails.
+# ANSWERS relative to the folder make was called from: with `make -C REPO exercise-3
+# ANSWERS=mine.toml` from another folder, that folder's mine.toml ($PWD is the caller's)
+answers_file = $(if $(ANSWERS),$(if $(filter /%,$(ANSWERS)),$(ANSWERS),$(or $(PWD),$(CURDIR))/$(ANSWERS)),run/exercise-$(1).toml)
 exercise-%: check-deps
 	@mkdir -p $(BUILD); log=$(BUILD)/exercise-build.log; \
 	if [ ! -x $(BUILD)/cpgwalk ]; then echo "exercise-$*: building the program first (log: $$log)"; fi; \
 	$(MAKE) build >$$log 2>&1 || { cat $$log; echo "exercise-$*: the build failed" >&2; exit 1; }
-	@$(BUILD)/cpgwalk exercise $* --params $(PARAMS) --check $(or $(ANSWERS),run/exercise-$*.toml) \
+	@$(BUILD)/cpgwalk exercise $* --params $(PARAMS) --check $(call answers_file,$*) \
 	  $(if $(REVEAL),--reveal)
 
 # beyond the paper: the limit cycle's stability and the basin and robustness maps,
@@ -358,6 +380,8 @@ bench: build
 	@echo "bench: with $(SIMBODY_SAYS)"
 	$(BUILD)/tests/bench_cpg
 	$(BUILD)/tests/bench_walk $(BENCH_LOG)
+	@if [ -d $(BUILD)/python/cpgwalk ]; then \
+	  PYTHONPATH=$(BUILD)/python PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 tests/bench/bench_python.py; fi
 	@if [ "$(SIMBODY)" = package ] && [ -f $(SIMBODY_PREFIX)/FLAGS ]; then \
 	  $(MAKE) --no-print-directory bench SIMBODY=release; \
 	elif [ "$(SIMBODY)" = package ]; then \

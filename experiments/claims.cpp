@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
         // the search behind the rungs and the leave-one-out table, when make ladder wrote them
         std::string search_text;
         std::vector<RungSearchRow> rung_rows;
-        std::optional<DataTable> loo;
+        std::optional<DataTable> loo, record;
         if (!ladder_search_dir.empty()) {
           const fs::path rungs = fs::path(ladder_search_dir) / "ladder-rungs.csv";
           const fs::path loo_path = fs::path(ladder_search_dir) / "leave-one-out.csv";
@@ -240,6 +240,11 @@ int main(int argc, char** argv) {
           if (fs::is_regular_file(loo_path)) {
             search_text += readTextFile(loo_path);
             loo = DataTable::read(loo_path);
+          }
+          const fs::path record_path = fs::path(ladder_search_dir) / "ladder-search.csv";
+          if (fs::is_regular_file(record_path)) {
+            search_text += readTextFile(record_path);
+            record = DataTable::read(record_path);
           }
         }
         // a judgement older than a check is never shown
@@ -257,6 +262,7 @@ int main(int argc, char** argv) {
                                      getLadder().search.eval_duration);
         }
         ladder += "\n" + calcLadderSearchSection(rung_rows, loo ? &*loo : nullptr, getLadder());
+        if (record) ladder += calcLastRungNote(rung_rows, *record, getLadder());
         // the summary is left out: it holds the wall-clock time (its outcome is in the log)
         const std::string inputs = calcHash(
             readTextFile(walk_file) +

@@ -74,3 +74,16 @@ add_test(NAME style.layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  "-DMODEL=${CPGWALK_LAYER_MODEL}" "-DANALYSIS=${CPGWALK_LAYER_ANALYSIS}"
                  "-DAPP=${CPGWALK_LAYER_APP}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+
+# the Python module and the lessons (src/python), where the build has the module: the module's
+# numbers against the program's files, the solution notebooks executed (nbclient), the grader
+if(TARGET cpgwalk_python)
+  set(python_env PYTHONPATH=${CMAKE_BINARY_DIR}/python CPGWALK_BINARY=$<TARGET_FILE:cpgwalk>
+      MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1 PYDEVD_DISABLE_FILE_VALIDATION=1)
+  foreach(suite module notebooks)
+    add_test(NAME python.${suite}
+             COMMAND ${CMAKE_COMMAND} -E env ${python_env}
+                     ${Python_EXECUTABLE} -m unittest -v test_${suite}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  endforeach()
+endif()

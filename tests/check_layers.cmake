@@ -1,7 +1,8 @@
 # The layers of src/ (CMakeLists.txt, CPGWALK_LAYER_*): every #include "dir/..." of a file in
 # src/<own>/ names a folder of its own or a lower layer. Run by the ctest style.layers:
 #   cmake -DSOURCE_DIR=<repo> -DMODEL="a;b" -DANALYSIS="..." -DAPP="..." -P check_layers.cmake
-# Ranks: util and the generated cpgwalk/ headers 0, model 1, analysis 2, app 3, cli 4.
+# Ranks: util and the generated cpgwalk/ headers 0, model 1, analysis 2, app 3, cli and
+# python (the program, the Python module) 4.
 cmake_policy(SET CMP0057 NEW)
 function(layer_rank dir out)
   if(dir STREQUAL "util" OR dir STREQUAL "cpgwalk")
@@ -12,7 +13,7 @@ function(layer_rank dir out)
     set(r 2)
   elseif(dir IN_LIST APP)
     set(r 3)
-  elseif(dir STREQUAL "cli")
+  elseif(dir STREQUAL "cli" OR dir STREQUAL "python")
     set(r 4)
   else()
     set(r -1)

@@ -105,3 +105,20 @@ TEST_CASE("cpgwalk params prints the resolved set with an override applied") {
   CHECK(text.find("u0 = 4.0") != std::string::npos);
   CHECK(text.find("command: cpgwalk params --set cpg.u0=4") != std::string::npos);
 }
+
+TEST_CASE("a diverged walk prints when and why, no gait measures") {
+  const fs::path dir = fs::path(CPGWALK_TEST_TMP) / "cli-diverged";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // Ts = 2 ms: the explicit loop diverges within a few samples (exercise 8)
+  const std::string out = (dir / "out.txt").string();
+  const int rc = clitest::shellStatus(std::string(CPGWALK_BINARY) +
+                                      " walk --duration 1 --quiet --set sim.ts=0.002 --set "
+                                      "sim.cpg_dt=0.002 --set sim.log_every=0.01 >" +
+                                      out + " 2>&1");
+  CHECK(rc == 0);  // a divergence is a result
+  const std::string text = clitest::slurp(out);
+  CHECK_THAT(text, Catch::Contains("walk: diverged at t = "));
+  CHECK_THAT(text, Catch::Contains("no gait measures"));
+  CHECK_THAT(text, !Catch::Contains("speed"));
+}

@@ -8,6 +8,7 @@
 
 #include "cli_runner.hpp"
 #include "cpg/summary.hpp"
+#include "plot/run_plots.hpp"
 #include "tools/compare.hpp"
 #include "tools/run_log.hpp"
 
@@ -175,4 +176,30 @@ TEST_CASE("plot: the axes carry the columns' units and --stats says what amplitu
   CHECK(stats.find("amplitude = half of (max - min)") != std::string::npos);
   CHECK(stats.find("q_l_hip_pitch: oscillating") != std::string::npos);
   CHECK(stats.find(" rad, mean") != std::string::npos);
+}
+
+TEST_CASE("plot --from --to: only the window's rows are drawn, a window without rows is refused") {
+  const fs::path log = shortWalk();
+  const RunLog a = RunLog::read(log);
+  const RunSidecar side = readRunSidecar(a);
+  const Figure all = makeColumnsFigure(a, side, {"q_l_hip_pitch"}, "t", "all");
+  const Figure win = makeColumnsFigure(a, side, {"q_l_hip_pitch"}, "t", "win", {1.0, 2.0});
+  CHECK(all.script.find("NaN") == std::string::npos);
+  CHECK(win.script.find("set xrange [1:2]") != std::string::npos);
+  CHECK(win.script.find("(column('t') >= 1 && column('t') <= 2 ? column('q_l_hip_pitch') : NaN)") !=
+        std::string::npos);
+  // a phase portrait over the window: both axes filtered, no x range set
+  const Figure phase =
+      makeColumnsFigure(a, side, {"qd_l_hip_pitch"}, "q_l_hip_pitch", "phase", {2.0, NAN});
+  CHECK(phase.script.find("xrange") == std::string::npos);
+  CHECK(phase.script.find("(column('t') >= 2 ? column('q_l_hip_pitch') : NaN)") !=
+        std::string::npos);
+  const std::string plot = "plot " + log.string() + " --columns q_l_hip_pitch --force --out " +
+                           (kTmp / "window.png").string();
+  CHECK(run(plot + " --from 1 --to 2") == 0);
+  CHECK(fs::exists(kTmp / "window.png"));
+  fs::remove(kTmp / "window.png");
+  CHECK(run(plot + " --from 5 --to 9") == 2);  // the walk ends at 3 s
+  CHECK(run(plot + " --from 2 --to 1") == 2);
+  CHECK_FALSE(fs::exists(kTmp / "window.png"));
 }

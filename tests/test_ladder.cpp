@@ -1,9 +1,12 @@
 // The faithfulness ladder: its file validated, a rung's parameters built from it, the ladder's
 // score ordering the two levels of a walk, the population picked and judged on made-up walks,
 // the report's claims x rungs section computed from made-up CSVs.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <map>
 
 #include "gait/criteria.hpp"
 #include "io/output.hpp"
@@ -357,4 +360,39 @@ TEST_CASE("the claims x rungs section: each rung's verdict, population counts, w
           "C1,0,20,x,0,0,speed_mps,0,,,,f1\n",
           "p.csv"),
       Catch::Contains("p.csv: 'x' is not a number"));
+}
+
+TEST_CASE("the last rung's note: how near its walks came to paper.toml's values") {
+  const LadderSpec& spec = getLadder();
+  const int last = int(spec.departures.size());
+  const std::vector<SearchKey> box = calcRungBox(spec, getRungDepartures(spec, last));
+  const std::map<std::string, double> paper = getPaperValues(spec);
+  // two walks of the last rung: paper.toml's values with the first key moved by 0.3 and 0.6 of
+  // its side, and one of another rung at paper.toml's values (not counted)
+  std::string csv = "rung,score";
+  for (const SearchKey& k : box) csv += "," + k.key;
+  const auto row = [&](int rung, double shift) {
+    std::string r = "\n" + std::to_string(rung) + ",2.5";
+    for (size_t i = 0; i < box.size(); ++i) {
+      const double u = calcBoxCoordinate(box[i], paper.at(box[i].key));
+      const double v =
+          i == 0 ? calcBoxValue(box[i], u >= 0.5 ? u - shift : u + shift) : paper.at(box[i].key);
+      r += fmt::format(",{:.17g}", v);
+    }
+    return r;
+  };
+  csv += row(last, 0.3) + row(last, 0.6) + row(last - 1, 0.0);
+  const DataTable record = DataTable::parse(csv, "record.csv");
+  RungSearchRow r;
+  r.rung = last;
+  r.level = 2;
+  const std::string note = calcLastRungNote({r}, record, spec);
+  CHECK_THAT(note, Catch::Contains("Rung " + std::to_string(last) + " admits every departure"));
+  CHECK_THAT(note, Catch::Contains("Of the rung's 2 walks the nearest to those values is 0.300"));
+  CHECK_THAT(note, Catch::Contains("0 came within 0.25 and 1 within 0.5"));
+  r.level = 3;  // planted: nothing to explain
+  CHECK(calcLastRungNote({r}, record, spec).empty());
+  r.level = 2;
+  r.rung = last - 1;  // a rung without every departure
+  CHECK(calcLastRungNote({r}, record, spec).empty());
 }

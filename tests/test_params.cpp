@@ -232,3 +232,14 @@ TEST_CASE("an output that is not committed leaves no file behind") {
   for (const auto& entry : fs::directory_iterator(CPGWALK_TEST_TMP))
     CHECK(entry.path().filename().string().find("never.csv.tmp") == std::string::npos);
 }
+
+TEST_CASE("a value in degrees written to a file reads back as the same field value") {
+  Params p = defaultParams();
+  applyOverrides(p,
+                 {"init.hip_pitch_deg=11.742033333333334", "ground.slope_deg=0.30000000000000004"});
+  const Params q = parseParamText(formatParams(p, "test"), "formatted", nullptr);
+  CHECK(q.init.hip_pitch == p.init.hip_pitch);  // bit for bit: a sidecar reruns its walk
+  CHECK(q.ground.slope == p.ground.slope);
+  // a typed value keeps its short text
+  CHECK(formatParams(defaultParams(), "").find("hip_pitch_deg = 11.4087  #") != std::string::npos);
+}

@@ -109,7 +109,7 @@ TEST_CASE("one model, many runs: a run leaves nothing in the model, its timer is
   const long n = 1000;  // 0.5 s
   std::vector<double> first;
   {
-    WalkRun run(m, {ForceSwitches{}, true, true});  // timed: the force timer is the run's
+    WalkRun run(m, {ForceSwitches{}, true, true, {}});  // timed: the force timer is the run's
     first = stateAfter(run, n);
     CHECK(run.getForceSeconds() > 0);
   }

@@ -227,7 +227,7 @@ const std::vector<std::string>& StrideMap::names() const {
 
 std::vector<Eigen::VectorXd> StrideMap::walkFromStanding(double duration, double* t_fell) {
   Impl& m = *impl_;
-  WalkRun run(*m.model, {ForceSwitches{}, m.o.feedback, false});
+  WalkRun run(*m.model, {ForceSwitches{}, m.o.feedback, false, {}});
   const double ts = m.p.sim.ts;
   const long max_samples = std::lround(duration / ts);
   struct Crossing {
@@ -279,7 +279,7 @@ std::vector<Eigen::VectorXd> StrideMap::walkFromStanding(double duration, double
 
 StrideResult StrideMap::calcStride(const Eigen::VectorXd& x) const {
   const Impl& m = *impl_;
-  WalkRun run(*m.model, {ForceSwitches{}, m.o.feedback, false});
+  WalkRun run(*m.model, {ForceSwitches{}, m.o.feedback, false, {}});
   run.setStateVector(m.expand(x));
   const double ts = m.p.sim.ts;
   StrideResult r;
@@ -303,7 +303,7 @@ StrideResult StrideMap::calcStride(const Eigen::VectorXd& x) const {
 
 std::vector<Eigen::VectorXd> StrideMap::calcStrideSamples(const Eigen::VectorXd& x) const {
   const Impl& m = *impl_;
-  WalkRun run(*m.model, {ForceSwitches{}, m.o.feedback, false});
+  WalkRun run(*m.model, {ForceSwitches{}, m.o.feedback, false, {}});
   run.setStateVector(m.expand(x));
   std::vector<Eigen::VectorXd> out;
   std::vector<double> before, after;

@@ -79,6 +79,8 @@ void CourseworkCommands::add(CLI::App& app, ParamOptions& popts) {
       ->delimiter(',');
   plot_->add_option("--x", x_column_, "the x axis: t (time series) or a column (x-y plot)")
       ->capture_default_str();
+  plot_->add_option("--from", window_.from, "draw the rows from this time on [s] (--stats: all)");
+  plot_->add_option("--to", window_.to, "draw the rows up to this time [s]");
   out_option(plot_, "figure file .png or .pdf (default: run/<run>-plot.png)");
   plot_->add_flag("--force", force_, kForceHelp);
   plot_->add_flag("--stats", stats_,
@@ -418,7 +420,9 @@ int CourseworkCommands::run(const Params& p, const Provenance& prov) const {
     refuseOverwrite(file, force_);
     const RunLog log = RunLog::read(runs_[0]);
     const RunSidecar side = readRunSidecar(log);
-    const Figure f = makeColumnsFigure(log, side, columns_, x_column_, file.stem().string());
+    checkTimeWindow(window_, log);
+    const Figure f =
+        makeColumnsFigure(log, side, columns_, x_column_, file.stem().string(), window_);
     if (stats_) {
       const double t_from = 0.5 * (log.time().front() + log.time().back());
       fmt::print(

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/options.hpp"
+#include "plot/run_plots.hpp"
 
 namespace cpgwalk {
 
@@ -32,6 +33,7 @@ class CourseworkCommands {
   std::vector<std::string> runs_;  // the run logs given
   std::vector<std::string> columns_;
   std::string x_column_ = "t", out_, check_file_, summary_;
+  TimeWindow window_;  // plot --from, --to [s]
   double t_max_ = 8.0;
   std::string exercise_arg_, template_file_, reference_file_, solutions_file_;
   std::string student_, student_params_, grade_dir_, grades_file_;  // instructor mode

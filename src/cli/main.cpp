@@ -12,6 +12,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "app/cpg_table.hpp"
 #include "app/options.hpp"
 #include "cli/coursework.hpp"
 #include "cpg/network.hpp"
@@ -24,42 +25,6 @@
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
-
-namespace {
-
-// columns of `cpgwalk cpg`: t, then per oscillator its states, outputs and theta_hat
-// (single: the left hip NO alone, columns without the oscillator suffix)
-CsvTable makeCpgTable(const CpgTrace& trace, bool single) {
-  std::vector<std::string> cols = {"t"};
-  const int n_osc = single ? 1 : 4;
-  for (int i = 0; i < n_osc; ++i)
-    for (const char* v : {"u_e", "u_f", "v_e", "v_f", "y_e", "y_f", "theta_hat"})
-      cols.push_back(single ? std::string(v) : fmt::format("{}_{}", v, kOscNames[i]));
-  CsvTable table(cols);
-  std::vector<double> row(cols.size());
-  for (size_t k = 0; k < trace.t.size(); ++k) {
-    const auto& x = trace.x[k];
-    const auto th = CpgNetwork::calcThetaHat(x);
-    size_t c = 0;
-    row[c++] = trace.t[k];
-    for (int i = 0; i < n_osc; ++i) {
-      const double* s = &x[kVarsPerOsc * i];
-      row[c++] = s[kUe];
-      row[c++] = s[kUf];
-      row[c++] = s[kVe];
-      row[c++] = s[kVf];
-      row[c++] = neuronOutput(s[kUe]);
-      row[c++] = neuronOutput(s[kUf]);
-      row[c++] = th[i];
-    }
-    table.addRow(row);
-  }
-  // Matsuoka's states and outputs are dimensionless; time in s
-  table.setUnits(findColumnUnitOrDimensionless);
-  return table;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"cpgwalk: replication of Feng, Chew, Hong, Zielinska (ICMA 2005)", "cpgwalk"};
@@ -163,7 +128,7 @@ int main(int argc, char** argv) {
         const Stepper st = stepper_name == "rk4" ? Stepper::kRk4 : Stepper::kDopri5;
         const CpgParams cp = cpg_single ? isolateOscillators(p.cpg) : p.cpg;
         const auto trace = simulateCpg(cp, duration, p.sim.cpg_dt, p.sim.log_every, st);
-        makeCpgTable(trace, cpg_single).write(path, p, prov);
+        calcCpgTable(trace, cpg_single).write(path, p, prov);
         fmt::print("cpg: {} rows, {} s simulated -> {}\n", trace.t.size(),
                    trace.diverged() ? trace.diverged_at : duration, path.string());
         if (trace.diverged()) {
@@ -205,12 +170,18 @@ int main(int argc, char** argv) {
       if (!walk_summary.empty()) outputs.addWithSidecar(walk_summary, r.summaryJson(), p, wp);
       if (!walk_samples.empty()) calcGaitSampleTable(r.samples).addTo(outputs, walk_samples, p, wp);
       outputs.commit();
-      fmt::print(
-          "walk: {} at t = {:.3f} s{}: distance {:.3f} m, speed {:.3f} m/s, {} steps, "
-          "stride {:.3f} s, flight {:.1f} %, {:.1f}x real time\n",
-          outcomeName(r.outcome), r.t_end, r.reason.empty() ? "" : " (" + r.reason + ")",
-          r.gait.distance_m, r.gait.speed_mps, r.gait.steps, r.gait.stride_period_s,
-          100 * r.gait.flight_fraction, r.wall_s > 0 ? r.t_end / r.wall_s : 0.0);
+      // a diverged walk's numbers mean nothing: when and why only (a fall's gait up to the
+      // fall is a measure: exercise 6 asks for it)
+      if (r.outcome != Outcome::kDiverged)
+        fmt::print(
+            "walk: {} at t = {:.3f} s{}: distance {:.3f} m, speed {:.3f} m/s, {} steps, "
+            "stride {:.3f} s, flight {:.1f} %, {:.1f}x real time\n",
+            outcomeName(r.outcome), r.t_end, r.reason.empty() ? "" : " (" + r.reason + ")",
+            r.gait.distance_m, r.gait.speed_mps, r.gait.steps, r.gait.stride_period_s,
+            100 * r.gait.flight_fraction, r.wall_s > 0 ? r.t_end / r.wall_s : 0.0);
+      else
+        fmt::print("walk: {} at t = {:.3f} s ({}): no gait measures for a diverged walk\n",
+                   outcomeName(r.outcome), r.t_end, r.reason);
     } else if (*lab) {
       const fs::path path(lab_out);
       LabOptions lo;

@@ -71,7 +71,10 @@ Controller::Output Controller::update(const RobotSample& s) {
   const Feed feed = feedback_on_ ? calcStretchReflex(p_.feedback, theta, theta0_) : Feed{};
   // step 4: the CPG recalculated over one sample
   const double h = p_.sim.ts / cpg_steps_;
-  for (int k = 0; k < cpg_steps_; ++k) net_.step(x_, feed, h);
+  if (step_)
+    for (int k = 0; k < cpg_steps_; ++k) step_(x_, feed, h);
+  else
+    for (int k = 0; k < cpg_steps_; ++k) net_.step(x_, feed, h);
 
   Output out;
   out.theta_hat = CpgNetwork::calcThetaHat(x_);

@@ -26,6 +26,7 @@
 // theta_tr is the trunk pitch (forward lean > 0), theta_roll the trunk roll (leaning right > 0).
 
 #include <array>
+#include <utility>
 
 #include "cpg/network.hpp"
 #include "params/params.hpp"
@@ -97,6 +98,8 @@ class Controller {
   void setCpgState(const CpgNetwork::State& x) { x_ = x; }
   // switch the stretch reflex off (ablation) or on
   void setFeedbackEnabled(bool on) { feedback_on_ = on; }
+  // another CPG's step in place of the network's (empty: the network of the parameters)
+  void setCpgStep(CpgStep step) { step_ = std::move(step); }
 
  private:
   Params p_;
@@ -105,6 +108,7 @@ class Controller {
   std::array<double, 4> theta0_{};  // standing hip and knee angles of eqs. 4-5, lh lk rh rk
   int cpg_steps_ = 1;               // CPG steps per sample
   bool feedback_on_ = true;
+  CpgStep step_;  // empty: net_.step
 };
 
 }  // namespace cpgwalk

@@ -17,7 +17,9 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,16 @@ class CpgNetwork {
  private:
   CpgParams p_;
   Eigen::Matrix4d w_;
+};
+
+// A CPG's step in place of CpgNetwork::step: advances the network's state x (CpgNetwork::State's
+// layout) by dt with the feed held. The walk calls it sim.ts / sim.cpg_dt times per sample; the
+// Python layer's CPG written by a student is one. Throws CpgStepError when it cannot step: the
+// walk then ends as a result (Outcome::kDiverged, the reason its message).
+using CpgStep = std::function<void(CpgNetwork::State& x, const Feed& feed, double dt)>;
+class CpgStepError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // Weight matrix of Table II as described above.

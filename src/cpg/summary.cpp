@@ -85,11 +85,14 @@ std::string formatSingleNo(const SingleNoSummary& s, const CpgParams& p) {
       "one NO alone (eqs. 1-3): u0 = {}, beta = {}, tau = {} s, tau' = {} s, w_ef = {}\n"
       "matsuoka region: {:.4f} < w_ef < {:.4f} (1 + tau/tau' < w_ef < 1 + beta): w_ef = {} is "
       "{}\n"
-      "matsuoka frequency: omega = {} rad/s, period 2 pi/omega = {}\n",
+      "matsuoka frequency: {}\n",
       p.u0, p.beta, p.tau, p.tau_adapt, p.w_ef, m.region.w_ef_min, m.region.w_ef_max, p.w_ef,
       m.region.inside ? "inside (oscillates)" : "outside (no sustained oscillation)",
-      std::isfinite(m.omega) ? fmt::format("{:.4f}", m.omega) : std::string("none"),
-      periodText(m.period));
+      // outside the region there is no oscillation whose period the formula would predict
+      !m.region.inside         ? std::string("none outside the region (no oscillation to predict)")
+      : std::isfinite(m.omega) ? fmt::format("omega = {:.4f} rad/s, period 2 pi/omega = {}",
+                                             m.omega, periodText(m.period))
+                               : std::string("omega = none rad/s, period 2 pi/omega = none"));
   out += fmt::format("simulated ({} s, measured from {} s): oscillating = {}, period = {}",
                      s.duration, s.t_from, s.stats.oscillating ? "yes" : "no",
                      s.stats.oscillating ? periodText(s.stats.period) : std::string("none"));

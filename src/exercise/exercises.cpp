@@ -117,6 +117,9 @@ WalkRun walk(const Params& p, const std::vector<std::string>& sets, double durat
 
 std::string walkLine(const WalkRun& w) {
   const auto& r = w.result;
+  // a diverged walk's numbers mean nothing: when and why only
+  if (r.outcome == Outcome::kDiverged)
+    return fmt::format("{} at t = {:.3f} s ({})", outcomeName(r.outcome), r.t_end, r.reason);
   return fmt::format("{} at t = {:.3f} s, {:.3f} m, speed {:.3f} m/s, stride {:.3f} s",
                      outcomeName(r.outcome), r.t_end, r.gait.distance_m, r.gait.speed_mps,
                      r.gait.stride_period_s);

@@ -282,6 +282,8 @@ class CsvTable {
   // every column's unit, those without one from `fallback` (if given)
   ColumnUnits units(const UnitLookup& fallback = {}) const;
   std::string str() const;
+  // row-major, rows() x columns().size()
+  const std::vector<double>& getValues() const { return values_; }
   // the table and its sidecar, with the units (`fallback` for those without one)
   void write(const std::filesystem::path& path, const Params& p, const Provenance& prov,
              const UnitLookup& fallback = {}) const;

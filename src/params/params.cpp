@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -28,7 +29,13 @@ constexpr bool kIsBoolean = std::is_same_v<std::remove_const_t<T>, bool>;
 
 std::string formatReal(double v, double scale) {
   const double x = v / scale;
-  if (scale != 1.0) return fmt::format("{:.15g}", x);
+  // in file units (deg): the 15 digits a typed value reads back as, more where they would not
+  // give the same field value (a sidecar loads back to the very walk)
+  if (scale != 1.0)
+    for (int digits = 15;; ++digits) {
+      const std::string s = fmt::format("{:.{}g}", x, digits);
+      if (digits == 17 || std::strtod(s.c_str(), nullptr) * scale == v) return s;
+    }
   char buf[64];
   auto r = std::to_chars(buf, buf + sizeof buf, x);
   std::string s(buf, r.ptr);
@@ -428,6 +435,28 @@ std::string formatParams(const Params& p, const std::string& header) {
     out += fmt::format("{} = {}  # {}\n", key.substr(dot + 1), valueText(b, field), comment);
   });
   return out;
+}
+
+std::string getParamText(const Params& p, const std::string& key) {
+  std::string text;
+  bool found = false;
+  visitParams(p, [&](const std::string& k, const Bounds& b, const auto& field) {
+    if (k != key) return;
+    text = valueText(b, field);
+    // a real key reads as a real (a whole number of degrees prints as "30")
+    if constexpr (kIsReal<std::decay_t<decltype(field)>>)
+      if (text.find_first_of(".en") == std::string::npos) text += ".0";
+    found = true;
+  });
+  if (!found) throw ParamError(fmt::format("{}: no such parameter key", key));
+  return text;
+}
+
+std::vector<std::string> getParamKeys() {
+  std::vector<std::string> keys;
+  const Params p = defaultParams();
+  visitParams(p, [&](const std::string& k, const Bounds&, const auto&) { keys.push_back(k); });
+  return keys;
 }
 
 std::string updateParamText(const std::string& text, const std::vector<ParamUpdate>& updates) {

@@ -460,6 +460,12 @@ void applyOverrides(Params& p, const std::vector<std::string>& overrides);
 // the resolved parameters as a TOML document with units and sources as comments
 std::string formatParams(const Params& p, const std::string& header);
 
+// the value of `key` as its TOML text in file units ("4.5", "true", "\"output\""); throws
+// ParamError for a key that is not a parameter
+std::string getParamText(const Params& p, const std::string& key);
+// every parameter key ("cpg.tau", ...) in the file's order
+std::vector<std::string> getParamKeys();
+
 // A parameter file's text with new values: each `key = value  # [unit] note` line of `text`
 // named in `values` gets the value (TOML text) and the note (keeping the unit); throws
 // ParamError for a key the text does not have. For a search writing its result into

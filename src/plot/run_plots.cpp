@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
+
+#include "params/params.hpp"
 
 namespace cpgwalk {
 
@@ -60,11 +63,25 @@ std::vector<std::string> overlayTitle(std::vector<std::string> a, std::vector<st
 
 }  // namespace
 
+void checkTimeWindow(const TimeWindow& w, const RunLog& log) {
+  for (const auto& [name, v] : {std::pair{"--from", w.from}, std::pair{"--to", w.to}})
+    if (v == v && !std::isfinite(v)) throw ParamError(fmt::format("{} = {}: a time in s", name, v));
+  if (w.from == w.from && w.to == w.to && !(w.from < w.to))
+    throw ParamError(fmt::format("--from {} --to {}: --from must be before --to", w.from, w.to));
+  const auto& t = log.time();
+  const double lo = w.from == w.from ? w.from : -INFINITY, hi = w.to == w.to ? w.to : INFINITY;
+  if (t.empty() || !std::any_of(t.begin(), t.end(), [&](double x) { return x >= lo && x <= hi; }))
+    throw ParamError(fmt::format(
+        "--from {} --to {}: no row of {} in the window (its t spans {} .. {} s)", w.from, w.to,
+        log.path().string(), t.empty() ? NAN : t.front(), t.empty() ? NAN : t.back()));
+}
+
 Figure makeColumnsFigure(const RunLog& log, const RunSidecar& side,
                          const std::vector<std::string>& columns, const std::string& x_column,
-                         const std::string& stem) {
+                         const std::string& stem, const TimeWindow& window) {
   std::vector<std::string> all = columns;
   all.push_back(x_column);
+  all.push_back(logcol::kTime);
   log.require(all);
   // the legend right of the plot, never over the data
   std::string script = fmt::format(
@@ -72,10 +89,25 @@ Figure makeColumnsFigure(const RunLog& log, const RunSidecar& side,
       "set key outside right top noenhanced\n",
       gpLines(calcRunTitle(log, side)), gpQuote(axisText(x_column, findLogUnit(side, x_column))),
       gpQuote(yAxisText(columns, side)));
+  // a window: the rows outside it are NaN, which gnuplot leaves out; a time series' x range is
+  // the window (an open side: the run's end)
+  const auto ref = [&](const std::string& c) {
+    if (window.open()) return colRef(c);
+    const std::string t = colRef(logcol::kTime);
+    std::string in;
+    if (window.from == window.from) in += fmt::format("{} >= {:.17g}", t, window.from);
+    if (window.to == window.to)
+      in += fmt::format("{}{} <= {:.17g}", in.empty() ? "" : " && ", t, window.to);
+    return fmt::format("({} ? {} : NaN)", in, colRef(c));
+  };
+  if (!window.open() && x_column == logcol::kTime)
+    script += fmt::format("set xrange [{}:{}]\n",
+                          window.from == window.from ? fmt::format("{:.17g}", window.from) : "*",
+                          window.to == window.to ? fmt::format("{:.17g}", window.to) : "*");
   script += "plot ";
   for (size_t i = 0; i < columns.size(); ++i)
     script += fmt::format("{}{} using ({}):({}) with lines ls {} title {}", i ? ", " : "",
-                          gpQuote(log.path()), colRef(x_column), colRef(columns[i]), i % 6 + 1,
+                          gpQuote(log.path()), ref(x_column), ref(columns[i]), i % 6 + 1,
                           gpQuote(columns[i]));
   script += "\n";
   return {stem, script, 9.0, 4.8};

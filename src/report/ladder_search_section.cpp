@@ -107,6 +107,46 @@ std::string calcLadderSearchSection(const std::vector<RungSearchRow>& rows, cons
   return s;
 }
 
+std::string calcLastRungNote(const std::vector<RungSearchRow>& rows, const DataTable& record,
+                             const LadderSpec& spec) {
+  if (rows.empty() || rows.back().level >= 3) return "";
+  const int rung = rows.back().rung;
+  const std::vector<std::string> admitted = getRungDepartures(spec, rung);
+  if (admitted.size() < spec.departures.size()) return "";
+  const std::vector<SearchKey> box = calcRungBox(spec, admitted);
+  const std::map<std::string, double> paper = getPaperValues(spec);
+  std::vector<double> at;  // paper.toml's point in the box
+  int at_face = 0;         // of its keys within 0.1 of a face of the box
+  for (const SearchKey& k : box) {
+    at.push_back(calcBoxCoordinate(k, paper.at(k.key)));
+    at_face += at.back() <= 0.1 || at.back() >= 0.9;
+  }
+  double nearest = INFINITY, nearest_score = NAN;
+  int walks = 0, within_quarter = 0, within_half = 0;
+  for (size_t i = 0; i < record.rows(); ++i) {
+    if (int(record.col("rung")[i]) != rung) continue;
+    std::vector<double> u;
+    for (const SearchKey& k : box) u.push_back(calcBoxCoordinate(k, record.col(k.key)[i]));
+    const double d = calcBoxDistance(u, at);
+    ++walks;
+    within_quarter += d <= 0.25;
+    within_half += d <= 0.5;
+    if (d < nearest) nearest = d, nearest_score = record.col("score")[i];
+  }
+  if (walks == 0) return "";
+  return fmt::format(
+      "\n**Why the last rung is not planted.** Rung {} admits every departure of "
+      "data/params/paper.toml, whose own values lie in its box of {} keys and whose walk is "
+      "planted (C1p above). Of the rung's {} walks the nearest to those values is {:.3f} of the "
+      "box's side away in its farthest key (score {:.3f}); {} came within 0.25 and {} within 0.5. "
+      "{} of the package's {} values lie within 0.1 of a face of the box, where a Latin "
+      "hypercube and CMA-ES started inside the box rarely go: the search did not reach that "
+      "region, which is not a finding that the departures cannot give a "
+      "planted walk (the leave-one-out searches above start from paper.toml's values).\n",
+      rung, box.size(), walks, nearest, nearest_score, within_quarter, within_half, at_face,
+      box.size());
+}
+
 std::string calcSettledLines(const std::vector<LadderClaimRow>& ladder,
                              const std::vector<PopulationClaimRow>& population,
                              const std::vector<RungSearchRow>& rungs, double eval_duration) {

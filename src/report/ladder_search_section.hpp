@@ -31,6 +31,14 @@ std::string calcLadderBudgetText(const std::vector<RungSearchRow>& rows, double 
 std::string calcLadderSearchSection(const std::vector<RungSearchRow>& rows, const DataTable* loo,
                                     const LadderSpec& spec);
 
+// Why the last rung is not planted though paper.toml's values are in its box (it admits every
+// departure of the package's walk): how near its walks came to those values in the record
+// (data/ladder/ladder-search.csv; max-norm in units of the box's side, like the coverage), and
+// how many came within 0.25 and 0.5 of them. "" when the last rung is planted or admits fewer
+// departures.
+std::string calcLastRungNote(const std::vector<RungSearchRow>& rows, const DataTable& record,
+                             const LadderSpec& spec);
+
 // One line per claim of getClaimTable(), whether the ladder settles it: "reproduced at rung R
 // (departures ..), in k of n population walks", "reproduced in k of n population walks of rung
 // R (departures ..), at no rung's own walk", "partly at rung R ..", or "not reproduced at any rung

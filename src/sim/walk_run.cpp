@@ -83,6 +83,7 @@ constexpr int kCpgSize = std::tuple_size<CpgNetwork::State>::value;
 WalkRun::WalkRun(const RobotModel& m, const RunSwitches& sw)
     : m_(m), p_(m.params()), ctrl_(m.params()), integ_(m, m.params().sim) {
   ctrl_.setFeedbackEnabled(sw.feedback);
+  if (sw.cpg_step) ctrl_.setCpgStep(sw.cpg_step);
   integ_.setTiming(sw.timing);
   s_ = m.makeInitialState();
   m.forces().setSwitches(s_, sw.forces);

@@ -57,6 +57,7 @@ struct RunSwitches {
   ForceSwitches forces;  // for ablations and tests
   bool feedback = true;  // the stretch reflex of eqs. 4-5
   bool timing = false;   // time the Simbody stages and the force (make bench)
+  CpgStep cpg_step;      // another CPG in place of the parameters' network (empty: theirs)
 };
 
 class WalkRun {

@@ -182,7 +182,7 @@ Walker::~Walker() = default;
 
 WalkRecord Walker::run(const WalkOptions& opts) {
   const auto t_start = clock_type::now();
-  WalkRun run(*model_, {opts.switches, opts.feedback, opts.timing});
+  WalkRun run(*model_, {opts.switches, opts.feedback, opts.timing, opts.cpg_step});
 
   WalkRecord res;
   res.log = CsvTable(walkLogColumns(*model_));
@@ -207,8 +207,19 @@ WalkRecord Walker::run(const WalkOptions& opts) {
       populateElements(res.samples, k, k + progress_stride);
       res.log.prepareRows((k + progress_stride) / log_stride + 1);
     }
-    // (1) sample, (2) update the CPG and the controllers, hold the torques
-    const WalkSample& ws = run.sample();
+    // (1) sample, (2) update the CPG and the controllers, hold the torques; another CPG's step
+    // that fails ends the walk as a divergence, at the sample it failed
+    const WalkSample* sampled = nullptr;
+    try {
+      sampled = &run.sample();
+    } catch (const CpgStepError& e) {
+      res.outcome = Outcome::kDiverged;
+      res.t_end = run.getTime();
+      res.reason = fmt::format("the CPG's step failed at sample {} (t = {:.4f} s): {}", k,
+                               res.t_end, e.what());
+      break;
+    }
+    const WalkSample& ws = *sampled;
     const double t = ws.t;
     if (ws.diverged) {
       res.outcome = Outcome::kDiverged;

@@ -44,6 +44,7 @@ struct WalkOptions {
   bool feedback = true;                    // the stretch reflex of eqs. 4-5
   bool timing = false;                     // time the Simbody stages and the force (make bench)
   TrunkPush push;                          // none by default
+  CpgStep cpg_step;                        // another CPG (controllers.hpp); empty: the network's
   std::function<void(double t)> progress;  // called about every simulated second
 };
 
