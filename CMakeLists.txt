@@ -99,6 +99,10 @@ cpgwalk_embed(data/params/paper.toml kPaperTomlText paper_toml.hpp)
 cpgwalk_embed(data/params/variants.toml kVariantsTomlText variants_toml.hpp)
 cpgwalk_embed(data/params/ladder.toml kLadderTomlText ladder_toml.hpp)
 cpgwalk_embed(data/params/claims.toml kClaimsTomlText claims_toml.hpp)
+# the browser pages of `cpgwalk view` and `cpgwalk lab`, as the files they are
+cpgwalk_embed(src/view/viewer.html kViewerPageHtml viewer_page_html.hpp)
+cpgwalk_embed(src/view/page-errors.html kPageErrorsHtml page_errors_html.hpp)
+cpgwalk_embed(src/lab/lab.html kLabPageHtml lab_page_html.hpp)
 # the checks' fingerprint (src/fingerprint.cmake): what a ladder judgement must have been made with
 file(GLOB CPGWALK_CHECK_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/report/*.cpp
      ${CMAKE_SOURCE_DIR}/src/report/*.hpp ${CMAKE_SOURCE_DIR}/src/gait/*.cpp

@@ -134,7 +134,8 @@ set_tests_properties(experiment.claims PROPERTIES FIXTURES_REQUIRED claim_inputs
 set(claims_fall_sets --set torque.output_scale=1)
 set(claims_back_sets --set init.hip_pitch_deg=-9.5 --set init.ankle_pitch_deg=9.5)
 set(claims_fall_expect "C1: not reproduced.*[(]the main walk fell at")
-set(claims_back_expect "C1: partly reproduced")
+# it completes with both feet stepping but goes backwards: stepping in place is no walk
+set(claims_back_expect "C1: not reproduced.*completed 12.0 s[;] speed -0")
 foreach(kind fall back)
   add_test(NAME experiment.claims.${kind}.walk
            COMMAND cpgwalk walk --duration 12 --quiet ${claims_${kind}_sets}

@@ -310,16 +310,18 @@ TEST_CASE("C1: walks as the paper says it - a skate walks, a hop, a shuffle and 
   c.gait.stride_period_s = NAN;
   CHECK(verdictOf(c, "C1") == Verdict::kPartly);
   CHECK_THAT(run(c, "C1").why, Catch::Contains("does not step alternately"));
-  c = baseContext(baseLog());  // standing on the spot (or creeping backwards)
+  c = baseContext(baseLog());  // stepping on the spot (or creeping backwards): no walk at all
   c.gait.speed_mps = 0.01;
-  CHECK(verdictOf(c, "C1") == Verdict::kPartly);
+  CHECK(verdictOf(c, "C1") == Verdict::kNotReproduced);
+  CHECK_THAT(run(c, "C1").why, Catch::Contains("it steps in place"));
   CHECK_THAT(run(c, "C1").why, Catch::Contains("speed 0.010 m/s >= 0.02 m/s"));
   c.main = outcome("main", "fell", 3.2, false);
   CHECK(verdictOf(c, "C1") == Verdict::kNotReproduced);
   CHECK_THAT(run(c, "C1").measured, Catch::Contains("fell at 3.20 s"));
 }
 
-TEST_CASE("C1: a walk on one foot's steps is not reproduced, both feet stepping is partly") {
+TEST_CASE(
+    "C1: one foot stepping or stepping in place is not reproduced, an irregular walk partly") {
   ClaimContext c = baseContext(baseLog());
   // the left foot steps every 0.6 s, the right one stays down (its last touchdown at 9 s):
   // the robot creeps on, no clean stride period
@@ -333,20 +335,29 @@ TEST_CASE("C1: a walk on one foot's steps is not reproduced, both feet stepping 
   CHECK_THAT(run(c, "C1").why, Catch::Contains("the right foot touches down 0 times in the "
                                                "second half (fewer than 3): it does not step"));
   CHECK_THAT(run(c, "C1").measured, Catch::Contains("left 16, right 0 (>= 3 each)"));
-  // three right touchdowns in the second half: both feet step, the walk is irregular: partly
+  // three right touchdowns in the second half: both feet step, but it creeps: not reproduced
   for (double t : {12.0, 15.0, 18.0}) c.gait.touchdowns.push_back({t, kRight, 3.0});
   std::sort(c.gait.touchdowns.begin(), c.gait.touchdowns.end(),
             [](const Touchdown& a, const Touchdown& b) { return a.t < b.t; });
+  CHECK(verdictOf(c, "C1") == Verdict::kNotReproduced);
+  // ... getting forward at the paper-level speed, the walk irregular: partly
+  c.gait.speed_mps = 0.1;
   CHECK(verdictOf(c, "C1") == Verdict::kPartly);
 }
 
-TEST_CASE("C1p: reproduced, partly (completes, misses a criterion), not (falls)") {
+TEST_CASE("C1p: reproduced, partly (a walk missing a criterion), not (falls or no walk)") {
   ClaimContext c = baseContext(baseLog());
   CHECK(verdictOf(c, "C1p") == Verdict::kReproduced);
-  c.gait.speed_mps = -0.01;  // backwards
+  c.gait.speed_mps = -0.01;  // backwards: no walk as the paper says, so not partly planted
+  c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
+  CHECK(verdictOf(c, "C1") == Verdict::kNotReproduced);
+  CHECK(verdictOf(c, "C1p") == Verdict::kNotReproduced);
+  CHECK_THAT(run(c, "C1p").why, Catch::Contains("no walk as the paper says"));
+  CHECK_THAT(run(c, "C1p").why, Catch::Contains("speed -0.010 m/s >= 0.1 m/s"));
+  c.gait.speed_mps = 0.05;  // forward, too slow for the planted criteria: partly
   c.criteria = calcWalkVerdict(c.gait, true, defaultParams().criteria);
   CHECK(verdictOf(c, "C1p") == Verdict::kPartly);
-  CHECK_THAT(run(c, "C1p").why, Catch::Contains("speed -0.010 m/s >= 0.1 m/s"));
+  CHECK_THAT(run(c, "C1p").why, Catch::Contains("speed 0.050 m/s >= 0.1 m/s"));
   for (const char* f : {"friction-0.6", "friction-1.5", "friction-2"}) {
     c = baseContext(baseLog());  // planted at mu = 1 but not at this friction: partly
     c.variants[f] = outcome(f, "completed", 30.0, false);
@@ -700,7 +711,9 @@ TEST_CASE("claims are judged on a walk that falls and on one that goes backwards
     } else {
       CHECK(r.outcome == Outcome::kCompleted);
       CHECK(c.gait.distance_m < 0);
-      CHECK(c1.verdict == Verdict::kPartly);
+      // both feet step, but it goes backwards: stepping in place is no walk
+      CHECK(c1.verdict == Verdict::kNotReproduced);
+      CHECK_THAT(c1.why, Catch::Contains("it steps in place"));
       CHECK(std::isnan(c.gait.stride_period_s));  // it does not step cleanly
     }
     // a fall is no threshold's doing: C1 holds across the analysis range; the backward shuffle

@@ -61,6 +61,8 @@ TEST_CASE("compare: a walk against itself differs by zero, against no feedback i
   const std::string same = formatGaitComparison(a, g, side, a, g, side);
   CHECK(same.find("distance_m") != std::string::npos);
   CHECK(same.find("+0.0 %") != std::string::npos);
+  // it says what it measures on (the log's 5 ms rows, not the summary's every sample)
+  CHECK(same.find("measured on the logs' rows (every 5 ms and 5 ms)") != std::string::npos);
   fs::remove(kTmp / "same.png");
   CHECK(run("compare " + log.string() + " " + log.string() + " --out " +
             (kTmp / "same.png").string()) == 0);

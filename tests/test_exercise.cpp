@@ -165,6 +165,16 @@ TEST_CASE("a boundary is compared at the answer's printed precision") {
   CHECK(isAccepted(a, 2.02));
   CHECK_FALSE(isAccepted(a, 1.97));
   CHECK_FALSE(isAccepted(a, 2.03));
+  // the range is exactly the printed one: a number just outside it is wrong, though it would
+  // round into it
+  CHECK_FALSE(isAccepted(a, 1.979));
+  CHECK_FALSE(isAccepted(a, 2.0249));
+  CHECK(isAccepted(a, 1.9801));
+  ExerciseAnswer b{"period", "a period", 0.565, 0.00005, "reading", 5, false, {}};
+  CHECK(formatAcceptedRange(b) == "0.56495 .. 0.56505");
+  CHECK(isAccepted(b, 0.56495));  // the printed bound itself, as the student reads it
+  CHECK(isAccepted(b, 0.564951));
+  CHECK_FALSE(isAccepted(b, 0.564949));
   // the same for exercise 1's amplitude ratio: the lower end of its printed range is right
   const Exercise one = calcExercise(1, defaultParams());
   const auto& r = answerOf(one, "amplitude_ratio_double_u0");

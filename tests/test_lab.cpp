@@ -105,6 +105,33 @@ TEST_CASE("a slider's value from the query string changes the lab's period as --
   const std::string dom = openLab(html, "?cpg.tau=0.13");
   CHECK(element(dom, "period") == slow.network);
   CHECK(element(dom, "matsuoka-period") == slow.matsuoka);
+  // the header says what changed, and the link shares it
+  CHECK_THAT(element(dom, "about"), Catch::Contains("changed here: --set cpg.tau=0.13"));
+  CHECK(find(dom, "id=\"share\" href=\"([^\"]*)\"") == "?cpg.tau=0.13");
+}
+
+TEST_CASE("the lab shows the summary's phase lags, one oscillator alone, no period outside") {
+  fs::create_directories(kTmp);
+  const fs::path html = kTmp / "lab-lags.html";
+  REQUIRE(sh(std::string(CPGWALK_BINARY) + " lab --out " + html.string() + " >/dev/null") == 0);
+  // the lags `cpgwalk cpg --summary` prints for lk, rh, rk
+  const fs::path txt = kTmp / "summary-lags.txt";
+  REQUIRE(sh(std::string(CPGWALK_BINARY) + " cpg --summary >" + txt.string()) == 0);
+  const std::string native = slurp(txt);
+  const std::string dom = openLab(html, "");
+  for (const char* no : {"lk", "rh", "rk"})
+    CHECK(element(dom, std::string("lag-") + no) ==
+          find(native, std::string("\n") + no + " +yes +[0-9.]+ +[0-9.]+ +([0-9.]+)"));
+  CHECK(element(dom, "lag-rh") == "0.500");
+  // one oscillator: the cross weights zero, the period of one NO alone
+  const NativePeriods alone = nativeSummary(
+      "--set cpg.w_lr=0 --set cpg.w_rl=0 --set cpg.w_hk=0 --set cpg.w_kh=0", "summary-alone");
+  const std::string one = openLab(html, "?single=1");
+  CHECK(element(one, "period") == alone.network);
+  CHECK_THAT(element(one, "about"), Catch::Contains("one oscillator"));
+  CHECK(find(one, "id=\"share\" href=\"([^\"]*)\"") == "?single=1");
+  // below Matsuoka's region there is no oscillation, and no predicted period
+  CHECK(element(openLab(html, "?cpg.w_ef=1.5"), "matsuoka-period") == "none");
 }
 
 TEST_CASE("the lab's page says which key of the query string is bad") {

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <random>
+#include <thread>
 #include <type_traits>
 
 #include "params/params.hpp"
@@ -80,15 +82,18 @@ TEST_CASE("random parameter sets end in a clean rejection or an outcome, never a
 
 TEST_CASE("an exception in a worker thread reaches the caller, after every thread joined") {
   std::atomic<int> done{0};
+  // each job takes 2 ms: the other thread cannot run hundreds of them in the moment the failing
+  // one takes to stop the others, however the two are scheduled
   auto job = [&](size_t i) {
     if (i == 3) throw ParamError("job 3 failed");
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
     ++done;
   };
   CHECK_THROWS_WITH(runParallel(1000, 2, job), "job 3 failed");
   // the workers stop starting jobs after the failure: of 999 that could run, only those begun
   // before it (0-2) or beside it on the other thread; without the stop all 999 would run
   CHECK(done >= 3);
-  CHECK(done < 10);
+  CHECK(done < 100);
   std::vector<int> out(50);
   runParallel(out.size(), 3, [&](size_t i) { out[i] = int(i) * 2; });
   for (size_t i = 0; i < out.size(); ++i) CHECK(out[i] == int(i) * 2);

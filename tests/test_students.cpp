@@ -161,10 +161,17 @@ TEST_CASE("a folder of answer files is graded, one row per file") {
   CHECK(rows[2].exercise == 1);
   CHECK(rows[2].right == 1);
   CHECK(rows[2].missing == 5);
+  // bob's numbers are alice's set's; both are written at --reference's full precision
+  CHECK_THAT(rows[1].flags, Catch::Contains("answers are alice's set's"));
+  CHECK_THAT(rows[0].flags, Catch::Contains("as --reference writes them"));
   const std::string csv = formatGradesCsv(rows);
-  CHECK(csv.rfind("student,exercise,right,wrong,missing,answers,score_pct,file,error\n", 0) == 0);
-  CHECK(csv.find("alice,4,5,0,0,5,100.0,alice-4.toml,\n") != std::string::npos);
-  CHECK(csv.find("carol,1,1,0,5,6,16.7,carol-1.toml,\n") != std::string::npos);
+  CHECK(csv.rfind(
+            "student,exercise,right,wrong,missing,answers,score_pct,file,error,flags,1:period_s,",
+            0) == 0);
+  CHECK(csv.find("\nalice,4,5,0,0,5,100.0,alice-4.toml,,") != std::string::npos);
+  CHECK(csv.find("\ncarol,1,1,0,5,6,16.7,carol-1.toml,,") != std::string::npos);
+  // per question: carol's period is right, her other questions missing, exercise 4's blank
+  CHECK(csv.find(",right,missing,missing,missing,missing,missing,,,,,\n") != std::string::npos);
 
   // the command writes the same CSV
   const fs::path out = kTmp / "grades.csv";
@@ -173,6 +180,40 @@ TEST_CASE("a folder of answer files is graded, one row per file") {
   REQUIRE(clitest::runCpgwalk(
               fmt::format("exercise grade {} --out {}", dir.string(), out.string())) == 0);
   CHECK(clitest::slurp(out) == csv);
+}
+
+TEST_CASE("grading flags solutions.md's numbers, a renamed file and two files of one student") {
+  const fs::path dir = kTmp / "grade-copies";
+  fs::remove_all(dir);
+  const Params p = defaultParams();
+  // dave hands in solutions.md's numbers (the package file's, at their printed precision)
+  const Exercise package = calcExercise(1, p);
+  std::string dave = "student = \"dave\"\nexercise = 1\n";
+  for (const auto& a : package.answers)
+    dave += fmt::format("{} = {:.{}f}\n", a.key, a.reference, a.decimals);
+  writeFile(dir / "dave-1.toml", dave);
+  // erin's file is alice's template with the name changed: alice's parameter set in it
+  const auto alice = calcStudentExercise(1, "alice", p);
+  const std::string alice_template =
+      formatAnswerFile(alice.exercise, false, "alice", "", alice.sets);
+  writeFile(dir / "alice-1.toml", alice_template);
+  writeFile(
+      dir / "erin-1.toml",
+      std::regex_replace(alice_template, std::regex("student = \"alice\""), "student = \"erin\""));
+  // two files of frank for exercise 1: neither is graded
+  writeFile(dir / "frank-1.toml", "student = \"frank\"\nexercise = 1\n");
+  writeFile(dir / "frank-1-again.toml", "student = \"frank\"\nexercise = 1\n");
+  const auto rows = calcGrades(dir, p).rows;
+  REQUIRE(rows.size() == 5);
+  CHECK(rows[1].student == "dave");
+  CHECK_THAT(rows[1].flags, Catch::Contains("solutions.md's, not this student's set's"));
+  CHECK_THAT(rows[1].flags, !Catch::Contains("--reference"));  // 4-decimal numbers
+  CHECK(rows[2].student == "erin");
+  CHECK_THAT(rows[2].error, Catch::Contains("the one drawn for student alice"));
+  CHECK_THAT(rows[3].error, Catch::Contains("one of 2 answer files of student frank"));
+  CHECK_THAT(rows[4].error, Catch::Contains("one of 2 answer files of student frank"));
+  // a row that could not be graded has blank counts, not zeros
+  CHECK(formatGradesCsv(rows).find("\nerin,1,,,,,,erin-1.toml,") != std::string::npos);
 }
 
 TEST_CASE("bad students, answer files and folders stop with a one-line error") {
@@ -198,8 +239,9 @@ TEST_CASE("bad students, answer files and folders stop with a one-line error") {
   for (const auto& r : calcGrades(dir, p).rows) error[r.file] = r.error;
   REQUIRE(error.size() == 6);
   CHECK_THAT(error["a-anon.toml"], Catch::Contains("names no student and exercise"));
-  CHECK(error["b-dan.toml"].empty());
-  CHECK_THAT(error["c-dan-again.toml"], Catch::Contains("a second answer file of student dan"));
+  // two files of dan for exercise 1: neither is graded
+  CHECK_THAT(error["b-dan.toml"], Catch::Contains("one of 2 answer files of student dan"));
+  CHECK_THAT(error["c-dan-again.toml"], Catch::Contains("one of 2 answer files of student dan"));
   CHECK_THAT(error["d-dan-typo.toml"], Catch::Contains("'perod_s' is not an answer"));
   CHECK_THAT(error["e-dan-12.toml"], Catch::Contains("exercise must be a whole number 1 .. 9"));
   CHECK_THAT(error["f-dan-set.toml"], Catch::Contains("is not the one this package draws"));
@@ -220,7 +262,8 @@ TEST_CASE("bad students, answer files and folders stop with a one-line error") {
   CHECK(clitest::runCpgwalk("exercise grade " + dir.string() + " --out " + csv.string()) == 0);
   const std::string text = clitest::slurp(csv);
   CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 7);  // six bad files and filled.toml
-  CHECK(text.find("a second answer file of student dan") != std::string::npos);
+  CHECK(text.find("answer files of student dan for exercise 1: none is graded") !=
+        std::string::npos);
   CHECK(clitest::runCpgwalk("exercise all --student alice --solutions " +
                             (dir / "s.md").string()) == 2);
   CHECK(!fs::exists(dir / "p.toml"));
@@ -234,4 +277,60 @@ TEST_CASE("every exercise gives a student a meaningful set", "[slow]") {
     const auto s = calcStudentExercise(n, "student-7", p);
     for (const auto& a : s.exercise.answers) CHECK(std::isfinite(a.reference));
   }
+}
+
+namespace {
+
+// how many of `ids` students' references of each answer of exercise n differ from the package
+// file's by more than the answer's tolerance (solutions.md's numbers then fail for them)
+std::map<std::string, int> countMovedAnswers(int n, int ids) {
+  const Params p = defaultParams();
+  const Exercise ref = calcExercise(n, p);
+  std::map<std::string, int> moved;
+  for (const auto& a : ref.answers) moved[a.key] = 0;
+  for (int i = 0; i < ids; ++i) {
+    const auto s = calcStudentExercise(n, fmt::format("id-{}", i), p);
+    for (size_t k = 0; k < ref.answers.size(); ++k) {
+      const ExerciseAnswer &mine = s.exercise.answers[k], &theirs = ref.answers[k];
+      if (std::fabs(mine.reference - theirs.reference) > theirs.tolerance) ++moved[mine.key];
+    }
+  }
+  return moved;
+}
+
+// the answers a student's set does not move, as paper/teaching.md names them ("Answers that do
+// not move"): fixed by the question itself (an exact ratio, a bound of keys not varied, a lag
+// the symmetry or the hip-knee coupling sets, a period or a bound of what no set changes); each
+// moves for at most 5 % of the students checked, every other answer for at least `min_moved`
+const std::map<int, std::set<std::string>> kFixedAnswers = {
+    {1, {"amplitude_ratio_double_u0", "w_ef_min"}},
+    {2, {"lag_cycles"}},
+    {3, {"lag_rh", "lag_lk", "lag_rk"}},
+    {5, {"cpg_period_s", "hip_period_no_feedback_s"}},
+    {8, {"t_end_ts_2ms_s", "ts_bound_ms"}},
+};
+
+void checkMovedAnswers(int n, int ids, int min_moved) {
+  INFO("exercise " << n);
+  const auto fixed = kFixedAnswers.count(n) ? kFixedAnswers.at(n) : std::set<std::string>{};
+  for (const auto& [key, count] : countMovedAnswers(n, ids)) {
+    INFO(key << " moved beyond its tolerance for " << count << " of " << ids << " students");
+    if (fixed.count(key))
+      CHECK(count * 20 <= ids);
+    else
+      CHECK(count >= min_moved);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a student's set moves every CPG and joint answer beyond its tolerance, but the named",
+          "[slow]") {
+  for (int n = 1; n <= 4; ++n) checkMovedAnswers(n, 100, 70);
+}
+
+TEST_CASE("a student's set moves every walker answer beyond its tolerance, but the named",
+          "[slow]") {
+  // the walks are costly: 3 students, each answer moved for one of them at least
+  for (int n = 5; n <= kNumExercises; ++n) checkMovedAnswers(n, 3, 1);
 }

@@ -240,3 +240,16 @@ TEST_CASE("a script error in the page is caught and reported in its title") {
   INFO("page title: " << t);
   CHECK(t.rfind("ERROR", 0) == 0);
 }
+
+TEST_CASE("#view=2d asks for the 2D views: the page does not blame WebGL") {
+  fs::create_directories(kTmp);
+  const fs::path html = kTmp / "walk-2d.html";
+  makeView(html);
+  const fs::path dom = kTmp / "dom-2d.html";
+  REQUIRE(chromium("file://" + fs::absolute(html).string() + "#view=2d", "--dump-dom", dom) == 0);
+  const std::string d = slurp(dom);
+  CHECK(bodyAttr(d, "data-renderer") == "2d");
+  const std::string howto = between(d, "id=\"howto\">", "<");
+  CHECK_THAT(howto, Catch::Contains("as #view=2d asks"));
+  CHECK_THAT(howto, !Catch::Contains("not available"));
+}

@@ -5,15 +5,13 @@
 #
 # LOG (build/bench.csv, not committed) gets one row per bench_walk run; the last row of each
 # build (Debian's package, the source build) replaces that build's row of TABLE
-# (data/bench.csv, committed), and README's section between the lines "<!-- bench -->" and
-# "<!-- /bench -->" is rewritten from TABLE, with the date and machine of each row.
+# (data/bench.csv, committed), and README's block "bench" (tools/readme-block.sh) is rewritten
+# from TABLE, with the date and machine of each row.
 set -eu
 table=${1:?usage: tools/bench-table.sh TABLE LOG README}
 log=${2:?usage: tools/bench-table.sh TABLE LOG README}
 readme=${3:?usage: tools/bench-table.sh TABLE LOG README}
 header='build,rtf_best,rtf_median,sample_us,position_us,velocity_us,dynamics_us,acceleration_us,project_us,force_us,floor_us,floor_rtf,walk_over_floor,date,machine,simbody'
-grep -q '^<!-- bench -->$' "$readme" && grep -q '^<!-- /bench -->$' "$readme" ||
-  { echo "bench-table: $readme: no <!-- bench --> ... <!-- /bench --> section" >&2; exit 2; }
 for f in "$table" "$log"; do
   [ -f "$f" ] || continue
   [ "$(head -n 1 "$f")" = "$header" ] ||
@@ -21,7 +19,7 @@ for f in "$table" "$log"; do
 done
 
 tmp=$(mktemp)
-trap 'rm -f "$tmp" "$tmp.md"' EXIT
+trap 'rm -f "$tmp" "$tmp.md" "$tmp.block"' EXIT
 [ -f "$table" ] || echo "$header" >"$table"
 [ -f "$log" ] || log=/dev/null
 awk -F, -v header="$header" '
@@ -37,11 +35,9 @@ awk -F, 'NR > 1 {
       name, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15
   }' "$tmp" >"$tmp.md"
 {
-  sed '/^<!-- bench -->$/q' "$readme"
   echo "| Simbody 3.7 | 60 s walk, whole process (best of five) | one sample in the walk | Simbody: Position / Velocity / Dynamics / Acceleration | the project's own code | floor: one realize | walk / floor | measured |"
   echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
   cat "$tmp.md"
-  sed -n '/^<!-- \/bench -->$/,$p' "$readme"
-} >"$readme.tmp"
-mv "$readme.tmp" "$readme"
+} >"$tmp.block"
+"$(dirname "$0")/readme-block.sh" "$readme" bench "$tmp.block"
 cp "$tmp" "$table"

@@ -5,16 +5,14 @@
 #
 # TABLE (data/timings.csv, committed) keeps one row per target: target,wall_s,date,machine. The
 # last line of each target in LOG (build/timings.csv, appended by tools/timed.sh as the
-# targets run) replaces that target's row; then README's section between the lines
-# "<!-- timings -->" and "<!-- /timings -->" is rewritten from TABLE. Every other text of the
-# package points to that section instead of stating a time.
+# targets run) replaces that target's row; then README's block "timings"
+# (tools/readme-block.sh) is rewritten from TABLE. Every other text of the package points to
+# that section instead of stating a time.
 set -eu
 table=${1:?usage: tools/timings.sh TABLE LOG README}
 log=${2:?usage: tools/timings.sh TABLE LOG README}
 readme=${3:?usage: tools/timings.sh TABLE LOG README}
 [ -f "$table" ] || { echo "timings: $table: no such table" >&2; exit 2; }
-grep -q '^<!-- timings -->$' "$readme" && grep -q '^<!-- /timings -->$' "$readme" ||
-  { echo "timings: $readme: no <!-- timings --> ... <!-- /timings --> section" >&2; exit 2; }
 
 # what each target's time measures, in the table's order (the only place that says so)
 order='build|make build with no program built yet: compile everything (the configure step aside)
@@ -29,7 +27,7 @@ ladder-claims|make ladder, its second part: every claim at every rung and over t
 simbody-release|make simbody-release: Simbody built from Debian source twice, around the walk'"'"'s profile (beside other builds on that day)'
 
 tmp=$(mktemp)
-trap 'rm -f "$tmp" "$tmp.md"' EXIT
+trap 'rm -f "$tmp" "$tmp.md" "$tmp.block"' EXIT
 [ -f "$log" ] || log=/dev/null
 # the table's rows, each replaced by the last line of its target in the log
 awk -F, -v order="$order" '
@@ -53,12 +51,10 @@ awk -F, -v order="$order" '
     printf "| `%s` | %s | %s | %s, %s |\n", $1, what[$1], t, $3, $4
   }' "$tmp" >"$tmp.md"
 {
-  sed '/^<!-- timings -->$/q' "$readme"
   echo "| target | what is timed | wall time | measured (date, machine) |"
   echo "| --- | --- | --- | --- |"
   cat "$tmp.md"
-  sed -n '/^<!-- \/timings -->$/,$p' "$readme"
-} >"$readme.tmp"
-mv "$readme.tmp" "$readme"
+} >"$tmp.block"
+"$(dirname "$0")/readme-block.sh" "$readme" timings "$tmp.block"
 cmp -s "$tmp" "$table" || cp "$tmp" "$table"
 echo "timings: $(($(wc -l <"$table") - 1)) targets in $table and $readme"

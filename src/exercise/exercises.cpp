@@ -667,12 +667,17 @@ double comparedValue(const ExerciseAnswer& a, double reference, double given) {
   return a.cyclic ? given - std::round(given - reference) : given;
 }
 
-// whether `given` is within tolerance of `reference`, everything rounded to a.decimals
+// whether `given` is inside the range the self-check prints: reference -+ tolerance, each bound
+// rounded to a.decimals (formatAcceptedRange), the given value as written (1.659 is below a
+// printed 1.66)
 bool isNear(const ExerciseAnswer& a, double reference, double given) {
   const double k = scaleOf(a.decimals);
-  const long long g = std::llround(comparedValue(a, reference, given) * k);
-  return std::llround((reference - a.tolerance) * k) <= g &&
-         g <= std::llround((reference + a.tolerance) * k);
+  const double lo = double(std::llround((reference - a.tolerance) * k)) / k,
+               hi = double(std::llround((reference + a.tolerance) * k)) / k;
+  // a millionth of the printed digit: a number's binary noise (1.8999999999999997 for 1.9)
+  // is on the bound, a digit more (1.659 against 1.66) is not
+  const double eps = 1e-6 / k, g = comparedValue(a, reference, given);
+  return lo - eps <= g && g <= hi + eps;
 }
 
 std::string fixed(double x, int decimals) {

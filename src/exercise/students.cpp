@@ -7,9 +7,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <random>
+#include <regex>
 #include <set>
 #include <tuple>
 #include <type_traits>
@@ -212,6 +214,76 @@ std::vector<fs::path> listAnswerFiles(const fs::path& dir) {
   return files;
 }
 
+namespace {
+
+// a graded file: its student's exercise and the numbers it gives
+struct GradedFile {
+  size_t row;
+  StudentExercise s;
+  std::map<std::string, double> given;
+  std::map<std::string, int> digits;  // significant digits of each number as written
+};
+
+// the significant digits of every `key = number` line of a file
+std::map<std::string, int> readAnswerDigits(const fs::path& file) {
+  std::map<std::string, int> out;
+  const std::regex line(
+      R"(^\s*([A-Za-z0-9_]+)\s*=\s*([-+]?[0-9.]+)(?:[eE][-+]?[0-9]+)?\s*(#.*)?$)");
+  std::ifstream in(file);
+  for (std::string l; std::getline(in, l);) {
+    std::smatch m;
+    if (!std::regex_match(l, m, line)) continue;
+    std::string d = m[2].str();
+    d.erase(std::remove_if(d.begin(), d.end(), [](char c) { return c < '0' || c > '9'; }), d.end());
+    d.erase(0, d.find_first_not_of('0'));
+    out[m[1].str()] = int(d.size());
+  }
+  return out;
+}
+
+// how many of `f`'s answers are accepted for `other`'s references but not for its own
+int countBorrowed(const GradedFile& f, const Exercise& other) {
+  int n = 0;
+  for (size_t k = 0; k < f.s.exercise.answers.size() && k < other.answers.size(); ++k) {
+    const ExerciseAnswer& mine = f.s.exercise.answers[k];
+    const auto it = f.given.find(mine.key);
+    if (it != f.given.end() && !isAccepted(mine, it->second) &&
+        isAccepted(other.answers[k], it->second))
+      ++n;
+  }
+  return n;
+}
+
+// the flags of every graded file: copied from solutions.md, from another student, --reference
+void flagCopies(std::vector<GradedFile>& files, std::vector<GradeRow>& rows, const Params& p) {
+  std::map<int, Exercise> package;  // the package file's references (solutions.md's numbers)
+  for (GradedFile& f : files) {
+    std::vector<std::string> flags;
+    const int n = f.s.exercise.number;
+    if (!package.count(n)) package.emplace(n, calcExercise(n, p));
+    if (const int k = countBorrowed(f, package.at(n)); k > 0)
+      flags.push_back(fmt::format("{} answer{} solutions.md's, not this student's set's", k,
+                                  k == 1 ? " is" : "s are"));
+    for (const GradedFile& o : files)
+      if (&o != &f && o.s.exercise.number == n && o.s.student != f.s.student)
+        if (const int k = countBorrowed(f, o.s.exercise); k > 0)
+          flags.push_back(
+              fmt::format("{} answer{} {}'s set's", k, k == 1 ? " is" : "s are", o.s.student));
+    int full = 0;
+    for (const auto& [key, d] : f.digits) full += d >= 12 && f.given.count(key);
+    if (full > 0)
+      flags.push_back(
+          fmt::format("{} answer{} written to {} digits or more, as --reference "
+                      "writes them",
+                      full, full == 1 ? "" : "s", 12));
+    std::string text;
+    for (const auto& fl : flags) text += (text.empty() ? "" : "; ") + fl;
+    rows[f.row].flags = text;
+  }
+}
+
+}  // namespace
+
 Grades calcGrades(const fs::path& dir, const Params& p,
                   const std::function<void(int, int)>& progress) {
   const std::vector<fs::path> files = listAnswerFiles(dir);
@@ -219,7 +291,18 @@ Grades calcGrades(const fs::path& dir, const Params& p,
     throw ParamError(
         fmt::format("exercise grade: {}: no answer files (*.toml) in the folder", dir.string()));
   Grades g;
-  std::set<std::pair<std::string, int>> seen;
+  // the students and exercises the files name: a student with two files for one exercise gets
+  // neither graded (which one counts is the lecturer's call), a parameter set drawn for another
+  // student of the folder is named
+  std::map<std::pair<std::string, int>, int> count;
+  std::vector<std::string> ids;
+  for (const fs::path& f : files) try {
+      const AnswerIdentity who = readAnswerIdentity(f);
+      ++count[{who.student, who.exercise}];
+      if (!who.student.empty()) ids.push_back(who.student);
+    } catch (const ParamError&) {
+    }
+  std::vector<GradedFile> graded;
   for (size_t i = 0; i < files.size(); ++i) {
     if (progress) progress(int(i), int(files.size()));
     GradeRow row;
@@ -237,23 +320,39 @@ Grades calcGrades(const fs::path& dir, const Params& p,
             "names no student and exercise (`student = \"id\"`, `exercise = N`: `cpgwalk "
             "exercise N --student ID --template FILE` writes them)");
       validateStudentId(who.student);
-      if (!seen.insert({who.student, who.exercise}).second)
-        throw ParamError(fmt::format("a second answer file of student {} for exercise {}",
-                                     who.student, who.exercise));
+      if (const int n = count[{who.student, who.exercise}]; n > 1)
+        throw ParamError(
+            fmt::format("one of {} answer files of student {} for exercise {}: "
+                        "none is graded, keep one",
+                        n, who.student, who.exercise));
       const auto s = calcStudentExercise(who.exercise, who.student, p);
+      if (!who.sets.empty() && who.sets != s.sets)
+        for (const std::string& other : ids)
+          if (other != who.student && calcStudentExercise(who.exercise, other, p).sets == who.sets)
+            throw ParamError(fmt::format(
+                "{}: its parameter set is the one drawn for student {}, not for {}: a copy of "
+                "{}'s file?",
+                files[i].string(), other, who.student, other));
       checkStudentSets(files[i], who, s);
-      for (const auto& c : checkAnswers(s.exercise, readAnswerFile(files[i], s.exercise))) {
+      const auto given = readAnswerFile(files[i], s.exercise);
+      for (const auto& c : checkAnswers(s.exercise, given)) {
         row.right += c.status == AnswerStatus::kRight;
         row.wrong += c.status == AnswerStatus::kWrong;
         row.missing += c.status == AnswerStatus::kMissing;
+        row.questions.push_back({c.answer->key, c.status == AnswerStatus::kRight   ? "right"
+                                                : c.status == AnswerStatus::kWrong ? "wrong"
+                                                                                   : "missing"});
       }
+      graded.push_back({g.rows.size(), s, given, readAnswerDigits(files[i])});
     } catch (const ParamError& e) {
       // one file's error is that file's row: the rest of the class is graded
       row.error = e.what();
       row.right = row.wrong = row.missing = 0;
+      row.questions.clear();
     }
     g.rows.push_back(row);
   }
+  flagCopies(graded, g.rows, p);
   std::sort(g.rows.begin(), g.rows.end(), [](const GradeRow& a, const GradeRow& b) {
     return std::tie(a.student, a.exercise, a.file) < std::tie(b.student, b.exercise, b.file);
   });
@@ -277,16 +376,36 @@ std::string csvField(const std::string& s) {
 }
 
 std::string formatGradesCsv(const std::vector<GradeRow>& rows) {
-  std::string out = "student,exercise,right,wrong,missing,answers,score_pct,file,error\n";
+  // one column per question of the exercises graded, in exercise and question order
+  std::vector<std::pair<int, std::string>> columns;
+  for (const auto& r : rows)
+    for (const auto& q : r.questions)
+      if (std::find(columns.begin(), columns.end(), std::pair{r.exercise, q.first}) ==
+          columns.end())
+        columns.push_back({r.exercise, q.first});
+  std::stable_sort(columns.begin(), columns.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::string out = "student,exercise,right,wrong,missing,answers,score_pct,file,error,flags";
+  for (const auto& [n, key] : columns) out += fmt::format(",{}:{}", n, key);
+  out += "\n";
   for (const auto& r : rows) {
     const int answers = r.right + r.wrong + r.missing;
-    out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csvField(r.student),
-                       r.exercise == 0 ? std::string() : std::to_string(r.exercise), r.right,
-                       r.wrong, r.missing, answers,
-                       r.error.empty() && answers > 0
-                           ? fmt::format("{:.1f}", 100.0 * r.right / answers)
-                           : std::string(),
-                       csvField(r.file), csvField(r.error));
+    const bool graded = r.error.empty();
+    const auto count = [&](int x) { return graded ? std::to_string(x) : std::string(); };
+    out += fmt::format(
+        "{},{},{},{},{},{},{},{},{},{}", csvField(r.student),
+        r.exercise == 0 ? std::string() : std::to_string(r.exercise), count(r.right),
+        count(r.wrong), count(r.missing), count(answers),
+        graded && answers > 0 ? fmt::format("{:.1f}", 100.0 * r.right / answers) : std::string(),
+        csvField(r.file), csvField(r.error), csvField(r.flags));
+    for (const auto& [n, key] : columns) {
+      std::string v;
+      if (n == r.exercise)
+        for (const auto& q : r.questions)
+          if (q.first == key) v = q.second;
+      out += "," + v;
+    }
+    out += "\n";
   }
   return out;
 }

@@ -84,6 +84,12 @@ struct GradeRow {
   int right = 0, wrong = 0, missing = 0;
   std::string file;   // its name within the folder
   std::string error;  // why it could not be graded ("" when graded)
+  // each answer of the exercise: "right", "wrong" or "missing" (empty when not graded)
+  std::vector<std::pair<std::string, std::string>> questions;
+  // what looks copied, "; "-separated ("" none): answers that are solutions.md's (the package
+  // file's) or another student's of the folder where this student's set differs, answers
+  // written at --reference's full precision
+  std::string flags;
 };
 
 struct Grades {
@@ -103,7 +109,9 @@ std::vector<std::filesystem::path> listAnswerFiles(const std::filesystem::path& 
 Grades calcGrades(const std::filesystem::path& dir, const Params& p,
                   const std::function<void(int, int)>& progress = {});
 
-// the grades as CSV: student,exercise,right,wrong,missing,answers,score_pct,file,error
+// the grades as CSV: student,exercise,right,wrong,missing,answers,score_pct,file,error,flags,
+// then one column per question of the rows' exercises ("3:period_s": right, wrong, missing;
+// blank for another exercise's row or a row that could not be graded, as are its counts)
 std::string formatGradesCsv(const std::vector<GradeRow>& rows);
 
 }  // namespace cpgwalk

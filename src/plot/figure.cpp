@@ -16,6 +16,8 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "io/output.hpp"
 #include "io/temp_file.hpp"
@@ -121,7 +123,19 @@ void renderOne(const fs::path& target, const std::string& terminal, const Figure
   std::string program = "gnuplot", script = script_tmp.path().string();
   char* argv[] = {program.data(), script.data(), nullptr};
   pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, &attr, argv, environ);
+  // gnuplot in one locale whatever the user's: C.UTF-8 (every Debian has it) reads the scripts'
+  // UTF-8 (the degree sign) without iconv's warning where no locale is set, and writes its
+  // numbers the same way everywhere
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e)
+    if (std::strncmp(*e, "LC_", 3) != 0 && std::strncmp(*e, "LANG=", 5) != 0 &&
+        std::strncmp(*e, "LANGUAGE=", 9) != 0)
+      env.push_back(*e);
+  env.push_back("LC_ALL=C.UTF-8");
+  std::vector<char*> envp;
+  for (std::string& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, &attr, argv, envp.data());
   std::optional<TempChild> child;
   if (spawned == 0) {
     try {

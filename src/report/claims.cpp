@@ -379,9 +379,13 @@ Claim checkC1(const ClaimContext& ctx) {
                fmt::format(", touchdowns in the second half: left {}, right {} (>= {} each)",
                            foot_steps[0], foot_steps[1], kMinFootSteps) +
                " (" + calcGaitSourceText(ctx) + ")";
-  c.verdict = v.walks()                           ? Verdict::kReproduced
-              : ctx.main.completed() && both_step ? Verdict::kPartly
-                                                  : Verdict::kNotReproduced;
+  // partly: it completes, both feet step and it gets forward at the paper-level speed, but
+  // misses another check (clearance, slide, hops, scuffs, alternation); stepping in place is
+  // no walk
+  const bool progresses = v.passes("speed");
+  c.verdict = v.walks()                                         ? Verdict::kReproduced
+              : ctx.main.completed() && both_step && progresses ? Verdict::kPartly
+                                                                : Verdict::kNotReproduced;
   const std::string one_foot = fmt::format(
       "the {} foot touches down {} times in the second half (fewer than {}): it does not step",
       foot_steps[0] < kMinFootSteps ? "left" : "right", std::min(foot_steps[0], foot_steps[1]),
@@ -391,7 +395,10 @@ Claim checkC1(const ClaimContext& ctx) {
           : !ctx.main.completed() ? "The main walk " + calcOutcomeText(ctx.main) + "."
           : !both_step            ? "The main walk completes, but " + one_foot +
                              "; it misses: " + joined(failed, "; ") + "."
-                       : "The main walk completes but misses: " + joined(failed, "; ") + ".";
+          : !progresses ? "The main walk completes and both feet step, but it does not get "
+                          "forward (it steps in place): " +
+                              joined(failed, "; ") + "."
+                        : "The main walk completes but misses: " + joined(failed, "; ") + ".";
   return c;
 }
 
@@ -460,14 +467,21 @@ Claim checkC1p(const ClaimContext& ctx) {
            {"duty_factor", ff.duty_factor}})
     c.numbers.push_back({name, value});
   const bool robust = frictions.empty();
-  c.verdict = v.walks() && robust    ? Verdict::kReproduced
-              : ctx.main.completed() ? Verdict::kPartly
-                                     : Verdict::kNotReproduced;
+  // stricter than C1, never above it: a walk that is no walk as the paper says (it steps in
+  // place, on one foot, or falls) is not a partly planted one
+  const bool some_walk = checkC1(ctx).verdict != Verdict::kNotReproduced;
+  c.verdict = v.walks() && robust                 ? Verdict::kReproduced
+              : ctx.main.completed() && some_walk ? Verdict::kPartly
+                                                  : Verdict::kNotReproduced;
   c.why = v.walks() && robust
               ? "The main walk completes and meets every walking criterion, also as " +
                     joined(getFrictionVariants(), ", ") + "."
           : v.walks() ? "The main walk meets every walking criterion, but not at every friction: " +
                             joined(frictions, "; ") + "."
+          : ctx.main.completed() && !some_walk
+              ? "The main walk completes but is no walk as the paper says (C1 not reproduced); "
+                "it misses: " +
+                    joined(failed, "; ") + "."
           : ctx.main.completed()
               ? "The main walk completes but misses walking criteria: " + joined(failed, "; ") + "."
               : "The main walk " + calcOutcomeText(ctx.main) + ".";

@@ -64,10 +64,17 @@ std::string formatGaitComparison(const RunLog& a, const GaitSummary& ga, const R
   };
   const MeasureInput ia{ga, a.time().back(), outcomeWord(sa) == "completed"},
       ib{gb, b.time().back(), outcomeWord(sb) == "completed"};
-  std::string out =
-      fmt::format("A = {} ({})\nB = {} ({})\n{:<26} {:>5} {:>12} {:>12} {:>12} {:>9}\n",
-                  a.path().string(), outcome(sa), b.path().string(), outcome(sb), "quantity",
-                  "unit", "A", "B", "B - A", "B/A - 1");
+  // what the numbers are measured on: the logs' rows, not every sample as the walk's summary
+  const auto every = [](const RunLog& r) {
+    const auto& t = r.time();
+    return t.size() > 1 ? fmt::format("{:g} ms", 1e3 * (t[1] - t[0])) : std::string("-");
+  };
+  std::string out = fmt::format(
+      "A = {} ({})\nB = {} ({})\nmeasured on the logs' rows (every {} and {}); a walk's "
+      "summary (walk --summary) measures every 0.5 ms sample and differs in the last digits: "
+      "the exercises ask for the summary's\n{:<26} {:>5} {:>12} {:>12} {:>12} {:>9}\n",
+      a.path().string(), outcome(sa), b.path().string(), outcome(sb), every(a), every(b),
+      "quantity", "unit", "A", "B", "B - A", "B/A - 1");
   out += fmt::format("{:<26} {:>5} {:>12} {:>12} {:>12} {:>9}\n", "outcome", "-", outcomeWord(sa),
                      outcomeWord(sb), "-", "-");
   // a missing value (no stride period, no entrainment: NaN) is "-", and so is any difference

@@ -58,6 +58,11 @@ std::string jsonNumber(double x) {
   return std::isfinite(x) ? fmt::format("{}", x) : std::string("null");
 }
 
+// a lag behind the left hip NO as the summary prints it (3 decimals of a cycle), "none" for NaN
+std::string lagText(double lag) {
+  return std::isfinite(lag) ? fmt::format("{:.3f}", lag) : std::string("none");
+}
+
 }  // namespace
 
 extern "C" {
@@ -109,8 +114,9 @@ int lab_ready() {
 }
 
 // JSON: period, single_period, matsuoka_period (formatPeriodValue: the digits of `cpgwalk cpg
-// --summary`, "none" when there is none), w_ef_min, w_ef_max (4 decimals, as there), inside,
-// oscillating, diverged; its text as `cpgwalk cpg --summary` prints it: lab_summary_text()
+// --summary`, "none" when there is none, Matsuoka's outside his region), w_ef_min, w_ef_max (4
+// decimals, as there), inside, oscillating, diverged, lags (of lk, rh, rk behind lh, as there);
+// its text as `cpgwalk cpg --summary` prints it: lab_summary_text()
 const char* lab_summary(double duration) {
   if (!lab_ready()) return nullptr;
   const LabParams& p = lab().p;
@@ -120,12 +126,14 @@ const char* lab_summary(double duration) {
   return keep(fmt::format(
       "{{\"period\":\"{}\",\"single_period\":\"{}\",\"matsuoka_period\":\"{}\","
       "\"w_ef_min\":\"{:.4f}\",\"w_ef_max\":\"{:.4f}\",\"w_ef\":{},\"inside\":{},"
-      "\"oscillating\":{},\"diverged\":{}}}",
+      "\"oscillating\":{},\"diverged\":{},\"lags\":[\"{}\",\"{}\",\"{}\"]}}",
       formatPeriodValue(calcNetworkPeriod(s)),
       formatPeriodValue(s.single.stats.oscillating ? s.single.stats.period : NAN),
-      formatPeriodValue(m.period), m.region.w_ef_min, m.region.w_ef_max, jsonNumber(p.cpg.w_ef),
-      m.region.inside ? "true" : "false", s.oscillating ? "true" : "false",
-      std::isfinite(s.diverged_at) ? "true" : "false"));
+      // outside the region there is no oscillation for the formula to predict (as the summary)
+      formatPeriodValue(m.region.inside ? m.period : NAN), m.region.w_ef_min, m.region.w_ef_max,
+      jsonNumber(p.cpg.w_ef), m.region.inside ? "true" : "false", s.oscillating ? "true" : "false",
+      std::isfinite(s.diverged_at) ? "true" : "false", lagText(s.lag[1]), lagText(s.lag[2]),
+      lagText(s.lag[3])));
 }
 
 const char* lab_summary_text() {
