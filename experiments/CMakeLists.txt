@@ -69,6 +69,17 @@ add_test(NAME experiment.ladder_claims
          COMMAND ladder_claims --quick --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
 set_tests_properties(experiment.ladder_claims PROPERTIES FIXTURES_REQUIRED ladder_search
                      FIXTURES_SETUP ladder_single)
+# a population file that is also the run's output is refused (exit 2) and left intact
+add_test(NAME experiment.ladder_claims.input_is_output
+         COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && cp \"$2\" \"$1/claims-population.csv\" && \
+                        cp \"$1/claims-population.csv\" \"$1/before.csv\" && \
+                        { \"$3\" --quick --rung-dir \"$4\" --population \"$1/claims-population.csv\" \
+                          --data-dir \"$1\" --fig-dir \"$1\" >/dev/null 2>&1; [ $? -eq 2 ]; } && \
+                        cmp \"$1/claims-population.csv\" \"$1/before.csv\""
+                 sh ${tmp}/input-is-output ${tmp}/data/ladder/ladder-population.csv
+                 $<TARGET_FILE:ladder_claims> ${tmp}/data/params/ladder)
+set_tests_properties(experiment.ladder_claims.input_is_output PROPERTIES
+                     FIXTURES_REQUIRED ladder_search)
 # ... in two shards merged: the single run's bytes
 foreach(i 0 1)
   add_test(NAME experiment.ladder_claims.shard.${i}

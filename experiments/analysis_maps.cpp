@@ -42,12 +42,14 @@
 #include <stdexcept>
 
 #include "analysis/map.hpp"
+#include "analysis/map_report.hpp"
 #include "analysis/push.hpp"
 #include "analysis/walk_maps.hpp"
 #include "gait/criteria.hpp"
 #include "gait/stats.hpp"
 #include "harness.hpp"
 #include "io/temp_file.hpp"
+#include "plot/map_figures.hpp"
 #include "report/analysis_section.hpp"
 #include "report/claims.hpp"
 
@@ -55,336 +57,6 @@ using namespace cpgwalk;
 namespace fs = std::filesystem;
 
 namespace {
-
-// the robustness frictions other than the file's, "0.6, 1.5, 2"
-std::string calcRobustFrictionText(const Params& p) {
-  std::vector<std::string> mus;
-  for (double mu : p.criteria.robust_mu) {
-    Params q = p;
-    q.ground.mu = mu;
-    if (isRobustnessFriction(q)) mus.push_back(fmt::format("{:g}", mu));
-  }
-  return fmt::format("{}", fmt::join(mus, ", "));
-}
-
-// gnuplot tics at the cell indices, labelled with the values
-std::string indexTics(const std::vector<double>& v) {
-  std::string t;
-  for (size_t i = 0; i < v.size(); ++i) t += fmt::format("{}'{:.3g}' {}", i ? ", " : "", v[i], i);
-  return "(" + t + ")";
-}
-
-// the figure of a walk map: 1-D: speed and cost of transport against the value, outcome as
-// the marker; 2-D: heat maps of the colour measure and of the cost of transport, the cells that
-// fall grey. Speed has a sign (< 0: the robot goes backward), so it is drawn on a diverging
-// map centred on 0 (red backward, blue forward, symmetric range); the settling step and the cost
-// of transport only grow, on a sequential one.
-// the figure of a walk map drawn from its CSV `csv`
-Figure walkMapFigure(const WalkMap& m, const MapTable& t, double duration, const fs::path& csv) {
-  const std::string file = gpQuote(csv);
-  const std::string title = fmt::format(
-      "{} ({} s walks from standing; the parameter file's walk otherwise)", m.title, duration);
-  if (!m.b) {
-    const std::string x = axisColumn(m.a);
-    // the same range in both panels, half a step beyond the ends
-    const auto& v = m.a.values;
-    const double margin = v.size() > 1 ? 0.5 * (v[1] - v[0]) : 0.5;
-    const double x0 = v.front() - margin, x1 = v.back() + margin;
-    size_t completing = 0;
-    for (size_t c : t.cells) completing += t.getNumber(c, "outcome_code") > 0;
-    if (completing == 0) {  // a result too: the figure says so (nothing to draw a speed of)
-      const std::string script = fmt::format(
-          R"gp(set multiplot layout 1,2 title {title}
-set xlabel {xl}
-set xrange [{x0}:{x1}]
-set key below font ',9'
-set bmargin 7
-set ylabel 'forward speed, second half [m/s]'
-set yrange [-1:1]
-set label 1 'every cell falls' at graph 0.5,0.75 center font ',12'
-plot {f} using (column("outcome_code")==0 ? column("{x}") : NaN):(0) with points ls 6 pt 2 ps 1.8 lw 2 title 'falls (at speed 0)'
-unset label 1
-set ylabel 'cost of transport (C12) [-]'
-set yrange [0:1]
-set label 2 'every cell falls: no walk to measure' at graph 0.5,0.5 center font ',12'
-plot NaN notitle
-unset multiplot
-)gp",
-          fmt::arg("title", gpQuote(title)), fmt::arg("xl", gpQuote(m.a.label)),
-          fmt::arg("f", file), fmt::arg("x", x), fmt::arg("x0", x0), fmt::arg("x1", x1));
-      return {"analysis-" + m.name, script, 12.0, 4.6};
-    }
-    const std::string script = fmt::format(
-        R"gp(set multiplot layout 1,2 title {title}
-set xlabel {xl}
-set xrange [{x0}:{x1}]
-set key below font ',9'
-set bmargin 7
-set ylabel 'forward speed, second half [m/s]'
-set yrange [*:*]
-plot {f} using (column("outcome_code")==2 ? column("{x}") : NaN):"speed_mps" with linespoints ls 1 pt 7 title 'walks (the planted-walk criteria)', \
-     {f} using (column("outcome_code")==1 ? column("{x}") : NaN):"speed_mps" with points ls 2 pt 5 ps 1.3 title 'completes, does not walk', \
-     {f} using (column("outcome_code")==0 ? column("{x}") : NaN):(0) with points ls 6 pt 2 ps 1.8 lw 2 title 'falls (at speed 0)'
-set ylabel 'cost of transport (C12) [-]'
-plot {f} using (column("outcome_code")==2 ? column("{x}") : NaN):"cost_of_transport" with linespoints ls 1 pt 7 title 'walks', \
-     {f} using (column("outcome_code")==1 ? column("{x}") : NaN):"cost_of_transport" with points ls 2 pt 5 ps 1.3 title 'completes, does not walk'
-unset multiplot
-)gp",
-        fmt::arg("title", gpQuote(title)), fmt::arg("xl", gpQuote(m.a.label)), fmt::arg("f", file),
-        fmt::arg("x", x), fmt::arg("x0", x0), fmt::arg("x1", x1));
-    return {"analysis-" + m.name, script, 12.0, 4.6};
-  }
-  const bool entrain = m.colour == Colour::kEntrainment;
-  const std::string measure = entrain ? "entrainment_step" : "speed_mps";
-  const std::string cb =
-      entrain ? "stride settling step (C2's third measure; blank: never, grey: falls)"
-              : "forward speed [m/s] (< 0: backward; grey: falls)";
-  const std::string sequential = "set palette defined (0 '#fde725', 0.5 '#21918c', 1 '#440154')";
-  std::string palette = sequential + "\nset cbrange [*:*]";
-  if (!entrain) {
-    double top = 0.05;  // [m/s] the range: +-(the largest |speed| of a cell that completes)
-    for (size_t c : t.cells)
-      if (t.getNumber(c, "outcome_code") > 0 && std::isfinite(t.getNumber(c, measure)))
-        top = std::max(top, std::fabs(t.getNumber(c, measure)));
-    top = std::ceil(top / 0.05) * 0.05;
-    palette = fmt::format(
-        "set palette defined (-1 '#d73027', -0.5 '#fc8d59', 0 '#ffffbf', 0.5 '#91bfdb', 1 "
-        "'#4575b4')\nset cbrange [{0:.2f}:{1:.2f}]",
-        -top, top);
-  }
-  // the cells that fall, grey under both panels
-  const std::string grey = fmt::format(
-      "{} using (column(\"outcome_code\")==0 ? column(\"ia\") : NaN):\"ib\":(0.5):(0.5) with "
-      "boxxyerror fs solid 1.0 noborder lc rgb '#d0d0d0' notitle",
-      file);
-  const std::string script = fmt::format(
-      R"gp(set multiplot layout 1,2 title {title}
-set xlabel {xl}."\n"
-set ylabel {yl}
-set xtics {xt}
-set ytics {yt}
-set xrange [-0.5:{xmax}]
-set yrange [-0.5:{ymax}]
-set key below font ',9'
-{palette}
-set cblabel {cb}
-set title {t1}
-plot {grey}, \
-     {f} using (column("outcome_code")>0 ? column("ia") : NaN):"ib":(0.5):(0.5):"{m}" with boxxyerror fs solid 1.0 noborder lc palette notitle, \
-     {f} using (column("outcome_code")==2 ? column("ia") : NaN):"ib" with points pt 6 ps 1.6 lc rgb '#000000' title 'walks (the planted-walk criteria)', \
-     {f} using (column("outcome_code")==0 ? column("ia") : NaN):"ib" with points pt 2 ps 1.6 lw 2 lc rgb '#d55e00' title 'falls', \
-     {f} using (column("entrained_as_c2")==1 ? column("ia") : NaN):"ib" with points pt 1 ps 1.2 lw 2 lc rgb '#cc79a7' title 'C2 holds: the CPG entrained by step {c2}', \
-     '+' using ({fa}):({fb}) every ::0::0 with points pt 4 ps 2.6 lw 2 lc rgb '#000000' title 'the parameter file'
-{sequential}
-set cbrange [*:*]
-set cblabel 'cost of transport (C12) [-] (grey: falls; blank: no forward progress)'
-set title 'cost of transport (walks that complete)'
-plot {grey}, \
-     {f} using (column("outcome_code")>0 ? column("ia") : NaN):"ib":(0.5):(0.5):"cost_of_transport" with boxxyerror fs solid 1.0 noborder lc palette notitle, \
-     '+' using ({fa}):({fb}) every ::0::0 with points pt 4 ps 2.6 lw 2 lc rgb '#000000' title 'the parameter file'
-unset multiplot
-)gp",
-      fmt::arg("title", gpQuote(title)), fmt::arg("xl", gpQuote(m.a.label)),
-      fmt::arg("yl", gpQuote(m.b->label)), fmt::arg("xt", indexTics(m.a.values)),
-      fmt::arg("yt", indexTics(m.b->values)), fmt::arg("xmax", m.a.values.size() - 0.5),
-      fmt::arg("ymax", m.b->values.size() - 0.5), fmt::arg("cb", gpQuote(cb)),
-      fmt::arg("t1", gpQuote(entrain ? "stride settling step" : "forward speed")),
-      fmt::arg("f", file), fmt::arg("m", measure), fmt::arg("c2", getEntrainedByStep()),
-      fmt::arg("fa", calcFileIndex(m.a)), fmt::arg("fb", calcFileIndex(*m.b)),
-      fmt::arg("palette", palette), fmt::arg("sequential", sequential), fmt::arg("grey", grey));
-  return {"analysis-" + m.name, script, 13.0, 5.6};
-}
-
-// a cell named by its axes: "u0 = 5, k_h = 7.43"
-std::string cellText(const WalkMap& m, const MapTable& t, size_t c) {
-  std::string s = fmt::format("{} = {:.3g}", axisColumn(m.a), t.getNumber(c, axisColumn(m.a)));
-  if (m.b) s += fmt::format(", {} = {:.3g}", axisColumn(*m.b), t.getNumber(c, axisColumn(*m.b)));
-  return s;
-}
-
-std::string walkMapFragment(const WalkMap& m, const MapTable& t, const Params& p, double duration) {
-  size_t walks = 0, falls = 0, entrained = 0, fastest = t.cells.size();
-  double cot_lo = INFINITY, cot_hi = -INFINITY;
-  std::vector<std::string> c2_cells, walking;
-  int e_lo = 1 << 30, e_hi = -1;
-  for (size_t c : t.cells) {
-    const int code = int(t.getNumber(c, "outcome_code"));
-    walks += code == kWalks;
-    falls += code == kFalls;
-    if (code == kWalks) {
-      walking.push_back(fmt::format("{} ({:.3f} m/s, stride {:.3f} m)", cellText(m, t, c),
-                                    t.getNumber(c, "speed_mps"),
-                                    t.getNumber(c, "stride_length_m")));
-      const double cot = t.getNumber(c, "cost_of_transport");
-      cot_lo = std::min(cot_lo, cot);
-      cot_hi = std::max(cot_hi, cot);
-      if (fastest == t.cells.size() ||
-          t.getNumber(c, "speed_mps") > t.getNumber(fastest, "speed_mps"))
-        fastest = c;
-    }
-    const double es = t.getNumber(c, "entrainment_step");
-    if (code > kFalls && std::isfinite(es)) {
-      ++entrained;
-      e_lo = std::min(e_lo, int(es));
-      e_hi = std::max(e_hi, int(es));
-    }
-    if (code > kFalls && t.get(c, "entrained_as_c2") == "1") c2_cells.push_back(cellText(m, t, c));
-  }
-  std::string md = fmt::format(
-      "### {}\n\n{} Each cell is a {} s walk (`{}.csv`, figure "
-      "`figures/analysis-{}.png`).\n\n",
-      m.title, m.about, duration, m.name, m.name);
-  md += fmt::format(
-      "Of {} cells, {} walk (the planted-walk criteria by the rule that judges every walk of the "
-      "package: slide up to {:g} % of the stride, {:g} % at a robustness friction other than the "
-      "file's, mu = {}), {} complete without walking and {} fall.",
-      t.cells.size(), walks, 100 * p.criteria.max_slide_ratio, 100 * p.criteria.robust_slide_ratio,
-      calcRobustFrictionText(p), t.cells.size() - walks - falls, falls);
-  if (walks > 0)
-    md += fmt::format(
-        " The fastest walk is {:.3f} m/s at {}; the cost of transport of the "
-        "walks ranges {:.2f}-{:.2f}.",
-        t.getNumber(fastest, "speed_mps"), cellText(m, t, fastest), cot_lo, cot_hi);
-  if (!m.b && walks > 0 && walks <= 12)
-    md += fmt::format(" It walks at {}.", fmt::join(walking, "; "));
-  if (!m.b && falls > 0) {
-    std::vector<std::string> fell;
-    for (size_t c : t.cells)
-      if (int(t.getNumber(c, "outcome_code")) == kFalls)
-        fell.push_back(fmt::format("{} ({:.2f} s)", cellText(m, t, c), t.getNumber(c, "t_end_s")));
-    md += fmt::format(" It falls at {}.", fmt::join(fell, "; "));
-  }
-  if (m.colour == Colour::kEntrainment || m.b) {
-    md += fmt::format(" The stride period settles in {} of the cells that do not fall", entrained);
-    if (entrained > 0) md += fmt::format(" (from step {} to {})", e_lo, e_hi);
-    md += fmt::format(
-        "; C2's \"fully entrained after three steps\" on its own measure (the CPG's "
-        "NO period and the touchdowns' phase in its cycle settled by step {}) holds "
-        "in {}.",
-        getEntrainedByStep(),
-        c2_cells.empty() ? std::string("none")
-                         : fmt::format("{} ({})", c2_cells.size(), fmt::join(c2_cells, "; ")));
-  }
-  if (m.colour == Colour::kEntrainment) {
-    // the no-feedback cell (both gains 0) and the file's gains: C8
-    for (size_t c : t.cells)
-      if (t.getNumber(c, "k_h") == 0 && t.getNumber(c, "k_k") == 0)
-        md += fmt::format(" Without feedback (k_h = k_k = 0) the walk {} (t = {:.2f} s).",
-                          t.get(c, "outcome"), t.getNumber(c, "t_end_s"));
-    md += fmt::format(" The file's gains are k_h = {:.4g}, k_k = {:.4g}.", p.feedback.k_h,
-                      p.feedback.k_k);
-  }
-  return md + fmt::format("\n\n![{}](../figures/analysis-{}.png)\n\n", m.title, m.name);
-}
-
-// --- push recovery (analysis/push.hpp) ---
-
-// the push map's figure drawn from its CSV `csv`
-Figure pushFigure(const PushMap& pm, const fs::path& csv) {
-  const std::string file = gpQuote(csv);
-  // three outcomes, three colours: a key of three boxes below the panels (no colour scale)
-  struct Category {
-    int code;
-    const char* colour;
-    std::string text;
-  };
-  const std::vector<Category> categories = {{kPushRecovers, "#009e73", "recovers"},
-                                            {kPushWalksOn, "#f0e442", "walks on"},
-                                            {kPushFalls, "#d55e00", "falls"}};
-  std::string colour = "0x000000", key;
-  for (const auto& c : categories) {
-    colour =
-        fmt::format("(column(\"outcome_code\")=={} ? 0x{} : {})", c.code, c.colour + 1, colour);
-    key += fmt::format(", keyentry with boxes fs solid 1.0 fc rgb '{}' title {}", c.colour,
-                       gpQuote(c.text));
-  }
-  std::string script = fmt::format(
-      "set multiplot layout 1,3 title {}\nset xlabel 'phase of the push [stride from left "
-      "touchdown]'\nset ylabel 'impulse [N s]'\nset xrange [{}:{}]\nset yrange [{}:{}]\n"
-      "unset key\nset bmargin 6\n",
-      gpQuote(fmt::format("push recovery: a {:.0f} ms force on the trunk after {} s of walking "
-                          "(recovers: within {} strides of the push every stride period back "
-                          "within {:.0f} % of the unpushed walk's; walks on: does not fall, does "
-                          "not come back)",
-                          kPushDuration * 1000, pm.converge, kRecoverStrides,
-                          kRecoverTolerance * 100)),
-      -0.5 / pm.phases, 1 - 0.5 / pm.phases, 0.5 * pm.max_impulse / pm.magnitudes,
-      pm.max_impulse * (1 + 0.5 / pm.magnitudes));
-  for (int d = 0; d < 3; ++d) {
-    // the key once, centred below the three panels
-    if (d == 1)
-      script +=
-          "set key at screen 0.5,0.03 center bottom horizontal maxrows 1 nobox noopaque "
-          "width 3\n";
-    script += fmt::format(
-        "set title '{}'\nplot {} using (column(\"direction_code\")=={} ? column(\"phase\") : "
-        "NaN):\"impulse_Ns\":({}):({}):{} with boxxyerror fs solid 1.0 noborder "
-        "lc rgb variable notitle{}\n",
-        getPushDirections()[d].name, file, d, 0.5 / pm.phases, 0.5 * pm.max_impulse / pm.magnitudes,
-        colour, d == 1 ? key : "");
-    if (d == 1) script += "unset key\n";
-  }
-  script += "unset multiplot\n";
-  return {"analysis-push", script, 15.0, 5.0};
-}
-
-std::string pushFragment(const MapTable& t, const PushMap& pm) {
-  std::string md = fmt::format(
-      "### Push recovery\n\nA {:.0f} ms horizontal force on the trunk's centre of "
-      "mass (forward, backward, sideways to the left), at {} phases of the stride "
-      "(from a left touchdown) and {} impulses up to {} N s, after {} s of walking "
-      "(`push.csv`, figure `figures/analysis-push.png`). A cell recovers when every "
-      "stride period from a touchdown within {} strides of the push on stays within "
-      "{:.0f} % of the unpushed walk's and it never falls; it walks on when it does "
-      "not fall but does not come back so.",
-      kPushDuration * 1000, pm.phases, pm.magnitudes, pm.max_impulse, pm.converge, kRecoverStrides,
-      kRecoverTolerance * 100);
-  if (t.cells.empty() || t.get(t.cells.front(), "outcome") == "no-limit-cycle")
-    return md + " The unpushed walk has no stride period to return to: no map.\n\n";
-  const size_t c0 = t.cells.front();
-  md += fmt::format(
-      " The unpushed walk's stride period is {:.3f} s; its own strides stay "
-      "within {:.2f} % of it.\n\n",
-      t.getNumber(c0, "limit_stride_s"), 100 * t.getNumber(c0, "limit_spread"));
-  // per direction and phase (cells in increasing impulse): the largest impulse up to which
-  // none falls, and up to which all recover
-  struct Best {
-    double survived = 0, recovered = 0;
-    bool fell = false, missed = false;
-  };
-  std::map<std::pair<int, int>, Best> best;
-  std::array<int, 3> counts{};
-  for (size_t c : t.cells) {
-    const int d = int(t.getNumber(c, "direction_code"));
-    const int ph = int(std::lround(t.getNumber(c, "phase") * pm.phases));
-    Best& b = best[{d, ph}];
-    const int code = int(t.getNumber(c, "outcome_code"));
-    ++counts[size_t(code)];
-    const double j = t.getNumber(c, "impulse_Ns");
-    b.fell = b.fell || code == kPushFalls;
-    b.missed = b.missed || code != kPushRecovers;
-    if (!b.fell) b.survived = j;
-    if (!b.missed) b.recovered = j;
-  }
-  md += fmt::format(
-      "Of {} pushes {} recover, {} walk on and {} fall. The largest impulse up to "
-      "which no push falls / all recover, at each phase [N s] (0: the smallest "
-      "already fails; {} N s, the largest pushed: the limit lies beyond the map):\n\n"
-      "| phase [stride] |",
-      t.cells.size(), counts[kPushRecovers], counts[kPushWalksOn], counts[kPushFalls],
-      pm.max_impulse);
-  for (const auto& dir : getPushDirections()) md += fmt::format(" {} |", dir.name);
-  md += "\n| --- | --- | --- | --- |\n";
-  for (int ph = 0; ph < pm.phases; ++ph) {
-    md += fmt::format("| {:.3f} |", double(ph) / pm.phases);
-    for (int d = 0; d < 3; ++d) {
-      const Best b = best[{d, ph}];
-      md += fmt::format(" {:.2f} / {:.2f} |", b.survived, b.recovered);
-    }
-    md += "\n";
-  }
-  return md + "\n![push recovery](../figures/analysis-push.png)\n\n";
-}
 
 // the maps in the report's order (`--list` prints them; `make analysis` and the per-map ctests
 // run the build's list of them)
@@ -498,8 +170,8 @@ int main(int argc, char** argv) {
           units.insert(units.end(), getPushColumnUnits().begin(), getPushColumnUnits().end());
           n_cells = pm.cellCount();
           cell = [&](size_t c) { return calcPushRow(e.params, pm, ref, c); };
-          figure = [&](const MapTable&, const fs::path& csv) { return pushFigure(pm, csv); };
-          fragment = [&](const MapTable& t) { return pushFragment(t, pm); };
+          figure = [&](const MapTable&, const fs::path& csv) { return makePushFigure(pm, csv); };
+          fragment = [&](const MapTable& t) { return calcPushFragment(t, pm); };
         } else {
           const auto it = std::find_if(walk_maps.begin(), walk_maps.end(),
                                        [&](const WalkMap& m) { return m.name == map_name; });
@@ -511,10 +183,10 @@ int main(int argc, char** argv) {
           n_cells = cellCount(m);
           cell = [&, m](size_t c) { return calcWalkMapRow(m, e.params, duration, c); };
           figure = [&, m](const MapTable& t, const fs::path& csv) {
-            return walkMapFigure(m, t, duration, csv);
+            return makeWalkMapFigure(m, t, duration, csv);
           };
           fragment = [&, m](const MapTable& t) {
-            return walkMapFragment(m, t, e.params, duration);
+            return calcWalkMapFragment(m, t, e.params, duration);
           };
         }
         if (redraw) {  // the committed CSV, drawn again: nothing else is written

@@ -626,6 +626,9 @@ int main(int argc, char** argv) {
               "--params and --set must leave it unchanged");
         const fs::path dir =
             rung_dir.empty() ? e.data_dir / "params" / "ladder" : fs::path(rung_dir);
+        // what the run reads is no output of it: a record and the parts it joins
+        if (!record_file.empty()) declareRunInput(record_file, "--record");
+        for (const auto& part : merge) declareRunInput(part, "--merge");
         if (!leave_one_out) ensureWritableDir(dir);
         ensureWritableDir(e.data_dir / "ladder");
         const auto t0 = std::chrono::steady_clock::now();

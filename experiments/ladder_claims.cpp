@@ -137,6 +137,10 @@ int main(int argc, char** argv) {
           if (files[r].first != int(r))
             throw ParamError(fmt::format("--rung-dir {}: rung {} is missing (found {})",
                                          dir.string(), r, files[r].second.filename().string()));
+        // what the run reads is no output of it (the rung files, the population, the parts)
+        for (const auto& [r, path] : files) declareRunInput(path, "--rung-dir");
+        declareRunInput(pop_path, "--population");
+        for (const auto& part : merge) declareRunInput(part, "--merge");
         if (files.empty())
           throw ParamError(
               fmt::format("--rung-dir {}: no rung file <r>-<name>.toml (make ladder "

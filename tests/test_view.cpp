@@ -241,7 +241,7 @@ TEST_CASE("a script error in the page is caught and reported in its title") {
   CHECK(t.rfind("ERROR", 0) == 0);
 }
 
-TEST_CASE("#view=2d asks for the 2D views: the page does not blame WebGL") {
+TEST_CASE("asked for the 2D views by view=2d, the page does not blame WebGL") {
   fs::create_directories(kTmp);
   const fs::path html = kTmp / "walk-2d.html";
   makeView(html);
