@@ -72,7 +72,7 @@ std::vector<double> renderWalkAnimation(const DataTable& log, const fs::path& fi
     frames += fmt::format(
         "set multiplot layout 1,2 title 't = {0:.2f} s, trunk at x = {1:.3f} m'\n"
         "set title 'side (x-z)'\nset xlabel 'x [m] (world)' offset 0,-1.4\nset ylabel 'z [m]'\n"
-        "set xrange [{2:.4f}:{3:.4f}]\nset key top left font ',7'\nplot {4}\n"
+        "set xrange [{2:.4f}:{3:.4f}]\nset key below horizontal font ',7' samplen 2\nplot {4}\n"
         "set title 'front (y-z)'\nset xlabel 'y [m] (world)' offset 0,-1.4\nunset ylabel\nunset "
         "key\n"
         "set xrange [{5:.4f}:{6:.4f}]\nplot {7}\nunset multiplot\n",
