@@ -195,6 +195,12 @@ add_test(NAME experiment.walk_variants.rerun
                  ${CMAKE_BINARY_DIR}/experiment-tests/walk_variants/rerun)
 set_tests_properties(experiment.walk_variants PROPERTIES FIXTURES_SETUP variants_run)
 set_tests_properties(experiment.walk_variants.rerun PROPERTIES FIXTURES_REQUIRED variants_run)
+# ... and one variant's trunk trace from its own sidecar (walk_variants --trace NAME)
+add_test(NAME experiment.walk_variants.trace_rerun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rerun-check.sh $<TARGET_FILE:walk_variants>
+                 ${CMAKE_BINARY_DIR}/experiment-tests/walk_variants/data/walk-variant-friction-2.csv
+                 ${CMAKE_BINARY_DIR}/experiment-tests/walk_variants/trace-rerun)
+set_tests_properties(experiment.walk_variants.trace_rerun PROPERTIES FIXTURES_REQUIRED variants_run)
 add_test(NAME experiment.analysis_maps.report
          COMMAND analysis_maps --quick --report ${tmp}/report.md --data-dir ${tmp}/data
                  --fig-dir ${tmp}/figures)

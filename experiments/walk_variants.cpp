@@ -8,7 +8,9 @@
 //
 // data/walk-variants.csv               one row per variant: name, outcome word, reason, measures
 // data/walk-variants.json              the same, read by claims (report/outcomes.hpp)
-// data/walk-variant-<name>.csv         trunk x, z, pitch, roll every 10 ms
+// data/walk-variant-<name>.csv         trunk x, z, pitch, roll every 10 ms; its sidecar holds the
+//                                      variant's parameters, and its rerun line (--trace NAME)
+//                                      walks that variant alone from them: the same bytes
 // figures/walk-variants.pdf|png        small multiples, one panel per group of variants: the
 //                                      trunk's forward position, the parameter file's walk in
 //                                      black in every panel, falls and divergences marked with
@@ -70,18 +72,48 @@ size_t variantIndex(const std::string& name) {
 int main(int argc, char** argv) {
   double duration = 30.0;
   int threads = 2;
+  std::string trace_only;
   return runExperiment(
       argc, argv, "walk_variants", "the walk under other readings and ablations",
       [&](CLI::App& app) {
         app.add_option("--duration", duration, "walk per variant [s]")
             ->check(kFinite & CLI::Range(0.5, 3600.0))
             ->capture_default_str();
+        app.add_option("--trace", trace_only,
+                       "only variant NAME's trunk trace, from parameters that are already that "
+                       "variant's (its trace's sidecar: the trace's rerun line)");
         app.add_option("--threads", threads, "parallel walks")
             ->check(CLI::Range(1, 64))
             ->capture_default_str();
       },
       [&](Experiment& e) {
         if (e.quick) duration = 1.0;
+        // the trunk every kTraceEvery samples; its sidecar says that interval and the run's
+        // length, and its rerun line makes it again from that sidecar alone (--trace)
+        constexpr size_t kTraceEvery = 20;
+        const auto writeTrace = [&](const std::string& name, const Params& vp,
+                                    const WalkResult& r) {
+          CsvTable trace({"t", "trunk_x", "trunk_z", "trunk_pitch", "trunk_roll"});
+          for (size_t k = 0; k < r.samples.size(); k += kTraceEvery) {
+            const auto& s = r.samples[k];
+            trace.addRow({s.t, s.x, s.z, s.pitch, s.roll});
+          }
+          const std::string file = "walk-variant-" + name + ".csv";
+          Params variant = vp;
+          variant.sim.duration = duration;
+          variant.sim.log_every = double(kTraceEvery) * variant.sim.ts;
+          Provenance own = e.provenance;
+          if (trace_only.empty()) own.rerun.insert(own.rerun.end(), {"--trace", name});
+          trace.write(e.dataPath(file), variant, own, findColumnUnit);
+          e.say(fmt::format("wrote {} ({} rows)", e.dataPath(file).string(), trace.rows()));
+          return file;
+        };
+        if (!trace_only.empty()) {
+          getVariant(trace_only);  // a variant of variants.toml (else a one-line error)
+          const std::vector<WalkResult> one = runVariantWalks({e.params}, duration, 0.01, 1);
+          writeTrace(trace_only, e.params, one.front());
+          return;
+        }
         const auto& variants = getVariants();
         const std::vector<Panel> panels = makePanels();
         const std::vector<Params> params = calcVariantParams(e.params, variants);
@@ -103,19 +135,7 @@ int main(int argc, char** argv) {
                           "max knee {:.1f} deg, {:.2f} s at the limits",
                           v.name, calcOutcomeText(o), g.distance_m, g.speed_mps, g.steps, max_hip,
                           max_knee, at_limits));
-          // the trunk every kTraceEvery samples; its sidecar says that interval
-          constexpr size_t kTraceEvery = 20;
-          CsvTable trace({"t", "trunk_x", "trunk_z", "trunk_pitch", "trunk_roll"});
-          for (size_t k = 0; k < r.samples.size(); k += kTraceEvery) {
-            const auto& s = r.samples[k];
-            trace.addRow({s.t, s.x, s.z, s.pitch, s.roll});
-          }
-          const std::string file = "walk-variant-" + variants[i].name + ".csv";
-          Params variant = params[i];
-          variant.sim.duration = duration;
-          variant.sim.log_every = double(kTraceEvery) * variant.sim.ts;
-          e.writeTable(file, trace, variant);
-          files.push_back(file);
+          files.push_back(writeTrace(variants[i].name, params[i], r));
         }
         // the sidecars record the run's length (--duration), not the walk's default
         Params run = e.params;
