@@ -124,17 +124,21 @@ set(CPGWALK_EMBEDDED ${CPGWALK_EMBEDDED} ${CMAKE_BINARY_DIR}/generated/cpgwalk/c
 
 # The layers, as link targets (src/README.md, "Layers"); a layer's sources include its own and
 # lower layers' headers only (the ctest style.layers checks every #include):
-#   cpgwalk_util      src/util                    header-only helpers (parallel jobs, crossings, random draws)
-#   cpgwalk_model     params cpg contact robot control io sim linalg
+#   cpgwalk_util      src/util                    helpers (parallel jobs, crossings, random draws,
+#                                                 reading an input file whole)
+#   cpgwalk_model     params linalg cpg contact robot control io sim
 #                     the paper's model and its loop; a walk's record, never its verdict
-#   cpgwalk_analysis  gait analysis report ladder optim
-#                     the gait measures, the one rule that judges a walk, maps, claims, searches
-#   cpgwalk_app       plot view exercise tools app lab
-#                     figures, the viewer, coursework, the command-line tools and options, the
-#                     CPG lab's page
-set(CPGWALK_LAYER_MODEL params cpg contact robot control io sim linalg)
-set(CPGWALK_LAYER_ANALYSIS gait analysis report ladder optim)
-set(CPGWALK_LAYER_APP plot view exercise tools app lab)
+#   cpgwalk_analysis  files gait optim analysis ladder report
+#                     output files and their sidecars, the gait measures, the one rule that
+#                     judges a walk, maps, searches, claims
+#   cpgwalk_app       tools plot view exercise lab app
+#                     the command-line tools, figures, the viewer, coursework, the CPG lab's
+#                     page, the options
+# Each list is in order: a folder includes its own headers and those of the folders before it
+# (in its layer or a lower one), never one after it, so that no two folders include each other.
+set(CPGWALK_LAYER_MODEL params linalg cpg contact robot control io sim)
+set(CPGWALK_LAYER_ANALYSIS files gait optim analysis ladder report)
+set(CPGWALK_LAYER_APP tools plot view exercise lab app)
 function(cpgwalk_layer_sources out)
   set(files "")
   foreach(dir ${ARGN})
@@ -172,9 +176,10 @@ endif()
 set_property(SOURCE ${CMAKE_SOURCE_DIR}/src/linalg/small_lapack.cpp APPEND PROPERTY COMPILE_OPTIONS
              -ffp-contract=off)
 
-add_library(cpgwalk_util INTERFACE)
-target_include_directories(cpgwalk_util INTERFACE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(cpgwalk_util INTERFACE Threads::Threads)
+cpgwalk_layer_sources(CPGWALK_UTIL_SOURCES util)
+add_library(cpgwalk_util STATIC ${CPGWALK_UTIL_SOURCES})
+target_include_directories(cpgwalk_util PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(cpgwalk_util PUBLIC fmt::fmt Threads::Threads)
 
 add_library(cpgwalk_model STATIC ${CPGWALK_MODEL_SOURCES} ${CPGWALK_EMBEDDED})
 add_dependencies(cpgwalk_model cpgwalk_version)
@@ -305,7 +310,7 @@ if(CPGWALK_PYTHON AND NOT CPGWALK_SIMBODY_DIR AND NOT CPGWALK_SANITIZE
 endif()
 if(pybind11_FOUND)
   message(STATUS "the Python module: ${CMAKE_BINARY_DIR}/python/cpgwalk for ${Python_EXECUTABLE}")
-  foreach(lib cpgwalk_model cpgwalk_analysis cpgwalk_app)
+  foreach(lib cpgwalk_util cpgwalk_model cpgwalk_analysis cpgwalk_app)
     set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     target_compile_options(${lib} PRIVATE -fno-semantic-interposition)
   endforeach()

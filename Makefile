@@ -67,15 +67,15 @@ PACKAGES := cmake make g++ git libsimbody-dev libeigen3-dev libboost-dev \
             libboost-iostreams-dev libboost-filesystem-dev libboost-system-dev \
             libgnuplot-iostream-dev gnuplot-nox catch2 libtomlplusplus-dev libcli11-dev \
             libfmt-dev nlohmann-json3-dev fonts-dejavu-core libjs-three
-# for `make test`: the viewer's test opens `cpgwalk view` pages in a headless browser
-PACKAGES += chromium
 # the Python module and its lessons (src/python): pybind11 for Debian's python3, numpy, and the
 # notebooks' execution (nbclient, nbformat, ipykernel) and plots (matplotlib)
 PACKAGES += pybind11-dev python3-dev python3-numpy python3-nbclient python3-nbformat \
             python3-ipykernel python3-matplotlib
-# optional: installed by `make deps`, reported but not required by every other target (the
-# build skips what needs them): emscripten compiles the CPG lab (`cpgwalk lab`, test_lab)
-OPTIONAL_PACKAGES := emscripten
+# optional, the courseware's: installed by `make deps`, reported but not required by every other
+# target (the build and the tests skip what needs them): emscripten compiles the CPG lab
+# (`cpgwalk lab`), chromium opens the view's and the lab's pages in the tests (test_view,
+# test_lab)
+OPTIONAL_PACKAGES := emscripten chromium
 
 WALK    := data/walk.csv
 PAPER_FIG = $(EXP)/paper_figures --params $(PARAMS) --walk $(WALK) --data-dir data --fig-dir figures
@@ -283,15 +283,16 @@ solutions: build paper/solutions.md
 
 # a student's self-check: `make exercise-3` checks run/exercise-3.toml (or ANSWERS=file),
 # REVEAL=1 adds the accepted ranges (for the lecturer); `cpgwalk exercise 3 --template
-# run/exercise-3.toml` writes the file to fill in. The build's lines go to a log, shown only
-# when the build fails.
+# run/exercise-3.toml` writes the file to fill in. Only the program is brought up to date
+# (cmake --build --target cpgwalk: a fraction of a second when it is); the build's lines go to a
+# log, shown only when the build fails.
 # ANSWERS relative to the folder make was called from: with `make -C REPO exercise-3
 # ANSWERS=mine.toml` from another folder, that folder's mine.toml ($PWD is the caller's)
 answers_file = $(if $(ANSWERS),$(if $(filter /%,$(ANSWERS)),$(ANSWERS),$(or $(PWD),$(CURDIR))/$(ANSWERS)),run/exercise-$(1).toml)
-exercise-%: check-deps
-	@mkdir -p $(BUILD); log=$(BUILD)/exercise-build.log; \
+exercise-%: check-deps $(BUILD)/Makefile
+	@log=$(BUILD)/exercise-build.log; \
 	if [ ! -x $(BUILD)/cpgwalk ]; then echo "exercise-$*: building the program first (log: $$log)"; fi; \
-	$(MAKE) build >$$log 2>&1 || { cat $$log; echo "exercise-$*: the build failed" >&2; exit 1; }
+	cmake --build $(BUILD) -j$(JOBS) --target cpgwalk >$$log 2>&1 || { cat $$log; echo "exercise-$*: the build failed" >&2; exit 1; }
 	@$(BUILD)/cpgwalk exercise $* --params $(PARAMS) --check $(call answers_file,$*) \
 	  $(if $(REVEAL),--reveal)
 

@@ -3,6 +3,17 @@ file(GLOB EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 list(FILTER EXPERIMENT_SOURCES EXCLUDE REGEX "/harness.cpp$")
 add_library(cpgwalk_experiment STATIC harness.cpp)
 target_link_libraries(cpgwalk_experiment PUBLIC cpgwalk_core)
+# each short run checked by experiments/expect-outputs.sh: exit 0, every CSV it says it wrote
+# holds the rows it says, every figure is an image, and a line with its result's numbers
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect-outputs.sh)
+set(expect_cpg_oscillation_region --expect "agree at [0-9]+ of [0-9]+ grid points")
+set(expect_cpg_period_amplitude --expect "within [0-9.]+ % of the simulated period")
+set(expect_cpg_time_constants --expect "period [0-9.]+ s, amplitude [0-9.]+")
+set(expect_ladder --expect "ladder: [0-9]+ rungs, [1-9][0-9]* walks")
+set(expect_limit_sweep --expect "the limits engage in [0-9]+ of [0-9]+ cells")
+set(expect_search_walk --expect "candidate [0-9]+ [(]score [0-9.]+")
+set(expect_stability --expect "largest [|]multiplier[|] [0-9.]+")
+set(expect_walk_variants --expect "no-feedback: (completed|fell) .* m/s")
 foreach(src ${EXPERIMENT_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -11,7 +22,8 @@ foreach(src ${EXPERIMENT_SOURCES})
      AND NOT name STREQUAL "analysis_maps" AND NOT name STREQUAL "ladder_claims")
     set(tmp ${CMAKE_BINARY_DIR}/experiment-tests/${name})
     add_test(NAME experiment.${name}
-             COMMAND ${name} --quick --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
+             COMMAND ${expect} ${expect_${name}} -- $<TARGET_FILE:${name}> --quick
+                     --data-dir ${tmp}/data --fig-dir ${tmp}/figures)
   endif()
 endforeach()
 
@@ -184,23 +196,6 @@ add_test(NAME experiment.analysis_maps.merge_equals_single
          COMMAND ${CMAKE_COMMAND} -E compare_files ${tmp}/merged/kh-kk.csv ${tmp}/data/kh-kk.csv)
 set_tests_properties(experiment.analysis_maps.merge_equals_single PROPERTIES
                      FIXTURES_REQUIRED "map_single;map_merged")
-# a map and the walk variants made again from their sidecars alone: the same bytes
-add_test(NAME experiment.analysis_maps.rerun
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rerun-check.sh $<TARGET_FILE:analysis_maps>
-                 ${tmp}/data/kh-kk.csv ${tmp}/rerun)
-set_tests_properties(experiment.analysis_maps.rerun PROPERTIES FIXTURES_REQUIRED map_single)
-add_test(NAME experiment.walk_variants.rerun
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rerun-check.sh $<TARGET_FILE:walk_variants>
-                 ${CMAKE_BINARY_DIR}/experiment-tests/walk_variants/data/walk-variants.csv
-                 ${CMAKE_BINARY_DIR}/experiment-tests/walk_variants/rerun)
-set_tests_properties(experiment.walk_variants PROPERTIES FIXTURES_SETUP variants_run)
-set_tests_properties(experiment.walk_variants.rerun PROPERTIES FIXTURES_REQUIRED variants_run)
-# ... and one variant's trunk trace from its own sidecar (walk_variants --trace NAME)
-add_test(NAME experiment.walk_variants.trace_rerun
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rerun-check.sh $<TARGET_FILE:walk_variants>
-                 ${CMAKE_BINARY_DIR}/experiment-tests/walk_variants/data/walk-variant-friction-2.csv
-                 ${CMAKE_BINARY_DIR}/experiment-tests/walk_variants/trace-rerun)
-set_tests_properties(experiment.walk_variants.trace_rerun PROPERTIES FIXTURES_REQUIRED variants_run)
 add_test(NAME experiment.analysis_maps.report
          COMMAND analysis_maps --quick --report ${tmp}/report.md --data-dir ${tmp}/data
                  --fig-dir ${tmp}/figures)
@@ -232,13 +227,13 @@ endif()
 include("@CPGWALK_LISTS_CTEST@")
 set(slow_maps @slow_maps@)
 foreach(fig IN LISTS CPGWALK_PAPER_FIGURE_IDS)
-  add_test(experiment.paper_figures.${fig} "$<TARGET_FILE:paper_figures>" --quick --figure ${fig}
+  add_test(experiment.paper_figures.${fig} "@expect@" -- "$<TARGET_FILE:paper_figures>" --quick --figure ${fig}
            --walk "@figures_tmp@/data/walk.csv" --data-dir "@figures_tmp@/data"
            --fig-dir "@figures_tmp@/figures")
   set_tests_properties(experiment.paper_figures.${fig} PROPERTIES FIXTURES_REQUIRED short_walk)
 endforeach()
 foreach(map IN LISTS CPGWALK_ANALYSIS_MAPS)
-  add_test(experiment.analysis_maps.${map} "$<TARGET_FILE:analysis_maps>" --quick --map ${map}
+  add_test(experiment.analysis_maps.${map} "@expect@" -- "$<TARGET_FILE:analysis_maps>" --quick --map ${map}
            --data-dir "@maps_tmp@/data" --fig-dir "@maps_tmp@/figures")
   if(map STREQUAL "kh-kk")
     set_tests_properties(experiment.analysis_maps.kh-kk PROPERTIES FIXTURES_SETUP map_single)

@@ -42,16 +42,16 @@
 #include <stdexcept>
 
 #include "analysis/map.hpp"
-#include "analysis/map_report.hpp"
 #include "analysis/push.hpp"
 #include "analysis/walk_maps.hpp"
+#include "files/temp_file.hpp"
 #include "gait/criteria.hpp"
 #include "gait/stats.hpp"
 #include "harness.hpp"
-#include "io/temp_file.hpp"
 #include "plot/map_figures.hpp"
 #include "report/analysis_section.hpp"
 #include "report/claims.hpp"
+#include "report/map_report.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;

@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "cpgwalk/checks_fingerprint.hpp"
+#include "files/sidecar.hpp"
 #include "harness.hpp"
 #include "ladder/ladder.hpp"
 #include "params/units.hpp"
@@ -28,6 +29,7 @@
 #include "report/ladder_search_section.hpp"
 #include "report/ladder_section.hpp"
 #include "report/outcomes.hpp"
+#include "report/robustness.hpp"
 #include "report/variants.hpp"
 
 using namespace cpgwalk;
@@ -105,6 +107,15 @@ std::string claimsCsv(const std::vector<Claim>& claims) {
     rows(c, "threshold", c.thresholds);
   }
   return out;
+}
+
+// a numeric CSV as rows by column name
+std::vector<std::map<std::string, double>> readRows(const std::string& path) {
+  const DataTable t = DataTable::read(path);
+  std::vector<std::map<std::string, double>> rows(t.rows());
+  for (const auto& name : t.columns())
+    for (size_t k = 0; k < t.rows(); ++k) rows[k][name] = t.col(name)[k];
+  return rows;
 }
 
 }  // namespace
@@ -205,12 +216,9 @@ int main(int argc, char** argv) {
         if (!ladder_file.empty()) {
           ladder_text = readTextFile(ladder_file);
           const fs::path side = sidecarPath(ladder_file);
-          if (fs::is_regular_file(side)) {
-            std::istringstream in(readTextFile(side));
-            std::string line;
-            std::getline(in, line);
-            if (line.rfind("# written by ", 0) == 0) judged_by = line.substr(13);
-          }
+          if (fs::is_regular_file(side))
+            if (const Sidecar sc = readSidecar(side); !sc.version.empty())
+              judged_by = "cpgwalk " + sc.version;
         }
         if (!population_file.empty()) population_text = readTextFile(population_file);
         // a judgement written before its tables had the checks' fingerprint is older than a check

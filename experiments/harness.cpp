@@ -16,7 +16,7 @@ void Experiment::say(const std::string& message) const {
 }
 
 void Experiment::writeTable(const std::string& file, const CsvTable& table) const {
-  table.write(dataPath(file), params, provenance, findColumnUnit);
+  cpgwalk::writeTable(table, dataPath(file), params, provenance, findColumnUnit);
   say(fmt::format("wrote {} ({} rows)", dataPath(file).string(), table.rows()));
 }
 
@@ -24,7 +24,7 @@ void Experiment::writeTable(const std::string& file, const CsvTable& table, cons
   // the file's parameters are not the run's: its sidecar names the command, not a rerun
   Provenance own = provenance;
   own.rerun.clear();
-  table.write(dataPath(file), p, own, findColumnUnit);
+  cpgwalk::writeTable(table, dataPath(file), p, own, findColumnUnit);
   say(fmt::format("wrote {} ({} rows)", dataPath(file).string(), table.rows()));
 }
 

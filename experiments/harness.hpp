@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "app/options.hpp"
-#include "io/output.hpp"
+#include "files/output.hpp"
 #include "params/params.hpp"
 #include "plot/figure.hpp"
 

@@ -344,10 +344,8 @@ std::string calcRungFileText(const Experiment& e, const LadderSpec& spec, const 
   prov.rerun.erase(std::remove(prov.rerun.begin(), prov.rerun.end(), "--resume"), prov.rerun.end());
   if (std::find(prov.rerun.begin(), prov.rerun.end(), "--replay") == prov.rerun.end())
     prov.rerun.push_back("--replay");
-  const std::string rerun = prov.calcRerunLine(e.dataPath("ladder/ladder-search.csv"));
-  prov.rerun.clear();
   std::string header;
-  std::istringstream lines(prov.header(path) + (rerun.empty() ? "" : "rerun: " + rerun + "\n"));
+  std::istringstream lines(prov.header(path, e.dataPath("ladder/ladder-search.csv")));
   for (std::string l; std::getline(lines, l);) header += "# " + l + "\n";
   return header + text;
 }

@@ -35,6 +35,7 @@
 #include "ladder/ladder.hpp"
 #include "ladder/population.hpp"
 #include "report/judge.hpp"
+#include "report/population.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;
@@ -117,6 +118,9 @@ int main(int argc, char** argv) {
         const fs::path pop_path = population_file.empty()
                                       ? e.dataPath("ladder/ladder-population.csv")
                                       : fs::path(population_file);
+        // the rerun line names both, defaults resolved: what the run reads
+        e.provenance.setRerunOption("--rung-dir", dir.string(), "--jobs");
+        e.provenance.setRerunOption("--population", pop_path.string(), "--jobs");
         const MapShard shard = parseMapShard(shard_text);
         if (!merge.empty() && !shard.whole())
           throw ParamError("--merge and --shard: give one of them");

@@ -19,10 +19,10 @@
 #include "gait/measures.hpp"
 #include "harness.hpp"
 #include "io/table.hpp"
-#include "io/walk_log.hpp"
 #include "params/units.hpp"
 #include "plot/walk_animation.hpp"
 #include "robot/model.hpp"
+#include "robot/walk_log.hpp"
 
 using namespace cpgwalk;
 namespace fs = std::filesystem;

@@ -37,11 +37,11 @@
 #include <sstream>
 #include <thread>
 
+#include "files/output.hpp"
 #include "gait/criteria.hpp"
 #include "gait/measures.hpp"
 #include "gait/walk_result.hpp"
 #include "harness.hpp"
-#include "io/output.hpp"
 #include "util/parallel.hpp"
 #include "util/random.hpp"
 
@@ -339,20 +339,27 @@ int main(int argc, char** argv) {
         const double search_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const WalkVerdict& v = verified.verdict;
-        const std::string run = fmt::format(
-            "seed {}, {} candidates of {} s at mu = {} and {} at mu = {}, {} finalists at mu = "
-            "{}, {:.0f} s on {} threads: candidate {} (score {:.4f}, lowest robust score "
-            "{:.4f}) {}; {} s at the file's friction: {}",
-            seed, evaluations, eval_duration, e.params.ground.mu, robust_evaluations,
-            fmt::join(eval_mu, "/"), order.size(), fmt::join(crit.robust_mu, "/"), search_s,
-            threads, best, all[best].score, worst[pick],
+        // the file holds no wall time, so that its rerun line (the search's: that of
+        // search-walk.csv) gives its bytes; the terminal says the time too
+        const std::string found_at = fmt::format(
+            "candidate {} (score {:.4f}, lowest robust score {:.4f}) {}; {} s at the file's "
+            "friction: {}",
+            best, all[best].score, worst[pick],
             found ? "meets the criteria at every friction"
                   : fmt::format("meets the criteria at {} of {} frictions only (NOT robust)",
                                 n_walk[pick], n_mu),
             verify_duration, v.walks() ? "walks" : "fails " + v.failed());
+        const std::string searched = fmt::format(
+            "seed {}, {} candidates of {} s at mu = {} and {} at mu = {}, {} finalists at mu = {}",
+            seed, evaluations, eval_duration, e.params.ground.mu, robust_evaluations,
+            fmt::join(eval_mu, "/"), order.size(), fmt::join(crit.robust_mu, "/"));
         const Params best_p = applyCandidate(e.params, all[best].x);
         writeTextFile(e.dataPath("search-walk-best.toml"),
-                      formatParams(best_p, e.provenance.header("search-walk-best.toml") + run));
+                      formatParams(best_p, e.provenance.header(e.dataPath("search-walk-best.toml"),
+                                                               e.dataPath("search-walk.csv")) +
+                                               searched + ": " + found_at));
+        const std::string run =
+            fmt::format("{}, {:.0f} s on {} threads: {}", searched, search_s, threads, found_at);
         e.say(run);
         for (const auto& set : candidateSets(all[best].x)) e.say("  " + set);
         if (!write_params.empty()) {

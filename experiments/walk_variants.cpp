@@ -102,9 +102,13 @@ int main(int argc, char** argv) {
           Params variant = vp;
           variant.sim.duration = duration;
           variant.sim.log_every = double(kTraceEvery) * variant.sim.ts;
+          // --trace NAME last, whether given or not: a rerun's sidecar has its first run's line
           Provenance own = e.provenance;
-          if (trace_only.empty()) own.rerun.insert(own.rerun.end(), {"--trace", name});
-          trace.write(e.dataPath(file), variant, own, findColumnUnit);
+          if (const auto it = std::find(own.rerun.begin(), own.rerun.end(), "--trace");
+              it != own.rerun.end() && it + 1 != own.rerun.end())
+            own.rerun.erase(it, it + 2);
+          own.rerun.insert(own.rerun.end(), {"--trace", name});
+          writeTable(trace, e.dataPath(file), variant, own, findColumnUnit);
           e.say(fmt::format("wrote {} ({} rows)", e.dataPath(file).string(), trace.rows()));
           return file;
         };
@@ -130,11 +134,14 @@ int main(int argc, char** argv) {
                        max_knee = o.getMeasure("max_knee_deg"),
                        at_limits = o.getMeasure("t_at_paper_limits_s");
           outcomes.push_back(o);
-          e.say(
-              fmt::format("{:>30}: {}, {:.2f} m, {:.3f} m/s, {} steps, max |hip| {:.1f} deg, "
-                          "max knee {:.1f} deg, {:.2f} s at the limits",
-                          v.name, calcOutcomeText(o), g.distance_m, g.speed_mps, g.steps, max_hip,
-                          max_knee, at_limits));
+          if (r.outcome == Outcome::kDiverged)  // its numbers mean nothing: when and why only
+            e.say(fmt::format("{:>30}: {}", v.name, calcOutcomeText(o)));
+          else
+            e.say(
+                fmt::format("{:>30}: {}, {:.2f} m, {:.3f} m/s, {} steps, max |hip| {:.1f} deg, "
+                            "max knee {:.1f} deg, {:.2f} s at the limits",
+                            v.name, calcOutcomeText(o), g.distance_m, g.speed_mps, g.steps, max_hip,
+                            max_knee, at_limits));
           files.push_back(writeTrace(variants[i].name, params[i], r));
         }
         // the sidecars record the run's length (--duration), not the walk's default

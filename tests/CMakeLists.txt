@@ -3,9 +3,17 @@ include(Catch)
 add_library(cpgwalk_catch_main STATIC catch_main.cpp)
 target_link_libraries(cpgwalk_catch_main PUBLIC Catch2::Catch2)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-# the lab's test only where the build has the lab (the top-level configure says when it has not)
-if(NOT CPGWALK_EMXX)
+# the courseware's pages, tested in a headless Chromium: the view's and the lab's tests only
+# where the machine has Chromium (and the lab's where the build has the lab: the top-level
+# configure says when it has not); the core's tests need neither (make deps installs both)
+find_program(CPGWALK_CHROMIUM chromium)
+if(NOT CPGWALK_EMXX OR NOT CPGWALK_CHROMIUM)
   list(FILTER TEST_SOURCES EXCLUDE REGEX "/test_lab\\.cpp$")
+endif()
+if(NOT CPGWALK_CHROMIUM)
+  list(FILTER TEST_SOURCES EXCLUDE REGEX "/test_view\\.cpp$")
+  message(STATUS "the pages' tests (test_view, test_lab): skipped, chromium not found "
+                 "(Debian's chromium; make deps installs it)")
 endif()
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -74,6 +82,14 @@ add_test(NAME style.layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  "-DMODEL=${CPGWALK_LAYER_MODEL}" "-DANALYSIS=${CPGWALK_LAYER_ANALYSIS}"
                  "-DAPP=${CPGWALK_LAYER_APP}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+# ... and refuses two folders that include each other (tests/data/layer-cycle: first/a.hpp and
+# second/b.hpp include each other; the later one is named)
+add_test(NAME style.layers.refuse_cycle
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/layer-cycle
+                 "-DMODEL=first;second" -DANALYSIS= -DAPP= -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(style.layers.refuse_cycle PROPERTIES PASS_REGULAR_EXPRESSION
+                     "src/first/a.hpp: #include \"second/b.hpp\": 'second' comes after 'first'")
 
 # the Python module and the lessons (src/python), where the build has the module: the module's
 # numbers against the program's files, the solution notebooks executed (nbclient), the grader
@@ -87,3 +103,10 @@ if(TARGET cpgwalk_python)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   endforeach()
 endif()
+
+# every rerun line of every program's outputs run as printed, in a folder of its own that holds
+# only what it reads: the same bytes (tests/rerun-as-printed.sh says how)
+add_test(NAME rerun.as_printed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rerun-as-printed.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/test-tmp/rerun-as-printed)
+set_tests_properties(rerun.as_printed PROPERTIES LABELS slow)

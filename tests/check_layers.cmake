@@ -1,20 +1,23 @@
 # The layers of src/ (CMakeLists.txt, CPGWALK_LAYER_*): every #include "dir/..." of a file in
-# src/<own>/ names a folder of its own or a lower layer. Run by the ctest style.layers:
+# src/<own>/ names its own folder or one before it in the order util, the model's folders, the
+# analysis', the app's (each list in its order), then cli and python (the program, the Python
+# module). A folder never includes one after it: no upward include, and no two folders that
+# include each other. Run by the ctest style.layers:
 #   cmake -DSOURCE_DIR=<repo> -DMODEL="a;b" -DANALYSIS="..." -DAPP="..." -P check_layers.cmake
-# Ranks: util and the generated cpgwalk/ headers 0, model 1, analysis 2, app 3, cli and
-# python (the program, the Python module) 4.
+# Ranks: util and the generated cpgwalk/ headers 0, then 1, 2, ... in the lists' order; cli and
+# python above them all.
 cmake_policy(SET CMP0057 NEW)
+set(order ${MODEL} ${ANALYSIS} ${APP})
+list(LENGTH order top)
+math(EXPR top "${top} + 1")
 function(layer_rank dir out)
+  list(FIND order ${dir} i)
   if(dir STREQUAL "util" OR dir STREQUAL "cpgwalk")
     set(r 0)
-  elseif(dir IN_LIST MODEL)
-    set(r 1)
-  elseif(dir IN_LIST ANALYSIS)
-    set(r 2)
-  elseif(dir IN_LIST APP)
-    set(r 3)
+  elseif(NOT i EQUAL -1)
+    math(EXPR r "${i} + 1")
   elseif(dir STREQUAL "cli" OR dir STREQUAL "python")
-    set(r 4)
+    set(r ${top})
   else()
     set(r -1)
   endif()
@@ -36,9 +39,10 @@ foreach(f ${files})
     if(dir_rank LESS 0)
       message(SEND_ERROR "src/${rel}: ${line}: folder '${dir}' is in no layer")
       set(bad 1)
-    elseif(dir_rank GREATER own_rank)
-      message(SEND_ERROR "src/${rel}: ${line}: a layer above its own ('${own}' may include "
-                         "its own and lower layers only)")
+    elseif(NOT dir STREQUAL own AND NOT dir_rank LESS own_rank)
+      message(SEND_ERROR "src/${rel}: ${line}: '${dir}' comes after '${own}' (or beside it) in "
+                         "the layers' order ('${own}' may include its own folder and those "
+                         "before it only: CPGWALK_LAYER_* in CMakeLists.txt)")
       set(bad 1)
     endif()
   endforeach()
@@ -49,4 +53,4 @@ endif()
 if(bad)
   message(FATAL_ERROR "layer violations (see above)")
 endif()
-message(STATUS "${checked} includes checked: every one within its layer or below")
+message(STATUS "${checked} includes checked: every one of its own folder or one before it")

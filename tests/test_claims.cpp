@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "analysis/return_map.hpp"
 #include "control/controllers.hpp"
 #include "gait/cadence.hpp"
 #include "gait/walk_result.hpp"
@@ -13,7 +14,8 @@
 #include "report/ladder_search_section.hpp"
 #include "report/ladder_section.hpp"
 #include "report/limit_use.hpp"
-#include "report/return_map.hpp"
+#include "report/population.hpp"
+#include "report/robustness.hpp"
 #include "report/variants.hpp"
 #include "sim/fall.hpp"
 

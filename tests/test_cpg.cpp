@@ -6,7 +6,7 @@
 
 #include "cpg/analysis.hpp"
 #include "cpg/network.hpp"
-#include "io/output.hpp"
+#include "files/output.hpp"
 
 using namespace cpgwalk;
 

@@ -3,6 +3,8 @@
 // boundaries are compared at the answer's printed precision, lags modulo 1, the ranges are
 // printed only with --reveal, a missing answer is reported, and a bad answer file stops with
 // exit status 2.
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -60,6 +62,9 @@ TEST_CASE("every exercise's reference answers are right and answers outside the 
   const Exercise e = calcExercise(n, defaultParams());
   INFO("exercise " << n << ": " << e.title);
   REQUIRE(e.answers.size() >= 2);
+  std::vector<std::string> keys;
+  for (const auto& a : e.answers) keys.push_back(a.key);
+  CHECK(keys == getAnswerKeys(n));  // the keys a file is checked against before computing
   std::map<std::string, double> right, wrong, partial;
   for (const auto& a : e.answers) {
     INFO(a.key << " = " << a.reference << " +- " << a.tolerance);
@@ -155,6 +160,11 @@ TEST_CASE("the known mistakes are refused with their hint") {
   CHECK(contains(hintOf(eight, "ts_bound_ms", bound.reference - 0.1), "does not diverge"));
   CHECK(contains(hintOf(eight, "ts_bound_ms", bound.reference - 0.05), "first Ts"));
   CHECK(checkOne(eight, "ts_bound_ms", bound.reference).status == AnswerStatus::kRight);
+  // only the grid value: 0.04 ms beside it is as wrong as the midpoint, with the same hint
+  CHECK(formatAcceptedRange(bound) ==
+        fmt::format("{:.1f} .. {:.1f}", bound.reference, bound.reference));
+  for (const double off : {-0.04, -0.01})
+    CHECK(contains(hintOf(eight, "ts_bound_ms", bound.reference + off), "first Ts"));
 }
 
 TEST_CASE("a boundary is compared at the answer's printed precision") {
@@ -215,6 +225,17 @@ TEST_CASE("cpgwalk exercise --check: 0 when right, 1 when wrong, 2 for a bad ans
   std::ofstream(bad) << "period_s = \"fast\"\n";
   CHECK(run("exercise 1 --check " + bad.string()) == 2);
   CHECK(run("exercise 10") == 2);
+}
+
+TEST_CASE("an answer file of another exercise is refused before any answer is computed") {
+  fs::create_directories(kTmp);
+  const fs::path one = kTmp / "keys-of-1.toml", out = kTmp / "keys-of-1.txt";
+  std::ofstream(one) << "period_s = 0.56\nw_ef_min = 1.0\n";
+  // exercise 5 walks for its answers: the file's first key is refused before any walk
+  const auto [status, text] = runOutput("exercise 5 --check " + one.string(), out);
+  CHECK(status == 2);
+  CHECK(contains(text, "'period_s' is not an answer of exercise 5"));
+  CHECK_FALSE(contains(text, "computing the package's answers"));
 }
 
 TEST_CASE("cpgwalk exercise --check prints the accepted ranges only with --reveal") {

@@ -7,6 +7,7 @@
 // (tests/CMakeLists.txt).
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 
@@ -82,6 +83,15 @@ TEST_CASE("the lab page shows the period of cpgwalk cpg --summary, computed in W
   const fs::path again = kTmp / "lab-again.html";
   REQUIRE(sh(std::string(CPGWALK_BINARY) + " lab --out " + again.string() + " >/dev/null") == 0);
   CHECK(slurp(again) == page);
+  // its own page is written again; a file it did not write only with --force
+  REQUIRE(sh(std::string(CPGWALK_BINARY) + " lab --out " + again.string() + " >/dev/null") == 0);
+  const fs::path notes = kTmp / "lab-notes.html";
+  std::ofstream(notes) << "my notes\n";
+  CHECK(sh(std::string(CPGWALK_BINARY) + " lab --out " + notes.string() + " 2>/dev/null") == 2);
+  CHECK(slurp(notes) == "my notes\n");
+  REQUIRE(sh(std::string(CPGWALK_BINARY) + " lab --out " + notes.string() +
+             " --force >/dev/null") == 0);
+  CHECK(slurp(notes) == page);
 
   const NativePeriods native = nativeSummary("", "summary");
   const std::string dom = openLab(html, "");

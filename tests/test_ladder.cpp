@@ -8,14 +8,15 @@
 #include <cmath>
 #include <map>
 
+#include "files/output.hpp"
 #include "gait/criteria.hpp"
-#include "io/output.hpp"
 #include "ladder/ladder.hpp"
 #include "ladder/population.hpp"
 #include "made_up_gait.hpp"
 #include "report/claims.hpp"
 #include "report/ladder_search_section.hpp"
 #include "report/ladder_section.hpp"
+#include "report/population.hpp"
 #include "robot/joints.hpp"
 #include "sim/fall.hpp"
 

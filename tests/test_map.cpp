@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "analysis/map.hpp"
-#include "io/output.hpp"
+#include "files/output.hpp"
 #include "params/params.hpp"
 
 using namespace cpgwalk;

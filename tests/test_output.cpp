@@ -1,5 +1,5 @@
 // Output files: a long table's text does not depend on how its formatting is split between
-// threads, and preparing a large buffer's pages leaves its contents alone (io/output.hpp,
+// threads, and preparing a large buffer's pages leaves its contents alone (files/output.hpp,
 // io/memory.hpp).
 #include <sys/mman.h>
 #include <unistd.h>
@@ -9,11 +9,14 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "cpgwalk/version.hpp"
+#include "files/output.hpp"
+#include "files/sidecar.hpp"
 #include "io/memory.hpp"
-#include "io/output.hpp"
 
 using namespace cpgwalk;
 
@@ -117,7 +120,7 @@ TEST_CASE("a table's column units go into its sidecar, which still loads as a pa
   const auto file = dir / "units.csv";
   Provenance prov;
   prov.command = "test";
-  t.write(file, defaultParams(), prov);
+  writeTable(t, file, defaultParams(), prov);
   const std::string side = readTextFile(sidecarPath(file));
   CHECK(side.find("[units]\n\"t\" = \"s\"\n\"trunk_x\" = \"m\"\n\"ratio\" = \"-\"\n") !=
         std::string::npos);
@@ -133,4 +136,19 @@ TEST_CASE("a table's column units go into its sidecar, which still loads as a pa
   REQUIRE(u.size() == 2);
   CHECK(u[0].unit == "s");
   CHECK(u[1].unit.empty());
+  // the sidecar read back: its header's lines, its parameters' text, its units
+  prov.rerun = {"cpgwalk", "cpg", "--duration", "1"};
+  prov.rerun_command_words = 2;
+  writeTable(t, file, defaultParams(), prov);
+  const Sidecar sc = readSidecar(sidecarPath(file));
+  CHECK(sc.version == kVersion);
+  CHECK(sc.command == "test");
+  CHECK(sc.output == "units.csv");
+  CHECK(sc.rerun == "cpgwalk cpg --params " + sidecarPath(file).string() + " --duration 1");
+  CHECK(sc.outcome.empty());
+  CHECK(sc.parameters == formatParams(defaultParams(), ""));
+  CHECK(sc.units ==
+        std::map<std::string, std::string>{{"t", "s"}, {"trunk_x", "m"}, {"ratio", "-"}});
+  CHECK_THROWS_WITH(parseSidecar("# written by cpgwalk x\n[cpg\n", "bad.toml"),
+                    Catch::StartsWith("bad.toml:2: not a sidecar"));
 }

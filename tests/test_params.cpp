@@ -8,7 +8,7 @@
 #include <fstream>
 #include <tuple>
 
-#include "io/output.hpp"
+#include "files/output.hpp"
 #include "params/params.hpp"
 
 using namespace cpgwalk;

@@ -1,6 +1,6 @@
 // Reliability: no output replaces what is not the program's, a file and its sidecar are one
 // pair, temporaries never outlive the program, input and work are bounded, a CPG that diverges
-// is a result, and a rerun from a sidecar alone gives the same bytes.
+// is a result (every rerun line is run as printed by tests/rerun-as-printed.sh).
 #include <fmt/format.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -23,10 +23,10 @@
 #include "cli_runner.hpp"
 #include "cpg/network.hpp"
 #include "cpg/summary.hpp"
-#include "io/input.hpp"
-#include "io/output.hpp"
-#include "io/temp_file.hpp"
+#include "files/output.hpp"
+#include "files/temp_file.hpp"
 #include "params/params.hpp"
+#include "util/input.hpp"
 #include "util/parallel.hpp"
 
 using namespace cpgwalk;
@@ -383,43 +383,6 @@ TEST_CASE("a merge refuses parts of other parameters or options, and junk values
     CHECK_THROWS_WITH(
         validateMapValues(parseMapTable(head + "0," + junk + ",falls,0\n", "j"), "j", walk_labels),
         Catch::Contains("is not a number") || Catch::Contains("is not a row"));
-}
-
-TEST_CASE("a rerun from a sidecar alone gives the same bytes: walk, summary, cpg, exercise") {
-  const fs::path d = freshDir("rerun");
-  const std::string bin = CPGWALK_BINARY;
-  struct Case {
-    std::string args;
-    std::vector<fs::path> outputs;
-  };
-  const std::vector<Case> cases = {
-      {"walk --quiet --duration 0.2 --log-every 0.01 --set cpg.u0=4.5 --out " +
-           (d / "w.csv").string() + " --summary " + (d / "w.json").string(),
-       {d / "w.csv"}},
-      {"cpg --duration 3 --set cpg.beta=2.4 --stepper dopri5 --out " + (d / "c.csv").string(),
-       {d / "c.csv"}},
-      {"exercise 1 --set cpg.u0=4.5 --reference " + (d / "e.toml").string(), {d / "e.toml"}},
-  };
-  for (const auto& c : cases) {
-    REQUIRE(clitest::shellStatus(bin + " " + c.args + " >/dev/null 2>&1") == 0);
-    for (const auto& out : c.outputs) {
-      const std::string first = slurp(out);
-      const std::string side = slurp(sidecarPath(out));
-      const auto at = side.find("# rerun: ");
-      REQUIRE(at != std::string::npos);
-      std::string line = side.substr(at + 9, side.find('\n', at) - at - 9);
-      // the line names the program by its name; run the one under test
-      REQUIRE(line.rfind("cpgwalk ", 0) == 0);
-      CHECK(line.find("--set") == std::string::npos);
-      fs::remove(out);
-      // the line as printed: it reads its parameters from the sidecar it rewrites
-      INFO(c.args);
-      REQUIRE(clitest::shellStatus(bin + line.substr(7) + " >/dev/null 2>&1") == 0);
-      CHECK(slurp(out) == first);
-    }
-  }
-  // the walk's summary has its own sidecar, naming it
-  CHECK(slurp(d / "w.json.params.toml").find("# output: w.json") != std::string::npos);
 }
 
 namespace {

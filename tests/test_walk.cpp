@@ -4,10 +4,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "files/output.hpp"
 #include "gait/criteria.hpp"
 #include "gait/gait.hpp"
 #include "gait/walk_result.hpp"
-#include "io/output.hpp"
 #include "io/table.hpp"
 
 using namespace cpgwalk;

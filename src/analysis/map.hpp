@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "io/output.hpp"
+#include "files/output.hpp"
 
 namespace cpgwalk {
 

@@ -18,7 +18,7 @@
 
 #include "analysis/map.hpp"
 #include "gait/gait.hpp"
-#include "io/output.hpp"
+#include "io/csv_table.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {

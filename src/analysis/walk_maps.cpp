@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/return_map.hpp"
+#include "files/output.hpp"
 #include "gait/entrainment.hpp"
 #include "gait/measures.hpp"
 #include "gait/walk_result.hpp"
-#include "io/output.hpp"
-#include "report/claims.hpp"
 
 namespace cpgwalk {
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "analysis/map.hpp"
-#include "io/output.hpp"
+#include "io/csv_table.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {

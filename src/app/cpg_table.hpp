@@ -4,7 +4,7 @@
 // "u_e_lh" (single: the left hip NO alone, columns without the oscillator suffix).
 
 #include "cpg/network.hpp"
-#include "io/output.hpp"
+#include "io/csv_table.hpp"
 
 namespace cpgwalk {
 

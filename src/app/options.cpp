@@ -6,10 +6,11 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <sstream>
 #include <vector>
 
-#include "io/input.hpp"
 #include "plot/figure.hpp"
+#include "util/input.hpp"
 
 namespace cpgwalk {
 
@@ -62,8 +63,13 @@ void appendOptionWords(const CLI::App& app, std::vector<std::string>& words) {
       if (o->count() > 0) words.push_back(name);
     } else if (o->count() > 0) {
       for (const auto& r : o->results()) words.insert(words.end(), {name, r});
-    } else if (!o->get_default_str().empty()) {
-      words.insert(words.end(), {name, o->get_default_str()});
+    } else if (const std::string def = o->get_default_str(); def.empty()) {
+    } else if (o->get_items_expected_max() > 1 && def.front() == '[' && def.back() == ']') {
+      // a list's default ("[0.0001,1e-05]", "[]") as the list is given: once per value
+      std::istringstream items(def.substr(1, def.size() - 2));
+      for (std::string v; std::getline(items, v, ',');) words.insert(words.end(), {name, v});
+    } else {
+      words.insert(words.end(), {name, def});
     }
   }
   words.insert(words.end(), positionals.begin(), positionals.end());

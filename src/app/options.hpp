@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "io/output.hpp"
+#include "files/output.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {

@@ -11,7 +11,7 @@
 #include "exercise/exercises.hpp"
 #include "exercise/single_joint.hpp"
 #include "exercise/students.hpp"
-#include "io/output.hpp"
+#include "files/output.hpp"
 #include "plot/run_plots.hpp"
 #include "plot/walk_animation.hpp"
 #include "tools/compare.hpp"
@@ -329,6 +329,9 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
     throw ParamError(fmt::format("--check: {}: no such answer file", check));
   std::vector<Exercise> done;
   int status = 0;
+  // the answers' keys and numbers are checked before anything is computed
+  const std::map<std::string, double> given =
+      check.empty() ? std::map<std::string, double>{} : readAnswerFile(check, numbers.front());
   for (int n : numbers) {
     fmt::print(stderr, "exercise {}: computing the package's answers{}\n", n,
                student.empty() ? "" : " for student " + student);
@@ -368,7 +371,7 @@ int runExercise(const Params& p_in, const Provenance& prov, const std::string& p
       writeWithSidecar(reference, formatAnswerFile(e, true, student, note, sets_drawn), p, prov);
     if (!check.empty()) {
       int right = 0, wrong = 0, missing = 0;
-      for (const auto& c : checkAnswers(e, readAnswerFile(check, e), reveal)) {
+      for (const auto& c : checkAnswers(e, given, reveal)) {
         fmt::print("{}\n", c.message);
         right += c.status == AnswerStatus::kRight;
         wrong += c.status == AnswerStatus::kWrong;

@@ -18,9 +18,9 @@
 #include "cpg/network.hpp"
 #include "cpg/summary.hpp"
 #include "cpgwalk/version.hpp"
+#include "files/output.hpp"
 #include "gait/measures.hpp"
 #include "gait/walk_result.hpp"
-#include "io/output.hpp"
 #include "lab/lab.hpp"
 
 using namespace cpgwalk;
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
         const Stepper st = stepper_name == "rk4" ? Stepper::kRk4 : Stepper::kDopri5;
         const CpgParams cp = cpg_single ? isolateOscillators(p.cpg) : p.cpg;
         const auto trace = simulateCpg(cp, duration, p.sim.cpg_dt, p.sim.log_every, st);
-        calcCpgTable(trace, cpg_single).write(path, p, prov);
+        writeTable(calcCpgTable(trace, cpg_single), path, p, prov);
         fmt::print("cpg: {} rows, {} s simulated -> {}\n", trace.t.size(),
                    trace.diverged() ? trace.diverged_at : duration, path.string());
         if (trace.diverged()) {
@@ -166,9 +166,10 @@ int main(int argc, char** argv) {
                                r.reason.empty() ? "" : " (" + r.reason + ")");
       // every output written whole before any is renamed into place
       OutputSet outputs;
-      if (!walk_out.empty()) r.log.addTo(outputs, walk_out, p, wp);
+      if (!walk_out.empty()) addTable(outputs, r.log, walk_out, p, wp);
       if (!walk_summary.empty()) outputs.addWithSidecar(walk_summary, r.summaryJson(), p, wp);
-      if (!walk_samples.empty()) calcGaitSampleTable(r.samples).addTo(outputs, walk_samples, p, wp);
+      if (!walk_samples.empty())
+        addTable(outputs, calcGaitSampleTable(r.samples), walk_samples, p, wp);
       outputs.commit();
       // a diverged walk's numbers mean nothing: when and why only (a fall's gait up to the
       // fall is a measure: exercise 6 asks for it)

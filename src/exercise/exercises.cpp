@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,10 +11,10 @@
 #include "cpg/summary.hpp"
 #include "exercise/single_joint.hpp"
 #include "gait/walk_result.hpp"
-#include "io/input.hpp"
 #include "io/table.hpp"
 #include "params/units.hpp"
 #include "tools/run_log.hpp"
+#include "util/input.hpp"
 
 namespace cpgwalk {
 
@@ -503,7 +504,7 @@ Exercise sampleTime(const Params& p) {
   e.answers = {
       answer("ts_bound_ms",
              "the smallest Ts, in steps of 0.1 ms from 0.5 ms, at which the 5 s walk diverges [ms]",
-             bound, {0.04, 2, "found on the question's 0.1 ms grid: the grid value"},
+             bound, {0.04, 1, "found on the question's 0.1 ms grid: the grid value alone"},
              {{last_stable,
                "that is the last Ts that does not diverge: the bound is the first "
                "that does"},
@@ -601,24 +602,42 @@ toml::table parseAnswerToml(const std::string& file) {
 
 }  // namespace
 
-std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, const Exercise& e) {
+const std::vector<std::string>& getAnswerKeys(int n) {
+  static const std::vector<std::string> kKeys[kNumExercises] = {
+      {"period_s", "period_error_pct", "period_half_tau_s", "amplitude_ratio_double_u0", "w_ef_min",
+       "w_ef_max"},
+      {"lag_cycles", "period_pair_s", "period_ratio_pair_single", "w_max"},
+      {"period_s", "lag_lk", "lag_rh", "lag_rk", "period_ratio_network_single"},
+      {"inertia_kg_m2", "ts_max_estimate_ms", "ts_max_ms", "kd_max", "tracking_lag_ms"},
+      {"cpg_period_s", "hip_period_s", "hip_period_no_feedback_s", "speed_mps",
+       "speed_no_feedback_mps", "speed_half_gain_mps"},
+      {"max_pitch_deg", "max_pitch_no_ankle_deg", "t_end_no_ankle_s", "speed_no_ankle_mps"},
+      {"slip_m", "slip_mu_1_5_m", "speed_mu_1_5_mps", "speed_mu_3_mps"},
+      {"ts_bound_ms", "t_end_ts_2ms_s"},
+      {"speed_small_iyy_mps", "speed_large_iyy_mps", "max_pitch_small_iyy_deg",
+       "max_pitch_large_iyy_deg"}};
+  if (n < 1 || n > kNumExercises)
+    throw ParamError(fmt::format("exercise: {} is not an exercise (1 .. {})", n, kNumExercises));
+  return kKeys[n - 1];
+}
+
+std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, int n) {
   const std::string file = path.string();
   const toml::table doc = parseAnswerToml(file);
+  const auto& answer_keys = getAnswerKeys(n);
   std::string keys;
-  for (const auto& a : e.answers) keys += (keys.empty() ? "" : ", ") + a.key;
+  for (const auto& a : answer_keys) keys += (keys.empty() ? "" : ", ") + a;
   const AnswerIdentity who = readAnswerIdentity(path);
-  if (who.exercise != 0 && who.exercise != e.number)
+  if (who.exercise != 0 && who.exercise != n)
     throw ParamError(fmt::format("{}: exercise = {}: this is an answer file of exercise {}, not {}",
-                                 file, who.exercise, who.exercise, e.number));
+                                 file, who.exercise, who.exercise, n));
   std::map<std::string, double> out;
   for (auto&& [k, node] : doc) {
     const std::string key(k.str());
     if (key == "student" || key == "exercise" || key == "sets") continue;
-    bool known = false;
-    for (const auto& a : e.answers) known = known || a.key == key;
-    if (!known)
+    if (std::find(answer_keys.begin(), answer_keys.end(), key) == answer_keys.end())
       throw ParamError(fmt::format("{}: '{}' is not an answer of exercise {} (answers: {})", file,
-                                   key, e.number, keys));
+                                   key, n, keys));
     const auto v = node.value<double>();
     if (!v || !std::isfinite(*v))
       throw ParamError(fmt::format("{}: {} must be a finite number", file, key));
@@ -726,10 +745,12 @@ std::vector<AnswerCheck> checkAnswers(const Exercise& e, const std::map<std::str
           "a lag is in cycles, a fraction of the period (0.25 is a quarter of a cycle), not "
           "degrees or seconds";
     } else {
+      // a hint's range is not printed: within the tolerance of the mistake, unrounded (a value
+      // in seconds, 0.0008, is below the printed precision of an answer in ms)
       double nearest = std::numeric_limits<double>::infinity();
       for (const auto& w : a.known_wrong) {
         const double d = std::fabs(comparedValue(a, w.value, c.given) - w.value);
-        if (isNear(a, w.value, c.given) && d < nearest) {
+        if (d <= a.tolerance * (1 + 1e-9) && d < nearest) {
           nearest = d;
           c.hint = w.hint;
         }

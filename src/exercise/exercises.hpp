@@ -55,11 +55,15 @@ struct Exercise {
 // 1..kNumExercises.
 Exercise calcExercise(int n, const Params& p);
 
-// `key = number` pairs of a TOML file; throws ParamError naming the file, key and value for
-// anything that is not a finite number or a key the exercise does not ask for. The identity
-// keys `student` and `exercise` (readAnswerIdentity) are not answers; an `exercise` other than
-// e.number is an error.
-std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, const Exercise& e);
+// the answer keys of exercise n (1..kNumExercises), in the order of calcExercise(n).answers (a
+// test holds the two equal): read without computing anything, so that a file is checked first
+const std::vector<std::string>& getAnswerKeys(int n);
+
+// `key = number` pairs of a TOML file for exercise n; throws ParamError naming the file, key and
+// value for anything that is not a finite number or a key the exercise does not ask for. The
+// identity keys `student` and `exercise` (readAnswerIdentity) are not answers; an `exercise`
+// other than n is an error. Cheap: call it before calcExercise.
+std::map<std::string, double> readAnswerFile(const std::filesystem::path& path, int n);
 
 // what an answer file says of itself: `student = "id"` and `exercise = N`, written by
 // `cpgwalk exercise N --student ID --template FILE`; empty and 0 when absent. Throws ParamError

@@ -334,7 +334,7 @@ Grades calcGrades(const fs::path& dir, const Params& p,
                 "{}'s file?",
                 files[i].string(), other, who.student, other));
       checkStudentSets(files[i], who, s);
-      const auto given = readAnswerFile(files[i], s.exercise);
+      const auto given = readAnswerFile(files[i], who.exercise);
       for (const auto& c : checkAnswers(s.exercise, given)) {
         row.right += c.status == AnswerStatus::kRight;
         row.wrong += c.status == AnswerStatus::kWrong;

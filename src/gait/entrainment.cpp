@@ -88,4 +88,13 @@ Entrainment calcEntrainment(const std::vector<double>& no_up, const GaitSummary&
   return e;
 }
 
+bool isEntrainedAsPaper(const Entrainment& e) {
+  return e.locked && e.no_step > 0 && e.phase_step > 0 &&
+         std::max(e.no_step, e.phase_step) <= kEntrainedByStep;
+}
+
+bool isStrideSettledAsPaper(const GaitSummary& g) {
+  return g.entrainment_step > 0 && g.entrainment_step <= kEntrainedByStep;
+}
+
 }  // namespace cpgwalk

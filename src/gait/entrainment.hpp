@@ -66,4 +66,11 @@ struct Entrainment {
 Entrainment calcEntrainment(const std::vector<double>& no_up, const GaitSummary& g, double t_end,
                             const EntrainmentOptions& o);
 
+// C2's reading of the paper's "after three steps": entrained by this touchdown
+inline constexpr int kEntrainedByStep = 4;
+// whether it is entrained (locked, NO period and touchdown phase settled) by that step
+bool isEntrainedAsPaper(const Entrainment& e);
+// the stride period settled (GaitSummary::entrainment_step, C2's third measure) by that step
+bool isStrideSettledAsPaper(const GaitSummary& g);
+
 }  // namespace cpgwalk

@@ -5,8 +5,8 @@
 
 #include "gait/stats.hpp"
 #include "io/table.hpp"
-#include "io/walk_log.hpp"
 #include "params/params.hpp"
+#include "robot/walk_log.hpp"
 
 namespace cpgwalk {
 

@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "gait/footfall.hpp"
-#include "io/output.hpp"
+#include "io/csv_table.hpp"
 #include "params/params.hpp"
 #include "sim/gait_sample.hpp"
 
@@ -60,7 +60,7 @@ std::vector<GaitSample> calcGaitSamplesFromLog(const DataTable& log);
 
 // The walk's gait record (`cpgwalk walk --samples`, data/walk-samples.csv): every GaitSample
 // of the walk (every 0.5 ms sample, not the log's 5 ms rows) as one row, its columns named as
-// the walk log names the same quantities (io/walk_log.hpp) plus "power_w", each number
+// the walk log names the same quantities (robot/walk_log.hpp) plus "power_w", each number
 // written so that it reads back as the same double. The claims measure the gait on it: the
 // gait numbers of the claims and of the walk's summary are then one measure.
 const std::vector<std::string>& getGaitSampleColumns();

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "io/walk_log.hpp"
 #include "params/units.hpp"
+#include "robot/walk_log.hpp"
 
 namespace cpgwalk {
 

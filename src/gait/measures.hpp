@@ -37,7 +37,7 @@ const std::vector<WalkMeasure>& getWalkMeasures();
 // the measure of that name; throws std::invalid_argument naming it and the known names
 const WalkMeasure& getWalkMeasure(const std::string& name);
 // the unit of a CSV column (the sidecars' [units] tables): a walk log column's
-// (io/walk_log.hpp), a measure's, else the unit its name ends in by the package's naming rule
+// (robot/walk_log.hpp), a measure's, else the unit its name ends in by the package's naming rule
 // (_s, _m, _mps, _Ns, _N, _deg, _j, _w, _hz), else "" (unknown)
 std::string findColumnUnit(const std::string& column);
 // findColumnUnit, "-" (dimensionless) for a name it does not know: for tables whose other

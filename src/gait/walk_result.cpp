@@ -25,7 +25,6 @@ WalkResult runWalk(const Params& p, const WalkOptions& o) {
 std::string WalkResult::summaryJson() const {
   // non-finite numbers are null
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
-  const double rtf = wall_s > 0 ? t_end / wall_s : 0.0;
   nlohmann::ordered_json j;
   j["version"] = std::string("cpgwalk ") + kVersion;
   j["outcome"] = outcomeName(outcome);
@@ -63,8 +62,7 @@ std::string WalkResult::summaryJson() const {
   for (const auto& c : verdict.checks)
     checks.push_back({{"name", c.name}, {"pass", c.pass}, {"text", c.text}});
   j["criteria"] = checks;
-  j["wall_s"] = num(wall_s);
-  j["realtime_factor"] = num(rtf);
+  // no wall time: the same inputs give the same bytes (the terminal line says the time)
   return j.dump(2) + "\n";
 }
 

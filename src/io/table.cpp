@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/input.hpp"
-#include "io/output.hpp"
+#include "io/errors.hpp"
+#include "util/input.hpp"
 
 namespace cpgwalk {
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <random>
 
+#include "files/output.hpp"
 #include "gait/criteria.hpp"
-#include "io/output.hpp"
 #include "optim/cmaes.hpp"
 #include "util/parallel.hpp"
 #include "util/random.hpp"

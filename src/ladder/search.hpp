@@ -33,7 +33,7 @@
 #include <string>
 #include <vector>
 
-#include "io/output.hpp"
+#include "io/csv_table.hpp"
 #include "io/table.hpp"
 #include "ladder/ladder.hpp"
 #include "ladder/space_filling.hpp"

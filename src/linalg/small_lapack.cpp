@@ -16,6 +16,7 @@ namespace cpgwalk {
 namespace {
 
 std::atomic<long> small_calls{0};
+std::atomic<bool> small_enabled{true};  // setSmallLapackEnabled
 
 // BLAS's alpha = -1, read at run time: the compiler must multiply by it (as the Fortran does
 // with its argument), not negate (which would flip the sign of a NaN differently)
@@ -238,6 +239,10 @@ void calcSmallGetri(int n, double* a, const int* ipiv, double* work, int* info) 
   withOrder(n, [&](auto order) { *info = dgetri<decltype(order)::value>(a, ipiv, work); });
 }
 
+void setSmallLapackEnabled(bool enabled) {
+  small_enabled.store(enabled, std::memory_order_relaxed);
+}
+
 long getSmallLapackCalls() {
   return small_calls.load(std::memory_order_relaxed);
 }
@@ -248,7 +253,8 @@ long getSmallLapackCalls() {
 extern "C" {
 
 void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info) {
-  if (*m == *n && *n >= 1 && *n <= cpgwalk::kMaxSmallLapackN && *lda == *n) {
+  if (*m == *n && *n >= 1 && *n <= cpgwalk::kMaxSmallLapackN && *lda == *n &&
+      cpgwalk::small_enabled.load(std::memory_order_relaxed)) {
     cpgwalk::calcSmallGetrf(*n, a, ipiv, info);
     return;
   }
@@ -258,7 +264,8 @@ void dgetrf_(const int* m, const int* n, double* a, const int* lda, int* ipiv, i
 
 void dgetri_(const int* n, double* a, const int* lda, const int* ipiv, double* work,
              const int* lwork, int* info) {
-  if (*n >= 1 && *n <= cpgwalk::kMaxSmallLapackN && *lda == *n && *lwork >= *n) {
+  if (*n >= 1 && *n <= cpgwalk::kMaxSmallLapackN && *lda == *n && *lwork >= *n &&
+      cpgwalk::small_enabled.load(std::memory_order_relaxed)) {
     cpgwalk::calcSmallGetri(*n, a, ipiv, work, info);
     return;
   }

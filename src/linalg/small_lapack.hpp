@@ -37,6 +37,10 @@ constexpr int kMaxSmallLapackN = 8;  // the largest n the exact code handles its
 void calcSmallGetrf(int n, double* a, int* ipiv, int* info);
 void calcSmallGetri(int n, double* a, const int* ipiv, double* work, int* info);
 
+// whether dgetrf_/dgetri_ serve the small cases themselves (the default) or pass every call to
+// LAPACK: `make bench` times the walk both ways in one run (bench_walk: the gain it must show)
+void setSmallLapackEnabled(bool enabled);
+
 // how many calls the exact code has served in this process (the rest went to LAPACK)
 long getSmallLapackCalls();
 

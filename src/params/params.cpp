@@ -13,9 +13,9 @@
 #include <type_traits>
 
 #include "cpgwalk/paper_toml.hpp"
-#include "io/input.hpp"
 #include "params/toml_text.hpp"
 #include "params/units.hpp"
+#include "util/input.hpp"
 
 namespace cpgwalk {
 namespace {

@@ -439,7 +439,7 @@ std::string_view getPaperToml();
 // the paper's values: data/params/paper.toml as embedded at build time
 Params defaultParams();
 
-// the table of a data file's sidecar that lists the units of its CSV's columns (io/output.hpp):
+// the table of a data file's sidecar that lists the units of its CSV's columns (files/output.hpp):
 // not parameters, skipped when a sidecar is read as a parameter file
 inline constexpr const char* kUnitsSection = "units";
 

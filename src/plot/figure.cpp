@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "io/output.hpp"
-#include "io/temp_file.hpp"
+#include "files/output.hpp"
+#include "files/temp_file.hpp"
 
 extern char** environ;
 
@@ -95,7 +95,7 @@ bool isDiskFull(const fs::path& path) {
 // runs one gnuplot process (a child of this program, in its process group) writing `target`
 // through a temporary; throws PlotError with gnuplot's error in one line. Its script, its
 // messages and its output are temporaries created with O_EXCL; on SIGINT, SIGTERM or SIGHUP
-// the child is killed and reaped before they are removed (io/temp_file.hpp).
+// the child is killed and reaped before they are removed (files/temp_file.hpp).
 void renderOne(const fs::path& target, const std::string& terminal, const Figure& f) {
   checkOutputPath(target, "figure");
   TempPath out_tmp, script_tmp, log_tmp;

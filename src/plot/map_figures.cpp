@@ -142,7 +142,7 @@ unset multiplot
       fmt::arg("yt", indexTics(m.b->values)), fmt::arg("xmax", m.a.values.size() - 0.5),
       fmt::arg("ymax", m.b->values.size() - 0.5), fmt::arg("cb", gpQuote(cb)),
       fmt::arg("t1", gpQuote(entrain ? "stride settling step" : "forward speed")),
-      fmt::arg("f", file), fmt::arg("m", measure), fmt::arg("c2", getEntrainedByStep()),
+      fmt::arg("f", file), fmt::arg("m", measure), fmt::arg("c2", kEntrainedByStep),
       fmt::arg("fa", calcFileIndex(m.a)), fmt::arg("fb", calcFileIndex(*m.b)),
       fmt::arg("palette", palette), fmt::arg("sequential", sequential), fmt::arg("grey", grey));
   return {"analysis-" + m.name, script, 13.0, 5.6};

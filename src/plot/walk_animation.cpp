@@ -5,8 +5,8 @@
 
 #include <algorithm>
 
-#include "io/output.hpp"
-#include "io/temp_file.hpp"
+#include "files/output.hpp"
+#include "files/temp_file.hpp"
 #include "plot/figure.hpp"
 #include "tools/run_log.hpp"
 
@@ -55,7 +55,7 @@ std::vector<double> renderWalkAnimation(const DataTable& log, const fs::path& fi
   const auto& t = log.col(logcol::kTime);
   std::vector<double> times;
   // every frame's stick figures in one data file (8 index blocks a frame), removed on every way
-  // out (a signal included: io/temp_file.hpp)
+  // out (a signal included: files/temp_file.hpp)
   const TempPath dat(work_dir / fmt::format("{}-frames.dat.{}", stem, ::getpid()));
   std::string frames, data;
   const double t_max = std::min(o.t_max, t.back());

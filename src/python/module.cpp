@@ -308,7 +308,7 @@ PYBIND11_MODULE(_core, m) {
             d["no_periods_s"] = e.no_periods;
             d["phases"] = e.phases;
             d["entrained_as_paper"] = isEntrainedAsPaper(e);
-            d["by_step"] = getEntrainedByStep();
+            d["by_step"] = kEntrainedByStep;
             return d;
           },
           "C2's measure: the CPG's entrainment to the gait, on every sample");

@@ -9,24 +9,25 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "analysis/return_map.hpp"
 #include "control/controllers.hpp"
 #include "cpg/analysis.hpp"
 #include "cpg/network.hpp"
 #include "cpgwalk/claims_toml.hpp"
+#include "files/output.hpp"
 #include "gait/cadence.hpp"
 #include "gait/criteria.hpp"
 #include "gait/entrainment.hpp"
 #include "gait/measures.hpp"
 #include "gait/stats.hpp"
-#include "io/output.hpp"
-#include "io/walk_log.hpp"
 #include "params/toml_reader.hpp"
 #include "params/toml_text.hpp"
 #include "params/units.hpp"
 #include "report/limit_use.hpp"
 #include "report/log_access.hpp"
-#include "report/return_map.hpp"
+#include "report/signals.hpp"
 #include "report/variants.hpp"
+#include "robot/walk_log.hpp"
 #include "util/crossing.hpp"
 
 namespace cpgwalk {
@@ -36,28 +37,28 @@ namespace {
 constexpr double kDeg = kDegPerRad;  // [deg/rad]
 
 // thresholds fixed in advance (stated in each check's text)
-constexpr int kEntrainedBy = 4;             // C2: reproduced if entrained by this step
-constexpr int kEntrainedLate = 8;           // C2: partly if by this one
-constexpr double kSmoothFrom = 3.0;         // C14: the joint angles after the start [s]
-constexpr double kSmoothWindow = 0.05;      // C14: the moving average's window [s]
-constexpr double kMaxRoughness = 0.01;      // C14: rms left out, of the range [-]
-constexpr double kMaxMismatch = 0.05;       // C14: last stride against the one before [-]
-constexpr double kMinPeriodChange = 0.002;  // C15: stride period change over the slopes [s]
-constexpr size_t kSkipCycles = 3;           // C16: the CPG's first cycles left out
-constexpr double kMaxPeriodSpread = 0.01;   // C16: (max - min) / median of the periods [-]
-constexpr double kMaxPhaseSpread = 0.01;    // C16: phase behind the left hip NO [cycle]
-constexpr double kJerky = 0.05;             // C3: first three cycles deviate more
-constexpr double kSteady = 0.01;            // C3: last ten cycles deviate less
-constexpr int kMinCycles = 14;              // C3, C7: cycles needed
-constexpr double kResidual = 1e-6;          // C4: relative torque residual at round-off
-constexpr double kAnkleRise = 1.5;          // C5: first-step peak over steady peak
-constexpr double kStart = 1e-9;             // C7: at the origin
-constexpr double kCycleMismatch = 0.02;     // C7: last cycle against the one before
-constexpr double kLongerUp = 1.25;          // C9: limits prolong standing by this factor
-constexpr double kRollFactor = 2.0;         // C11: without the lateral PD it rolls this much more
-constexpr int kMinFootSteps = 3;            // C1: touchdowns of each foot in the second half
-constexpr size_t kConvergedCycles = 5;      // C7: the last cycles, each against the one before
-constexpr double kMinAngleScale = 0.1;      // C13: the return map's angle unit at least [rad]
+constexpr int kEntrainedBy = kEntrainedByStep;  // C2: reproduced if entrained by this step
+constexpr int kEntrainedLate = 8;               // C2: partly if by this one
+constexpr double kSmoothFrom = 3.0;             // C14: the joint angles after the start [s]
+constexpr double kSmoothWindow = 0.05;          // C14: the moving average's window [s]
+constexpr double kMaxRoughness = 0.01;          // C14: rms left out, of the range [-]
+constexpr double kMaxMismatch = 0.05;           // C14: last stride against the one before [-]
+constexpr double kMinPeriodChange = 0.002;      // C15: stride period change over the slopes [s]
+constexpr size_t kSkipCycles = 3;               // C16: the CPG's first cycles left out
+constexpr double kMaxPeriodSpread = 0.01;       // C16: (max - min) / median of the periods [-]
+constexpr double kMaxPhaseSpread = 0.01;        // C16: phase behind the left hip NO [cycle]
+constexpr double kJerky = 0.05;                 // C3: first three cycles deviate more
+constexpr double kSteady = 0.01;                // C3: last ten cycles deviate less
+constexpr int kMinCycles = 14;                  // C3, C7: cycles needed
+constexpr double kResidual = 1e-6;              // C4: relative torque residual at round-off
+constexpr double kAnkleRise = 1.5;              // C5: first-step peak over steady peak
+constexpr double kStart = 1e-9;                 // C7: at the origin
+constexpr double kCycleMismatch = 0.02;         // C7: last cycle against the one before
+constexpr double kLongerUp = 1.25;              // C9: limits prolong standing by this factor
+constexpr double kRollFactor = 2.0;     // C11: without the lateral PD it rolls this much more
+constexpr int kMinFootSteps = 3;        // C1: touchdowns of each foot in the second half
+constexpr size_t kConvergedCycles = 5;  // C7: the last cycles, each against the one before
+constexpr double kMinAngleScale = 0.1;  // C13: the return map's angle unit at least [rad]
 // a walk map's column of each cell's return-map period [strides] (0: no cycle)
 constexpr const char* kCyclePeriodColumn = "limit_cycle_strides";
 
@@ -230,67 +231,6 @@ bool judgeFailedWalk(const ClaimContext& ctx, Claim& c) {
   c.numbers.push_back({"t_end_s", ctx.main.t_end});
   c.why = "The main walk did not last: it " + calcOutcomeText(ctx.main) + ".";
   return true;
-}
-
-// cycle periods of a signal from its upward crossings of its overall mid-range level
-std::vector<double> cyclePeriods(const std::vector<double>& t, const std::vector<double>& x) {
-  std::vector<double> p;
-  if (t.size() < 3) return p;
-  const OscillationStats s = calcOscillationStats(t, x, t.front());
-  for (size_t i = 1; i < s.crossings.size(); ++i) p.push_back(s.crossings[i] - s.crossings[i - 1]);
-  return p;
-}
-
-// cycle periods of a signal between its upward crossings of 0 (linearly interpolated): the NO
-// output theta_hat = y_e - y_f swings about 0, and its start from rest is no crossing (C3)
-std::vector<double> zeroCrossingPeriods(const std::vector<double>& t,
-                                        const std::vector<double>& x) {
-  const std::vector<double> up = calcUpCrossings(t, x);
-  std::vector<double> p;
-  for (size_t i = 1; i < up.size(); ++i) p.push_back(up[i] - up[i - 1]);
-  return p;
-}
-
-// x at time tq, linearly interpolated between the rows of t (NaN outside them)
-double interpolateAt(const std::vector<double>& t, const std::vector<double>& x, double tq) {
-  const size_t j = std::lower_bound(t.begin(), t.end(), tq) - t.begin();
-  if (j >= t.size() || (j == 0 && tq < t.front())) return NAN;
-  if (j == 0) return x[0];
-  const double a = (tq - t[j - 1]) / (t[j] - t[j - 1]);
-  return x[j - 1] + a * (x[j] - x[j - 1]);
-}
-
-// rms of x(t) - x(t - T) over one period T, over the range of x there: the last period
-// (back = 0), or the one `back` periods before it
-double cycleMismatch(const std::vector<double>& t, const std::vector<double>& x, double T,
-                     size_t back = 0) {
-  const double t_end = t.back() - double(back) * T;
-  double sum = 0.0, lo = 1e300, hi = -1e300;
-  int n = 0;
-  for (size_t k = 0; k < t.size() && t[k] <= t_end; ++k) {
-    if (t[k] < t_end - T) continue;
-    const double xp = interpolateAt(t, x, t[k] - T);  // one period earlier
-    if (std::isnan(xp)) continue;
-    sum += (x[k] - xp) * (x[k] - xp);
-    lo = std::min(lo, x[k]);
-    hi = std::max(hi, x[k]);
-    ++n;
-  }
-  if (n < 2 || hi <= lo) return NAN;
-  return std::sqrt(sum / n) / (hi - lo);
-}
-
-double correlation(const std::vector<double>& a, const std::vector<double>& b) {
-  const size_t n = a.size();
-  double ma = 0, mb = 0;
-  for (size_t k = 0; k < n; ++k) ma += a[k] / n, mb += b[k] / n;
-  double sab = 0, saa = 0, sbb = 0;
-  for (size_t k = 0; k < n; ++k) {
-    sab += (a[k] - ma) * (b[k] - mb);
-    saa += (a[k] - ma) * (a[k] - ma);
-    sbb += (b[k] - mb) * (b[k] - mb);
-  }
-  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : NAN;
 }
 
 // whether the main walk walks as the paper says it (calcPaperWalkVerdict)
@@ -565,8 +505,8 @@ Claim checkC2(const ClaimContext& ctx) {
 Claim checkC3(const ClaimContext& ctx) {
   Claim c = makeClaim("C3", ctx);
   c.thresholds = {{"jerky", kJerky}, {"steady", kSteady}, {"min_cycles", kMinCycles}};
-  const auto per =
-      zeroCrossingPeriods(column(ctx, walklog::time()), column(ctx, walklog::thetaHat(kLeftHip)));
+  const auto per = calcZeroCrossingPeriods(column(ctx, walklog::time()),
+                                           column(ctx, walklog::thetaHat(kLeftHip)));
   const auto& alone = ctx.cpg_alone.zero_periods;
   if (per.size() < size_t(kMinCycles) || alone.size() < 3) {
     c.measured = fmt::format("{} NO cycles in the main walk ({}), fewer than {}", per.size(),
@@ -635,7 +575,7 @@ Claim checkC4(const ClaimContext& ctx) {
   for (int j = 0; j < 2; ++j) rel[j] = peak[j] > 0 ? res[j] / peak[j] : NAN;
   std::vector<std::string> corrs;
   for (int i = 0; i < 4; ++i) {
-    const double r = correlation(*q[i], refs[i]);
+    const double r = calcCorrelation(*q[i], refs[i]);
     corrs.push_back(fmt::format("{} {}", kJointNames[joint[i]], num(r, "{:.2f}")));
     c.numbers.push_back({std::string("correlation_") + kJointNames[joint[i]], r});
   }
@@ -733,7 +673,7 @@ Claim checkC7(const ClaimContext& ctx) {
       {"start", kStart}, {"cycle_mismatch", kCycleMismatch}, {"cycles", double(kConvergedCycles)}};
   if (judgeFailedWalk(ctx, c)) return c;
   const auto& t = column(ctx, walklog::time());
-  const auto per = cyclePeriods(t, column(ctx, walklog::thetaHat(kLeftHip)));
+  const auto per = calcCyclePeriods(t, column(ctx, walklog::thetaHat(kLeftHip)));
   if (per.size() < size_t(kMinCycles)) {
     c.measured = fmt::format("{} NO cycles, fewer than {}", per.size(), kMinCycles);
     c.numbers = {{"cycles", double(per.size())}};
@@ -748,7 +688,7 @@ Claim checkC7(const ClaimContext& ctx) {
     const auto& q = column(ctx, walklog::q(j));
     double m = 0;  // the largest over the last cycles
     for (size_t back = 0; back < kConvergedCycles; ++back) {
-      const double mb = cycleMismatch(t, q, T, back);
+      const double mb = calcCycleMismatch(t, q, T, back);
       m = std::isfinite(mb) ? std::max(m, mb) : INFINITY;
     }
     const bool hip = j == kLHipPitch || j == kRHipPitch;
@@ -1005,7 +945,7 @@ std::vector<std::vector<double>> calcWalkStrideStates(const ClaimContext& ctx) {
   return calcStrideStates(ctx.gait.touchdowns, [&](double t0) {
     const auto next = std::upper_bound(up.begin(), up.end(), t0);
     std::vector<double> x;
-    for (const auto* col : q) x.push_back(next == up.end() ? NAN : interpolateAt(t, *col, *next));
+    for (const auto* col : q) x.push_back(next == up.end() ? NAN : calcValueAt(t, *col, *next));
     return x;
   });
 }
@@ -1103,22 +1043,6 @@ Claim checkC13(const ClaimContext& ctx) {
   return c;
 }
 
-// rms of x's second difference x_k - (x_{k-1} + x_{k+1}) / 2 (the log's rows), over x's range,
-// for t >= t0: a smooth curve leaves (w dt)^2 / 2 of its amplitude, a jump or noise its size
-double calcRoughness(const std::vector<double>& t, const std::vector<double>& x, double t0) {
-  double sum = 0, lo = 1e300, hi = -1e300;
-  int n = 0;
-  for (size_t k = 1; k + 1 < t.size(); ++k) {
-    if (t[k] < t0) continue;
-    const double d = x[k] - 0.5 * (x[k - 1] + x[k + 1]);
-    sum += d * d;
-    lo = std::min(lo, x[k]);
-    hi = std::max(hi, x[k]);
-    ++n;
-  }
-  return n > 1 && hi > lo ? std::sqrt(sum / n) / (hi - lo) : NAN;
-}
-
 Claim checkC14(const ClaimContext& ctx) {
   Claim c = makeClaim("C14", ctx);
   c.thresholds = {{"max_roughness", kMaxRoughness}, {"max_cycle_mismatch", kMaxMismatch}};
@@ -1131,7 +1055,7 @@ Claim checkC14(const ClaimContext& ctx) {
     for (int joint : {kHipPitch, kKnee}) {
       const auto& x = column(ctx, walklog::q(legJoint(side, joint)));
       const double r = calcRoughness(t, x, kSmoothFrom);
-      const double m = T > 0 ? cycleMismatch(t, x, T) : NAN;
+      const double m = T > 0 ? calcCycleMismatch(t, x, T) : NAN;
       rough = std::isnan(r) ? NAN : std::max(rough, r);
       mismatch = std::isnan(m) ? NAN : std::max(mismatch, m);
       parts.push_back(fmt::format("{} {} {} / {}", side == kLeft ? "left" : "right",
@@ -1325,50 +1249,6 @@ Entrainment calcClaimEntrainment(const ClaimContext& ctx, std::string* source) {
       ctx.gait, ctx.main.t_end, o);
 }
 
-bool isEntrainedAsPaper(const Entrainment& e) {
-  return e.locked && e.no_step > 0 && e.phase_step > 0 &&
-         std::max(e.no_step, e.phase_step) <= kEntrainedBy;
-}
-
-bool isStrideSettledAsPaper(const GaitSummary& g) {
-  return g.entrainment_step > 0 && g.entrainment_step <= kEntrainedBy;
-}
-
-int getEntrainedByStep() {
-  return kEntrainedBy;
-}
-
-std::vector<std::vector<double>> calcStrideStates(
-    const std::vector<Touchdown>& d, const std::function<std::vector<double>(double)>& at) {
-  std::vector<std::vector<double>> states;
-  double last_left = NAN, first_right = NAN;
-  int rights = 0;  // right touchdowns since the last left one
-  for (const Touchdown& td : d) {
-    if (td.side == kRight) {
-      if (rights++ == 0) first_right = td.t;
-      continue;
-    }
-    if (std::isfinite(last_left)) {
-      const double period = td.t - last_left;
-      std::vector<double> x = {period, rights > 0 ? first_right - last_left : period,
-                               double(rights)};
-      if (at) {
-        const std::vector<double> more = at(td.t);
-        x.insert(x.end(), more.begin(), more.end());
-      }
-      if (std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); }))
-        states.push_back(std::move(x));
-    }
-    last_left = td.t;
-    rights = 0;
-  }
-  return states;
-}
-
-int calcLimitCycleStrides(const GaitSummary& g) {
-  return calcReturnMap(calcStrideStates(g.touchdowns)).period;
-}
-
 ReadingKind getReadingKind(const std::string& id) {
   // A2 eq. 7's typo (as printed the knee NO drives nothing, against Sec. IV-A), A4 "roll"
   // against eq. 11's sagittal sum: the printed form contradicts the paper itself
@@ -1478,7 +1358,7 @@ ClaimContext makeClaimContext(const Params& p, const DataTable& walk, const Walk
                  {}, {}};
   for (const auto& v : variants) c.variants[v.name] = v;
   const auto alone = simulateCpg(p.cpg, 20.0, p.sim.cpg_dt, 0.005);
-  c.cpg_alone.zero_periods = zeroCrossingPeriods(alone.t, alone.thetaHat(kLeftHip));
+  c.cpg_alone.zero_periods = calcZeroCrossingPeriods(alone.t, alone.thetaHat(kLeftHip));
   for (int o = 0; o < 4; ++o) c.cpg_alone.up[o] = calcUpCrossings(alone.t, alone.thetaHat(o));
   return calcReanalysedContext(c, p);
 }
@@ -1531,50 +1411,6 @@ std::vector<Claim> evaluateClaims(const ClaimContext& ctx) {
   std::vector<Claim> out;
   for (const auto& spec : getClaimTable()) out.push_back(spec.check(ctx));
   return out;
-}
-
-void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims) {
-  std::vector<std::vector<std::string>> flips(claims.size());
-  for (const std::string& key : kRobustKeys)
-    for (double sign : {-1.0, 1.0}) {
-      std::vector<bool> flipped(claims.size(), false);  // the nearest flip on this side
-      for (double step : kRobustSteps) {
-        if (step * sign < 0) continue;
-        Params p = ctx.params;
-        double* field = nullptr;  // the analysis threshold of that key
-        visitParams(p, [&](const std::string& k, const Bounds&, auto& f) {
-          if constexpr (std::is_same_v<std::decay_t<decltype(f)>, double>)
-            if (k == key) field = &f;
-        });
-        if (!field) throw std::logic_error("kRobustKeys: '" + key + "' is no number key");
-        *field *= 1 + step;
-        const auto moved = evaluateClaims(calcReanalysedContext(ctx, p));
-        const std::string& unit = getKeyDoc(key).unit;
-        for (size_t i = 0; i < claims.size(); ++i) {
-          if (flipped[i] || moved[i].verdict == claims[i].verdict) continue;
-          flipped[i] = true;
-          flips[i].push_back(fmt::format("{} at {} = {:g}{}{} ({:+.1f} %)",
-                                         getVerdictWord(moved[i].verdict), key, *field,
-                                         unit.empty() ? "" : " ", unit, 100 * step));
-        }
-      }
-    }
-  const double kMaxStep = *std::max_element(std::begin(kRobustSteps), std::end(kRobustSteps));
-  for (size_t i = 0; i < claims.size(); ++i)
-    claims[i].robustness = claims[i].verdict == Verdict::kReported ? "no verdict to move"
-                           : flips[i].empty()                      ? fmt::format(
-                                                                         "holds across {:+g}..{:+g} % of every analysis "
-                                                                                              "threshold",
-                                                                         -100 * kMaxStep, 100 * kMaxStep)
-                                              : "flips: " + joined(flips[i], "; ");
-}
-
-std::vector<std::map<std::string, double>> readRows(const std::string& path) {
-  const DataTable t = DataTable::read(path);
-  std::vector<std::map<std::string, double>> rows(t.rows());
-  for (const auto& name : t.columns())
-    for (size_t k = 0; k < t.rows(); ++k) rows[k][name] = t.col(name)[k];
-  return rows;
 }
 
 }  // namespace cpgwalk

@@ -73,7 +73,7 @@ struct Claim {
   std::string why;                                         // computed from the numbers
   std::vector<std::pair<std::string, double>> numbers;     // measured, by name
   std::vector<std::pair<std::string, double>> thresholds;  // fixed in advance, by name
-  std::string robustness;                                  // filled by calcRobustness
+  std::string robustness;    // filled by calcRobustness (report/robustness.hpp)
   bool consistency = false;  // a check of the package's consistency (C4, C10), no reproduction
 };
 
@@ -122,25 +122,6 @@ ClaimContext calcReanalysedContext(const ClaimContext& c, const Params& analysis
 // C2's measure: the CPG's entrainment (gait/entrainment.hpp) on every sample when the context
 // has them, else on the log (`source` says which)
 Entrainment calcClaimEntrainment(const ClaimContext& ctx, std::string* source = nullptr);
-// whether it is entrained (locked, NO period and touchdown phase settled) by the step the
-// paper's "after three steps" allows
-bool isEntrainedAsPaper(const Entrainment& e);
-// ... that step
-int getEntrainedByStep();
-// the stride period settled (GaitSummary::entrainment_step, C2's third measure) by that step
-bool isStrideSettledAsPaper(const GaitSummary& g);
-
-// C13's per-stride states (the return map's, report/return_map.hpp): one at each left
-// touchdown from the second on: the left stride period [s], the right foot's touchdowns within
-// that stride (since the previous left one): the first one's lag after the previous left
-// touchdown [s] (the stride period when there is none) and their number [-] (1 in a walk), then
-// at(t) of the touchdown's time t when given (the main walk: its hip and knee angles)
-std::vector<std::vector<double>> calcStrideStates(
-    const std::vector<Touchdown>& touchdowns,
-    const std::function<std::vector<double>(double)>& at = {});
-// the period of the attracting cycle of a walk's strides from its touchdowns' timing alone (the
-// walk maps' column limit_cycle_strides, read by C13) [strides]; 0: none
-int calcLimitCycleStrides(const GaitSummary& g);
 
 // the entries of ambiguities.md in effect for a run with these parameters (kVerdictRule)
 std::vector<std::string> calcReadings(const Params& p);
@@ -158,22 +139,5 @@ std::vector<Claim> evaluateClaims(const ClaimContext& ctx);
 const std::vector<std::string>& getClaimMaps();
 // the names of the walk variants the claims read (a context needs these only)
 std::vector<std::string> getClaimVariants();
-
-// every verdict recomputed with each analysis threshold (analysis.contact_force, max_gap,
-// min_swing, min_stance, stride_tolerance) at -25, -12.5, +12.5, +25 % (the main walk re-analysed;
-// the variant walks as run); fills Claim::robustness: "holds" or where it flips
-void calcRobustness(const ClaimContext& ctx, std::vector<Claim>& claims);
-// what calcRobustness moves: these analysis thresholds, by these fractions (outward on each side)
-inline const std::vector<std::string> kRobustKeys = {"analysis.contact_force",
-                                                     "analysis.max_gap",
-                                                     "analysis.min_swing",
-                                                     "analysis.min_stance",
-                                                     "analysis.stride_tolerance",
-                                                     "analysis.entrain_period_tolerance",
-                                                     "analysis.entrain_phase_tolerance"};
-inline constexpr double kRobustSteps[] = {-0.125, -0.25, 0.125, 0.25};
-
-// reads a numeric CSV into rows by column name
-std::vector<std::map<std::string, double>> readRows(const std::string& path);
 
 }  // namespace cpgwalk

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "io/output.hpp"
+#include "files/output.hpp"
 #include "io/table.hpp"
 
 namespace cpgwalk {

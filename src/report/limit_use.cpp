@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/walk_log.hpp"
 #include "params/units.hpp"
 #include "report/log_access.hpp"
+#include "robot/walk_log.hpp"
 
 namespace cpgwalk {
 

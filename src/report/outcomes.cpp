@@ -5,7 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "io/output.hpp"
+#include "files/output.hpp"
 
 namespace cpgwalk {
 

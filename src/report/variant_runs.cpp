@@ -3,9 +3,9 @@
 #include "gait/cadence.hpp"
 #include "gait/criteria.hpp"
 #include "gait/measures.hpp"
-#include "io/walk_log.hpp"
 #include "report/limit_use.hpp"
 #include "report/log_access.hpp"
+#include "robot/walk_log.hpp"
 #include "util/parallel.hpp"
 
 namespace cpgwalk {

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "io/walk_log.hpp"
 #include "robot/forces.hpp"
+#include "robot/walk_log.hpp"
 
 namespace cpgwalk {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "io/walk_log.hpp"
+#include "robot/walk_log.hpp"
 #include "sim/fall.hpp"
 
 namespace cpgwalk {

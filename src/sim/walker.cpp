@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "io/memory.hpp"
-#include "io/walk_log.hpp"
+#include "robot/walk_log.hpp"
 #include "util/crossing.hpp"
 
 namespace cpgwalk {

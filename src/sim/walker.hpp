@@ -15,7 +15,7 @@
 #include <string>
 
 #include "control/controllers.hpp"
-#include "io/output.hpp"
+#include "io/csv_table.hpp"
 #include "robot/forces.hpp"
 #include "robot/model.hpp"
 #include "sim/gait_sample.hpp"

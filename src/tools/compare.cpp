@@ -5,9 +5,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "files/output.hpp"
 #include "gait/cadence.hpp"
 #include "gait/measures.hpp"
-#include "io/output.hpp"
 
 namespace cpgwalk {
 

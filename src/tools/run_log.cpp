@@ -7,8 +7,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "files/output.hpp"
+#include "files/sidecar.hpp"
 #include "gait/measures.hpp"
-#include "io/output.hpp"
 
 namespace cpgwalk {
 
@@ -69,13 +70,6 @@ std::map<std::string, std::string> readParamLines(const std::string& text) {
   return out;
 }
 
-std::string unquote(std::string s) {
-  s.erase(0, s.find_first_not_of(" \t"));
-  s.erase(s.find_last_not_of(" \t") + 1);
-  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
-  return s;
-}
-
 }  // namespace
 
 RunSidecar readRunSidecar(const RunLog& log) {
@@ -83,16 +77,9 @@ RunSidecar readRunSidecar(const RunLog& log) {
   const std::filesystem::path side = sidecarPath(log.path());
   if (!std::filesystem::is_regular_file(side)) return s;
   s.found = true;
-  const std::string text = readTextFile(side);
-  std::istringstream in(text);
-  bool in_units = false;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("# outcome: ", 0) == 0) s.outcome = line.substr(11);
-    if (!line.empty() && line[0] == '[') in_units = line == fmt::format("[{}]", kUnitsSection);
-    const size_t eq = line.find('=');
-    if (in_units && eq != std::string::npos)
-      s.units[unquote(line.substr(0, eq))] = unquote(line.substr(eq + 1));
-  }
+  const Sidecar sc = readSidecar(side);
+  s.outcome = sc.outcome;
+  s.units = sc.units;
   const Params p = loadParams(side.string());
   const auto mine = readParamLines(formatParams(p, "")),
              built_in = readParamLines(formatParams(defaultParams(), ""));

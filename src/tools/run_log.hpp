@@ -12,12 +12,12 @@
 
 #include "cpg/analysis.hpp"
 #include "io/table.hpp"
-#include "io/walk_log.hpp"
+#include "robot/walk_log.hpp"
 
 namespace cpgwalk {
 
 namespace logcol {
-// the walk log's names (io/walk_log.hpp) by the names students type
+// the walk log's names (robot/walk_log.hpp) by the names students type
 inline const std::string kTime = walklog::time();
 inline const std::string kTrunkX = walklog::trunk(walklog::kX);
 // joint angle, e.g. q("l_hip_pitch") [rad]
@@ -40,7 +40,7 @@ inline std::string normalForce(const std::string& side) {
 inline std::string point(const std::string& name, char axis) {
   return walklog::point(name, axis - 'x');
 }
-// the stick-figure points, in drawing order per chain (io/walk_log.hpp)
+// the stick-figure points, in drawing order per chain (robot/walk_log.hpp)
 using walklog::kLegPoints;
 using walklog::kTrunkPoints;
 }  // namespace logcol
@@ -69,7 +69,7 @@ class RunLog {
   DataTable table_;
 };
 
-// What a run's sidecar (<log>.params.toml, io/output.hpp) says of it, for the titles and axis
+// What a run's sidecar (<log>.params.toml, files/output.hpp) says of it, for the titles and axis
 // labels of `cpgwalk plot` and `cpgwalk compare`.
 struct RunSidecar {
   bool found = false;

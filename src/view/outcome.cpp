@@ -7,12 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "files/output.hpp"
 #include "gait/measures.hpp"
-#include "io/input.hpp"
-#include "io/output.hpp"
 #include "params/params.hpp"
 #include "sim/walker.hpp"
 #include "tools/compare.hpp"
+#include "util/input.hpp"
 
 namespace cpgwalk {
 

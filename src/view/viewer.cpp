@@ -7,7 +7,7 @@
 
 #include "cpgwalk/page_errors_html.hpp"
 #include "cpgwalk/viewer_page_html.hpp"
-#include "io/output.hpp"
+#include "files/output.hpp"
 #include "params/units.hpp"
 
 namespace cpgwalk {

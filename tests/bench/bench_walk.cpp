@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "linalg/small_lapack.hpp"
 #include "sim/walker.hpp"
 
 using namespace cpgwalk;
@@ -150,6 +151,29 @@ int main(int argc, char** argv) {
       "    project   {:.2f} us: the robot's Force::Custom {:.2f} us (inside Dynamics), the rest "
       "{:.2f} us (sampling, CPG and controllers, log rows, integrator update)\n",
       project_us, us(timed.wall_force_s), us(timed.wall_s - st.total()));
+
+  // the exact small LU and inverse (src/linalg/small_lapack.hpp) against LAPACK's, in this
+  // process: 10 s walks with and without it in turn, three pairs, the median of the pairs'
+  // gains (it stays where the gain is at least 5 %)
+  std::vector<double> lapack_gains;
+  WalkOptions ten(p);
+  ten.duration = 10.0;
+  for (int rep = 0; rep < 3; ++rep) {
+    double took[2];
+    for (const bool on : {true, false}) {
+      setSmallLapackEnabled(on);
+      const auto t0 = clock_type::now();
+      w.run(ten);
+      took[on ? 0 : 1] = secondsSince(t0);
+    }
+    lapack_gains.push_back(1.0 - took[0] / took[1]);
+  }
+  setSmallLapackEnabled(true);
+  const double lapack_gain = median(lapack_gains);
+  fmt::print(
+      "  small_lapack: the walk takes {:.1f} % less time with it than with LAPACK's "
+      "dgetrf/dgetri (median of 3 pairs of 10 s walks)\n",
+      100 * lapack_gain);
 
   const double bound = ts / (1e-6 * realize_us);
   fmt::print(

@@ -95,11 +95,9 @@ class SameNumbersAsTheProgramTest(unittest.TestCase):
             with open(os.path.join(d, "w.csv")) as f:
                 self.assertEqual(w.log_csv(), f.read())
             with open(os.path.join(d, "s.json")) as f:
-                cli = json.load(f)
-        mine = json.loads(w.summary_json())
-        for wall in ("wall_s", "realtime_factor"):
-            cli.pop(wall), mine.pop(wall)
-        self.assertEqual(mine, cli)
+                cli_text = f.read()
+        cli = json.loads(cli_text)
+        self.assertEqual(w.summary_json(), cli_text)  # byte for byte: no wall time in either
         self.assertEqual(w.outcome, "completed")
         self.assertAlmostEqual(w.t_end, 2.0)
         self.assertEqual(w.gait["speed_mps"], cli["speed_mps"])

@@ -1,4 +1,4 @@
-#include "report/return_map.hpp"
+#include "analysis/return_map.hpp"
 
 #include <fmt/format.h>
 
@@ -80,6 +80,37 @@ ReturnMap calcReturnMap(const std::vector<std::vector<double>>& states, const Re
                     "factor {:.2f} per cycle",
                     r.contraction);
   return r;
+}
+
+std::vector<std::vector<double>> calcStrideStates(
+    const std::vector<Touchdown>& d, const std::function<std::vector<double>(double)>& at) {
+  std::vector<std::vector<double>> states;
+  double last_left = NAN, first_right = NAN;
+  int rights = 0;  // right touchdowns since the last left one
+  for (const Touchdown& td : d) {
+    if (td.side == kRight) {
+      if (rights++ == 0) first_right = td.t;
+      continue;
+    }
+    if (std::isfinite(last_left)) {
+      const double period = td.t - last_left;
+      std::vector<double> x = {period, rights > 0 ? first_right - last_left : period,
+                               double(rights)};
+      if (at) {
+        const std::vector<double> more = at(td.t);
+        x.insert(x.end(), more.begin(), more.end());
+      }
+      if (std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); }))
+        states.push_back(std::move(x));
+    }
+    last_left = td.t;
+    rights = 0;
+  }
+  return states;
+}
+
+int calcLimitCycleStrides(const GaitSummary& g) {
+  return calcReturnMap(calcStrideStates(g.touchdowns)).period;
 }
 
 }  // namespace cpgwalk

@@ -1,4 +1,4 @@
-#include "io/input.hpp"
+#include "util/input.hpp"
 
 #include <fmt/format.h>
 #include <sys/stat.h>

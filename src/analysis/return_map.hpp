@@ -20,8 +20,12 @@
 // k <= max_period is the period.
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "gait/gait.hpp"
+#include "robot/joints.hpp"
 
 namespace cpgwalk {
 
@@ -43,5 +47,17 @@ struct ReturnMap {
 
 ReturnMap calcReturnMap(const std::vector<std::vector<double>>& states,
                         const ReturnMapOptions& o = {}, const std::vector<double>& min_scale = {});
+
+// C13's per-stride states (calcReturnMap's input): one at each left
+// touchdown from the second on: the left stride period [s], the right foot's touchdowns within
+// that stride (since the previous left one): the first one's lag after the previous left
+// touchdown [s] (the stride period when there is none) and their number [-] (1 in a walk), then
+// at(t) of the touchdown's time t when given (the main walk: its hip and knee angles)
+std::vector<std::vector<double>> calcStrideStates(
+    const std::vector<Touchdown>& touchdowns,
+    const std::function<std::vector<double>(double)>& at = {});
+// the period of the attracting cycle of a walk's strides from its touchdowns' timing alone (the
+// walk maps' column limit_cycle_strides, read by C13) [strides]; 0: none
+int calcLimitCycleStrides(const GaitSummary& g);
 
 }  // namespace cpgwalk

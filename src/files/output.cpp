@@ -1,4 +1,4 @@
-#include "io/output.hpp"
+#include "files/output.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -19,9 +19,10 @@
 #include <system_error>
 
 #include "cpgwalk/version.hpp"
-#include "io/input.hpp"
+#include "files/sidecar.hpp"
 #include "io/memory.hpp"
 #include "io/table.hpp"
+#include "util/input.hpp"
 
 namespace cpgwalk {
 
@@ -30,7 +31,6 @@ namespace fs = std::filesystem;
 namespace {
 
 // the comment line before a sidecar's [units] table
-const char* const kUnitsComment = "# the unit of each column of the CSV";
 
 // the errno text of the last failed call, or what the folder says when errno says nothing
 std::string describeWriteFailure(const fs::path& path, int err) {
@@ -110,6 +110,7 @@ namespace {
 struct RunInput {
   dev_t dev;
   ino_t ino;
+  std::string path;  // compared by what it names now: a file this run replaced frees its inode
   std::string role;
   bool params;  // read by --params: a parameter file, read whole before any work
 };
@@ -134,8 +135,8 @@ void declareRunInput(const fs::path& path, const std::string& option) {
     throw InputError(fmt::format("{}: '{}' is {}, not a regular file; give a regular file", option,
                                  path.string(), describeFileMode(st.st_mode)));
   const std::lock_guard<std::mutex> lock(g_inputs_mutex);
-  g_inputs.push_back({st.st_dev, st.st_ino, fmt::format("{} '{}'", option, path.string()),
-                      option == kParamsOption});
+  g_inputs.push_back({st.st_dev, st.st_ino, path.string(),
+                      fmt::format("{} '{}'", option, path.string()), option == kParamsOption});
 }
 
 void startRunOutputs() {
@@ -160,12 +161,18 @@ void checkOutputPath(const fs::path& path, const std::string& option, bool param
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return;
   const std::lock_guard<std::mutex> lock(g_inputs_mutex);
-  for (const auto& in : g_inputs)
-    if (in.dev == st.st_dev && in.ino == st.st_ino && !(params_file && in.params))
+  for (const auto& in : g_inputs) {
+    // the input as it is now: one this run replaced (a rerun's sidecar) may have left its inode
+    // to a new file, which is not the input
+    struct stat now {};
+    const bool still =
+        ::stat(in.path.c_str(), &now) == 0 && now.st_dev == in.dev && now.st_ino == in.ino;
+    if (still && in.dev == st.st_dev && in.ino == st.st_ino && !(params_file && in.params))
       throw OutputError(
           fmt::format("{} '{}' is the same file as {}, an input of this run; give "
                       "another name",
                       option, path.string(), in.role));
+  }
   for (const std::string& w : g_written) {
     struct stat ws {};
     if (w != path.string() && ::stat(w.c_str(), &ws) == 0 && ws.st_dev == st.st_dev &&
@@ -381,14 +388,12 @@ bool isOwnOutput(const fs::path& path) {
   const fs::path side = sidecarPath(path);
   std::error_code ec;
   if (!fs::is_regular_file(side, ec)) return false;
-  std::string text;
   try {
-    text = readInputText(side, "sidecar");
+    const Sidecar s = readSidecar(side);
+    return !s.version.empty() && s.output == path.filename().string();
   } catch (const InputError&) {
     return false;
   }
-  return text.rfind("# written by cpgwalk ", 0) == 0 &&
-         text.find("\n# output: " + path.filename().string() + "\n") != std::string::npos;
 }
 
 void ensureWritableDir(const fs::path& dir_in) {
@@ -422,10 +427,20 @@ std::string Provenance::calcRerunLine(const fs::path& output) const {
   return joinWords(words);
 }
 
-std::string Provenance::header(const fs::path& output) const {
+void Provenance::setRerunOption(const std::string& name, const std::string& value,
+                                const std::string& before) {
+  const auto first = rerun.begin() + long(std::min(rerun_command_words, rerun.size()));
+  if (auto it = std::find(first, rerun.end(), name); it != rerun.end() && it + 1 != rerun.end()) {
+    *(it + 1) = value;
+    return;
+  }
+  rerun.insert(std::find(first, rerun.end(), before), {name, value});
+}
+
+std::string Provenance::header(const fs::path& output, const fs::path& made_with) const {
   std::string h = fmt::format("written by cpgwalk {}\ncommand: {}\noutput: {}\n", kVersion, command,
                               output.filename().string());
-  const std::string again = calcRerunLine(output);
+  const std::string again = calcRerunLine(made_with.empty() ? output : made_with);
   if (!again.empty()) h += "rerun: " + again + "\n";
   if (!outcome.empty()) h += "outcome: " + outcome + "\n";
   return h;
@@ -559,21 +574,8 @@ std::string findSidecarDifference(const fs::path& part, const Params& p, const P
   const fs::path side = sidecarPath(part);
   if (!fs::is_regular_file(side))
     return fmt::format("{}: its sidecar {} is missing", part.string(), side.string());
-  const std::string text = readTextFile(side);
-  std::string version, rerun, body;
-  std::istringstream in(text);
-  bool header = true;
-  for (std::string line; std::getline(in, line);) {
-    if (header && line.rfind("# ", 0) == 0) {
-      if (line.rfind("# written by cpgwalk ", 0) == 0) version = line.substr(21);
-      if (line.rfind("# rerun: ", 0) == 0) rerun = line.substr(9);
-      continue;
-    }
-    header = false;
-    if (line == kUnitsComment) break;  // the CSV's column units: not parameters
-    body += line + "\n";
-  }
-  while (body.size() > 1 && body.substr(body.size() - 2) == "\n\n") body.pop_back();
+  const Sidecar sc = readSidecar(side);
+  const std::string &version = sc.version, &rerun = sc.rerun, &body = sc.parameters;
   if (version != kVersion)
     return fmt::format("{}: made by cpgwalk {}, this is {}", part.string(),
                        version.empty() ? "(unknown)" : version, kVersion);
@@ -617,126 +619,17 @@ std::string joinCommand(int argc, char** argv) {
   return joinWords(words);
 }
 
-namespace {
-
-// the shortest text that reads back as x
-void appendNumber(std::string& out, double x) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  out.append(buf, r.ptr);
+void addTable(OutputSet& outputs, const CsvTable& table, const fs::path& path, const Params& p,
+              const Provenance& prov, const UnitLookup& fallback) {
+  outputs.add(path, [&](std::ostream& out) { table.writeTo(out); });
+  outputs.addSidecar(path, p, prov, table.units(fallback));
 }
 
-}  // namespace
-
-std::string formatNumber(double x) {
-  std::string s;
-  appendNumber(s, x);
-  return s;
-}
-
-CsvTable::CsvTable(std::vector<std::string> columns)
-    : columns_(std::move(columns)), units_(columns_.size()) {}
-
-CsvTable& CsvTable::setUnit(const std::string& column, const std::string& unit) {
-  const auto it = std::find(columns_.begin(), columns_.end(), column);
-  if (it == columns_.end()) throw std::logic_error("CsvTable: no column " + column);
-  units_[size_t(it - columns_.begin())] = unit;
-  return *this;
-}
-
-CsvTable& CsvTable::setUnits(const UnitLookup& unit_of) {
-  for (size_t i = 0; i < columns_.size(); ++i)
-    if (units_[i].empty()) units_[i] = unit_of(columns_[i]);
-  return *this;
-}
-
-ColumnUnits CsvTable::units(const UnitLookup& fallback) const {
-  ColumnUnits out;
-  for (size_t i = 0; i < columns_.size(); ++i)
-    out.push_back({columns_[i], units_[i].empty() && fallback ? fallback(columns_[i]) : units_[i]});
-  return out;
-}
-
-void CsvTable::reserveRows(size_t rows) {
-  values_.reserve(rows * columns_.size());
-  adviseHugePages(values_);
-}
-
-void CsvTable::prepareRows(size_t rows) {
-  populateElements(values_, values_.size(), rows * columns_.size());
-}
-
-void CsvTable::addRow(const std::vector<double>& row) {
-  if (row.size() != columns_.size())
-    throw std::logic_error(
-        fmt::format("CsvTable: row of {} values for {} columns", row.size(), columns_.size()));
-  values_.insert(values_.end(), row.begin(), row.end());
-}
-
-size_t CsvTable::getBlockRows(size_t columns) {
-  return std::max<size_t>(1, (1 << 20) / (20 * columns + 1));
-}
-
-void CsvTable::appendRows(std::string& text, size_t r0, size_t r1) const {
-  const size_t n = columns_.size();
-  for (size_t k = r0 * n; k < r1 * n; ++k) {
-    appendNumber(text, values_[k]);
-    text += (k + 1) % n ? ',' : '\n';
-  }
-}
-
-void CsvTable::writeTo(std::ostream& out) const {
-  std::string header;
-  for (size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
-  out << header << '\n';
-  // blocks of about 1 MB of text, two at a time: this thread formats one while a second thread
-  // formats the next (a long walk's log is formatting-bound); written in order, so the bytes
-  // do not depend on the threads. The two buffers (up to 25 characters a number) are reused.
-  const size_t n = columns_.size(), n_rows = rows(), block = getBlockRows(n);
-  std::string first, second;
-  for (std::string* text : {&first, &second}) {
-    text->reserve(std::min(n_rows, block) * n * 25 + 64);
-    populateElements(*text, 0, text->capacity());
-  }
-  for (size_t r = 0; r < n_rows && out; r += 2 * block) {
-    const size_t mid = std::min(r + block, n_rows), end = std::min(r + 2 * block, n_rows);
-    first.clear();
-    second.clear();
-    auto formatSecond = [&, mid, end] { appendRows(second, mid, end); };
-    std::future<void> other;
-    if (mid < end) {
-      try {
-        other = std::async(std::launch::async, formatSecond);
-      } catch (const std::system_error&) {  // no thread to be had: this one does both
-        other = std::async(std::launch::deferred, formatSecond);
-      }
-    }
-    appendRows(first, r, mid);
-    out << first;
-    if (other.valid()) {
-      other.get();
-      out << second;
-    }
-  }
-}
-
-std::string CsvTable::str() const {
-  std::ostringstream out;
-  writeTo(out);
-  return out.str();
-}
-
-void CsvTable::addTo(OutputSet& outputs, const fs::path& path, const Params& p,
-                     const Provenance& prov, const UnitLookup& fallback) const {
-  outputs.add(path, [&](std::ostream& out) { writeTo(out); });
-  outputs.addSidecar(path, p, prov, units(fallback));
-}
-
-void CsvTable::write(const fs::path& path, const Params& p, const Provenance& prov,
-                     const UnitLookup& fallback) const {
+void writeTable(const CsvTable& table, const fs::path& path, const Params& p,
+                const Provenance& prov, const UnitLookup& fallback) {
   // both files are complete before either is renamed into place
   OutputSet outputs;
-  addTo(outputs, path, p, prov, fallback);
+  addTable(outputs, table, path, p, prov, fallback);
   outputs.commit();
 }
 

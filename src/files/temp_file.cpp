@@ -1,4 +1,4 @@
-#include "io/temp_file.hpp"
+#include "files/temp_file.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -16,7 +16,7 @@
 #include <random>
 #include <system_error>
 
-#include "io/output.hpp"
+#include "files/output.hpp"
 
 namespace cpgwalk {
 

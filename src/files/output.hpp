@@ -2,8 +2,8 @@
 // Output files that are never half-written, each with the parameters that produced it.
 //
 // AtomicFile writes to a new temporary "<path>.tmp.<pid>.<random>" (created with O_EXCL:
-// io/temp_file.hpp) and renames onto <path> in commit(); if it is destroyed uncommitted (an
-// exception, a failed run, SIGINT or SIGTERM: io/temp_file.hpp) the temporary is removed.
+// files/temp_file.hpp) and renames onto <path> in commit(); if it is destroyed uncommitted (an
+// exception, a failed run, SIGINT or SIGTERM: files/temp_file.hpp) the temporary is removed.
 // Every data file gets a sidecar "<file>.params.toml" (walk.csv -> walk.csv.params.toml: two
 // outputs never share one) with the program version, the command, the command that reruns it
 // from the sidecar alone and the fully resolved parameters. A file and its sidecar are renamed
@@ -21,23 +21,12 @@
 #include <string>
 #include <vector>
 
-#include "io/temp_file.hpp"
+#include "files/temp_file.hpp"
+#include "io/csv_table.hpp"
+#include "io/errors.hpp"
 #include "params/params.hpp"
 
 namespace cpgwalk {
-
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// A write that failed once the run was done (a full disk, a file-size limit, standard output
-// closed or full): not bad input but a run that could not be completed (exit status 1); the
-// message names the cause
-class WriteError : public OutputError {
- public:
-  using OutputError::OutputError;
-};
 
 // An error's text as one line: every control character (a newline too) as \xNN, and every
 // value (a run without spaces, quotes, '=' and ',') longer than kMaxMessageWord characters cut
@@ -185,10 +174,18 @@ struct Provenance {
   size_t rerun_command_words = 1;  // words of `rerun` that name the program (and subcommand)
   // how the run ended ("completed at t = 60.000 s"), for a walk's outputs; "" none
   std::string outcome;
-  // the sidecar's header: "written by", "command:", "output:", "rerun:" and "outcome:" lines
-  std::string header(const std::filesystem::path& output) const;
+  // the sidecar's header: "written by", "command:", "output:", "rerun:" and "outcome:" lines;
+  // with `made_with`, the header of a file that carries its own (a parameter file a run writes,
+  // such as a ladder's rung), whose rerun line is that of `made_with`'s sidecar: the run that
+  // makes that data file makes this one too
+  std::string header(const std::filesystem::path& output,
+                     const std::filesystem::path& made_with = {}) const;
   // the rerun line for `output`: `rerun` with "--params <sidecar>" after the command words
   std::string calcRerunLine(const std::filesystem::path& output) const;
+  // gives option `name` the value `value` in `rerun` (a default resolved after parsing, such as
+  // a file under --data-dir, so that the line names what it reads): in place when there, else
+  // before option `before` (the next option CLI11 renders), else last
+  void setRerunOption(const std::string& name, const std::string& value, const std::string& before);
 };
 
 // The first difference between the sidecar of a part made by another run (a shard) and the
@@ -200,15 +197,6 @@ std::string findSidecarDifference(const std::filesystem::path& part, const Param
 // Splits a line made by joinWords back into its words.
 std::vector<std::string> splitWords(const std::string& line);
 
-// The units of a CSV's columns, listed in its sidecar as a [units] table (kUnitsSection):
-// `column = "unit"`, "-" for a ratio, a count or a flag; a column whose unit is "" is left out.
-// The column names the tests and scripts read stay as they are.
-struct ColumnUnit {
-  std::string column, unit;
-};
-using ColumnUnits = std::vector<ColumnUnit>;
-// a units table: a column's unit by its name, "" for a name it does not know
-using UnitLookup = std::function<std::string(const std::string&)>;
 // the units of the columns of a CSV's text (its header row) by unit_of
 ColumnUnits calcHeaderUnits(const std::string& csv_text, const UnitLookup& unit_of);
 // the sidecar's [units] table ("" when no column has a unit)
@@ -246,7 +234,7 @@ void writeTextFile(const std::filesystem::path& path, const std::string& text);
 // ... a parameter file, which may be the run's own --params (an update in place: search_walk
 // --write-params)
 void writeParamFile(const std::filesystem::path& path, const std::string& text);
-// reads a whole text file (io/input.hpp's readInputText, capped at kMaxInputBytes); throws
+// reads a whole text file (util/input.hpp's readInputText, capped at kMaxInputBytes); throws
 // OutputError naming it
 std::string readTextFile(const std::filesystem::path& path);
 
@@ -255,49 +243,11 @@ std::string readTextFile(const std::filesystem::path& path);
 std::string joinCommand(int argc, char** argv);
 std::string joinWords(const std::vector<std::string>& words);
 
-// Formats a number for data files: shortest text that reads back as the same double.
-std::string formatNumber(double x);
-
-// A CSV table built in memory and written atomically with its sidecar. The rows are kept as
-// numbers and formatted (formatNumber) only when written, so a long log costs no text growth.
-class CsvTable {
- public:
-  explicit CsvTable(std::vector<std::string> columns);
-  void addRow(const std::vector<double>& row);  // must match the number of columns
-  // room for this many rows (huge pages advised, io/memory.hpp)
-  void reserveRows(size_t rows);
-  // maps the pages of the reserved rows up to this many now (io/memory.hpp), before they are
-  // added
-  void prepareRows(size_t rows);
-  // rows per block of text when written (about 1 MB), for a table of this many columns
-  static size_t getBlockRows(size_t columns);
-  size_t rows() const { return columns_.empty() ? 0 : values_.size() / columns_.size(); }
-  const std::vector<std::string>& columns() const { return columns_; }
-  // the unit of a column (its sidecar's [units] table): "" unknown; throws std::logic_error for
-  // a column the table does not have
-  CsvTable& setUnit(const std::string& column, const std::string& unit);
-  // the unit of every column that has none yet from `unit_of` (a units table); those it does
-  // not know ("") stay without
-  CsvTable& setUnits(const UnitLookup& unit_of);
-  // every column's unit, those without one from `fallback` (if given)
-  ColumnUnits units(const UnitLookup& fallback = {}) const;
-  std::string str() const;
-  // row-major, rows() x columns().size()
-  const std::vector<double>& getValues() const { return values_; }
-  // the table and its sidecar, with the units (`fallback` for those without one)
-  void write(const std::filesystem::path& path, const Params& p, const Provenance& prov,
-             const UnitLookup& fallback = {}) const;
-  // ... as one of the outputs of a run, renamed into place with the others
-  void addTo(OutputSet& outputs, const std::filesystem::path& path, const Params& p,
-             const Provenance& prov, const UnitLookup& fallback = {}) const;
-
- private:
-  void writeTo(std::ostream& out) const;                           // the header row, then every row
-  void appendRows(std::string& text, size_t r0, size_t r1) const;  // rows [r0, r1) as CSV lines
-
-  std::vector<std::string> columns_;
-  std::vector<std::string> units_;  // one per column, "" unknown
-  std::vector<double> values_;      // row-major
-};
+// a table (io/csv_table.hpp) and its sidecar, with the units (`fallback` for those without one)
+void writeTable(const CsvTable& table, const std::filesystem::path& path, const Params& p,
+                const Provenance& prov, const UnitLookup& fallback = {});
+// ... as one of the outputs of a run, renamed into place with the others
+void addTable(OutputSet& outputs, const CsvTable& table, const std::filesystem::path& path,
+              const Params& p, const Provenance& prov, const UnitLookup& fallback = {});
 
 }  // namespace cpgwalk

@@ -1,4 +1,4 @@
-#include "analysis/map_report.hpp"
+#include "report/map_report.hpp"
 
 #include <fmt/format.h>
 
@@ -96,7 +96,7 @@ std::string calcWalkMapFragment(const WalkMap& m, const MapTable& t, const Param
         "; C2's \"fully entrained after three steps\" on its own measure (the CPG's "
         "NO period and the touchdowns' phase in its cycle settled by step {}) holds "
         "in {}.",
-        getEntrainedByStep(),
+        kEntrainedByStep,
         c2_cells.empty() ? std::string("none")
                          : fmt::format("{} ({})", c2_cells.size(), fmt::join(c2_cells, "; ")));
   }
