@@ -93,8 +93,4 @@ bool isEntrainedAsPaper(const Entrainment& e) {
          std::max(e.no_step, e.phase_step) <= kEntrainedByStep;
 }
 
-bool isStrideSettledAsPaper(const GaitSummary& g) {
-  return g.entrainment_step > 0 && g.entrainment_step <= kEntrainedByStep;
-}
-
 }  // namespace cpgwalk

@@ -70,7 +70,5 @@ Entrainment calcEntrainment(const std::vector<double>& no_up, const GaitSummary&
 inline constexpr int kEntrainedByStep = 4;
 // whether it is entrained (locked, NO period and touchdown phase settled) by that step
 bool isEntrainedAsPaper(const Entrainment& e);
-// the stride period settled (GaitSummary::entrainment_step, C2's third measure) by that step
-bool isStrideSettledAsPaper(const GaitSummary& g);
 
 }  // namespace cpgwalk
